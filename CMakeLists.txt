@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(halfdr VERSION 0.1.0 LANGUAGES C CXX)
+
+# halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.
+# Layout and dependency direction: tools -> sim -> pipeline (see README.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HALFDR_WITH_OPENNI2 "Build the live OpenNI2 (Xtion) frame source" ON)
+option(HALFDR_WITH_OSMESA "Build the OSMesa offscreen arm rasterizer" ON)
+option(HALFDR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(HALFDR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HALFDR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Everything the command line needs ends up in <build>/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui photo)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(console_bridge REQUIRED)
+# urdfdom parses with TinyXML; halfdr uses it directly only to locate XML syntax errors.
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+# Bullet's CMake config on Debian points at paths that do not exist; its pkg-config file works.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(embree 3 REQUIRED)
+
+if(HALFDR_WITH_OPENNI2)
+  pkg_check_modules(OPENNI2 IMPORTED_TARGET libopenni2)
+  if(NOT OPENNI2_FOUND)
+    message(FATAL_ERROR "HALFDR_WITH_OPENNI2 is ON but libopenni2 was not found: "
+                        "install libopenni2-dev or configure with -DHALFDR_WITH_OPENNI2=OFF")
+  endif()
+endif()
+if(HALFDR_WITH_OSMESA)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  if(NOT OSMESA_FOUND)
+    message(FATAL_ERROR "HALFDR_WITH_OSMESA is ON but osmesa was not found: "
+                        "install libosmesa6-dev or configure with -DHALFDR_WITH_OSMESA=OFF")
+  endif()
+endif()
+
+# Warnings are errors for the project's own targets; third-party headers come in as SYSTEM
+# through their imported targets.
+add_library(halfdr_warnings INTERFACE)
+target_compile_options(halfdr_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion
+  -Werror)
+
+if(HALFDR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Source and data locations are compiled in so that tools and tests find the shipped robot
+# and scenes from any working directory.
+set(HALFDR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(pipeline)
+add_subdirectory(tools)
+
+if(HALFDR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

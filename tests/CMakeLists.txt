@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
+add_executable(pipeline_tests
+  pipeline/camera_test.cpp
+  pipeline/rig_test.cpp
+  pipeline/robot_model_test.cpp
+  pipeline/trajectory_test.cpp
+  pipeline/yaml_fields_test.cpp
+  test_support.cpp
+)
+target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
+                      opencv_imgproc)
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as a user runs it: exit codes and the messages on stderr.
+function(halfdr_cli_test name)
+  cmake_parse_arguments(ARG "FAIL" "EXPECT" "ARGS" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DARGS=${ARG_ARGS}"
+                   "-DEXPECT=${ARG_EXPECT}" -DFAIL=${ARG_FAIL}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_cli.cmake)
+endfunction()
+include(tools/cli_tests.cmake)
+
+add_test(NAME robots.hp3j_meshes_reproducible
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:hp3j_meshes>
+                 -DSHIPPED=${HALFDR_SOURCE_DIR}/robots/hp3j/meshes
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/meshes_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshes_reproducible.cmake)

@@ -1,0 +1,26 @@
+# The halfdr command line, run as a user runs it. Arguments are separated by "|".
+set(hp3j ${HALFDR_SOURCE_DIR}/robots/hp3j)
+set(paper_rig ${HALFDR_SOURCE_DIR}/scenes/rigs/paper_rig.yaml)
+
+halfdr_cli_test(help ARGS "--help" EXPECT "robot")
+halfdr_cli_test(robot_check ARGS "robot|check" EXPECT "6 movable")
+halfdr_cli_test(robot_pose ARGS "robot|pose|--q-deg|0,90,90,0,0,0" EXPECT "0.5320    0.0000    0.2920")
+halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal_orbit.yaml|--t|4.5|--json"
+                EXPECT "\"tool0\"")
+halfdr_cli_test(rig_check ARGS "rig|check|${paper_rig}" EXPECT "parallel-view: yes")
+halfdr_cli_test(orbit ARGS "orbit|--csv|orbit.csv" EXPECT "271 frames at 30.0 Hz")
+halfdr_cli_test(demo ARGS "demo|--out|demo" EXPECT "the arm covers up to")
+
+halfdr_cli_test(unknown_command FAIL ARGS "fly" EXPECT "unknown command \"fly\"; expected one of: robot, rig, orbit, demo")
+halfdr_cli_test(pose_count FAIL ARGS "robot|pose|--q-deg|0,0,0"
+                EXPECT "3 joint positions given; robot \"motoman_hp3j\" has 6")
+halfdr_cli_test(pose_limit FAIL ARGS "robot|pose|--q-deg|0,0,0,0,0,400"
+                EXPECT "joint \"joint_t\" position 400 deg is outside its limits")
+halfdr_cli_test(pose_nan FAIL ARGS "robot|pose|--q-deg|0,nan,0,0,0,0"
+                EXPECT "joint \"joint_l\" position (nan) should be a finite number")
+halfdr_cli_test(pose_nothing FAIL ARGS "robot|pose" EXPECT "give joint angles with --q-deg")
+halfdr_cli_test(missing_rig FAIL ARGS "rig|check|absent.yaml" EXPECT "absent.yaml: cannot open the file")
+halfdr_cli_test(missing_urdf FAIL ARGS "robot|check|--urdf|absent.urdf" EXPECT "absent.urdf: cannot open the URDF")
+halfdr_cli_test(orbit_is_not_a_rig FAIL ARGS "rig|check|${hp3j}/debris_removal_orbit.yaml"
+                EXPECT "unknown key \"orbit\"")
+halfdr_cli_test(rig_is_not_an_orbit FAIL ARGS "orbit|${paper_rig}" EXPECT "missing \"orbit\"")

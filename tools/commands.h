@@ -1,0 +1,23 @@
+#pragma once
+
+// The subcommands of the halfdr command line. Each Add*Command registers its options on
+// the parent app; the callback runs the command and throws halfdr::InputError on bad
+// input, which main turns into one message and a non-zero exit.
+
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace halfdr::cli {
+
+// A file shipped with halfdr (robots/, scenes/), found from HALFDR_DATA_DIR when set, else
+// from the source tree this binary was built from.
+std::filesystem::path DataPath(const std::string& relative);
+
+void AddRobotCommand(CLI::App& app);
+void AddRigCommand(CLI::App& app);
+void AddOrbitCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
+
+}  // namespace halfdr::cli

@@ -1,0 +1,61 @@
+// halfdr: the command line of the half-diminished reality library and test-bench.
+// Run `halfdr --help` or `halfdr COMMAND --help`.
+
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "halfdr/error.h"
+
+namespace halfdr::cli {
+
+std::filesystem::path DataPath(const std::string& relative) {
+  if (const char* dir = std::getenv("HALFDR_DATA_DIR"); dir != nullptr && *dir != '\0') {
+    return std::filesystem::path(dir) / relative;
+  }
+  return std::filesystem::path(HALFDR_SOURCE_DIR) / relative;
+}
+
+}  // namespace halfdr::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.\n"
+      "Draws the robot arm translucent over the background it hides, recovered from the\n"
+      "left and right sensors' depth and color, and simulates the rig to validate it."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "halfdr 0.1.0");
+  halfdr::cli::AddRobotCommand(app);
+  halfdr::cli::AddRigCommand(app);
+  halfdr::cli::AddOrbitCommand(app);
+  halfdr::cli::AddDemoCommand(app);
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* command : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + command->get_name();
+      found = found || command->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "halfdr: error: unknown command \"" << argv[1] << "\"; expected one of: " << known
+                << " (see halfdr --help)\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const halfdr::InputError& e) {
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << "halfdr: error: " << line << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "halfdr: internal error: " << e.what() << "\n";
+    return 70;
+  }
+  return 0;
+}

@@ -1,0 +1,52 @@
+// halfdr orbit: check an orbit file against a robot and sample it at the sensors' rate.
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "commands.h"
+#include "halfdr/error.h"
+#include "halfdr/geometry.h"
+#include "halfdr/robot_model.h"
+#include "halfdr/trajectory.h"
+
+namespace halfdr::cli {
+
+void AddOrbitCommand(CLI::App& app) {
+  struct Options {
+    std::string orbit = DataPath("robots/hp3j/debris_removal_orbit.yaml").string();
+    std::string urdf = DataPath("robots/hp3j/hp3j.urdf").string();
+    std::string csv;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "orbit", "Check an orbit file (timed joint keyframes) against a robot and sample it");
+  command->add_option("file", options->orbit, "Orbit file")->capture_default_str();
+  command->add_option("--urdf", options->urdf, "URDF of the robot")->capture_default_str();
+  command->add_option("--csv", options->csv,
+                      "Write every sample: frame, t_s, one column per joint in degrees");
+  command->callback([options] {
+    const RobotModel robot = RobotModel::Load(options->urdf);
+    const JointTrajectory orbit = JointTrajectory::Load(options->orbit);
+    orbit.CheckAgainst(robot, options->orbit);
+    std::printf("orbit %s: %zu keyframes, %.3f s to %.3f s, %d frames at %.1f Hz\n",
+                options->orbit.c_str(), orbit.keyframes().size(), orbit.start_s(), orbit.end_s(),
+                orbit.num_frames(), orbit.rate_hz());
+    if (options->csv.empty()) return;
+    std::ofstream csv(options->csv);
+    if (!csv) throw InputError(options->csv + ": cannot open the file for writing");
+    csv << "frame,t_s";
+    for (const std::string& name : robot.position_names()) csv << "," << name << "_deg";
+    csv << "\n";
+    for (int frame = 0; frame < orbit.num_frames(); ++frame) {
+      const double t = orbit.FrameTime(frame);
+      const Eigen::VectorXd q = orbit.RobotPositions(robot, t);
+      csv << frame << "," << t;
+      for (Eigen::Index i = 0; i < q.size(); ++i) csv << "," << RadToDeg(q[i]);
+      csv << "\n";
+    }
+    std::printf("wrote %s\n", options->csv.c_str());
+  });
+}
+
+}  // namespace halfdr::cli

@@ -1,0 +1,54 @@
+// halfdr rig check: a rig file's cameras, baselines and distance from parallel-view.
+
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "halfdr/error.h"
+#include "halfdr/geometry.h"
+#include "halfdr/rig.h"
+
+namespace halfdr::cli {
+
+void AddRigCommand(CLI::App& app) {
+  CLI::App* rig_app = app.add_subcommand("rig", "Inspect a rig file (three RGB-D cameras)");
+  rig_app->require_subcommand(1);
+  struct Options {
+    std::string file = DataPath("scenes/rigs/paper_rig.yaml").string();
+    ParallelViewTolerance tolerance;
+    bool strict = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* check = rig_app->add_subcommand(
+      "check", "Print the cameras, the baselines and how far the rig is from parallel-view");
+  check->add_option("file", options->file, "Rig file")->capture_default_str();
+  check->add_option("--max-row-error", options->tolerance.max_row_error_px,
+                    "Largest row misalignment in pixels accepted as parallel")
+      ->capture_default_str();
+  check->add_option("--depth", options->tolerance.reference_depth_m,
+                    "Depth in metres at which row misalignment is measured")
+      ->capture_default_str();
+  check->add_flag("--strict", options->strict, "Exit non-zero when the rig is not parallel-view");
+  check->callback([options] {
+    const Rig rig = Rig::Load(options->file);
+    std::printf("rig %s\n", options->file.c_str());
+    for (CameraRole role : kCameraRoles) {
+      const PinholeCamera& camera = rig.camera(role);
+      const CameraIntrinsics& k = camera.intrinsics();
+      const Eigen::Vector3d p = rig.X_WB(role).translation();
+      const Eigen::Vector3d rpy = RpyFromRotation(rig.X_WB(role).linear());
+      std::printf(
+          "  %-6s %dx%d  fx %.2f fy %.2f cx %.2f cy %.2f  at (%.3f, %.3f, %.3f) m, rpy (%.2f, %.2f, "
+          "%.2f) deg\n",
+          ToString(role), k.width, k.height, k.fx, k.fy, k.cx, k.cy, p.x(), p.y(), p.z(),
+          RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z()));
+    }
+    const ParallelViewReport report = rig.ParallelView(options->tolerance);
+    std::printf("%s", report.ToString().c_str());
+    if (options->strict && !report.parallel()) {
+      throw InputError(options->file + ": the rig is not parallel-view (see above)");
+    }
+  });
+}
+
+}  // namespace halfdr::cli
