@@ -39,20 +39,19 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(embree 3 REQUIRED)
 
-if(HALFDR_WITH_OPENNI2)
-  pkg_check_modules(OPENNI2 IMPORTED_TARGET libopenni2)
-  if(NOT OPENNI2_FOUND)
-    message(FATAL_ERROR "HALFDR_WITH_OPENNI2 is ON but libopenni2 was not found: "
-                        "install libopenni2-dev or configure with -DHALFDR_WITH_OPENNI2=OFF")
+# An optional back-end: ON by default; when its package is missing, configuring stops and
+# says how to install it or switch it off.
+function(halfdr_optional_package option prefix module debian_package)
+  if(${option})
+    pkg_check_modules(${prefix} IMPORTED_TARGET ${module})
+    if(NOT ${prefix}_FOUND)
+      message(FATAL_ERROR "${option} is ON but ${module} was not found: install "
+                          "${debian_package} or configure with -D${option}=OFF")
+    endif()
   endif()
-endif()
-if(HALFDR_WITH_OSMESA)
-  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-  if(NOT OSMESA_FOUND)
-    message(FATAL_ERROR "HALFDR_WITH_OSMESA is ON but osmesa was not found: "
-                        "install libosmesa6-dev or configure with -DHALFDR_WITH_OSMESA=OFF")
-  endif()
-endif()
+endfunction()
+halfdr_optional_package(HALFDR_WITH_OPENNI2 OPENNI2 libopenni2 libopenni2-dev)
+halfdr_optional_package(HALFDR_WITH_OSMESA OSMESA osmesa libosmesa6-dev)
 
 # Warnings are errors for the project's own targets; third-party headers come in as SYSTEM
 # through their imported targets.

@@ -34,26 +34,16 @@ Eigen::Matrix3d CameraIntrinsics::K() const {
   return K;
 }
 
-namespace {
-
-std::string Format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-}  // namespace
-
 std::vector<std::string> CameraIntrinsics::Problems() const {
   std::vector<std::string> problems;
   if (width <= 0) problems.push_back("width (" + std::to_string(width) + ") should be positive");
   if (height <= 0) {
     problems.push_back("height (" + std::to_string(height) + ") should be positive");
   }
-  if (!(std::isfinite(fx) && fx > 0)) problems.push_back("fx (" + Format(fx) + ") should be a positive number of pixels");
-  if (!(std::isfinite(fy) && fy > 0)) problems.push_back("fy (" + Format(fy) + ") should be a positive number of pixels");
-  if (!std::isfinite(cx)) problems.push_back("cx (" + Format(cx) + ") should be a finite number of pixels");
-  if (!std::isfinite(cy)) problems.push_back("cy (" + Format(cy) + ") should be a finite number of pixels");
+  if (!(std::isfinite(fx) && fx > 0)) problems.push_back("fx (" + FormatNumber(fx) + ") should be a positive number of pixels");
+  if (!(std::isfinite(fy) && fy > 0)) problems.push_back("fy (" + FormatNumber(fy) + ") should be a positive number of pixels");
+  if (!std::isfinite(cx)) problems.push_back("cx (" + FormatNumber(cx) + ") should be a finite number of pixels");
+  if (!std::isfinite(cy)) problems.push_back("cy (" + FormatNumber(cy) + ") should be a finite number of pixels");
   const std::size_t n = distortion.size();
   if (!(n == 0 || n == 4 || n == 5 || n == 8)) {
     problems.push_back("distortion has " + std::to_string(n) +
@@ -62,7 +52,7 @@ std::vector<std::string> CameraIntrinsics::Problems() const {
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(distortion[i])) {
-      problems.push_back("distortion[" + std::to_string(i) + "] (" + Format(distortion[i]) +
+      problems.push_back("distortion[" + std::to_string(i) + "] (" + FormatNumber(distortion[i]) +
                          ") should be finite");
     }
   }

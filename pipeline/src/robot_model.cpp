@@ -130,12 +130,6 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   return X;
 }
 
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 fs::path FindPackage(const std::string& package, const fs::path& urdf_dir) {
   for (fs::path dir = fs::absolute(urdf_dir); !dir.empty(); dir = dir.parent_path()) {
     if (dir.filename() == package) return dir;

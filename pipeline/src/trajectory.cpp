@@ -14,12 +14,6 @@ namespace halfdr {
 
 namespace {
 
-std::string Format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // Fritsch-Carlson slopes for one coordinate: the harmonic mean of neighbouring secant
 // slopes where they agree in sign, zero where they do not and at both ends.
 std::vector<double> PchipSlopes(const std::vector<double>& t, const std::vector<double>& y) {
@@ -47,11 +41,11 @@ JointTrajectory::JointTrajectory(std::vector<std::string> joint_names,
   if (joint_names_.empty()) problems.Add("the trajectory names no joints");
   if (keyframes_.empty()) problems.Add("the trajectory has no keyframes; expected at least one");
   if (!(std::isfinite(rate_hz_) && rate_hz_ > 0)) {
-    problems.Add("rate_hz (" + Format(rate_hz_) + ") should be a positive number of frames per second");
+    problems.Add("rate_hz (" + FormatNumber(rate_hz_) + ") should be a positive number of frames per second");
   }
   for (std::size_t k = 0; k < keyframes_.size(); ++k) {
     const Keyframe& frame = keyframes_[k];
-    const std::string where = "keyframe " + std::to_string(k) + " (t_s " + Format(frame.t_s) + ")";
+    const std::string where = "keyframe " + std::to_string(k) + " (t_s " + FormatNumber(frame.t_s) + ")";
     if (frame.q.size() != static_cast<Eigen::Index>(joint_names_.size())) {
       problems.Add(where + ": " + std::to_string(frame.q.size()) + " joint values; expected " +
                    std::to_string(joint_names_.size()) + ", one per name in joints");
@@ -59,13 +53,13 @@ JointTrajectory::JointTrajectory(std::vector<std::string> joint_names,
     if (!std::isfinite(frame.t_s)) problems.Add(where + ": t_s should be a finite number of seconds");
     if (k > 0 && !(frame.t_s > keyframes_[k - 1].t_s)) {
       problems.Add(where + ": times should increase; the keyframe before is at t_s " +
-                   Format(keyframes_[k - 1].t_s));
+                   FormatNumber(keyframes_[k - 1].t_s));
     }
     for (Eigen::Index j = 0; j < frame.q.size(); ++j) {
       if (!std::isfinite(frame.q[j])) {
         problems.Add(where + ": value of \"" +
                      (j < static_cast<Eigen::Index>(joint_names_.size()) ? joint_names_[j] : "?") +
-                     "\" (" + Format(frame.q[j]) + ") should be a finite number");
+                     "\" (" + FormatNumber(frame.q[j]) + ") should be a finite number");
       }
     }
   }

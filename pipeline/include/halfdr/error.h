@@ -33,6 +33,9 @@ class ProblemList {
   std::vector<std::string> problems_;
 };
 
+// A number as messages show it: shortest natural form ("570.3", "-13", "nan").
+std::string FormatNumber(double value);
+
 [[noreturn]] void ThrowCheckFailure(const char* condition, const char* file, int line);
 
 }  // namespace halfdr
