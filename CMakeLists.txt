@@ -70,6 +70,7 @@ endif()
 set(HALFDR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(pipeline)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(HALFDR_BUILD_TESTS)

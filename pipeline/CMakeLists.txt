@@ -1,6 +1,7 @@
 # halfdr_pipeline: what runs with real sensors. No Embree, no Bullet.
 add_library(halfdr_pipeline
   src/camera.cpp
+  src/dataset.cpp
   src/error.cpp
   src/geometry.cpp
   src/rig.cpp
@@ -12,5 +13,5 @@ add_library(halfdr::pipeline ALIAS halfdr_pipeline)
 target_include_directories(halfdr_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(halfdr_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core
-  PRIVATE halfdr_warnings opencv_imgproc opencv_calib3d urdfdom::urdfdom_model assimp::assimp
+  PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d urdfdom::urdfdom_model assimp::assimp
           console_bridge::console_bridge PkgConfig::TINYXML)

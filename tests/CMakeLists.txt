@@ -16,6 +16,20 @@ target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
+# Unit tests of sim/.
+add_executable(sim_tests
+  sim/physics_test.cpp
+  sim/scene_test.cpp
+  sim/simulator_test.cpp
+  sim/texture_test.cpp
+  test_support.cpp
+)
+target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
+                      opencv_imgproc opencv_imgcodecs)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+
 # The command line as a user runs it: exit codes and the messages on stderr.
 function(halfdr_cli_test name)
   cmake_parse_arguments(ARG "FAIL" "EXPECT" "ARGS" ${ARGN})

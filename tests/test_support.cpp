@@ -3,10 +3,25 @@
 #include <fstream>
 #include <random>
 
+#include "halfdr/geometry.h"
+#include "halfdr/robot_model.h"
+
 namespace halfdr::testing {
 
 std::filesystem::path SourcePath(const std::string& relative) {
   return std::filesystem::path(HALFDR_SOURCE_DIR) / relative;
+}
+
+const RobotModel& Hp3j() {
+  static const RobotModel robot = RobotModel::Load(SourcePath("robots/hp3j/hp3j.urdf"));
+  return robot;
+}
+
+Eigen::VectorXd Degrees(std::initializer_list<double> values) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) q[i++] = DegToRad(v);
+  return q;
 }
 
 ScratchDir::ScratchDir() {

@@ -7,13 +7,24 @@
 #include <filesystem>
 #include <string>
 
+#include <Eigen/Core>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+namespace halfdr {
+class RobotModel;
+}
 
 namespace halfdr::testing {
 
 // A file of the source tree (robots/, scenes/).
 std::filesystem::path SourcePath(const std::string& relative);
+
+// The shipped HP3J model, loaded once.
+const ::halfdr::RobotModel& Hp3j();
+
+// Joint angles in degrees as a q vector in radians.
+Eigen::VectorXd Degrees(std::initializer_list<double> values);
 
 // A fresh empty directory for this test, removed when the object goes away.
 class ScratchDir {

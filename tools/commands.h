@@ -19,5 +19,8 @@ void AddRobotCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddOrbitCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
+void AddSceneCommand(CLI::App& app);
+void AddTextureCommand(CLI::App& app);
 
 }  // namespace halfdr::cli

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   halfdr::cli::AddRigCommand(app);
   halfdr::cli::AddOrbitCommand(app);
   halfdr::cli::AddDemoCommand(app);
+  halfdr::cli::AddRenderCommand(app);
+  halfdr::cli::AddSceneCommand(app);
+  halfdr::cli::AddTextureCommand(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

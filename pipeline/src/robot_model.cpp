@@ -43,6 +43,24 @@ Eigen::AlignedBox3d TriangleMesh::Bounds() const {
   return box;
 }
 
+TriangleMesh BoxMesh(const Eigen::Vector3d& size) {
+  TriangleMesh mesh;
+  const Eigen::Vector3d h = size / 2;
+  for (int i = 0; i < 8; ++i) {
+    mesh.vertices.emplace_back(static_cast<float>((i & 1) ? h.x() : -h.x()),
+                               static_cast<float>((i & 2) ? h.y() : -h.y()),
+                               static_cast<float>((i & 4) ? h.z() : -h.z()));
+  }
+  // Two counter-clockwise triangles per face, seen from outside.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    mesh.triangles.emplace_back(q[0], q[1], q[2]);
+    mesh.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  return mesh;
+}
+
 TriangleMesh LoadMesh(const fs::path& path, const Eigen::Vector3d& scale) {
   if (!fs::is_regular_file(path)) {
     throw InputError(path.string() + ": mesh file not found");
@@ -172,25 +190,7 @@ fs::path ResolveMeshPath(const std::string& uri, const fs::path& urdf_path) {
   return path.is_absolute() ? path : urdf_dir / path;
 }
 
-// Simple closed shapes for URDF <box>, <cylinder> and <sphere> visuals.
-TriangleMesh BoxMesh(const Eigen::Vector3d& size) {
-  TriangleMesh mesh;
-  const Eigen::Vector3d h = size / 2;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.emplace_back(static_cast<float>((i & 1) ? h.x() : -h.x()),
-                               static_cast<float>((i & 2) ? h.y() : -h.y()),
-                               static_cast<float>((i & 4) ? h.z() : -h.z()));
-  }
-  // Two counter-clockwise triangles per face, seen from outside.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
-
+// Simple closed shapes for URDF <cylinder> and <sphere> visuals.
 TriangleMesh CylinderMesh(double radius, double length, int segments = 32) {
   TriangleMesh mesh;
   const float half = static_cast<float>(length / 2);

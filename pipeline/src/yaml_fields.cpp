@@ -55,7 +55,11 @@ std::string MapReader::Prefix(const YAML::Node& at) const {
   return prefix;
 }
 
-bool MapReader::Has(const std::string& key) const { return valid_ && node_[key].IsDefined(); }
+bool MapReader::Has(const std::string& key) const {
+  read_keys_.insert(key);
+  const YAML::Node& const_node = node_;
+  return valid_ && const_node[key].IsDefined();
+}
 
 YAML::Node MapReader::Child(const std::string& key) {
   read_keys_.insert(key);

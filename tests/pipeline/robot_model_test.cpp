@@ -11,6 +11,8 @@ namespace halfdr {
 namespace {
 
 using testing::ScratchDir;
+using testing::Degrees;
+using testing::Hp3j;
 using testing::SourcePath;
 
 // Kinematic constants of robots/hp3j/hp3j.urdf (see robots/hp3j/README.md), metres.
@@ -22,17 +24,6 @@ constexpr double kWristToFlange = 0.072;
 // Forward kinematics is a handful of double products: exact to far below a micrometre.
 constexpr double kTolerance = 1e-12;
 
-const RobotModel& Hp3j() {
-  static const RobotModel robot = RobotModel::Load(SourcePath("robots/hp3j/hp3j.urdf"));
-  return robot;
-}
-
-Eigen::VectorXd Degrees(std::initializer_list<double> values) {
-  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
-  Eigen::Index i = 0;
-  for (double v : values) q[i++] = DegToRad(v);
-  return q;
-}
 
 Eigen::Vector3d Origin(const std::vector<Eigen::Isometry3d>& X_WL, const std::string& link) {
   const int index = Hp3j().LinkIndex(link);

@@ -35,6 +35,9 @@ struct TriangleMesh {
   Eigen::AlignedBox3d Bounds() const;
 };
 
+// A box of the given edge lengths centered on the origin, 12 triangles.
+TriangleMesh BoxMesh(const Eigen::Vector3d& size);
+
 // Loads every mesh of a file into one TriangleMesh (node transforms applied), scaled per
 // axis. Throws InputError naming the file when assimp cannot read it or it has no triangles.
 TriangleMesh LoadMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale = {1, 1, 1});

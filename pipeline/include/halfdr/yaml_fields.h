@@ -35,6 +35,7 @@ class MapReader {
   MapReader(YAML::Node node, std::string file, std::string context, ProblemList* problems);
 
   bool valid() const { return valid_; }
+  // Whether the key is present; asking makes it a known key for RejectUnknownKeys.
   bool Has(const std::string& key) const;
   const YAML::Node& node() const { return node_; }
   const std::string& file() const { return file_; }
@@ -77,7 +78,7 @@ class MapReader {
   std::string context_;
   ProblemList* problems_;
   bool valid_ = true;
-  std::set<std::string> read_keys_;
+  mutable std::set<std::string> read_keys_;
 };
 
 // A pose written as {xyz_m: [x, y, z], rpy_deg: [roll, pitch, yaw]} (see geometry.h for

@@ -1,0 +1,14 @@
+# halfdr_sim: what only the simulator needs (Embree, Bullet). Depends on the pipeline,
+# never the other way round.
+add_library(halfdr_sim
+  src/embree_scene.cpp
+  src/physics.cpp
+  src/scene.cpp
+  src/simulator.cpp
+  src/texture.cpp
+)
+add_library(halfdr::sim ALIAS halfdr_sim)
+target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(halfdr_sim
+  PUBLIC halfdr_pipeline opencv_core
+  PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs)

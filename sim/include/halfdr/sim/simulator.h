@@ -1,0 +1,97 @@
+#pragma once
+
+// The simulator: what three RGB-D sensors would see of a Scene, frame by frame along the
+// robot's orbit, ray cast with Embree, with the same instant rendered without the arm and
+// the ground truth of every center arm pixel (see ../shared/method.md, section 3).
+//
+// Images (conventions in halfdr/camera.h):
+//   color_bgr   CV_8UC3, BGR, Lambertian shading of the materials under the scene's lights
+//   depth_mm    CV_16UC1, z in millimetres, 0 where nothing is hit or the depth is outside
+//               the sensor's range
+//   label       CV_16UC1, what the pixel sees: 0 nothing, 1 the floor, 2... static bodies
+//               then debris, kArmLabelBase + link index for the arm (see labels())
+//   arm_mask    CV_8UC1, 255 where the first hit is the arm
+//   truth_class CV_8UC1, center camera only, an OcclusionClass per pixel
+//
+// Rays go through pixel centers, one per pixel. Embree runs in robust mode and every
+// pixel is computed independently, so the same scene and seed give the same bytes.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/sim/physics.h"
+#include "halfdr/sim/scene.h"
+
+namespace halfdr::sim {
+
+// Whether the background point X_gt behind a center arm pixel is seen by the side cameras.
+enum class OcclusionClass : std::uint8_t {
+  kNotArm = 0,        // the pixel is not an arm pixel
+  kLeftOnly = 1,      // class a
+  kRightOnly = 2,     // class b
+  kBoth = 3,
+  kNeither = 4,       // class c
+  kNoBackground = 5,  // nothing behind the arm within the sensor's range
+};
+const char* ToString(OcclusionClass c);
+
+inline constexpr std::uint16_t kArmLabelBase = 1000;
+// Distance before X_gt at which a side camera's visibility ray stops, so that the surface
+// X_gt lies on does not occlude itself. Floating-point error in X_gt is micrometres at
+// these ranges; 2 mm stays far below a pixel's footprint (about 2.5 mm at 1.4 m).
+inline constexpr double kVisibilityTolerance_m = 0.002;
+
+struct View {
+  cv::Mat color_bgr;
+  cv::Mat depth_mm;
+  cv::Mat label;
+};
+
+struct SimulatedFrame {
+  int index = 0;
+  double t_s = 0;
+  std::int64_t timestamp_us = 0;
+  Eigen::VectorXd q;                // joint positions, radians, the robot's order
+  std::array<View, 3> views;        // by CameraRole, with the arm
+  std::array<View, 3> arm_free;     // the same instant without the arm
+  std::array<cv::Mat, 3> arm_mask;  // by CameraRole
+  cv::Mat truth_class;              // center camera
+  std::vector<ArmContact> contacts; // where the arm touches debris or bodies
+  std::vector<Cuboid> debris;       // debris poses at this instant
+};
+
+class Simulator {
+ public:
+  explicit Simulator(const Scene& scene);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  int num_frames() const { return scene_.orbit.num_frames(); }
+  // Label value -> name of the body or arm link.
+  const std::map<std::uint16_t, std::string>& labels() const { return labels_; }
+
+  // Renders frame `index` of the orbit. With ArmPhysics::kPush the debris state carries
+  // over between frames: rendering in increasing order costs one physics frame each;
+  // going back restarts the physics from the beginning.
+  SimulatedFrame Render(int index);
+
+  // The arm-free center view at the start of the sequence, before anything moves.
+  const View& past_view() const { return past_view_; }
+
+ private:
+  struct Impl;
+  const Scene& scene_;
+  std::unique_ptr<Impl> impl_;
+  std::map<std::uint16_t, std::string> labels_;
+  View past_view_;
+};
+
+}  // namespace halfdr::sim

@@ -1,0 +1,234 @@
+#include "halfdr/sim/simulator.h"
+
+#include <cmath>
+
+#include "halfdr/error.h"
+#include "halfdr/geometry.h"
+#include "test_support.h"
+
+namespace halfdr::sim {
+namespace {
+
+using testing::ScratchDir;
+using testing::SourcePath;
+
+// A small rig looking along world +x from x = 0, z = 0: left at y = +b, right at y = -b.
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+constexpr double kFocal = 400.0;  // pixels
+constexpr double kBaseline = 0.2;  // metres
+constexpr double kWallX = 2.0;     // front face of the wall
+constexpr double kBarX = 1.6;      // center of the bar (the "arm")
+constexpr double kBarThickness = 0.02;
+constexpr double kBarWidth = 0.2;  // along y
+
+Rig ParallelRig() {
+  std::array<CameraIntrinsics, 3> k;
+  k.fill({kWidth, kHeight, kFocal, kFocal, (kWidth - 1) / 2.0, (kHeight - 1) / 2.0, {}});
+  return Rig(k, {PoseFromXyzRpy({0, kBaseline, 0}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 0}, {0, 0, 0}),
+                 PoseFromXyzRpy({0, -kBaseline, 0}, {0, 0, 0})});
+}
+
+// A "robot" whose only visible link is a thin vertical bar standing between the rig and
+// the wall; a hinge with no visual makes it a robot.
+std::filesystem::path BarRobot(const ScratchDir& dir) {
+  return dir.Write("bar/bar.urdf", R"(<?xml version="1.0"?>
+<robot name="bar">
+  <link name="bar">
+    <visual><origin xyz=")" + std::to_string(kBarX) + R"( 0 0"/><geometry><box size=")" +
+                                       std::to_string(kBarThickness) + " " + std::to_string(kBarWidth) + R"( 2.0"/></geometry></visual>
+  </link>
+  <link name="tip"/>
+  <joint name="hinge" type="revolute">
+    <parent link="bar"/><child link="tip"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+)");
+}
+
+Scene BarScene(const ScratchDir& dir) {
+  Scene scene;
+  scene.name = "bar";
+  scene.rig = ParallelRig();
+  scene.robot = RobotModel::Load(BarRobot(dir));
+  JointTrajectory::Keyframe key;
+  key.t_s = 0;
+  key.q = Eigen::VectorXd::Zero(1);
+  scene.orbit = JointTrajectory({"hinge"}, {key}, 30);
+  Material wall;
+  wall.name = "wall";
+  wall.albedo_rgb = {0.8f, 0.5f, 0.3f};
+  Material arm;
+  arm.name = "arm";
+  arm.albedo_rgb = {0.1f, 0.2f, 0.7f};
+  scene.materials = {wall, arm};
+  scene.arm_material = 1;
+  StaticBody body;
+  body.name = "wall";
+  body.box_size_m = Eigen::Vector3d(0.02, 6.0, 6.0);
+  body.X_WO = PoseFromXyzRpy({kWallX + 0.01, 0, 0}, {0, 0, 0});
+  body.material = 0;
+  scene.bodies = {body};
+  scene.lights = {Light{std::nullopt, Eigen::Vector3d(1, 0, 0), 0.7f}};
+  return scene;
+}
+
+TEST(SimulatorTest, FrontoParallelWallDepthIsExactToTheMillimetre) {
+  const ScratchDir dir;
+  const Scene scene = BarScene(dir);
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  for (CameraRole role : kCameraRoles) {
+    const cv::Mat& depth = frame.arm_free[static_cast<int>(role)].depth_mm;
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(depth, &lo, &hi);
+    EXPECT_EQ(lo, 2000.0) << ToString(role);
+    EXPECT_EQ(hi, 2000.0) << ToString(role);
+  }
+  // With the arm, the bar's front face at 1.59 m replaces the wall where it is seen.
+  const cv::Mat& depth = frame.views[1].depth_mm;
+  EXPECT_EQ(depth.at<std::uint16_t>(120, 159), 1590);
+  EXPECT_EQ(depth.at<std::uint16_t>(120, 10), 2000);
+}
+
+TEST(SimulatorTest, BarEdgesFallOnThePredictedPixels) {
+  const ScratchDir dir;
+  const Scene scene = BarScene(dir);
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  // The bar's front face (x = 1.59 m) spans y = +-0.1 m: pixel centers u with
+  // |u - cx| * 1.59 / f < 0.1, that is u in [135, 184] for cx = 159.5, f = 400.
+  const cv::Mat& mask = frame.arm_mask[1];
+  for (int v : {0, 60, 120, 239}) {
+    for (int u = 0; u < kWidth; ++u) {
+      const bool expected = u >= 135 && u <= 184;
+      EXPECT_EQ(mask.at<std::uint8_t>(v, u) == 255, expected) << "u " << u << " v " << v;
+    }
+  }
+  // In the left camera (at y = +0.2, so the bar appears shifted right by f b / z).
+  const double shift = kFocal * kBaseline / (kBarX - kBarThickness / 2);
+  const cv::Mat& left = frame.arm_mask[0];
+  int first = -1, last = -1;
+  for (int u = 0; u < kWidth; ++u) {
+    if (left.at<std::uint8_t>(120, u) == 255) {
+      if (first < 0) first = u;
+      last = u;
+    }
+  }
+  EXPECT_EQ(first, static_cast<int>(std::ceil(159.5 + shift - 25.157)));
+  EXPECT_EQ(last, static_cast<int>(std::floor(159.5 + shift + 25.157)));
+}
+
+TEST(SimulatorTest, LabelsNameBodiesAndArmLinks) {
+  const ScratchDir dir;
+  const Scene scene = BarScene(dir);
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  const auto& labels = simulator.labels();
+  const std::uint16_t wall = frame.views[1].label.at<std::uint16_t>(120, 10);
+  const std::uint16_t bar = frame.views[1].label.at<std::uint16_t>(120, 159);
+  EXPECT_EQ(labels.at(wall), "wall");
+  EXPECT_EQ(labels.at(bar), "bar");
+  EXPECT_EQ(bar, kArmLabelBase + scene.robot.LinkIndex("bar"));
+  // Arm-free labels never show the arm.
+  EXPECT_EQ(frame.arm_free[1].label.at<std::uint16_t>(120, 159), wall);
+  // The colors: the wall's albedo (BGR) lit head-on, the arm's elsewhere.
+  const cv::Vec3b wall_color = frame.views[1].color_bgr.at<cv::Vec3b>(120, 10);
+  EXPECT_GT(wall_color[2], wall_color[0]);  // reddish wall: R above B
+  const cv::Vec3b bar_color = frame.views[1].color_bgr.at<cv::Vec3b>(120, 159);
+  EXPECT_GT(bar_color[0], bar_color[2]);  // blue arm
+}
+
+TEST(SimulatorTest, OcclusionClassesBehindABarFollowTheFormula) {
+  const ScratchDir dir;
+  const Scene scene = BarScene(dir);
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  // The background point behind center pixel u is Y = -(u - cx) / f * D on the wall. The
+  // segment from a side camera at y = s to it crosses the bar's plane (its front face at
+  // x = d) at y_d = s + (Y - s) d / D; the bar hides it when |y_d| < w / 2. (The bar's
+  // 2 cm thickness can only hide more: the back face is checked too.)
+  const double D = kWallX;
+  const double cx = (kWidth - 1) / 2.0;
+  int counts[6] = {};
+  int checked = 0;
+  for (int u = 0; u < kWidth; ++u) {
+    const auto cls = static_cast<OcclusionClass>(frame.truth_class.at<std::uint8_t>(120, u));
+    ++counts[static_cast<int>(cls)];
+    if (cls == OcclusionClass::kNotArm) continue;
+    const double Y = -(u - cx) / kFocal * D;
+    const auto hidden_from = [&](double s) {
+      const double front = s + (Y - s) * (kBarX - kBarThickness / 2) / D;
+      const double back = s + (Y - s) * (kBarX + kBarThickness / 2) / D;
+      return std::abs(front) < kBarWidth / 2 || std::abs(back) < kBarWidth / 2;
+    };
+    const bool left = !hidden_from(kBaseline);
+    const bool right = !hidden_from(-kBaseline);
+    const OcclusionClass expected = left && right  ? OcclusionClass::kBoth
+                                    : left         ? OcclusionClass::kLeftOnly
+                                    : right        ? OcclusionClass::kRightOnly
+                                                   : OcclusionClass::kNeither;
+    EXPECT_EQ(cls, expected) << "u " << u << " Y " << Y;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 50);  // the bar's 50 columns
+  // Widths in pixels: hidden from the left for -0.175 < Y < 0.075 (front face), so left-
+  // only columns are those with Y >= 0.075 (u - cx <= -15), about 10 columns each side and
+  // 30 in the middle that neither camera sees.
+  EXPECT_NEAR(counts[static_cast<int>(OcclusionClass::kLeftOnly)], 10, 1);
+  EXPECT_NEAR(counts[static_cast<int>(OcclusionClass::kRightOnly)], 10, 1);
+  EXPECT_NEAR(counts[static_cast<int>(OcclusionClass::kNeither)], 30, 2);
+  EXPECT_EQ(counts[static_cast<int>(OcclusionClass::kBoth)], 0);
+}
+
+TEST(SimulatorTest, SameSceneSameBytes) {
+  const ScratchDir dir;
+  const Scene scene = BarScene(dir);
+  Simulator first(scene);
+  Simulator second(scene);
+  const SimulatedFrame a = first.Render(0);
+  const SimulatedFrame b = second.Render(0);
+  const auto same = [](const cv::Mat& x, const cv::Mat& y) {
+    return x.size() == y.size() && x.type() == y.type() && cv::norm(x, y, cv::NORM_INF) == 0;
+  };
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_TRUE(same(a.views[c].color_bgr, b.views[c].color_bgr));
+    EXPECT_TRUE(same(a.views[c].depth_mm, b.views[c].depth_mm));
+    EXPECT_TRUE(same(a.views[c].label, b.views[c].label));
+    EXPECT_TRUE(same(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr));
+    EXPECT_TRUE(same(a.arm_mask[c], b.arm_mask[c]));
+  }
+  EXPECT_TRUE(same(a.truth_class, b.truth_class));
+}
+
+TEST(SimulatorTest, ThePaperSceneHidesDebrisBehindTheArm) {
+  const Scene scene = Scene::Load(SourcePath("scenes/paper_debris.yaml"));
+  Simulator simulator(scene);
+  // The past image shows the debris; at the bottom of the orbit (t = 4.5 s) the arm hides
+  // part of it in the center view.
+  const int bottom = static_cast<int>(std::lround(4.5 * scene.orbit.rate_hz()));
+  const SimulatedFrame frame = simulator.Render(bottom);
+  const cv::Mat& free_label = frame.arm_free[1].label;
+  const cv::Mat& mask = frame.arm_mask[1];
+  int hidden_debris = 0;
+  for (int v = 0; v < mask.rows; ++v) {
+    for (int u = 0; u < mask.cols; ++u) {
+      if (mask.at<std::uint8_t>(v, u) == 0) continue;
+      const std::string& what = simulator.labels().at(free_label.at<std::uint16_t>(v, u));
+      if (what.rfind("debris", 0) == 0) ++hidden_debris;
+    }
+  }
+  EXPECT_GT(hidden_debris, 1000);
+  // Every arm pixel has a class; no arm pixel is labelled not-arm.
+  for (int v = 0; v < mask.rows; ++v) {
+    for (int u = 0; u < mask.cols; ++u) {
+      const bool arm = mask.at<std::uint8_t>(v, u) == 255;
+      const bool classified = frame.truth_class.at<std::uint8_t>(v, u) != 0;
+      ASSERT_EQ(arm, classified) << u << "," << v;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace halfdr::sim

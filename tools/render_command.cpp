@@ -1,0 +1,149 @@
+// halfdr render: simulate a scene along its orbit and write a dataset directory.
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "commands.h"
+#include "halfdr/dataset.h"
+#include "halfdr/error.h"
+#include "halfdr/sim/simulator.h"
+#include "progress.h"
+
+namespace halfdr::cli {
+
+namespace {
+
+struct FrameRange {
+  int begin = 0;
+  int end = 0;  // exclusive
+};
+
+// "A:B" is frames A to B-1; "A:" runs to the end; ":B" starts at 0; "A" is one frame.
+FrameRange ParseFrames(const std::string& text, int num_frames) {
+  FrameRange range{0, num_frames};
+  if (text.empty()) return range;
+  const auto bad = [&] {
+    return InputError("--frames \"" + text + "\": expected A:B (frames A to B-1, 0 <= A < B <= " +
+                      std::to_string(num_frames) + "), A: or a single frame A");
+  };
+  const std::size_t colon = text.find(':');
+  try {
+    std::size_t used = 0;
+    if (colon == std::string::npos) {
+      range.begin = std::stoi(text, &used);
+      if (used != text.size()) throw bad();
+      range.end = range.begin + 1;
+    } else {
+      const std::string a = text.substr(0, colon);
+      const std::string b = text.substr(colon + 1);
+      if (!a.empty()) {
+        range.begin = std::stoi(a, &used);
+        if (used != a.size()) throw bad();
+      }
+      if (!b.empty()) {
+        range.end = std::stoi(b, &used);
+        if (used != b.size()) throw bad();
+      }
+    }
+  } catch (const std::logic_error&) {
+    throw bad();
+  }
+  if (!(range.begin >= 0 && range.begin < range.end && range.end <= num_frames)) throw bad();
+  return range;
+}
+
+// One warning per (link, body) pair: when the contact starts and ends and how deep it gets.
+struct ContactSpan {
+  double first_s = 0;
+  double last_s = 0;
+  double deepest_m = 0;
+  double deepest_at_s = 0;
+};
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string out;
+    std::string frames;
+    int every = 1;
+    bool overwrite = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* render = app.add_subcommand(
+      "render", "Simulate a scene along its orbit and write a dataset directory (RGB-D triplets, arm-free views, ground truth)");
+  render->add_option("--scene", options->scene, "Scene file")->required();
+  render->add_option("--out", options->out, "Output dataset directory")->required();
+  render->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
+  render->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
+  render->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
+  render->callback([options] {
+    const sim::Scene scene = sim::Scene::Load(options->scene);
+    const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
+    sim::Simulator simulator(scene);
+
+    DatasetInfo info;
+    info.scene = scene.name;
+    info.rate_hz = scene.orbit.rate_hz();
+    info.joint_names = scene.robot.position_names();
+    info.X_WBase = scene.X_WBase;
+    info.labels = simulator.labels();
+    for (int c = 0; c <= static_cast<int>(sim::OcclusionClass::kNoBackground); ++c) {
+      info.truth_classes[static_cast<std::uint8_t>(c)] = sim::ToString(static_cast<sim::OcclusionClass>(c));
+    }
+    for (CameraRole role : kCameraRoles) {
+      const std::string name = ToString(role);
+      for (const char* kind : {"_color", "_depth", "_label", "_arm_mask"}) info.images.push_back(name + kind);
+      info.images.push_back("armfree_" + name + "_color");
+      info.images.push_back("armfree_" + name + "_depth");
+    }
+    info.images.push_back("truth_class");
+    DatasetWriter writer(options->out, scene.rig, scene.robot.urdf_path(), info, options->overwrite);
+    writer.WritePastImage(simulator.past_view().color_bgr);
+
+    std::map<std::pair<std::string, std::string>, ContactSpan> contacts;
+    const int count = (range.end - range.begin + options->every - 1) / options->every;
+    Progress progress("render", count);
+    int done = 0;
+    for (int index = range.begin; index < range.end; index += options->every) {
+      const sim::SimulatedFrame frame = simulator.Render(index);
+      std::vector<std::pair<std::string, const cv::Mat*>> images;
+      for (CameraRole role : kCameraRoles) {
+        const int c = static_cast<int>(role);
+        const std::string name = ToString(role);
+        images.emplace_back(name + "_color", &frame.views[c].color_bgr);
+        images.emplace_back(name + "_depth", &frame.views[c].depth_mm);
+        images.emplace_back(name + "_label", &frame.views[c].label);
+        images.emplace_back(name + "_arm_mask", &frame.arm_mask[c]);
+        images.emplace_back("armfree_" + name + "_color", &frame.arm_free[c].color_bgr);
+        images.emplace_back("armfree_" + name + "_depth", &frame.arm_free[c].depth_mm);
+      }
+      images.emplace_back("truth_class", &frame.truth_class);
+      writer.WriteFrame({frame.index, frame.timestamp_us, frame.q}, images);
+      for (const sim::ArmContact& contact : frame.contacts) {
+        auto [it, inserted] = contacts.try_emplace({contact.arm_link, contact.body});
+        ContactSpan& span = it->second;
+        if (inserted) span.first_s = frame.t_s;
+        span.last_s = frame.t_s;
+        if (contact.penetration_m > span.deepest_m) {
+          span.deepest_m = contact.penetration_m;
+          span.deepest_at_s = frame.t_s;
+        }
+      }
+      progress.Update(++done);
+    }
+    progress.Finish();
+    for (const auto& [pair, span] : contacts) {
+      std::fprintf(stderr,
+                   "halfdr: warning: arm link %s hits %s from t = %.2f s to %.2f s (deepest %.0f mm at t = %.2f s)\n",
+                   pair.first.c_str(), pair.second.c_str(), span.first_s, span.last_s, 1e3 * span.deepest_m,
+                   span.deepest_at_s);
+    }
+    std::printf("wrote %d frames of scene \"%s\" to %s in %.1f s\n", writer.frames_written(), scene.name.c_str(),
+                options->out.c_str(), progress.Elapsed());
+  });
+}
+
+}  // namespace halfdr::cli
