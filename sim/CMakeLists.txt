@@ -12,3 +12,10 @@ target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(halfdr_sim
   PUBLIC halfdr_pipeline opencv_core
   PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs)
+
+if(HALFDR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(sim_bench bench/sim_bench.cpp)
+  target_link_libraries(sim_bench PRIVATE halfdr_sim halfdr_warnings embree TBB::tbb benchmark::benchmark)
+  target_compile_definitions(sim_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+endif()

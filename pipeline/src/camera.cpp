@@ -13,9 +13,11 @@
 namespace halfdr {
 
 std::uint16_t DepthMToMm(double depth_m) {
-  const double depth_mm = std::round(depth_m * 1e3);
-  if (!(depth_mm >= 1.0 && depth_mm <= 65535.0)) return kNoDepth;
-  return static_cast<std::uint16_t>(depth_mm);
+  // Rounds half up, which for positive depths is std::round without its library call
+  // (this runs for every pixel of every rendered image).
+  const double shifted_mm = depth_m * 1e3 + 0.5;
+  if (!(shifted_mm >= 1.0 && shifted_mm < 65536.0)) return kNoDepth;
+  return static_cast<std::uint16_t>(shifted_mm);
 }
 
 const Eigen::Matrix3d& OpticalInBody() {
@@ -60,17 +62,16 @@ std::vector<std::string> CameraIntrinsics::Problems() const {
 }
 
 PinholeCamera::PinholeCamera(CameraIntrinsics intrinsics, const Eigen::Isometry3d& X_WC)
-    : intrinsics_(std::move(intrinsics)), X_WC_(X_WC) {
+    : intrinsics_(std::move(intrinsics)), X_WC_(X_WC), X_CW_(X_WC.inverse()) {
   ProblemList problems;
   for (std::string& problem : intrinsics_.Problems()) problems.Add(std::move(problem));
   problems.ThrowIfAny();
 }
 
 Eigen::Matrix<double, 3, 4> PinholeCamera::ProjectionMatrix() const {
-  const Eigen::Isometry3d X_CW = X_WC_.inverse();
   Eigen::Matrix<double, 3, 4> Rt;
-  Rt.leftCols<3>() = X_CW.linear();
-  Rt.col(3) = X_CW.translation();
+  Rt.leftCols<3>() = X_CW_.linear();
+  Rt.col(3) = X_CW_.translation();
   return intrinsics_.K() * Rt;
 }
 
@@ -80,7 +81,7 @@ Eigen::Vector2d PinholeCamera::ProjectFromCamera(const Eigen::Vector3d& p_CQ) co
 }
 
 Eigen::Vector2d PinholeCamera::Project(const Eigen::Vector3d& p_WQ, double* depth_m) const {
-  const Eigen::Vector3d p_CQ = X_WC_.inverse() * p_WQ;
+  const Eigen::Vector3d p_CQ = X_CW_ * p_WQ;
   if (depth_m != nullptr) *depth_m = p_CQ.z();
   return ProjectFromCamera(p_CQ);
 }

@@ -232,3 +232,27 @@ TEST(SimulatorTest, ThePaperSceneHidesDebrisBehindTheArm) {
 
 }  // namespace
 }  // namespace halfdr::sim
+
+namespace halfdr::sim {
+namespace {
+
+TEST(SimulatorTest, ReusedStaticViewsGiveTheSameBytesAsAFullRender) {
+  const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
+  Simulator reusing(scene, SimulatorOptions{true});
+  Simulator full(scene, SimulatorOptions{false});
+  for (int index : {100, 135}) {
+    const SimulatedFrame a = reusing.Render(index);
+    const SimulatedFrame b = full.Render(index);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(cv::norm(a.views[c].color_bgr, b.views[c].color_bgr, cv::NORM_INF), 0) << index << " " << c;
+      EXPECT_EQ(cv::norm(a.views[c].depth_mm, b.views[c].depth_mm, cv::NORM_INF), 0) << index << " " << c;
+      EXPECT_EQ(cv::norm(a.views[c].label, b.views[c].label, cv::NORM_INF), 0) << index << " " << c;
+      EXPECT_EQ(cv::norm(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr, cv::NORM_INF), 0) << index << " " << c;
+      EXPECT_EQ(cv::norm(a.arm_mask[c], b.arm_mask[c], cv::NORM_INF), 0) << index << " " << c;
+    }
+    EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0) << index;
+  }
+}
+
+}  // namespace
+}  // namespace halfdr::sim

@@ -73,7 +73,7 @@ class PinholeCamera {
   int width() const { return intrinsics_.width; }
   int height() const { return intrinsics_.height; }
   const Eigen::Isometry3d& X_WC() const { return X_WC_; }
-  Eigen::Isometry3d X_CW() const { return X_WC_.inverse(); }
+  const Eigen::Isometry3d& X_CW() const { return X_CW_; }
   Eigen::Vector3d p_WCo() const { return X_WC_.translation(); }  // optical center in W
 
   // P = K [R | t], the 3x4 matrix of eq. (1): m ~ P w for homogeneous world points w.
@@ -100,6 +100,7 @@ class PinholeCamera {
  private:
   CameraIntrinsics intrinsics_;
   Eigen::Isometry3d X_WC_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_CW_ = Eigen::Isometry3d::Identity();  // kept: Project runs per pixel
 };
 
 }  // namespace halfdr

@@ -66,9 +66,15 @@ struct SimulatedFrame {
   std::vector<Cuboid> debris;       // debris poses at this instant
 };
 
+struct SimulatorOptions {
+  // Keep the arm-free views between frames while nothing static moves (no shadows, debris
+  // at rest) and trace only the pixels the arm can cover. The bytes are the same either way.
+  bool reuse_static_views = true;
+};
+
 class Simulator {
  public:
-  explicit Simulator(const Scene& scene);
+  explicit Simulator(const Scene& scene, SimulatorOptions options = {});
   ~Simulator();
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -82,6 +88,8 @@ class Simulator {
   // over between frames: rendering in increasing order costs one physics frame each;
   // going back restarts the physics from the beginning.
   SimulatedFrame Render(int index);
+  // The same into `frame`, reusing its images' buffers.
+  void Render(int index, SimulatedFrame* frame);
 
   // The arm-free center view at the start of the sequence, before anything moves.
   const View& past_view() const { return past_view_; }
@@ -89,6 +97,7 @@ class Simulator {
  private:
   struct Impl;
   const Scene& scene_;
+  SimulatorOptions options_;
   std::unique_ptr<Impl> impl_;
   std::map<std::uint16_t, std::string> labels_;
   View past_view_;

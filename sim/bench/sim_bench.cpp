@@ -1,0 +1,102 @@
+// Benchmarks of the simulator (Google Benchmark; run them with `halfdr bench`).
+//
+// BM_RenderSet: one full set per frame of the paper scene at 640x480: the three views with
+// the arm, the three arm-free views, and the ground truth of the center arm pixels.
+// BM_RawPacketTracing: the same primary rays (three cameras, one ray per pixel) traced with
+// Embree's 16-wide packets against the same geometry in one scene, nothing else: the
+// reference the renderer is compared with.
+
+#include <benchmark/benchmark.h>
+
+#include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "../src/embree_scene.h"
+#include "halfdr/sim/simulator.h"
+
+namespace halfdr::sim {
+namespace {
+
+const Scene& PaperScene() {
+  static const Scene scene = Scene::Load(std::filesystem::path(HALFDR_SOURCE_DIR) / "scenes/paper_debris.yaml");
+  return scene;
+}
+
+// Frames where the arm is in front of the debris, as in the paper's figures.
+int BottomFrame(const Scene& scene) { return static_cast<int>(4.5 * scene.orbit.rate_hz()); }
+
+// range(0) = 1 keeps the arm-free views between frames (the default), 0 renders every
+// pixel of every view again.
+void BM_RenderSet(benchmark::State& state) {
+  const Scene& scene = PaperScene();
+  Simulator simulator(scene, SimulatorOptions{state.range(0) != 0});
+  int frame = BottomFrame(scene) - 30;
+  SimulatedFrame set;
+  for (auto _ : state) {
+    simulator.Render(frame, &set);
+    benchmark::DoNotOptimize(set.truth_class.data);
+    frame = frame + 1 < scene.orbit.num_frames() ? frame + 1 : 0;
+  }
+  state.counters["sets_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderSet)->ArgName("reuse_static_views")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RawPacketTracing(benchmark::State& state) {
+  const Scene& scene = PaperScene();
+  RayScene combined;
+  if (scene.floor_material) {
+    const float h = static_cast<float>(scene.floor_half_size_m);
+    TriangleMesh floor;
+    floor.vertices = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+    floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+    combined.AddMesh(floor);
+  }
+  for (const StaticBody& body : scene.bodies) {
+    combined.AddMesh(body.box_size_m ? BoxMesh(*body.box_size_m).Transformed(body.X_WO) : body.mesh.Transformed(body.X_WO));
+  }
+  for (const Cuboid& block : scene.debris) combined.AddMesh(BoxMesh(block.size_m).Transformed(block.X_WO));
+  const double t = scene.orbit.FrameTime(BottomFrame(scene));
+  const auto X_WL = scene.robot.ForwardKinematics(scene.orbit.RobotPositions(scene.robot, t), scene.X_WBase);
+  for (std::size_t i = 0; i < X_WL.size(); ++i) {
+    const TriangleMesh& mesh = scene.robot.links()[i].mesh;
+    if (!mesh.triangles.empty()) combined.AddMesh(mesh.Transformed(X_WL[i]));
+  }
+  combined.Commit();
+
+  // Both cores, rows of 4x4 tiles shared out as the renderer does.
+  for (auto _ : state) {
+    for (CameraRole role : kCameraRoles) {
+      const PinholeCamera& camera = scene.rig.camera(role);
+      const Eigen::Vector3f origin = camera.p_WCo().cast<float>();
+      const Eigen::Matrix3f R_WC = camera.X_WC().linear().cast<float>();
+      const CameraIntrinsics& k = camera.intrinsics();
+      tbb::parallel_for(tbb::blocked_range<int>(0, camera.height() / 4), [&](const tbb::blocked_range<int>& rows) {
+        alignas(64) RayHitPacket packet{};
+        LaneMask valid;
+        valid.fill(-1);
+        for (int row = rows.begin(); row != rows.end(); ++row) {
+          const int v0 = 4 * row;
+          for (int u0 = 0; u0 < camera.width(); u0 += 4) {
+            PrepareRayHits(&packet);
+            for (int i = 0; i < kPacketSize; ++i) {
+              const Eigen::Vector3f d = R_WC * Eigen::Vector3f(static_cast<float>((u0 + i % 4 - k.cx) / k.fx),
+                                                               static_cast<float>((v0 + i / 4 - k.cy) / k.fy), 1.0f);
+              SetRay(&packet.ray, i, origin, d, 0.0f, std::numeric_limits<float>::infinity());
+            }
+            combined.Intersect(valid, &packet);
+            benchmark::DoNotOptimize(packet.hit.geomID[0]);
+          }
+        }
+      });
+    }
+  }
+  state.counters["sets_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RawPacketTracing)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace halfdr::sim
+
+BENCHMARK_MAIN();
