@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
   pipeline/camera_test.cpp
+  pipeline/dataset_test.cpp
   pipeline/rig_test.cpp
   pipeline/robot_model_test.cpp
   pipeline/trajectory_test.cpp

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   halfdr::cli::AddRenderCommand(app);
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);
+  halfdr::cli::AddBenchCommand(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

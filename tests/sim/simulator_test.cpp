@@ -256,3 +256,47 @@ TEST(SimulatorTest, ReusedStaticViewsGiveTheSameBytesAsAFullRender) {
 
 }  // namespace
 }  // namespace halfdr::sim
+
+namespace halfdr::sim {
+namespace {
+
+TEST(SimulatorTest, InPushModeTheArmMovesDebrisAndTheArmFreeViewFollows) {
+  const testing::ScratchDir dir;
+  const std::string root = testing::SourcePath("").string();
+  // The gripper comes down from above onto a block standing on its side (0.2 m tall).
+  const auto path = dir.Write("push.yaml", "scene:\n"
+                                           "  rig: " + root + "/scenes/rigs/paper_rig.yaml\n"
+                                           "  robot:\n"
+                                           "    urdf: " + root + "/robots/hp3j/hp3j.urdf\n"
+                                           "    orbit:\n"
+                                           "      rate_hz: 30\n"
+                                           "      joints: [joint_s, joint_l, joint_u, joint_r, joint_b, joint_t]\n"
+                                           "      keyframes:\n"
+                                           "        - {t_s: 0.0, q_deg: [0, 10, 5, 0, -45, 0]}\n"
+                                           "        - {t_s: 1.0, q_deg: [0, 50, 0, 0, -45, 0]}\n"
+                                           "  materials: {grey: {rgb: [0.5, 0.5, 0.5]}}\n"
+                                           "  floor: {material: grey}\n"
+                                           "  debris:\n"
+                                           "    size_m: [0.2, 0.2, 0.1]\n"
+                                           "    poses: [{xyz_m: [0.40, 0.02, 0.1], rpy_deg: [90, 0, 0]}]\n"
+                                           "  physics: {arm: push}\n");
+  const Scene scene = Scene::Load(path);
+  Simulator simulator(scene);
+  const SimulatedFrame last = simulator.Render(simulator.num_frames() - 1);
+  ASSERT_EQ(last.debris.size(), 1u);
+  const Eigen::Isometry3d& before = scene.debris[0].X_WO;
+  const Eigen::Isometry3d& after = last.debris[0].X_WO;
+  const double moved_m = (after.translation() - before.translation()).norm();
+  const double turned_deg = RadToDeg(Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle());
+  // The gripper reaches 0.1 m into the block's 0.2 m height: it must have moved it.
+  EXPECT_TRUE(moved_m > 0.005 || turned_deg > 2.0) << moved_m << " m, " << turned_deg << " deg";
+  // The arm-free view shows the block where it is now, not where the past image has it.
+  EXPECT_GT(cv::norm(last.arm_free[1].depth_mm, simulator.past_view().depth_mm, cv::NORM_L1), 0);
+  // Going back restarts the physics: frame 0 is the scene as it was.
+  const SimulatedFrame first = simulator.Render(0);
+  EXPECT_TRUE(first.debris[0].X_WO.isApprox(before, 1e-6));
+  EXPECT_EQ(cv::norm(first.arm_free[1].depth_mm, simulator.past_view().depth_mm, cv::NORM_INF), 0);
+}
+
+}  // namespace
+}  // namespace halfdr::sim

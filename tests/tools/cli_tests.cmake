@@ -24,3 +24,21 @@ halfdr_cli_test(missing_urdf FAIL ARGS "robot|check|--urdf|absent.urdf" EXPECT "
 halfdr_cli_test(orbit_is_not_a_rig FAIL ARGS "rig|check|${hp3j}/debris_removal_orbit.yaml"
                 EXPECT "unknown key \"orbit\"")
 halfdr_cli_test(rig_is_not_an_orbit FAIL ARGS "orbit|${paper_rig}" EXPECT "missing \"orbit\"")
+
+# The simulator.
+set(paper_scene ${HALFDR_SOURCE_DIR}/scenes/paper_debris.yaml)
+halfdr_cli_test(scene_check ARGS "scene|check|${paper_scene}" EXPECT "debris debris_3")
+halfdr_cli_test(render ARGS "render|--scene|${paper_scene}|--out|ds|--frames|130:136|--every|2"
+                EXPECT "wrote 3 frames of scene \"paper_debris\"")
+halfdr_cli_test(render_frames FAIL ARGS "render|--scene|${paper_scene}|--out|ds|--frames|9:3"
+                EXPECT "--frames \"9:3\": expected A:B (frames A to B-1, 0 <= A < B <= 271)")
+halfdr_cli_test(render_no_scene FAIL ARGS "render|--scene|absent.yaml|--out|ds" EXPECT "absent.yaml: cannot open the file")
+halfdr_cli_test(render_rig_as_scene FAIL ARGS "render|--scene|${paper_rig}|--out|ds" EXPECT "missing \"scene\"")
+halfdr_cli_test(texture ARGS "texture|brick|--out|wall.png|--width|200|--height|100" EXPECT "wall.png")
+halfdr_cli_test(texture_bad_out FAIL ARGS "texture|brick|--out|no/such/dir/wall.png" EXPECT "cannot write the image")
+
+# Same scene and seed, same bytes: two renders of the same frames compared file by file.
+add_test(NAME cli.render_deterministic
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_deterministic
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_twice.cmake)
