@@ -1,5 +1,6 @@
 // halfdr render: simulate a scene along its orbit and write a dataset directory.
 
+#include <array>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -104,6 +105,8 @@ void AddRenderCommand(CLI::App& app) {
     writer.WritePastImage(simulator.past_view().color_bgr);
 
     std::map<std::pair<std::string, std::string>, ContactSpan> contacts;
+    std::array<std::int64_t, 6> class_pixels{};  // by OcclusionClass, center camera
+    int frames_with_arm = 0;
     const int count = (range.end - range.begin + options->every - 1) / options->every;
     Progress progress("render", count);
     int done = 0;
@@ -122,6 +125,12 @@ void AddRenderCommand(CLI::App& app) {
       }
       images.emplace_back("truth_class", &frame.truth_class);
       writer.WriteFrame({frame.index, frame.timestamp_us, frame.q}, images);
+      std::array<std::int64_t, 6> counts{};
+      for (auto it = frame.truth_class.begin<std::uint8_t>(); it != frame.truth_class.end<std::uint8_t>(); ++it) {
+        ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
+      }
+      for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
+      if (frame.truth_class.total() > static_cast<std::size_t>(counts[0])) ++frames_with_arm;
       for (const sim::ArmContact& contact : frame.contacts) {
         auto [it, inserted] = contacts.try_emplace({contact.arm_link, contact.body});
         ContactSpan& span = it->second;
@@ -143,6 +152,21 @@ void AddRenderCommand(CLI::App& app) {
     }
     std::printf("wrote %d frames of scene \"%s\" to %s in %.1f s\n", writer.frames_written(), scene.name.c_str(),
                 options->out.c_str(), progress.Elapsed());
+    std::int64_t arm_pixels = 0;
+    for (std::size_t k = 1; k < class_pixels.size(); ++k) arm_pixels += class_pixels[k];
+    std::printf("center view: the arm is in %d of %d frames, %.1f%% of their pixels on average\n", frames_with_arm,
+                writer.frames_written(),
+                frames_with_arm > 0 ? 100.0 * static_cast<double>(arm_pixels) /
+                                          (static_cast<double>(frames_with_arm) * static_cast<double>(scene.rig.center().width() * scene.rig.center().height()))
+                                    : 0.0);
+    if (arm_pixels > 0) {
+      std::printf("behind the arm:");
+      for (std::size_t k = 1; k < class_pixels.size(); ++k) {
+        std::printf(" %s %.1f%%", sim::ToString(static_cast<sim::OcclusionClass>(k)),
+                    100.0 * static_cast<double>(class_pixels[k]) / static_cast<double>(arm_pixels));
+      }
+      std::printf("\n");
+    }
   });
 }
 

@@ -5,7 +5,7 @@
 #
 # World frame: the robot's base frame on the floor (REP-103: x forward, y left, z up).
 # The sensors look over the robot's shoulder: 0.55 m behind its S axis, 1.05 m above the
-# floor, pitched down 40 degrees, so that the work area 0.3-0.5 m in front of the robot is
+# floor, pitched down 35 degrees, so that the work area 0.3-0.5 m in front of the robot is
 # 1.25-1.5 m from them, beyond the Xtion's 0.8 m minimum range. The paper's figure defines
 # another world frame; scenes/paper_debris.yaml says how its numbers map onto this one.
 #
@@ -19,7 +19,7 @@ rig:
     cx: 319.5
     cy: 239.5
     distortion: [0, 0, 0, 0, 0]
-    pose: {xyz_m: [-0.55, 0.20, 1.05], rpy_deg: [0, 40, 0]}
+    pose: {xyz_m: [-0.55, 0.20, 1.05], rpy_deg: [0, 35, 0]}
   center:
     width: 640
     height: 480
@@ -28,7 +28,7 @@ rig:
     cx: 319.5
     cy: 239.5
     distortion: [0, 0, 0, 0, 0]
-    pose: {xyz_m: [-0.55, 0.00, 1.05], rpy_deg: [0, 40, 0]}
+    pose: {xyz_m: [-0.55, 0.00, 1.05], rpy_deg: [0, 35, 0]}
   right:
     width: 640
     height: 480
@@ -37,4 +37,4 @@ rig:
     cx: 319.5
     cy: 239.5
     distortion: [0, 0, 0, 0, 0]
-    pose: {xyz_m: [-0.55, -0.20, 1.05], rpy_deg: [0, 40, 0]}
+    pose: {xyz_m: [-0.55, -0.20, 1.05], rpy_deg: [0, 35, 0]}

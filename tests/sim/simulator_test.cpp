@@ -300,3 +300,36 @@ TEST(SimulatorTest, InPushModeTheArmMovesDebrisAndTheArmFreeViewFollows) {
 
 }  // namespace
 }  // namespace halfdr::sim
+
+namespace halfdr::sim {
+namespace {
+
+TEST(SimulatorTest, ShadowsDarkenOnlyTheViewWithTheArm) {
+  const testing::ScratchDir dir;
+  Scene scene = BarScene(dir);
+  // A light behind the cameras, from the right: the bar casts its shadow onto the wall to
+  // its left, where the left camera sees it.
+  scene.lights = {Light{std::nullopt, Eigen::Vector3d(1, 0.3, 0).normalized(), 0.8f}};
+  scene.shadows = true;
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  // Compare the left camera's wall pixels with and without the arm: some are darker with
+  // it (the shadow), none brighter, and the arm-free view has no shadow at all.
+  const cv::Mat& with_arm = frame.views[0].color_bgr;
+  const cv::Mat& free = frame.arm_free[0].color_bgr;
+  const cv::Mat& mask = frame.arm_mask[0];
+  int darker = 0;
+  for (int u = 0; u < kWidth; ++u) {
+    if (mask.at<std::uint8_t>(120, u) != 0) continue;
+    const int a = with_arm.at<cv::Vec3b>(120, u)[2];
+    const int b = free.at<cv::Vec3b>(120, u)[2];
+    EXPECT_LE(a, b) << u;
+    if (a < b) ++darker;
+  }
+  EXPECT_GT(darker, 10);
+  const cv::Vec3b first = free.at<cv::Vec3b>(120, 0);
+  for (int u = 0; u < kWidth; ++u) EXPECT_EQ(free.at<cv::Vec3b>(120, u), first) << u;
+}
+
+}  // namespace
+}  // namespace halfdr::sim
