@@ -73,6 +73,18 @@ TEST(SceneTest, InlineParts) {
   EXPECT_EQ(scene.arm_physics, ArmPhysics::kReport);
 }
 
+TEST(SceneTest, MeshBodiesAreLoadedScaledAndPosed) {
+  const ScratchDir dir;
+  const std::string mesh = SourcePath("robots/hp3j/meshes/link_t.stl").string();
+  const Scene scene = Scene::Load(dir.Write("mesh.yaml", Replace(SceneText(), "box_m: [0.02, 1.0, 0.8]",
+                                                                  "mesh: " + mesh + ", scale: [2, 2, 2]")));
+  ASSERT_EQ(scene.bodies.size(), 1u);
+  const TriangleMesh reference = LoadMesh(mesh);
+  EXPECT_EQ(scene.bodies[0].mesh.num_triangles(), reference.num_triangles());
+  EXPECT_TRUE(scene.bodies[0].mesh.Bounds().sizes().isApprox(2 * reference.Bounds().sizes(), 1e-6));
+  EXPECT_TRUE(scene.bodies[0].X_WO.translation().isApprox(Eigen::Vector3d(0.71, 0, 0.4)));
+}
+
 TEST(SceneTest, ErrorsNameFileLineAndValue) {
   const ScratchDir dir;
   EXPECT_INPUT_ERROR(Scene::Load(dir.path() / "none.yaml"), "none.yaml: cannot open the file");
