@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
+  pipeline/arm_area_test.cpp
   pipeline/camera_test.cpp
   pipeline/dataset_test.cpp
   pipeline/rig_test.cpp

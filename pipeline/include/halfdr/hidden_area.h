@@ -1,0 +1,97 @@
+#pragma once
+
+// Hidden-area estimation (the paper's section III-B, eqs. 2-6; ../shared/method.md,
+// section 2 B): for every center arm pixel, the background the arm hides, found in the
+// left or right camera's row, or marked dead.
+//
+// The rig must be parallel-view (rig.h): a center pixel (u_C, v) and its background point
+// at depth z appear in the left camera at (u_C + f b_L / z, v) and in the right camera at
+// (u_C - f b_R / z, v). Rules kept in both modes (method.md): only surfaces farther than
+// the arm (disparity below the arm's) and nearer than the far limit; side pixels without
+// depth or inside that camera's own arm mask are skipped; when several fit, the nearest
+// surface behind the arm wins. Each row's arm run is split in halves: the left half is
+// searched in the left camera, the right half in the right camera; what is dead is
+// searched again in the opposite camera; what is still dead is left to the past image.
+//
+// Modes:
+//   kPaper         the equations as written: J(i) = |z_i - b f / (i - u_C)| in mm over the
+//                  row, d = the best i, dead unless e = J(d) < max_e_mm and
+//                  e' = max(J(d-1) - J(d), J(d+1) - J(d)) < max_e_prime_mm (eq. 6); the
+//                  color of the side pixel d.
+//   kZeroCrossing  the same condition in disparity units, one row pass per side camera:
+//                  each pair of neighbouring side pixels on one surface (their disparities
+//                  differ by at most max_step_px) is warped into the center row, and every
+//                  center arm pixel between them is a zero crossing of
+//                  g(i) = f b / z_i - (i - u_C), found with sub-pixel disparity and colors
+//                  interpolated between the two side pixels. One threshold fits every
+//                  depth, and the cost is one pass over the side row instead of a search
+//                  per arm pixel.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace halfdr {
+
+enum class HiddenAreaMode { kPaper, kZeroCrossing };
+const char* ToString(HiddenAreaMode mode);
+// "paper" or "zero-crossing"; throws InputError naming the value otherwise.
+HiddenAreaMode ParseHiddenAreaMode(const std::string& name);
+
+struct HiddenAreaParams {
+  HiddenAreaMode mode = HiddenAreaMode::kZeroCrossing;
+  double max_depth_m = 10.0;  // the far limit: farther surfaces are not searched
+  // kPaper: thresholds on e and e' in millimetres. At 1.3 m with f = 570 px and b = 0.2 m
+  // one pixel of disparity is z^2 / (f b) = 15 mm of depth.
+  double max_e_mm = 20.0;
+  double max_e_prime_mm = 60.0;
+  // kZeroCrossing: neighbouring side pixels further apart in disparity are a depth edge.
+  double max_step_px = 1.0;
+};
+
+// Where a center arm pixel's cover comes from: the classes of the paper's Fig. 11(b).
+enum class CoverClass : std::uint8_t {
+  kNotArm = 0,
+  kOwnSide = 1,        // green: found by its own half's camera
+  kLeftFromRight = 2,  // red: a left-half pixel found by the right camera
+  kRightFromLeft = 3,  // blue: a right-half pixel found by the left camera
+  kPast = 4,           // yellow: deficient, filled from the past image
+};
+const char* ToString(CoverClass c);
+// The class map's display colors (BGR): green, red, blue, yellow.
+cv::Vec3b DisplayColor(CoverClass c);
+
+// One side camera's images; empty images mean the camera is missing.
+struct SideImages {
+  cv::Mat color_bgr;  // CV_8UC3
+  cv::Mat depth_mm;   // CV_16UC1
+  cv::Mat arm_mask;   // CV_8UC1
+  double baseline_m = 0.2;  // distance from the center camera along the rows
+  bool present() const { return !color_bgr.empty(); }
+};
+
+struct HiddenAreaInput {
+  cv::Mat center_arm_mask;     // CV_8UC1
+  cv::Mat center_arm_depth_m;  // CV_32FC1, 0 outside the arm; may be empty
+  cv::Mat center_depth_mm;     // CV_16UC1, the center view; stands in for the arm's depth
+                               // where center_arm_depth_m has none (given masks); may be empty
+  double focal_px = 570.0;     // fx of the rig (the same for all three cameras)
+  SideImages left;
+  SideImages right;
+};
+
+// Per center pixel. Pixels that are not arm pixels are left zero.
+struct HiddenArea {
+  cv::Mat cover_class;  // CV_8UC1, CoverClass (kPast for arm pixels nobody found)
+  cv::Mat cover_bgr;    // CV_8UC3, the recovered background color (0 where not found)
+  cv::Mat source;       // CV_8UC1, 1 left camera, 2 right camera, 0 none
+  cv::Mat match_u;      // CV_32FC1, the side column of the match (sub-pixel in kZeroCrossing)
+  cv::Mat depth_m;      // CV_32FC1, the recovered depth b f / disparity, 0 where not found
+};
+
+// Throws InputError when the images do not fit together (sizes, types).
+void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& params, HiddenArea* out);
+
+}  // namespace halfdr
