@@ -5,6 +5,7 @@ add_library(halfdr_sim
   src/physics.cpp
   src/scene.cpp
   src/simulator.cpp
+  src/simulator_frame_source.cpp
   src/texture.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)

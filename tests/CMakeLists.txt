@@ -6,6 +6,7 @@ add_executable(pipeline_tests
   pipeline/arm_area_test.cpp
   pipeline/camera_test.cpp
   pipeline/dataset_test.cpp
+  pipeline/hidden_area_test.cpp
   pipeline/rig_test.cpp
   pipeline/robot_model_test.cpp
   pipeline/trajectory_test.cpp
@@ -22,6 +23,7 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 add_executable(sim_tests
   sim/physics_test.cpp
   sim/scene_test.cpp
+  sim/simulator_frame_source_test.cpp
   sim/simulator_test.cpp
   sim/texture_test.cpp
   test_support.cpp

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   halfdr::cli::AddOrbitCommand(app);
   halfdr::cli::AddDemoCommand(app);
   halfdr::cli::AddRenderCommand(app);
+  halfdr::cli::AddRunCommand(app);
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);
