@@ -67,10 +67,11 @@ struct RowMatches {
   std::vector<float> disparity;  // px; 0 = none
   std::vector<float> match_u;
   std::vector<cv::Vec3b> color;
-  void Reset(int width) {
-    disparity.assign(static_cast<std::size_t>(width), 0.0f);
-    match_u.assign(static_cast<std::size_t>(width), 0.0f);
-    color.assign(static_cast<std::size_t>(width), cv::Vec3b(0, 0, 0));
+  void Reset(int width, int first, int last) {
+    disparity.resize(static_cast<std::size_t>(width));
+    match_u.resize(static_cast<std::size_t>(width));
+    color.resize(static_cast<std::size_t>(width));
+    std::fill(disparity.begin() + first, disparity.begin() + last + 1, 0.0f);
   }
 };
 
@@ -98,19 +99,45 @@ struct CenterRow {
   }
 };
 
+// 1 / z for every depth in millimetres: disparities are f b / z for every side pixel of
+// every searched row, and a table read is cheaper than a division.
+const std::vector<float>& InverseDepthTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(65536, 0.0f);
+    for (std::size_t z = 1; z < t.size(); ++z) t[z] = 1.0f / static_cast<float>(z);
+    return t;
+  }();
+  return table;
+}
+
+// The span of a row's arm pixels, and the largest disparity of the arm in it (for the
+// side camera's baseline): side pixels farther out cannot land on the arm.
+struct ArmSpan {
+  int first = 0;
+  int last = -1;
+  double max_disparity = 0;
+};
+
 void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
-                     RowMatches* out) {
+                     const ArmSpan& span, RowMatches* out) {
   const double far_disparity = side.fb_mm_px / (1e3 * params.max_depth_m);
-  for (int i = 0; i + 1 < width; ++i) {
+  const std::vector<float>& inverse = InverseDepthTable();
+  // Left camera: u_C = i - D, so i runs from the span's first pixel to its last plus the
+  // largest disparity; right camera: u_C = i + D, the mirror.
+  const int reach = static_cast<int>(std::ceil(span.max_disparity)) + 1;
+  const int i_first = std::max(0, side.sign > 0 ? span.first : span.first - reach);
+  const int i_end = std::min(width - 1, side.sign > 0 ? span.last + reach : span.last);
+  const float fb = static_cast<float>(side.fb_mm_px);
+  for (int i = i_first; i < i_end; ++i) {
     if (!side.Valid(i) || !side.Valid(i + 1)) continue;
-    const double d0 = side.fb_mm_px / side.depth_mm[i];
-    const double d1 = side.fb_mm_px / side.depth_mm[i + 1];
+    const double d0 = fb * inverse[side.depth_mm[i]];
+    const double d1 = fb * inverse[side.depth_mm[i + 1]];
     if (std::abs(d1 - d0) > params.max_step_px) continue;  // a depth edge, not one surface
     // Where the two side pixels land in the center row.
     const double c0 = i - side.sign * d0;
     const double c1 = i + 1 - side.sign * d1;
-    const int first = std::max(0, static_cast<int>(std::ceil(std::min(c0, c1))));
-    const int last = std::min(width - 1, static_cast<int>(std::floor(std::max(c0, c1))));
+    const int first = std::max(span.first, static_cast<int>(std::ceil(std::min(c0, c1))));
+    const int last = std::min(span.last, static_cast<int>(std::floor(std::max(c0, c1))));
     for (int u = first; u <= last; ++u) {
       if (center.mask[u] == 0) continue;
       const double t = c1 == c0 ? 0.0 : (u - c0) / (c1 - c0);
@@ -123,9 +150,10 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
       out->match_u[u] = static_cast<float>(i + t);
       const cv::Vec3b& a = side.color[i];
       const cv::Vec3b& b = side.color[i + 1];
-      out->color[u] = cv::Vec3b(static_cast<std::uint8_t>(std::lround(a[0] + t * (b[0] - a[0]))),
-                                static_cast<std::uint8_t>(std::lround(a[1] + t * (b[1] - a[1]))),
-                                static_cast<std::uint8_t>(std::lround(a[2] + t * (b[2] - a[2]))));
+      const float tf = static_cast<float>(t);
+      out->color[u] = cv::Vec3b(static_cast<std::uint8_t>(a[0] + tf * (b[0] - a[0]) + 0.5f),
+                                static_cast<std::uint8_t>(a[1] + tf * (b[1] - a[1]) + 0.5f),
+                                static_cast<std::uint8_t>(a[2] + tf * (b[2] - a[2]) + 0.5f));
     }
   }
 }
@@ -231,16 +259,31 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   const std::array<const SideImages*, 2> sides = {&input.left, &input.right};
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
-    bool any = false;
-    for (int u = 0; u < w && !any; ++u) any = mask[u] != 0;
-    if (!any) continue;
     CenterRow center;
     center.mask = mask;
     center.arm_depth_m = input.center_arm_depth_m.empty() ? nullptr : input.center_arm_depth_m.ptr<float>(v);
     center.measured_depth_mm = input.center_depth_mm.empty() ? nullptr : input.center_depth_mm.ptr<std::uint16_t>(v);
+    ArmSpan span{w, -1, 0.0};
+    double nearest_arm_mm = 0;
+    bool unknown_arm_depth = false;
+    for (int u = 0; u < w; ++u) {
+      if (mask[u] == 0) continue;
+      span.first = std::min(span.first, u);
+      span.last = u;
+      const double arm_mm = center.ArmDepthMm(u);
+      if (arm_mm <= 0) {
+        unknown_arm_depth = true;
+      } else if (nearest_arm_mm == 0 || arm_mm < nearest_arm_mm) {
+        nearest_arm_mm = arm_mm;
+      }
+    }
+    if (span.last < 0) continue;
     for (int k = 0; k < 2; ++k) {
-      matches[k].Reset(w);
       const SideImages& images = *sides[k];
+      // Without the arm's depth somewhere in the row, any disparity up to the image width.
+      span.max_disparity =
+          unknown_arm_depth || nearest_arm_mm <= 0 ? w : input.focal_px * images.baseline_m * 1e3 / nearest_arm_mm;
+      matches[k].Reset(w, span.first, span.last);
       if (!images.present()) continue;
       SideRow side;
       side.color = images.color_bgr.ptr<cv::Vec3b>(v);
@@ -251,7 +294,7 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
       if (params.mode == HiddenAreaMode::kPaper) {
         PaperRow(center, side, w, params, &matches[k]);
       } else {
-        ZeroCrossingRow(center, side, w, params, &matches[k]);
+        ZeroCrossingRow(center, side, w, params, span, &matches[k]);
       }
     }
     // Split each run of arm pixels in halves; each half prefers its own side's camera.
@@ -260,7 +303,7 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
     auto* source = out->source.ptr<std::uint8_t>(v);
     auto* match_u = out->match_u.ptr<float>(v);
     auto* depth = out->depth_m.ptr<float>(v);
-    for (int a = 0; a < w;) {
+    for (int a = span.first; a <= span.last;) {
       if (mask[a] == 0) {
         ++a;
         continue;

@@ -1,0 +1,164 @@
+// Benchmarks of the half-DR pipeline (Google Benchmark; run them with `halfdr bench`), on
+// frames of the paper scene rendered in-process at 640x480.
+//
+// BM_HiddenAreaFillBlend/mode/frame: hidden-area estimation plus the past-image fill and
+//   the blend, one core. The frames span the orbit so that the cost can be read against the
+//   arm's area (counter arm_pixels).
+// BM_LiteralPaperJ/frame: the reference for the speed-up: the paper's J (eq. 4, 5) evaluated
+//   at every pixel of the side row for every center arm pixel, with the same rules, then
+//   the same fill and blend.
+// BM_ArmArea/frame: the arm area of the three cameras rasterized with OSMesa.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "halfdr/arm_area.h"
+#include "halfdr/half_dr.h"
+#include "halfdr/hidden_area.h"
+#include "halfdr/sim/simulator_frame_source.h"
+
+namespace halfdr {
+namespace {
+
+struct Prepared {
+  HiddenAreaInput input;
+  cv::Mat center_bgr;
+  cv::Mat past_bgr;
+  int arm_pixels = 0;
+  TriangleMesh arm_W;
+};
+
+const sim::Scene& PaperScene() {
+  static const sim::Scene scene = sim::Scene::Load(std::filesystem::path(HALFDR_SOURCE_DIR) / "scenes/paper_debris.yaml");
+  return scene;
+}
+
+// The inputs of the hidden-area stage for one frame, computed once.
+const Prepared& Frame(int index) {
+  static std::map<int, Prepared> cache;
+  auto found = cache.find(index);
+  if (found != cache.end()) return found->second;
+  const sim::Scene& scene = PaperScene();
+  sim::SimulatorFrameSource source(scene, index, index + 1);
+  Triplet triplet;
+  source.Next(&triplet);
+  Prepared p;
+  p.arm_W = scene.robot.PosedMesh(scene.robot.ForwardKinematics(triplet.q, scene.X_WBase));
+  auto rasterizer = MakeOsMesaRasterizer();
+  std::array<ArmArea, 3> areas;
+  for (CameraRole role : kCameraRoles) rasterizer->Rasterize(scene.rig.camera(role), p.arm_W, &areas[static_cast<int>(role)]);
+  p.input.center_arm_mask = areas[1].mask;
+  p.input.center_arm_depth_m = areas[1].depth_m;
+  p.input.center_depth_mm = triplet.views[1].depth_mm;
+  p.input.focal_px = scene.rig.center().intrinsics().fx;
+  p.input.left = {triplet.views[0].color_bgr.clone(), triplet.views[0].depth_mm.clone(), areas[0].mask, 0.2};
+  p.input.right = {triplet.views[2].color_bgr.clone(), triplet.views[2].depth_mm.clone(), areas[2].mask, 0.2};
+  p.center_bgr = triplet.views[1].color_bgr.clone();
+  p.past_bgr = source.PastImage().clone();
+  p.arm_pixels = cv::countNonZero(areas[1].mask);
+  return cache.emplace(index, std::move(p)).first->second;
+}
+
+void BM_HiddenAreaFillBlend(benchmark::State& state) {
+  const Prepared& p = Frame(static_cast<int>(state.range(1)));
+  HiddenAreaParams params;
+  params.mode = state.range(0) == 0 ? HiddenAreaMode::kZeroCrossing : HiddenAreaMode::kPaper;
+  HiddenArea out;
+  cv::Mat half_dr;
+  for (auto _ : state) {
+    EstimateHiddenArea(p.input, params, &out);
+    FillAndBlend(p.center_bgr, p.input.center_arm_mask, p.past_bgr, 0.5, &out, &half_dr);
+    benchmark::DoNotOptimize(half_dr.data);
+  }
+  state.counters["arm_pixels"] = p.arm_pixels;
+  state.SetLabel(ToString(params.mode));
+}
+
+// The literal reference: J at every pixel i of the side row for every arm pixel.
+void LiteralPaperJ(const Prepared& p, const HiddenAreaParams& params, HiddenArea* out) {
+  const cv::Mat& mask = p.input.center_arm_mask;
+  const int w = mask.cols;
+  out->cover_class = cv::Mat::zeros(mask.size(), CV_8UC1);
+  out->cover_bgr = cv::Mat::zeros(mask.size(), CV_8UC3);
+  for (int v = 0; v < mask.rows; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (mask.at<std::uint8_t>(v, u) == 0) continue;
+      const double arm_mm = 1e3 * p.input.center_arm_depth_m.at<float>(v, u);
+      bool found = false;
+      for (int side = 0; side < 2 && !found; ++side) {
+        const SideImages& s = side == 0 ? p.input.left : p.input.right;
+        const int sign = side == 0 ? 1 : -1;
+        const double fb = p.input.focal_px * s.baseline_m * 1e3;
+        std::vector<double> J(static_cast<std::size_t>(w), std::numeric_limits<double>::infinity());
+        for (int i = 0; i < w; ++i) {
+          const int delta = sign * (i - u);
+          const std::uint16_t z = s.depth_mm.at<std::uint16_t>(v, i);
+          if (delta <= 0 || z == 0 || s.arm_mask.at<std::uint8_t>(v, i) != 0) continue;
+          if (delta >= fb / arm_mm || delta <= fb / (1e3 * params.max_depth_m)) continue;
+          J[static_cast<std::size_t>(i)] = std::abs(z - fb / delta);
+        }
+        int best = -1;
+        for (int i = 0; i < w; ++i) {
+          if (J[static_cast<std::size_t>(i)] < params.max_e_mm &&
+              (best < 0 || sign * (i - u) > sign * (best - u))) {
+            best = i;
+          }
+        }
+        if (best < 0) continue;
+        found = true;
+        out->cover_class.at<std::uint8_t>(v, u) = 1;
+        out->cover_bgr.at<cv::Vec3b>(v, u) = s.color_bgr.at<cv::Vec3b>(v, best);
+      }
+      if (!found) out->cover_class.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(CoverClass::kPast);
+    }
+  }
+}
+
+void BM_LiteralPaperJ(benchmark::State& state) {
+  const Prepared& p = Frame(static_cast<int>(state.range(0)));
+  HiddenAreaParams params;
+  params.mode = HiddenAreaMode::kPaper;
+  HiddenArea out;
+  cv::Mat half_dr;
+  for (auto _ : state) {
+    LiteralPaperJ(p, params, &out);
+    FillAndBlend(p.center_bgr, p.input.center_arm_mask, p.past_bgr, 0.5, &out, &half_dr);
+    benchmark::DoNotOptimize(half_dr.data);
+  }
+  state.counters["arm_pixels"] = p.arm_pixels;
+}
+
+void BM_ArmArea(benchmark::State& state) {
+  const Prepared& p = Frame(static_cast<int>(state.range(0)));
+  auto rasterizer = MakeOsMesaRasterizer();
+  ArmArea area;
+  for (auto _ : state) {
+    for (CameraRole role : kCameraRoles) rasterizer->Rasterize(PaperScene().rig.camera(role), p.arm_W, &area);
+    benchmark::DoNotOptimize(area.mask.data);
+  }
+  state.counters["arm_pixels"] = p.arm_pixels;
+}
+
+// Frames along the orbit: at rest (0), swinging (40, 75), at the debris (135), lifting (200).
+void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
+  for (int frame : {0, 40, 75, 135, 200}) {
+    if (with_mode) {
+      b->Args({0, frame});
+      b->Args({1, frame});
+    } else {
+      b->Arg(frame);
+    }
+  }
+}
+
+BENCHMARK(BM_HiddenAreaFillBlend)->ArgNames({"paper_mode", "frame"})->Apply([](auto* b) { Frames(b, true); })->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LiteralPaperJ)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArmArea)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace halfdr
+
+BENCHMARK_MAIN();
