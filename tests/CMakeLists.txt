@@ -6,6 +6,7 @@ add_executable(pipeline_tests
   pipeline/arm_area_test.cpp
   pipeline/camera_test.cpp
   pipeline/dataset_test.cpp
+  pipeline/half_dr_test.cpp
   pipeline/hidden_area_test.cpp
   pipeline/rig_test.cpp
   pipeline/robot_model_test.cpp

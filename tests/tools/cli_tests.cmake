@@ -42,3 +42,14 @@ add_test(NAME cli.render_deterministic
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_deterministic
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_twice.cmake)
+
+# The pipeline.
+add_test(NAME cli.render_then_run
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_then_run
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_then_run.cmake)
+halfdr_cli_test(run_not_a_dataset FAIL ARGS "run|--input|.|--out|out" EXPECT "not a halfdr dataset (no dataset.yaml")
+halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--mode|magic"
+                EXPECT "mode \"magic\": expected paper or zero-crossing")
+halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "alpha (2) should be in [0, 1]")
+halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET or --scene FILE")

@@ -1,0 +1,27 @@
+# Renders a few frames of a scene, then runs the pipeline over the dataset as a user would:
+# both modes, the dataset's own masks, a video. Checks that every output is there.
+#   EXE, SCENE, WORK
+file(REMOVE_RECURSE "${WORK}")
+function(run_halfdr)
+  execute_process(COMMAND "${EXE}" ${ARGN} RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT exit_code EQUAL 0)
+    message(FATAL_ERROR "halfdr ${ARGN} failed (${exit_code}):\n${out}\n${err}")
+  endif()
+  message("${out}")
+endfunction()
+run_halfdr(render --scene "${SCENE}" --out "${WORK}/ds" --frames 134:137)
+run_halfdr(run --input "${WORK}/ds" --out "${WORK}/zero" --video "${WORK}/zero/half_dr.avi")
+run_halfdr(run --input "${WORK}/ds" --out "${WORK}/paper" --mode paper --use-masks --alpha 0.3 --margin 1)
+foreach(file zero/000134_half_dr.png zero/000136_cover.png zero/000135_class.png zero/summary.json zero/half_dr.avi
+             paper/000136_half_dr.png paper/summary.json)
+  if(NOT EXISTS "${WORK}/${file}")
+    message(FATAL_ERROR "${file} was not written")
+  endif()
+endforeach()
+file(READ "${WORK}/zero/summary.json" summary)
+string(JSON frames GET "${summary}" frames)
+string(JSON yellow GET "${summary}" class_fractions yellow)
+if(NOT frames EQUAL 3)
+  message(FATAL_ERROR "summary says ${frames} frames; expected 3")
+endif()
+message("yellow fraction ${yellow}")
