@@ -28,6 +28,7 @@ TEST(SimulatorFrameSourceTest, RasterizedArmAreaMatchesTheRenderedLabels) {
       worst_iou = std::min(worst_iou, intersection / united);
     }
   }
+  RecordProperty("worst_iou", std::to_string(worst_iou));
   EXPECT_GE(worst_iou, 0.99);
 }
 
