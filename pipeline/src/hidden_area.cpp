@@ -173,8 +173,9 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
       if (delta < lo || delta > hi || i < 0 || i >= width || !side.Valid(i)) return kInfinity;
       return std::abs(side.depth_mm[i] - side.fb_mm_px / delta);  // eq. 4 / eq. 5, mm
     };
-    // The nearest surface that fits (largest disparity with e below the threshold), else
-    // the minimum of J.
+    // The nearest surface that fits: scanning from the arm's disparity down, the first J
+    // below the threshold, then down to the local minimum of J on that surface (its
+    // neighbours fit too, a pixel of disparity off). Failing that, the minimum of J.
     int best = -1;
     double best_j = kInfinity;
     for (int delta = hi; delta >= lo; --delta) {
@@ -182,6 +183,7 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
       if (j < params.max_e_mm) {
         best = delta;
         best_j = j;
+        while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
         break;
       }
       if (j < best_j) {

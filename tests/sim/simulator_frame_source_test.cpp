@@ -1,5 +1,7 @@
 #include "halfdr/sim/simulator_frame_source.h"
 
+#include <map>
+
 #include "halfdr/arm_area.h"
 #include "halfdr/half_dr.h"
 #include "test_support.h"
@@ -48,6 +50,62 @@ TEST(SimulatorFrameSourceTest, ThePipelineRunsOnSimulatedFrames) {
   const cv::Mat truth_arm = truth != 0;
   EXPECT_GE(cv::countNonZero(arm & truth_arm), 0.99 * cv::countNonZero(arm | truth_arm));
   EXPECT_FALSE(result.half_dr_bgr.empty());
+}
+
+}  // namespace
+}  // namespace halfdr::sim
+
+namespace halfdr::sim {
+namespace {
+
+// Both modes against the simulator's ground truth on frames of the paper scene: a
+// recovered pixel is correct when its depth is within half a pixel of disparity of the
+// arm-free depth behind it. The zero-crossing mode must do at least as well as the paper
+// mode on precision and on the color error of the cover image.
+struct ModeScore {
+  double found = 0, correct = 0, color_error = 0;
+  double precision() const { return found > 0 ? correct / found : 0; }
+  double mean_color_error() const { return found > 0 ? color_error / found : 0; }
+};
+
+TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTruth) {
+  const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
+  std::map<HiddenAreaMode, ModeScore> scores;
+  for (HiddenAreaMode mode : {HiddenAreaMode::kPaper, HiddenAreaMode::kZeroCrossing}) {
+    SimulatorFrameSource source(scene, 60, 211, 50);
+    HalfDrParams params;
+    params.hidden.mode = mode;
+    HalfDrPipeline pipeline(source.rig(), &scene.robot, source.X_WBase(), params);
+    Triplet triplet;
+    HalfDrResult result;
+    ModeScore& score = scores[mode];
+    const double fb_mm = scene.rig.center().intrinsics().fx * 200.0;
+    while (source.Next(&triplet)) {
+      pipeline.Process(triplet, source.PastImage(), &result);
+      const cv::Mat& truth_depth = source.last().arm_free[1].depth_mm;
+      const cv::Mat& truth_color = source.last().arm_free[1].color_bgr;
+      for (int v = 0; v < result.class_map.rows; ++v) {
+        for (int u = 0; u < result.class_map.cols; ++u) {
+          const int cls = result.class_map.at<std::uint8_t>(v, u);
+          if (cls == 0 || cls == static_cast<int>(CoverClass::kPast)) continue;
+          const double z_mm = truth_depth.at<std::uint16_t>(v, u);
+          const double recovered_mm = 1e3 * result.hidden.depth_m.at<float>(v, u);
+          // Half a pixel of disparity in depth: z^2 / (2 f b).
+          score.found += 1;
+          score.correct += std::abs(recovered_mm - z_mm) < z_mm * z_mm / (2 * fb_mm);
+          const cv::Vec3b a = result.cover_bgr.at<cv::Vec3b>(v, u);
+          const cv::Vec3b b = truth_color.at<cv::Vec3b>(v, u);
+          score.color_error += (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
+        }
+      }
+    }
+    RecordProperty(std::string(ToString(mode)) + "_precision", std::to_string(score.precision()));
+    RecordProperty(std::string(ToString(mode)) + "_color_mae", std::to_string(score.mean_color_error()));
+  }
+  const ModeScore& paper = scores[HiddenAreaMode::kPaper];
+  const ModeScore& zero = scores[HiddenAreaMode::kZeroCrossing];
+  EXPECT_GE(zero.precision(), paper.precision());
+  EXPECT_LT(zero.mean_color_error(), paper.mean_color_error());
 }
 
 }  // namespace
