@@ -15,6 +15,20 @@ namespace halfdr::cli {
 // from the source tree this binary was built from.
 std::filesystem::path DataPath(const std::string& relative);
 
+// What `halfdr run` does, for the commands that build on it (demo).
+struct RunOptions {
+  std::string input;  // a dataset directory, or
+  std::string scene;  // a scene file simulated in-process
+  std::string out;
+  std::string mode = "zero-crossing";
+  double alpha = 0.5;
+  std::string past;
+  int margin_px = 0;
+  bool use_masks = false;
+  std::string video;
+};
+void RunHalfDr(const RunOptions& options);
+
 void AddRobotCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddOrbitCommand(CLI::App& app);

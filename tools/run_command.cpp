@@ -20,18 +20,7 @@
 namespace halfdr::cli {
 
 void AddRunCommand(CLI::App& app) {
-  struct Options {
-    std::string input;
-    std::string scene;
-    std::string out;
-    std::string mode = "zero-crossing";
-    double alpha = 0.5;
-    std::string past;
-    int margin_px = 0;
-    bool use_masks = false;
-    std::string video;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run the half-DR pipeline over a dataset (or a scene simulated in-process)");
   auto* input = run->add_option("--input", options->input, "Dataset directory (written by halfdr render)");
   auto* scene = run->add_option("--scene", options->scene, "Scene file, simulated in-process instead of --input");
@@ -43,7 +32,12 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--margin", options->margin_px, "Grow the arm masks by this many pixels")->capture_default_str();
   run->add_flag("--use-masks", options->use_masks, "Take the arm masks from the dataset instead of the robot model");
   run->add_option("--video", options->video, "Also write the half-DR images as a video (.avi or .mp4)");
-  run->callback([options] {
+  run->callback([options] { RunHalfDr(*options); });
+}
+
+void RunHalfDr(const RunOptions& opts) {
+  const RunOptions* options = &opts;
+  {
     if (options->input.empty() == options->scene.empty()) throw InputError("run: give --input DATASET or --scene FILE");
     HalfDrParams params;
     params.hidden.mode = ParseHiddenAreaMode(options->mode);
@@ -148,7 +142,7 @@ void AddRunCommand(CLI::App& app) {
     std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
                 mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
     std::printf("wrote %s\n", summary_path.c_str());
-  });
+  }
 }
 
 }  // namespace halfdr::cli
