@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the sanitizers, leaks inside third-party libraries are suppressed (see the file).
+set(HALFDR_TEST_ENVIRONMENT "")
+if(HALFDR_SANITIZE)
+  set(HALFDR_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
+endif()
+
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
   pipeline/arm_area_test.cpp
@@ -18,7 +24,7 @@ target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTe
                       opencv_imgproc)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
-gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Unit tests of sim/.
 add_executable(sim_tests
@@ -33,7 +39,7 @@ target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnin
                       opencv_imgproc opencv_imgcodecs)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The command line as a user runs it: exit codes and the messages on stderr.
 function(halfdr_cli_test name)
@@ -43,6 +49,7 @@ function(halfdr_cli_test name)
                    "-DEXPECT=${ARG_EXPECT}" -DFAIL=${ARG_FAIL}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 endfunction()
 include(tools/cli_tests.cmake)
 
@@ -51,3 +58,8 @@ add_test(NAME robots.hp3j_meshes_reproducible
                  -DSHIPPED=${HALFDR_SOURCE_DIR}/robots/hp3j/meshes
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/meshes_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshes_reproducible.cmake)
+
+# The tests added with add_test above and in tools/cli_tests.cmake that are not
+# halfdr_cli_test calls.
+set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.render_then_run
+                     PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
