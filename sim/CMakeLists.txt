@@ -2,6 +2,7 @@
 # never the other way round.
 add_library(halfdr_sim
   src/embree_scene.cpp
+  src/evaluation.cpp
   src/physics.cpp
   src/scene.cpp
   src/simulator.cpp
@@ -11,8 +12,8 @@ add_library(halfdr_sim
 add_library(halfdr::sim ALIAS halfdr_sim)
 target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(halfdr_sim
-  PUBLIC halfdr_pipeline opencv_core
-  PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs)
+  PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
+  PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
 
 if(HALFDR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -35,6 +35,7 @@ void AddOrbitCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddSceneCommand(CLI::App& app);
 void AddTextureCommand(CLI::App& app);

@@ -1,0 +1,118 @@
+// halfdr eval: the pipeline against the simulator's ground truth and the baselines.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "frame_range.h"
+#include "halfdr/error.h"
+#include "halfdr/half_dr.h"
+#include "halfdr/sim/evaluation.h"
+#include "halfdr/sim/simulator_frame_source.h"
+#include "progress.h"
+
+namespace halfdr::cli {
+
+namespace {
+
+std::string Db(const nlohmann::json& value) {
+  if (value.is_null()) return "  n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%5.1f", value.get<double>());
+  return text;
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string frames;
+    int every = 1;
+    std::string mode = "all";
+    std::string json;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* eval = app.add_subcommand(
+      "eval", "Run the pipeline on a simulated scene and score it against the ground truth and the baselines");
+  eval->add_option("--scene", options->scene, "Scene file")->required();
+  eval->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
+  eval->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
+  eval->add_option("--mode", options->mode, "paper, zero-crossing or all")->capture_default_str();
+  eval->add_option("--json", options->json, "Write the figures to this JSON file")->required();
+  eval->callback([options] {
+    const sim::Scene scene = sim::Scene::Load(options->scene);
+    const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
+    std::vector<HiddenAreaMode> modes;
+    if (options->mode == "all") {
+      modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
+    } else {
+      modes = {ParseHiddenAreaMode(options->mode)};
+    }
+    sim::SimulatorFrameSource source(scene, range.begin, range.end, options->every);
+    const cv::Mat past = source.PastImage();
+    std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
+    for (HiddenAreaMode mode : modes) {
+      HalfDrParams params;
+      params.hidden.mode = mode;
+      pipelines.push_back(std::make_unique<HalfDrPipeline>(source.rig(), &scene.robot, source.X_WBase(), params));
+    }
+    for (const std::string& warning : pipelines[0]->warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+    const double focal = scene.rig.center().intrinsics().fx;
+    const ParallelViewReport alignment = scene.rig.ParallelView();
+    const double baseline = 0.5e-3 * (std::abs(alignment.left.offset_C_mm.x()) + std::abs(alignment.right.offset_C_mm.x()));
+
+    std::vector<sim::Scores> totals(modes.size());
+    nlohmann::json per_frame = nlohmann::json::array();
+    Progress progress("eval", source.num_frames());
+    Triplet triplet;
+    HalfDrResult result;
+    int done = 0;
+    while (source.Next(&triplet)) {
+      const sim::SimulatedFrame& truth = source.last();
+      const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
+      nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
+      for (std::size_t m = 0; m < modes.size(); ++m) {
+        pipelines[m]->Process(triplet, past, &result);
+        const sim::Scores scores = sim::ScoreFrame(truth, result, baselines, focal, baseline);
+        totals[m].Add(scores);
+        frame[ToString(modes[m])] = scores.ToJson();
+        frame[ToString(modes[m])].erase("frames");
+      }
+      per_frame.push_back(frame);
+      progress.Update(++done);
+    }
+    progress.Finish();
+
+    // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
+    nlohmann::json out = totals[0].ToJson();
+    out["scene"] = scene.name;
+    out["mode"] = ToString(modes[0]);
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = totals[m].ToJson()["psnr_db"]["pipeline"];
+      out["modes"][ToString(modes[m])] = totals[m].ToJson();
+    }
+    out["per_frame"] = per_frame;
+    std::ofstream file(options->json);
+    if (!file) throw InputError(options->json + ": cannot open the file for writing");
+    file << out.dump(2) << "\n";
+
+    std::printf("scene \"%s\", %d frames\n", scene.name.c_str(), totals[0].frames);
+    std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      const nlohmann::json j = totals[m].ToJson();
+      std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", ToString(modes[m]), totals[m].precision(), totals[m].recall(),
+                  totals[m].class_c_detection(), Db(j["psnr_db"]["pipeline"]).c_str());
+    }
+    const nlohmann::json j = totals[0].ToJson();
+    std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(j["psnr_db"]["past_only"]).c_str(),
+                Db(j["psnr_db"]["homography"]).c_str(), Db(j["psnr_db"]["inpaint"]).c_str());
+    std::printf("wrote %s\n", options->json.c_str());
+  });
+}
+
+}  // namespace halfdr::cli
