@@ -53,3 +53,14 @@ halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--m
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
 halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "alpha (2) should be in [0, 1]")
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET or --scene FILE")
+
+# Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
+# The zero-crossing mode's gates are the goals of the validation issue; the paper mode is
+# gated at what it reached when the gate was set (0.973 precision, 0.985 recall, 0.960
+# class-c detection, 37.3 dB), rounded down.
+add_test(NAME accuracy.paper_scene_perfect_sensors
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10
+                 "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.97|paper:recall:0.98|paper:class_c_detection:0.95|paper:psnr_db:37|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
