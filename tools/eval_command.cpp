@@ -14,6 +14,7 @@
 #include "halfdr/sim/evaluation.h"
 #include "halfdr/sim/simulator_frame_source.h"
 #include "progress.h"
+#include "report.h"
 
 namespace halfdr::cli {
 
@@ -26,6 +27,19 @@ std::string Db(const nlohmann::json& value) {
   return text;
 }
 
+// The truth classes in colors over the dimmed center view.
+cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
+  const cv::Vec3b palette[6] = {{0, 0, 0}, {0, 200, 0}, {230, 60, 0}, {220, 200, 0}, {0, 0, 230}, {128, 128, 128}};
+  cv::Mat out(truth.truth_class.size(), CV_8UC3);
+  for (int v = 0; v < out.rows; ++v) {
+    for (int u = 0; u < out.cols; ++u) {
+      const int c = truth.truth_class.at<std::uint8_t>(v, u);
+      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : truth.views[1].color_bgr.at<cv::Vec3b>(v, u) / 3;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void AddEvalCommand(CLI::App& app) {
@@ -35,6 +49,8 @@ void AddEvalCommand(CLI::App& app) {
     int every = 1;
     std::string mode = "all";
     std::string json;
+    std::string report;
+    int report_frames = 4;
   };
   auto options = std::make_shared<Options>();
   CLI::App* eval = app.add_subcommand(
@@ -44,6 +60,10 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
   eval->add_option("--mode", options->mode, "paper, zero-crossing or all")->capture_default_str();
   eval->add_option("--json", options->json, "Write the figures to this JSON file")->required();
+  eval->add_option("--report", options->report, "Write an HTML report with pictures and plots into this directory");
+  eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 50));
   eval->callback([options] {
     const sim::Scene scene = sim::Scene::Load(options->scene);
     const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
@@ -72,6 +92,8 @@ void AddEvalCommand(CLI::App& app) {
     Triplet triplet;
     HalfDrResult result;
     int done = 0;
+    std::vector<ReportFrame> report_frames;
+    const int report_every = std::max(1, source.num_frames() / options->report_frames);
     while (source.Next(&triplet)) {
       const sim::SimulatedFrame& truth = source.last();
       const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
@@ -82,6 +104,21 @@ void AddEvalCommand(CLI::App& app) {
         totals[m].Add(scores);
         frame[ToString(modes[m])] = scores.ToJson();
         frame[ToString(modes[m])].erase("frames");
+        if (m == 0 && !options->report.empty() && done % report_every == report_every / 2 &&
+            static_cast<int>(report_frames.size()) < options->report_frames) {
+          ReportFrame shown;
+          shown.index = triplet.index;
+          shown.t_s = truth.t_s;
+          shown.images = {{"left input", triplet.views[0].color_bgr.clone()},
+                          {"center input", triplet.views[1].color_bgr.clone()},
+                          {"right input", triplet.views[2].color_bgr.clone()},
+                          {"half-DR (" + std::string(ToString(modes[0])) + ")", result.half_dr_bgr.clone()},
+                          {"pipeline classes", result.class_bgr.clone()},
+                          {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
+                          {"cover error |cover - arm-free| (x4)",
+                           ErrorHeatMap(result.cover_bgr, truth.arm_free[1].color_bgr, result.class_map != 0)}};
+          report_frames.push_back(std::move(shown));
+        }
       }
       per_frame.push_back(frame);
       progress.Update(++done);
@@ -112,6 +149,10 @@ void AddEvalCommand(CLI::App& app) {
     std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(j["psnr_db"]["past_only"]).c_str(),
                 Db(j["psnr_db"]["homography"]).c_str(), Db(j["psnr_db"]["inpaint"]).c_str());
     std::printf("wrote %s\n", options->json.c_str());
+    if (!options->report.empty()) {
+      WriteReport(options->report, out, report_frames);
+      std::printf("wrote %s/index.html\n", options->report.c_str());
+    }
   });
 }
 

@@ -1,0 +1,246 @@
+#include "report.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "halfdr/error.h"
+
+namespace halfdr::cli {
+
+namespace {
+
+std::string Base64(const std::vector<std::uint8_t>& bytes) {
+  static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t a = bytes[i];
+    const std::uint32_t b = i + 1 < bytes.size() ? bytes[i + 1] : 0;
+    const std::uint32_t c = i + 2 < bytes.size() ? bytes[i + 2] : 0;
+    const std::uint32_t triple = (a << 16) | (b << 8) | c;
+    out += kAlphabet[(triple >> 18) & 63];
+    out += kAlphabet[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+std::string ImageTag(const cv::Mat& bgr, const std::string& caption) {
+  cv::Mat half;
+  cv::resize(bgr, half, {}, 0.5, 0.5, cv::INTER_AREA);
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", half, png);
+  return "<figure><img src=\"data:image/png;base64," + Base64(png) + "\" alt=\"" + caption + "\"><figcaption>" +
+         caption + "</figcaption></figure>";
+}
+
+struct Series {
+  std::string name;
+  std::string color;
+  std::vector<double> values;  // NaN for gaps
+};
+
+// A line chart of series against x, as inline SVG.
+std::string LineChart(const std::string& title, const std::string& y_label, const std::vector<double>& x,
+                      const std::vector<Series>& series, double y_min, double y_max) {
+  const double width = 640, height = 260, left = 56, right = 150, top = 28, bottom = 36;
+  const double plot_w = width - left - right, plot_h = height - top - bottom;
+  const double x_min = x.empty() ? 0 : x.front();
+  const double x_max = x.empty() || x.back() == x.front() ? x_min + 1 : x.back();
+  const auto X = [&](double v) { return left + (v - x_min) / (x_max - x_min) * plot_w; };
+  const auto Y = [&](double v) { return top + (1 - (std::clamp(v, y_min, y_max) - y_min) / (y_max - y_min)) * plot_h; };
+  std::ostringstream svg;
+  svg.setf(std::ios::fixed);
+  svg.precision(1);
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"11\">";
+  svg << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">" << title << "</text>";
+  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
+      << "\" fill=\"none\" stroke=\"#999\"/>";
+  const auto label = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  for (int k = 0; k <= 4; ++k) {
+    const double v = y_min + (y_max - y_min) * k / 4.0;
+    svg << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << label(v) << "</text>";
+    svg << "<line x1=\"" << left << "\" x2=\"" << left + plot_w << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
+        << "\" stroke=\"#eee\"/>";
+  }
+  for (int k = 0; k <= 4; ++k) {
+    const double v = x_min + (x_max - x_min) * k / 4.0;
+    svg << "<text x=\"" << X(v) << "\" y=\"" << top + plot_h + 16 << "\" text-anchor=\"middle\">" << label(v) << "</text>";
+  }
+  svg << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << height - 4 << "\" text-anchor=\"middle\">t (s)</text>";
+  svg << "<text x=\"12\" y=\"" << top + plot_h / 2 << "\" transform=\"rotate(-90 12 " << top + plot_h / 2
+      << ")\" text-anchor=\"middle\">" << y_label << "</text>";
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    svg << "<polyline fill=\"none\" stroke-width=\"1.8\" stroke=\"" << series[s].color << "\" points=\"";
+    for (std::size_t i = 0; i < x.size() && i < series[s].values.size(); ++i) {
+      if (std::isfinite(series[s].values[i])) svg << X(x[i]) << "," << Y(series[s].values[i]) << " ";
+    }
+    svg << "\"/>";
+    const double ly = top + 12 + 16.0 * static_cast<double>(s);
+    svg << "<line x1=\"" << left + plot_w + 10 << "\" x2=\"" << left + plot_w + 28 << "\" y1=\"" << ly << "\" y2=\""
+        << ly << "\" stroke=\"" << series[s].color << "\" stroke-width=\"2\"/>";
+    svg << "<text x=\"" << left + plot_w + 32 << "\" y=\"" << ly + 4 << "\">" << series[s].name << "</text>";
+  }
+  svg << "</svg>";
+  return svg.str();
+}
+
+double Get(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* node = &j;
+  for (const char* key : path) {
+    if (!node->contains(key)) return NAN;
+    node = &(*node)[key];
+  }
+  return node->is_number() ? node->get<double>() : NAN;
+}
+
+std::string Fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace
+
+cv::Mat ErrorHeatMap(const cv::Mat& cover_bgr, const cv::Mat& truth_bgr, const cv::Mat& mask) {
+  cv::Mat difference;
+  cv::absdiff(cover_bgr, truth_bgr, difference);
+  cv::Mat gray;
+  cv::transform(difference, gray, cv::Matx13f(1.0f / 3, 1.0f / 3, 1.0f / 3));
+  // 64 levels of error and more saturate the color map.
+  cv::Mat scaled;
+  gray.convertTo(scaled, CV_8U, 4.0);
+  cv::Mat heat;
+  cv::applyColorMap(scaled, heat, cv::COLORMAP_INFERNO);
+  heat.setTo(cv::Scalar(0, 0, 0), mask == 0);
+  return heat;
+}
+
+void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir.string() + ": cannot create the report directory: " + error.message());
+  const std::string mode = eval.value("mode", "zero-crossing");
+
+  // The per-frame CSV.
+  std::ofstream csv(dir / "per_frame.csv");
+  if (!csv) throw InputError((dir / "per_frame.csv").string() + ": cannot write the file");
+  csv << "frame,t_s,mode,precision,recall,class_c_detection,psnr_pipeline_db,psnr_past_only_db,psnr_homography_db,"
+         "psnr_inpaint_db,green,red,blue,yellow\n";
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>> column;
+  for (const nlohmann::json& f : eval["per_frame"]) {
+    t.push_back(f.value("t_s", 0.0));
+    for (const auto& [name, m] : f.items()) {
+      if (!m.is_object()) continue;
+      double arm = 0;
+      std::array<double, 4> classes{};
+      const char* names[4] = {"green_own_side", "red_left_half_from_right", "blue_right_half_from_left", "yellow_past_image"};
+      for (int k = 0; k < 4; ++k) {
+        double sum = 0;
+        if (m["confusion"].contains(names[k])) {
+          for (const auto& [truth, count] : m["confusion"][names[k]].items()) sum += count.get<double>();
+        }
+        classes[static_cast<std::size_t>(k)] = sum;
+        arm += sum;
+      }
+      csv << f["frame"] << "," << f["t_s"] << "," << name << "," << Get(m, {"precision"}) << "," << Get(m, {"recall"}) << ","
+          << Get(m, {"class_c_detection"}) << "," << Get(m, {"psnr_db", "pipeline"}) << ","
+          << Get(m, {"psnr_db", "past_only"}) << "," << Get(m, {"psnr_db", "homography"}) << ","
+          << Get(m, {"psnr_db", "inpaint"});
+      for (double c : classes) csv << "," << (arm > 0 ? c / arm : 0.0);
+      csv << "\n";
+      column[name + "/precision"].push_back(Get(m, {"precision"}));
+      column[name + "/recall"].push_back(Get(m, {"recall"}));
+      column[name + "/psnr"].push_back(Get(m, {"psnr_db", "pipeline"}));
+      column["past_only/psnr"].push_back(Get(m, {"psnr_db", "past_only"}));
+      column["homography/psnr"].push_back(Get(m, {"psnr_db", "homography"}));
+      column["inpaint/psnr"].push_back(Get(m, {"psnr_db", "inpaint"}));
+      for (int k = 0; k < 4; ++k) column[name + "/class" + std::to_string(k)].push_back(arm > 0 ? classes[static_cast<std::size_t>(k)] / arm : NAN);
+    }
+  }
+  // Baseline columns were filled once per mode; keep one value per frame.
+  for (const char* baseline : {"past_only/psnr", "homography/psnr", "inpaint/psnr"}) {
+    std::vector<double>& values = column[baseline];
+    const std::size_t per = t.empty() ? 1 : std::max<std::size_t>(1, values.size() / t.size());
+    std::vector<double> one;
+    for (std::size_t i = 0; i < values.size(); i += per) one.push_back(values[i]);
+    values = one;
+  }
+
+  std::ostringstream html;
+  html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>halfdr validation: " << eval.value("scene", "")
+       << "</title><style>body{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0 1em}"
+          "figure{display:inline-block;margin:4px}figcaption{font-size:12px;text-align:center}"
+          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}</style></head><body>";
+  html << "<h1>halfdr validation: scene " << eval.value("scene", "") << "</h1>";
+  html << "<p>" << eval.value("frames", 0) << " frames. A recovered pixel is correct when its depth is within half a "
+          "pixel of disparity of the arm-free depth behind it and the camera it came from sees that point.</p>";
+  html << "<table><tr><th>mode</th><th>precision</th><th>recall</th><th>class-c detection</th><th>cover PSNR (dB)</th>"
+          "<th>color MAE</th></tr>";
+  for (const auto& [name, m] : eval["modes"].items()) {
+    html << "<tr><td>" << name << "</td><td>" << Fixed(Get(m, {"precision"}), 4) << "</td><td>"
+         << Fixed(Get(m, {"recall"}), 4) << "</td><td>" << Fixed(Get(m, {"class_c_detection"}), 4) << "</td><td>"
+         << Fixed(Get(m, {"psnr_db", "pipeline"}), 1) << "</td><td>" << Fixed(Get(m, {"color_mae", "pipeline"}), 2)
+         << "</td></tr>";
+  }
+  for (const char* baseline : {"past_only", "homography", "inpaint"}) {
+    html << "<tr><td>baseline: " << baseline << "</td><td></td><td></td><td></td><td>"
+         << (std::isfinite(Get(eval, {"psnr_db", baseline})) ? Fixed(Get(eval, {"psnr_db", baseline}), 1) : "exact")
+         << "</td><td>" << Fixed(Get(eval, {"color_mae", baseline}), 2) << "</td></tr>";
+  }
+  html << "</table>";
+  html << "<h2>Along the orbit</h2>";
+  html << LineChart("Pipeline classes (" + mode + ")", "fraction of arm pixels", t,
+                    {{"green: own side", "#1a9a1a", column[mode + "/class0"]},
+                     {"red: left from right", "#d62020", column[mode + "/class1"]},
+                     {"blue: right from left", "#2050d6", column[mode + "/class2"]},
+                     {"yellow: past image", "#d6b400", column[mode + "/class3"]}},
+                    0, 1);
+  std::vector<Series> quality;
+  const std::vector<std::string> colors = {"#1a9a1a", "#d62020", "#2050d6", "#8a2be2"};
+  std::size_t c = 0;
+  for (const auto& [name, m] : eval["modes"].items()) {
+    (void)m;
+    quality.push_back({name + " precision", colors[c % colors.size()], column[name + "/precision"]});
+    quality.push_back({name + " recall", colors[(c + 1) % colors.size()], column[name + "/recall"]});
+    c += 2;
+  }
+  html << LineChart("Precision and recall", "fraction", t, quality, 0.9, 1.0);
+  std::vector<Series> psnr;
+  for (const auto& [name, m] : eval["modes"].items()) {
+    (void)m;
+    psnr.push_back({name, name == mode ? "#1a9a1a" : "#8a2be2", column[name + "/psnr"]});
+  }
+  psnr.push_back({"homography", "#d62020", column["homography/psnr"]});
+  psnr.push_back({"inpaint", "#2050d6", column["inpaint/psnr"]});
+  psnr.push_back({"past only", "#777", column["past_only/psnr"]});
+  html << LineChart("Cover PSNR per method (past only: none when exact)", "dB", t, psnr, 10, 50);
+  html << "<h2>Chosen frames</h2>";
+  for (const ReportFrame& f : frames) {
+    html << "<h3>frame " << f.index << ", t = " << Fixed(f.t_s, 2) << " s</h3><div>";
+    for (const auto& [caption, image] : f.images) html << ImageTag(image, caption);
+    html << "</div>";
+  }
+  html << "<p>Per-frame figures: <a href=\"per_frame.csv\">per_frame.csv</a>.</p></body></html>\n";
+  std::ofstream page(dir / "index.html");
+  if (!page) throw InputError((dir / "index.html").string() + ": cannot write the file");
+  page << html.str();
+}
+
+}  // namespace halfdr::cli
