@@ -29,6 +29,18 @@ struct RunOptions {
 };
 void RunHalfDr(const RunOptions& options);
 
+// What `halfdr eval` does, for the demo.
+struct EvalOptions {
+  std::string scene;
+  std::string frames;
+  int every = 1;
+  std::string mode = "all";
+  std::string json;
+  std::string report;
+  int report_frames = 4;
+};
+void RunEval(const EvalOptions& options);
+
 void AddRobotCommand(CLI::App& app);
 void AddRigCommand(CLI::App& app);
 void AddOrbitCommand(CLI::App& app);

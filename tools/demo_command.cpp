@@ -1,8 +1,10 @@
-// halfdr demo: the main job. For now: the paper's experiment simulated in-process (the
-// scene, the HP3J on its debris-removal orbit, three perfect sensors) and run through the
-// half-DR pipeline, writing the half-DR images, the class maps, a video and a summary.
+// halfdr demo: the main job. The paper's experiment simulated in-process (the scene, the
+// HP3J on its debris-removal orbit, three perfect sensors): evaluated against the ground
+// truth and the baselines with a report, then run through the half-DR pipeline for the
+// half-DR images, the class maps and a video.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "commands.h"
@@ -19,10 +21,16 @@ void AddDemoCommand(CLI::App& app) {
   demo->add_option("--scene", options->scene, "Scene file")->capture_default_str();
   demo->add_option("--mode", options->mode, "Hidden-area mode: paper or zero-crossing")->capture_default_str();
   demo->callback([options] {
+    EvalOptions eval;
+    eval.scene = options->scene;
+    eval.json = options->out + "/eval.json";
+    eval.report = options->out + "/report";
+    std::filesystem::create_directories(options->out);
+    RunEval(eval);
     RunOptions run = *options;
     run.video = options->out + "/half_dr.avi";
     RunHalfDr(run);
-    std::printf("the half-DR video is %s\n", run.video.c_str());
+    std::printf("the report is %s/index.html; the half-DR video is %s\n", eval.report.c_str(), run.video.c_str());
   });
 }
 

@@ -43,16 +43,7 @@ cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
 }  // namespace
 
 void AddEvalCommand(CLI::App& app) {
-  struct Options {
-    std::string scene;
-    std::string frames;
-    int every = 1;
-    std::string mode = "all";
-    std::string json;
-    std::string report;
-    int report_frames = 4;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand(
       "eval", "Run the pipeline on a simulated scene and score it against the ground truth and the baselines");
   eval->add_option("--scene", options->scene, "Scene file")->required();
@@ -64,7 +55,12 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
       ->capture_default_str()
       ->check(CLI::Range(1, 50));
-  eval->callback([options] {
+  eval->callback([options] { RunEval(*options); });
+}
+
+void RunEval(const EvalOptions& opts) {
+  const EvalOptions* options = &opts;
+  {
     const sim::Scene scene = sim::Scene::Load(options->scene);
     const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
     std::vector<HiddenAreaMode> modes;
@@ -153,7 +149,7 @@ void AddEvalCommand(CLI::App& app) {
       WriteReport(options->report, out, report_frames);
       std::printf("wrote %s/index.html\n", options->report.c_str());
     }
-  });
+  }
 }
 
 }  // namespace halfdr::cli

@@ -64,3 +64,9 @@ add_test(NAME accuracy.paper_scene_perfect_sensors
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
+
+# Validation.
+halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|--mode|zero-crossing|--json|e.json|--report|rep"
+                EXPECT "wrote rep/index.html")
+halfdr_cli_test(eval_bad_mode FAIL ARGS "eval|--scene|${paper_scene}|--frames|130:131|--mode|magic|--json|e.json"
+                EXPECT "mode \"magic\": expected paper or zero-crossing")
