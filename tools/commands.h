@@ -32,6 +32,7 @@ void RunHalfDr(const RunOptions& options);
 // What `halfdr eval` does, for the demo.
 struct EvalOptions {
   std::string scene;
+  std::string dataset;
   std::string frames;
   int every = 1;
   std::string mode = "all";

@@ -27,6 +27,24 @@ std::string Db(const nlohmann::json& value) {
   return text;
 }
 
+// A rendered dataset's ground truth of frame i, in the simulator's form.
+void ReadTruth(const DatasetReader& reader, int i, const Triplet& triplet, sim::SimulatedFrame* truth) {
+  truth->index = triplet.index;
+  truth->timestamp_us = triplet.timestamp_us;
+  truth->t_s = static_cast<double>(triplet.timestamp_us) * 1e-6;
+  truth->q = triplet.q;
+  for (CameraRole role : kCameraRoles) {
+    const int c = static_cast<int>(role);
+    const std::string camera = ToString(role);
+    truth->views[c].color_bgr = triplet.views[c].color_bgr;
+    truth->views[c].depth_mm = triplet.views[c].depth_mm;
+    truth->arm_mask[c] = reader.ReadImage(i, camera + "_arm_mask");
+  }
+  truth->arm_free[1].color_bgr = reader.ReadImage(i, "armfree_center_color");
+  truth->arm_free[1].depth_mm = reader.ReadImage(i, "armfree_center_depth");
+  truth->truth_class = reader.ReadImage(i, "truth_class");
+}
+
 // The truth classes in colors over the dimmed center view.
 cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
   const cv::Vec3b palette[6] = {{0, 0, 0}, {0, 200, 0}, {230, 60, 0}, {220, 200, 0}, {0, 0, 230}, {128, 128, 128}};
@@ -46,7 +64,9 @@ void AddEvalCommand(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand(
       "eval", "Run the pipeline on a simulated scene and score it against the ground truth and the baselines");
-  eval->add_option("--scene", options->scene, "Scene file")->required();
+  auto* scene = eval->add_option("--scene", options->scene, "Scene file, simulated in-process");
+  auto* dataset = eval->add_option("--dataset", options->dataset, "A dataset rendered by halfdr render, instead of --scene");
+  scene->excludes(dataset);
   eval->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
   eval->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
   eval->add_option("--mode", options->mode, "paper, zero-crossing or all")->capture_default_str();
@@ -61,37 +81,64 @@ void AddEvalCommand(CLI::App& app) {
 void RunEval(const EvalOptions& opts) {
   const EvalOptions* options = &opts;
   {
-    const sim::Scene scene = sim::Scene::Load(options->scene);
-    const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
+    if (options->scene.empty() == options->dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
+    // The truth comes from the simulator in-process, or from a dataset written by render.
+    std::unique_ptr<sim::Scene> scene;
+    std::unique_ptr<sim::SimulatorFrameSource> simulated;
+    std::unique_ptr<DatasetFrameSource> recorded;
+    std::unique_ptr<RobotModel> robot;
+    FrameSource* source = nullptr;
+    std::string name;
+    if (!options->scene.empty()) {
+      scene = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
+      const FrameRange range = ParseFrames(options->frames, scene->orbit.num_frames());
+      simulated = std::make_unique<sim::SimulatorFrameSource>(*scene, range.begin, range.end, options->every);
+      source = simulated.get();
+      name = scene->name;
+    } else {
+      recorded = std::make_unique<DatasetFrameSource>(options->dataset);
+      if (!options->frames.empty() || options->every != 1) {
+        throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
+      }
+      robot = std::make_unique<RobotModel>(RobotModel::Load(recorded->urdf_path()));
+      source = recorded.get();
+      name = recorded->reader().info().scene;
+    }
+    const RobotModel& model = scene ? scene->robot : *robot;
+    const Rig& rig = source->rig();
     std::vector<HiddenAreaMode> modes;
     if (options->mode == "all") {
       modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
     } else {
       modes = {ParseHiddenAreaMode(options->mode)};
     }
-    sim::SimulatorFrameSource source(scene, range.begin, range.end, options->every);
-    const cv::Mat past = source.PastImage();
+    const cv::Mat past = source->PastImage();
+    if (past.empty()) throw InputError(options->dataset + ": has no past image (past_center_color.png)");
     std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
     for (HiddenAreaMode mode : modes) {
       HalfDrParams params;
       params.hidden.mode = mode;
-      pipelines.push_back(std::make_unique<HalfDrPipeline>(source.rig(), &scene.robot, source.X_WBase(), params));
+      pipelines.push_back(std::make_unique<HalfDrPipeline>(rig, &model, source->X_WBase(), params));
     }
     for (const std::string& warning : pipelines[0]->warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-    const double focal = scene.rig.center().intrinsics().fx;
-    const ParallelViewReport alignment = scene.rig.ParallelView();
+    const double focal = rig.center().intrinsics().fx;
+    const ParallelViewReport alignment = rig.ParallelView();
     const double baseline = 0.5e-3 * (std::abs(alignment.left.offset_C_mm.x()) + std::abs(alignment.right.offset_C_mm.x()));
 
     std::vector<sim::Scores> totals(modes.size());
     nlohmann::json per_frame = nlohmann::json::array();
-    Progress progress("eval", source.num_frames());
+    Progress progress("eval", source->num_frames());
     Triplet triplet;
     HalfDrResult result;
     int done = 0;
     std::vector<ReportFrame> report_frames;
-    const int report_every = std::max(1, source.num_frames() / options->report_frames);
-    while (source.Next(&triplet)) {
-      const sim::SimulatedFrame& truth = source.last();
+    const int report_every = std::max(1, source->num_frames() / options->report_frames);
+    sim::SimulatedFrame recorded_truth;
+    int read = 0;
+    while (source->Next(&triplet)) {
+      if (recorded) ReadTruth(recorded->reader(), read, triplet, &recorded_truth);
+      ++read;
+      const sim::SimulatedFrame& truth = recorded ? recorded_truth : simulated->last();
       const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
       nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
       for (std::size_t m = 0; m < modes.size(); ++m) {
@@ -123,7 +170,7 @@ void RunEval(const EvalOptions& opts) {
 
     // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
     nlohmann::json out = totals[0].ToJson();
-    out["scene"] = scene.name;
+    out["scene"] = name;
     out["mode"] = ToString(modes[0]);
     for (std::size_t m = 0; m < modes.size(); ++m) {
       out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = totals[m].ToJson()["psnr_db"]["pipeline"];
@@ -134,7 +181,7 @@ void RunEval(const EvalOptions& opts) {
     if (!file) throw InputError(options->json + ": cannot open the file for writing");
     file << out.dump(2) << "\n";
 
-    std::printf("scene \"%s\", %d frames\n", scene.name.c_str(), totals[0].frames);
+    std::printf("scene \"%s\", %d frames\n", name.c_str(), totals[0].frames);
     std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
     for (std::size_t m = 0; m < modes.size(); ++m) {
       const nlohmann::json j = totals[m].ToJson();
