@@ -80,122 +80,120 @@ void AddEvalCommand(CLI::App& app) {
 
 void RunEval(const EvalOptions& opts) {
   const EvalOptions* options = &opts;
-  {
-    if (options->scene.empty() == options->dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
-    // The truth comes from the simulator in-process, or from a dataset written by render.
-    std::unique_ptr<sim::Scene> scene;
-    std::unique_ptr<sim::SimulatorFrameSource> simulated;
-    std::unique_ptr<DatasetFrameSource> recorded;
-    std::unique_ptr<RobotModel> robot;
-    FrameSource* source = nullptr;
-    std::string name;
-    if (!options->scene.empty()) {
-      scene = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
-      const FrameRange range = ParseFrames(options->frames, scene->orbit.num_frames());
-      simulated = std::make_unique<sim::SimulatorFrameSource>(*scene, range.begin, range.end, options->every);
-      source = simulated.get();
-      name = scene->name;
-    } else {
-      recorded = std::make_unique<DatasetFrameSource>(options->dataset);
-      if (!options->frames.empty() || options->every != 1) {
-        throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
-      }
-      robot = std::make_unique<RobotModel>(RobotModel::Load(recorded->urdf_path()));
-      source = recorded.get();
-      name = recorded->reader().info().scene;
+  if (options->scene.empty() == options->dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
+  // The truth comes from the simulator in-process, or from a dataset written by render.
+  std::unique_ptr<sim::Scene> scene;
+  std::unique_ptr<sim::SimulatorFrameSource> simulated;
+  std::unique_ptr<DatasetFrameSource> recorded;
+  std::unique_ptr<RobotModel> robot;
+  FrameSource* source = nullptr;
+  std::string name;
+  if (!options->scene.empty()) {
+    scene = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
+    const FrameRange range = ParseFrames(options->frames, scene->orbit.num_frames());
+    simulated = std::make_unique<sim::SimulatorFrameSource>(*scene, range.begin, range.end, options->every);
+    source = simulated.get();
+    name = scene->name;
+  } else {
+    recorded = std::make_unique<DatasetFrameSource>(options->dataset);
+    if (!options->frames.empty() || options->every != 1) {
+      throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
     }
-    const RobotModel& model = scene ? scene->robot : *robot;
-    const Rig& rig = source->rig();
-    std::vector<HiddenAreaMode> modes;
-    if (options->mode == "all") {
-      modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
-    } else {
-      modes = {ParseHiddenAreaMode(options->mode)};
-    }
-    const cv::Mat past = source->PastImage();
-    if (past.empty()) throw InputError(options->dataset + ": has no past image (past_center_color.png)");
-    std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
-    for (HiddenAreaMode mode : modes) {
-      HalfDrParams params;
-      params.hidden.mode = mode;
-      pipelines.push_back(std::make_unique<HalfDrPipeline>(rig, &model, source->X_WBase(), params));
-    }
-    for (const std::string& warning : pipelines[0]->warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-    const double focal = rig.center().intrinsics().fx;
-    const ParallelViewReport alignment = rig.ParallelView();
-    const double baseline = 0.5e-3 * (std::abs(alignment.left.offset_C_mm.x()) + std::abs(alignment.right.offset_C_mm.x()));
+    robot = std::make_unique<RobotModel>(RobotModel::Load(recorded->urdf_path()));
+    source = recorded.get();
+    name = recorded->reader().info().scene;
+  }
+  const RobotModel& model = scene ? scene->robot : *robot;
+  const Rig& rig = source->rig();
+  std::vector<HiddenAreaMode> modes;
+  if (options->mode == "all") {
+    modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
+  } else {
+    modes = {ParseHiddenAreaMode(options->mode)};
+  }
+  const cv::Mat past = source->PastImage();
+  if (past.empty()) throw InputError(options->dataset + ": has no past image (past_center_color.png)");
+  std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
+  for (HiddenAreaMode mode : modes) {
+    HalfDrParams params;
+    params.hidden.mode = mode;
+    pipelines.push_back(std::make_unique<HalfDrPipeline>(rig, &model, source->X_WBase(), params));
+  }
+  for (const std::string& warning : pipelines[0]->warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+  const double focal = rig.center().intrinsics().fx;
+  const ParallelViewReport alignment = rig.ParallelView();
+  const double baseline = 0.5e-3 * (std::abs(alignment.left.offset_C_mm.x()) + std::abs(alignment.right.offset_C_mm.x()));
 
-    std::vector<sim::Scores> totals(modes.size());
-    nlohmann::json per_frame = nlohmann::json::array();
-    Progress progress("eval", source->num_frames());
-    Triplet triplet;
-    HalfDrResult result;
-    int done = 0;
-    std::vector<ReportFrame> report_frames;
-    const int report_every = std::max(1, source->num_frames() / options->report_frames);
-    sim::SimulatedFrame recorded_truth;
-    int read = 0;
-    while (source->Next(&triplet)) {
-      if (recorded) ReadTruth(recorded->reader(), read, triplet, &recorded_truth);
-      ++read;
-      const sim::SimulatedFrame& truth = recorded ? recorded_truth : simulated->last();
-      const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
-      nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
-      for (std::size_t m = 0; m < modes.size(); ++m) {
-        pipelines[m]->Process(triplet, past, &result);
-        const sim::Scores scores = sim::ScoreFrame(truth, result, baselines, focal, baseline);
-        totals[m].Add(scores);
-        frame[ToString(modes[m])] = scores.ToJson();
-        frame[ToString(modes[m])].erase("frames");
-        if (m == 0 && !options->report.empty() && done % report_every == report_every / 2 &&
-            static_cast<int>(report_frames.size()) < options->report_frames) {
-          ReportFrame shown;
-          shown.index = triplet.index;
-          shown.t_s = truth.t_s;
-          shown.images = {{"left input", triplet.views[0].color_bgr.clone()},
-                          {"center input", triplet.views[1].color_bgr.clone()},
-                          {"right input", triplet.views[2].color_bgr.clone()},
-                          {"half-DR (" + std::string(ToString(modes[0])) + ")", result.half_dr_bgr.clone()},
-                          {"pipeline classes", result.class_bgr.clone()},
-                          {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
-                          {"cover error |cover - arm-free| (x4)",
-                           ErrorHeatMap(result.cover_bgr, truth.arm_free[1].color_bgr, result.class_map != 0)}};
-          report_frames.push_back(std::move(shown));
-        }
-      }
-      per_frame.push_back(frame);
-      progress.Update(++done);
-    }
-    progress.Finish();
-
-    // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
-    nlohmann::json out = totals[0].ToJson();
-    out["scene"] = name;
-    out["mode"] = ToString(modes[0]);
+  std::vector<sim::Scores> totals(modes.size());
+  nlohmann::json per_frame = nlohmann::json::array();
+  Progress progress("eval", source->num_frames());
+  Triplet triplet;
+  HalfDrResult result;
+  int done = 0;
+  std::vector<ReportFrame> report_frames;
+  const int report_every = std::max(1, source->num_frames() / options->report_frames);
+  sim::SimulatedFrame recorded_truth;
+  int read = 0;
+  while (source->Next(&triplet)) {
+    if (recorded) ReadTruth(recorded->reader(), read, triplet, &recorded_truth);
+    ++read;
+    const sim::SimulatedFrame& truth = recorded ? recorded_truth : simulated->last();
+    const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
+    nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
     for (std::size_t m = 0; m < modes.size(); ++m) {
-      out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = totals[m].ToJson()["psnr_db"]["pipeline"];
-      out["modes"][ToString(modes[m])] = totals[m].ToJson();
+      pipelines[m]->Process(triplet, past, &result);
+      const sim::Scores scores = sim::ScoreFrame(truth, result, baselines, focal, baseline);
+      totals[m].Add(scores);
+      frame[ToString(modes[m])] = scores.ToJson();
+      frame[ToString(modes[m])].erase("frames");
+      if (m == 0 && !options->report.empty() && done % report_every == report_every / 2 &&
+          static_cast<int>(report_frames.size()) < options->report_frames) {
+        ReportFrame shown;
+        shown.index = triplet.index;
+        shown.t_s = truth.t_s;
+        shown.images = {{"left input", triplet.views[0].color_bgr.clone()},
+                        {"center input", triplet.views[1].color_bgr.clone()},
+                        {"right input", triplet.views[2].color_bgr.clone()},
+                        {"half-DR (" + std::string(ToString(modes[0])) + ")", result.half_dr_bgr.clone()},
+                        {"pipeline classes", result.class_bgr.clone()},
+                        {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
+                        {"cover error |cover - arm-free| (x4)",
+                         ErrorHeatMap(result.cover_bgr, truth.arm_free[1].color_bgr, result.class_map != 0)}};
+        report_frames.push_back(std::move(shown));
+      }
     }
-    out["per_frame"] = per_frame;
-    std::ofstream file(options->json);
-    if (!file) throw InputError(options->json + ": cannot open the file for writing");
-    file << out.dump(2) << "\n";
+    per_frame.push_back(frame);
+    progress.Update(++done);
+  }
+  progress.Finish();
 
-    std::printf("scene \"%s\", %d frames\n", name.c_str(), totals[0].frames);
-    std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
-    for (std::size_t m = 0; m < modes.size(); ++m) {
-      const nlohmann::json j = totals[m].ToJson();
-      std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", ToString(modes[m]), totals[m].precision(), totals[m].recall(),
-                  totals[m].class_c_detection(), Db(j["psnr_db"]["pipeline"]).c_str());
-    }
-    const nlohmann::json j = totals[0].ToJson();
-    std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(j["psnr_db"]["past_only"]).c_str(),
-                Db(j["psnr_db"]["homography"]).c_str(), Db(j["psnr_db"]["inpaint"]).c_str());
-    std::printf("wrote %s\n", options->json.c_str());
-    if (!options->report.empty()) {
-      WriteReport(options->report, out, report_frames);
-      std::printf("wrote %s/index.html\n", options->report.c_str());
-    }
+  // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
+  nlohmann::json out = totals[0].ToJson();
+  out["scene"] = name;
+  out["mode"] = ToString(modes[0]);
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = totals[m].ToJson()["psnr_db"]["pipeline"];
+    out["modes"][ToString(modes[m])] = totals[m].ToJson();
+  }
+  out["per_frame"] = per_frame;
+  std::ofstream file(options->json);
+  if (!file) throw InputError(options->json + ": cannot open the file for writing");
+  file << out.dump(2) << "\n";
+
+  std::printf("scene \"%s\", %d frames\n", name.c_str(), totals[0].frames);
+  std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    const nlohmann::json j = totals[m].ToJson();
+    std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", ToString(modes[m]), totals[m].precision(), totals[m].recall(),
+                totals[m].class_c_detection(), Db(j["psnr_db"]["pipeline"]).c_str());
+  }
+  const nlohmann::json j = totals[0].ToJson();
+  std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(j["psnr_db"]["past_only"]).c_str(),
+              Db(j["psnr_db"]["homography"]).c_str(), Db(j["psnr_db"]["inpaint"]).c_str());
+  std::printf("wrote %s\n", options->json.c_str());
+  if (!options->report.empty()) {
+    WriteReport(options->report, out, report_frames);
+    std::printf("wrote %s/index.html\n", options->report.c_str());
   }
 }
 

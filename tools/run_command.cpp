@@ -37,112 +37,110 @@ void AddRunCommand(CLI::App& app) {
 
 void RunHalfDr(const RunOptions& opts) {
   const RunOptions* options = &opts;
-  {
-    if (options->input.empty() == options->scene.empty()) throw InputError("run: give --input DATASET or --scene FILE");
-    HalfDrParams params;
-    params.hidden.mode = ParseHiddenAreaMode(options->mode);
-    params.alpha = options->alpha;
-    params.margin_px = options->margin_px;
+  if (options->input.empty() == options->scene.empty()) throw InputError("run: give --input DATASET or --scene FILE");
+  HalfDrParams params;
+  params.hidden.mode = ParseHiddenAreaMode(options->mode);
+  params.alpha = options->alpha;
+  params.margin_px = options->margin_px;
 
-    std::unique_ptr<FrameSource> source;
-    std::unique_ptr<sim::Scene> simulated;
-    if (!options->input.empty()) {
-      source = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
-    } else {
-      simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
-      source = std::make_unique<sim::SimulatorFrameSource>(*simulated);
-    }
-    std::unique_ptr<RobotModel> robot;
-    if (!options->use_masks) robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
-    cv::Mat past;
-    if (!options->past.empty()) {
-      past = cv::imread(options->past, cv::IMREAD_COLOR);
-      if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
-    } else {
-      past = source->PastImage();
-      if (past.empty()) {
-        throw InputError((options->input.empty() ? options->scene : options->input) +
-                         ": has no past image; give one with --past FILE");
-      }
-    }
-    HalfDrPipeline pipeline(source->rig(), robot.get(), source->X_WBase(), params);
-    for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-
-    std::filesystem::create_directories(options->out);
-    cv::VideoWriter video;
-    if (!options->video.empty()) {
-      const std::string extension = std::filesystem::path(options->video).extension().string();
-      const int fourcc = extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
-                                             : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-      const PinholeCamera& center = source->rig().center();
-      const double rate = 30.0;
-      if (!video.open(options->video, fourcc, rate, cv::Size(center.width(), center.height()))) {
-        throw InputError(options->video + ": cannot write a video (expected a .avi or .mp4 file in a writable directory)");
-      }
-    }
-
-    Progress progress("run", source->num_frames());
-    Triplet triplet;
-    HalfDrResult result;
-    std::array<std::int64_t, 5> class_pixels{};
-    StageTimes total;
-    int frames = 0;
-    std::vector<std::string> notes_seen;
-    nlohmann::json per_frame = nlohmann::json::array();
-    const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
-    while (source->Next(&triplet)) {
-      pipeline.Process(triplet, past, &result);
-      char name[32];
-      std::snprintf(name, sizeof name, "%06d", triplet.index);
-      const std::filesystem::path base = std::filesystem::path(options->out) / name;
-      for (const auto& [suffix, image] : {std::pair<const char*, const cv::Mat*>{"_half_dr.png", &result.half_dr_bgr},
-                                          {"_cover.png", &result.cover_bgr},
-                                          {"_class.png", &result.class_bgr}}) {
-        const std::string path = base.string() + suffix;
-        if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
-      }
-      if (video.isOpened()) video.write(result.half_dr_bgr);
-      std::array<std::int64_t, 5> counts{};
-      for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
-        ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
-      }
-      for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
-      total.arm_area_ms += result.times.arm_area_ms;
-      total.hidden_area_ms += result.times.hidden_area_ms;
-      total.fill_ms += result.times.fill_ms;
-      total.blend_ms += result.times.blend_ms;
-      for (const std::string& note : result.notes) {
-        if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
-          notes_seen.push_back(note);
-          std::fprintf(stderr, "halfdr: note: frame %d: %s\n", triplet.index, note.c_str());
-        }
-      }
-      per_frame.push_back({{"frame", triplet.index},
-                           {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
-                           {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
-                           {"ms", result.times.total_ms()}});
-      progress.Update(++frames);
-    }
-    progress.Finish();
-    const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
-    const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
-    const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };
-    nlohmann::json summary = {
-        {"frames", frames},
-        {"mode", ToString(params.hidden.mode)},
-        {"alpha", params.alpha},
-        {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
-        {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
-                          {"fill", mean(total.fill_ms)}, {"blend", mean(total.blend_ms)}, {"total", mean(total.total_ms())}}},
-        {"per_frame", per_frame}};
-    const std::string summary_path = (std::filesystem::path(options->out) / "summary.json").string();
-    std::ofstream(summary_path) << summary.dump(2) << "\n";
-    std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
-                ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
-    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
-                mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
-    std::printf("wrote %s\n", summary_path.c_str());
+  std::unique_ptr<FrameSource> source;
+  std::unique_ptr<sim::Scene> simulated;
+  if (!options->input.empty()) {
+    source = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
+  } else {
+    simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
+    source = std::make_unique<sim::SimulatorFrameSource>(*simulated);
   }
+  std::unique_ptr<RobotModel> robot;
+  if (!options->use_masks) robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
+  cv::Mat past;
+  if (!options->past.empty()) {
+    past = cv::imread(options->past, cv::IMREAD_COLOR);
+    if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
+  } else {
+    past = source->PastImage();
+    if (past.empty()) {
+      throw InputError((options->input.empty() ? options->scene : options->input) +
+                       ": has no past image; give one with --past FILE");
+    }
+  }
+  HalfDrPipeline pipeline(source->rig(), robot.get(), source->X_WBase(), params);
+  for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+
+  std::filesystem::create_directories(options->out);
+  cv::VideoWriter video;
+  if (!options->video.empty()) {
+    const std::string extension = std::filesystem::path(options->video).extension().string();
+    const int fourcc = extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
+                                           : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    const PinholeCamera& center = source->rig().center();
+    const double rate = 30.0;
+    if (!video.open(options->video, fourcc, rate, cv::Size(center.width(), center.height()))) {
+      throw InputError(options->video + ": cannot write a video (expected a .avi or .mp4 file in a writable directory)");
+    }
+  }
+
+  Progress progress("run", source->num_frames());
+  Triplet triplet;
+  HalfDrResult result;
+  std::array<std::int64_t, 5> class_pixels{};
+  StageTimes total;
+  int frames = 0;
+  std::vector<std::string> notes_seen;
+  nlohmann::json per_frame = nlohmann::json::array();
+  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  while (source->Next(&triplet)) {
+    pipeline.Process(triplet, past, &result);
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d", triplet.index);
+    const std::filesystem::path base = std::filesystem::path(options->out) / name;
+    for (const auto& [suffix, image] : {std::pair<const char*, const cv::Mat*>{"_half_dr.png", &result.half_dr_bgr},
+                                        {"_cover.png", &result.cover_bgr},
+                                        {"_class.png", &result.class_bgr}}) {
+      const std::string path = base.string() + suffix;
+      if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
+    }
+    if (video.isOpened()) video.write(result.half_dr_bgr);
+    std::array<std::int64_t, 5> counts{};
+    for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
+      ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
+    }
+    for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
+    total.arm_area_ms += result.times.arm_area_ms;
+    total.hidden_area_ms += result.times.hidden_area_ms;
+    total.fill_ms += result.times.fill_ms;
+    total.blend_ms += result.times.blend_ms;
+    for (const std::string& note : result.notes) {
+      if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
+        notes_seen.push_back(note);
+        std::fprintf(stderr, "halfdr: note: frame %d: %s\n", triplet.index, note.c_str());
+      }
+    }
+    per_frame.push_back({{"frame", triplet.index},
+                         {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
+                         {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
+                         {"ms", result.times.total_ms()}});
+    progress.Update(++frames);
+  }
+  progress.Finish();
+  const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
+  const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
+  const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };
+  nlohmann::json summary = {
+      {"frames", frames},
+      {"mode", ToString(params.hidden.mode)},
+      {"alpha", params.alpha},
+      {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
+      {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
+                        {"fill", mean(total.fill_ms)}, {"blend", mean(total.blend_ms)}, {"total", mean(total.total_ms())}}},
+      {"per_frame", per_frame}};
+  const std::string summary_path = (std::filesystem::path(options->out) / "summary.json").string();
+  std::ofstream(summary_path) << summary.dump(2) << "\n";
+  std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
+              ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
+  std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
+              mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
+  std::printf("wrote %s\n", summary_path.c_str());
 }
 
 }  // namespace halfdr::cli
