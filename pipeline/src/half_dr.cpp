@@ -40,6 +40,7 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
   problems.ThrowIfAny();
   if (robot_ != nullptr) rasterizer_ = MakeOsMesaRasterizer();
   const ParallelViewReport report = rig_.ParallelView();
+  side_baselines_m_ = {std::abs(report.left.offset_C_mm.x()) * 1e-3, std::abs(report.right.offset_C_mm.x()) * 1e-3};
   for (const std::string& deviation : report.deviations) {
     warnings_.push_back("the rig is not parallel-view, which the method assumes: " + deviation);
   }
@@ -104,7 +105,6 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   input.center_arm_depth_m = center_area.depth_m;
   input.center_depth_mm = center.depth_mm;
   input.focal_px = rig_.center().intrinsics().fx;
-  const ParallelViewReport alignment = rig_.ParallelView();
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
     const int c = static_cast<int>(role);
     SideImages& side = role == CameraRole::kLeft ? input.left : input.right;
@@ -119,7 +119,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     side.color_bgr = view.color_bgr;
     side.depth_mm = view.depth_mm;
     side.arm_mask = result->arm[c].mask;
-    side.baseline_m = std::abs((role == CameraRole::kLeft ? alignment.left : alignment.right).offset_C_mm.x()) * 1e-3;
+    side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
   }
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
   result->times.hidden_area_ms = MillisecondsSince(start);

@@ -69,6 +69,7 @@ class HalfDrPipeline {
   HalfDrParams params_;
   std::unique_ptr<ArmRasterizer> rasterizer_;
   std::vector<std::string> warnings_;
+  std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
 };
 
 // The cover image completed from the past image and blended (eq. 7) with the center image.
