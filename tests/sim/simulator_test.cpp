@@ -182,24 +182,28 @@ TEST(SimulatorTest, OcclusionClassesBehindABarFollowTheFormula) {
   EXPECT_EQ(counts[static_cast<int>(OcclusionClass::kBoth)], 0);
 }
 
+// Every image of two renders of a frame is the same, byte for byte.
+void ExpectSameImages(const SimulatedFrame& a, const SimulatedFrame& b) {
+  const auto same = [](const cv::Mat& x, const cv::Mat& y) {
+    return x.size() == y.size() && x.type() == y.type() && cv::norm(x, y, cv::NORM_INF) == 0;
+  };
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_TRUE(same(a.views[c].color_bgr, b.views[c].color_bgr)) << a.index << " camera " << c;
+    EXPECT_TRUE(same(a.views[c].depth_mm, b.views[c].depth_mm)) << a.index << " camera " << c;
+    EXPECT_TRUE(same(a.views[c].label, b.views[c].label)) << a.index << " camera " << c;
+    EXPECT_TRUE(same(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr)) << a.index << " camera " << c;
+    EXPECT_TRUE(same(a.arm_free[c].depth_mm, b.arm_free[c].depth_mm)) << a.index << " camera " << c;
+    EXPECT_TRUE(same(a.arm_mask[c], b.arm_mask[c])) << a.index << " camera " << c;
+  }
+  EXPECT_TRUE(same(a.truth_class, b.truth_class)) << a.index;
+}
+
 TEST(SimulatorTest, SameSceneSameBytes) {
   const ScratchDir dir;
   const Scene scene = BarScene(dir);
   Simulator first(scene);
   Simulator second(scene);
-  const SimulatedFrame a = first.Render(0);
-  const SimulatedFrame b = second.Render(0);
-  const auto same = [](const cv::Mat& x, const cv::Mat& y) {
-    return x.size() == y.size() && x.type() == y.type() && cv::norm(x, y, cv::NORM_INF) == 0;
-  };
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_TRUE(same(a.views[c].color_bgr, b.views[c].color_bgr));
-    EXPECT_TRUE(same(a.views[c].depth_mm, b.views[c].depth_mm));
-    EXPECT_TRUE(same(a.views[c].label, b.views[c].label));
-    EXPECT_TRUE(same(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr));
-    EXPECT_TRUE(same(a.arm_mask[c], b.arm_mask[c]));
-  }
-  EXPECT_TRUE(same(a.truth_class, b.truth_class));
+  ExpectSameImages(first.Render(0), second.Render(0));
 }
 
 TEST(SimulatorTest, ThePaperSceneHidesDebrisBehindTheArm) {
@@ -230,35 +234,12 @@ TEST(SimulatorTest, ThePaperSceneHidesDebrisBehindTheArm) {
   }
 }
 
-}  // namespace
-}  // namespace halfdr::sim
-
-namespace halfdr::sim {
-namespace {
-
 TEST(SimulatorTest, ReusedStaticViewsGiveTheSameBytesAsAFullRender) {
   const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
   Simulator reusing(scene, SimulatorOptions{true});
   Simulator full(scene, SimulatorOptions{false});
-  for (int index : {100, 135}) {
-    const SimulatedFrame a = reusing.Render(index);
-    const SimulatedFrame b = full.Render(index);
-    for (int c = 0; c < 3; ++c) {
-      EXPECT_EQ(cv::norm(a.views[c].color_bgr, b.views[c].color_bgr, cv::NORM_INF), 0) << index << " " << c;
-      EXPECT_EQ(cv::norm(a.views[c].depth_mm, b.views[c].depth_mm, cv::NORM_INF), 0) << index << " " << c;
-      EXPECT_EQ(cv::norm(a.views[c].label, b.views[c].label, cv::NORM_INF), 0) << index << " " << c;
-      EXPECT_EQ(cv::norm(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr, cv::NORM_INF), 0) << index << " " << c;
-      EXPECT_EQ(cv::norm(a.arm_mask[c], b.arm_mask[c], cv::NORM_INF), 0) << index << " " << c;
-    }
-    EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0) << index;
-  }
+  for (int index : {100, 135}) ExpectSameImages(reusing.Render(index), full.Render(index));
 }
-
-}  // namespace
-}  // namespace halfdr::sim
-
-namespace halfdr::sim {
-namespace {
 
 TEST(SimulatorTest, InPushModeTheArmMovesDebrisAndTheArmFreeViewFollows) {
   const testing::ScratchDir dir;
@@ -297,12 +278,6 @@ TEST(SimulatorTest, InPushModeTheArmMovesDebrisAndTheArmFreeViewFollows) {
   EXPECT_TRUE(first.debris[0].X_WO.isApprox(before, 1e-6));
   EXPECT_EQ(cv::norm(first.arm_free[1].depth_mm, simulator.past_view().depth_mm, cv::NORM_INF), 0);
 }
-
-}  // namespace
-}  // namespace halfdr::sim
-
-namespace halfdr::sim {
-namespace {
 
 TEST(SimulatorTest, ShadowsDarkenOnlyTheViewWithTheArm) {
   const testing::ScratchDir dir;
