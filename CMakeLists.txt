@@ -53,6 +53,33 @@ endfunction()
 halfdr_optional_package(HALFDR_WITH_OPENNI2 OPENNI2 libopenni2 libopenni2-dev)
 halfdr_optional_package(HALFDR_WITH_OSMESA OSMESA osmesa libosmesa6-dev)
 
+# OpenNI2 loads its drivers from OpenNI2/Drivers/ beside the libOpenNI2.so.0 the process
+# loaded. The build tree keeps a private copy of that layout, lib/openni2/, holding a link to
+# the system library, links to the system's drivers (Xtion, .oni playback) and halfdr's
+# simulated sensors (sim/openni2_driver). Targets that load OpenNI2 find this directory
+# first through their RUNPATH (halfdr_use_private_openni2), so nothing system-wide changes.
+if(HALFDR_WITH_OPENNI2)
+  set(HALFDR_OPENNI2_DIR ${CMAKE_BINARY_DIR}/lib/openni2)
+  set(HALFDR_OPENNI2_DRIVER_DIR ${HALFDR_OPENNI2_DIR}/OpenNI2/Drivers)
+  find_library(HALFDR_OPENNI2_LIBRARY NAMES libOpenNI2.so.0 OpenNI2 HINTS ${OPENNI2_LIBRARY_DIRS} REQUIRED)
+  file(REAL_PATH ${HALFDR_OPENNI2_LIBRARY} openni2_real)
+  get_filename_component(openni2_system_dir ${openni2_real} DIRECTORY)
+  file(MAKE_DIRECTORY ${HALFDR_OPENNI2_DRIVER_DIR})
+  file(CREATE_LINK ${openni2_real} ${HALFDR_OPENNI2_DIR}/libOpenNI2.so.0 SYMBOLIC)
+  file(GLOB openni2_system_drivers ${openni2_system_dir}/OpenNI2/Drivers/lib*.so.0)
+  foreach(driver IN LISTS openni2_system_drivers)
+    get_filename_component(name ${driver} NAME)
+    if(NOT name STREQUAL "libDummyDevice.so.0")
+      file(CREATE_LINK ${driver} ${HALFDR_OPENNI2_DRIVER_DIR}/${name} SYMBOLIC)
+    endif()
+  endforeach()
+endif()
+function(halfdr_use_private_openni2 target)
+  if(HALFDR_WITH_OPENNI2)
+    set_property(TARGET ${target} APPEND PROPERTY BUILD_RPATH ${HALFDR_OPENNI2_DIR})
+  endif()
+endfunction()
+
 # Warnings are errors for the project's own targets; third-party headers come in as SYSTEM
 # through their imported targets.
 add_library(halfdr_warnings INTERFACE)
@@ -64,6 +91,10 @@ if(HALFDR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The libraries are shared so that the simulated OpenNI2 driver, which OpenNI2 loads into
+# the process, runs the same single copy of the simulator and pipeline code as halfdr.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Source and data locations are compiled in so that tools and tests find the shipped robot
 # and scenes from any working directory.

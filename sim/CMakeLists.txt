@@ -1,6 +1,6 @@
 # halfdr_sim: what only the simulator needs (Embree, Bullet). Depends on the pipeline,
 # never the other way round.
-add_library(halfdr_sim
+add_library(halfdr_sim SHARED
   src/embree_scene.cpp
   src/evaluation.cpp
   src/physics.cpp
@@ -20,4 +20,16 @@ if(HALFDR_BUILD_BENCHMARKS)
   add_executable(sim_bench bench/sim_bench.cpp)
   target_link_libraries(sim_bench PRIVATE halfdr_sim halfdr_warnings embree TBB::tbb benchmark::benchmark)
   target_compile_definitions(sim_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+endif()
+
+# The simulator as an OpenNI2 driver (three simulated Xtion devices), placed in the build
+# tree's private OpenNI2 driver directory (see the top-level CMakeLists.txt).
+if(HALFDR_WITH_OPENNI2)
+  add_library(halfdr_sim_openni2_driver MODULE openni2_driver/sim_device_driver.cpp)
+  target_link_libraries(halfdr_sim_openni2_driver PRIVATE halfdr_sim halfdr_warnings PkgConfig::OPENNI2 opencv_imgproc)
+  target_include_directories(halfdr_sim_openni2_driver SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIRS})
+  set_target_properties(halfdr_sim_openni2_driver PROPERTIES
+    OUTPUT_NAME HalfdrSimDevice PREFIX lib SUFFIX .so.0
+    LIBRARY_OUTPUT_DIRECTORY ${HALFDR_OPENNI2_DRIVER_DIR}
+    CXX_VISIBILITY_PRESET hidden)
 endif()

@@ -21,7 +21,7 @@ add_executable(pipeline_tests
   test_support.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
-                      opencv_imgproc)
+                      opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")

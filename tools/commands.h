@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "live_input.h"
+
 namespace halfdr::cli {
 
 // A file shipped with halfdr (robots/, scenes/), found from HALFDR_DATA_DIR when set, else
@@ -19,6 +21,7 @@ std::filesystem::path DataPath(const std::string& relative);
 struct RunOptions {
   std::string input;  // a dataset directory, or
   std::string scene;  // a scene file simulated in-process
+  std::string frames; // with scene: the orbit frames, as --frames takes them
   std::string out;
   std::string mode = "zero-crossing";
   double alpha = 0.5;
@@ -26,6 +29,8 @@ struct RunOptions {
   int margin_px = 0;
   bool use_masks = false;
   std::string video;
+  LiveInputOptions live;  // --driver: sensors through OpenNI2 instead of --input or --scene
+  bool view = false;      // show the half-DR image in a window
 };
 void RunHalfDr(const RunOptions& options);
 
@@ -48,6 +53,7 @@ void AddOrbitCommand(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddSceneCommand(CLI::App& app);

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   halfdr::cli::AddDemoCommand(app);
   halfdr::cli::AddRenderCommand(app);
   halfdr::cli::AddRunCommand(app);
+  halfdr::cli::AddRecordCommand(app);
   halfdr::cli::AddEvalCommand(app);
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -15,6 +16,8 @@
 #include "halfdr/error.h"
 #include "halfdr/half_dr.h"
 #include "halfdr/sim/simulator_frame_source.h"
+#include "frame_range.h"
+#include "live_view.h"
 #include "progress.h"
 
 namespace halfdr::cli {
@@ -25,6 +28,10 @@ void AddRunCommand(CLI::App& app) {
   auto* input = run->add_option("--input", options->input, "Dataset directory (written by halfdr render)");
   auto* scene = run->add_option("--scene", options->scene, "Scene file, simulated in-process instead of --input");
   input->excludes(scene);
+  AddLiveInputOptions(run, &options->live);
+  run->get_option("--driver")->excludes(input)->excludes(scene);
+  run->add_flag("--view", options->view, "Show the half-DR image in a window (keys: + - alpha, c class map, q quit)");
+  run->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
   run->add_option("--out", options->out, "Output directory")->required();
   run->add_option("--mode", options->mode, "Hidden-area mode: paper or zero-crossing")->capture_default_str();
   run->add_option("--alpha", options->alpha, "Arm opacity in [0, 1] (eq. 7): 0 transparent, 1 opaque")->capture_default_str();
@@ -37,33 +44,62 @@ void AddRunCommand(CLI::App& app) {
 
 void RunHalfDr(const RunOptions& opts) {
   const RunOptions* options = &opts;
-  if (options->input.empty() == options->scene.empty()) throw InputError("run: give --input DATASET or --scene FILE");
+  const bool live = options->live.live();
+  if (!live && options->input.empty() == options->scene.empty()) {
+    throw InputError("run: give --input DATASET, --scene FILE or --driver openni2|oni");
+  }
+  if (!live && (!options->live.rig.empty() || !options->live.joints.empty() || !options->live.robot.empty() ||
+                !options->live.uris.empty() || !options->live.files.empty())) {
+    throw InputError("run: --rig, --robot, --joints, --uris and --files go with --driver openni2|oni");
+  }
+  if (live && options->live.joints.empty()) {
+    throw InputError("--driver " + options->live.driver +
+                     ": give the arm's joint states with --joints ORBIT_FILE, or --joints - for lines on standard input");
+  }
+  if (!options->frames.empty() && options->scene.empty()) throw InputError("--frames: only with --scene");
+  if (live && options->use_masks) throw InputError("--use-masks: only with --input (live sensors bring no arm masks)");
   HalfDrParams params;
   params.hidden.mode = ParseHiddenAreaMode(options->mode);
   params.alpha = options->alpha;
   params.margin_px = options->margin_px;
 
-  std::unique_ptr<FrameSource> source;
-  std::unique_ptr<sim::Scene> simulated;
-  if (!options->input.empty()) {
-    source = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
-  } else {
-    simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
-    source = std::make_unique<sim::SimulatorFrameSource>(*simulated);
-  }
-  std::unique_ptr<RobotModel> robot;
-  if (!options->use_masks) robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
   cv::Mat past;
   if (!options->past.empty()) {
     past = cv::imread(options->past, cv::IMREAD_COLOR);
     if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
+  }
+  std::unique_ptr<FrameSource> source;
+  std::unique_ptr<sim::Scene> simulated;
+  std::unique_ptr<RobotModel> robot;
+  LiveFrameSource* live_source = nullptr;
+  if (live) {
+    robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(options->live)));
+    auto opened = OpenLiveInput(options->live, robot.get(), past);
+    live_source = opened.get();
+    source = std::move(opened);
+  } else if (!options->input.empty()) {
+    source = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
   } else {
+    simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
+    const FrameRange range = ParseFrames(options->frames, simulated->orbit.num_frames());
+    source = std::make_unique<sim::SimulatorFrameSource>(*simulated, range.begin, range.end);
+  }
+  if (!robot && !options->use_masks) robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
+  if (past.empty() && !live) {
     past = source->PastImage();
     if (past.empty()) {
       throw InputError((options->input.empty() ? options->scene : options->input) +
                        ": has no past image; give one with --past FILE");
     }
   }
+  std::optional<StopOnSignals> stop_on_signals;
+  if (live_source != nullptr) stop_on_signals.emplace(live_source);
+  std::optional<LiveView> view;
+  if (options->view) view.emplace();
+  const auto print_messages = [&] {
+    if (live_source == nullptr) return;
+    for (const std::string& m : live_source->TakeMessages()) std::fprintf(stderr, "halfdr: %s\n", m.c_str());
+  };
   HalfDrPipeline pipeline(source->rig(), robot.get(), source->X_WBase(), params);
   for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
 
@@ -90,7 +126,9 @@ void RunHalfDr(const RunOptions& opts) {
   nlohmann::json per_frame = nlohmann::json::array();
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
   while (source->Next(&triplet)) {
+    print_messages();
     pipeline.Process(triplet, past, &result);
+    if (view && !view->Show(result, &pipeline)) break;
     char name[32];
     std::snprintf(name, sizeof name, "%06d", triplet.index);
     const std::filesystem::path base = std::filesystem::path(options->out) / name;
@@ -117,12 +155,15 @@ void RunHalfDr(const RunOptions& opts) {
       }
     }
     per_frame.push_back({{"frame", triplet.index},
+                         {"timestamp_us", triplet.timestamp_us},
                          {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
                          {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
                          {"ms", result.times.total_ms()}});
     progress.Update(++frames);
   }
   progress.Finish();
+  print_messages();
+  if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());
   const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
   const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
   const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };

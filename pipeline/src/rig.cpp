@@ -48,7 +48,7 @@ Rig::Rig(std::array<CameraIntrinsics, 3> intrinsics, std::array<Eigen::Isometry3
 Rig Rig::Read(yaml::MapReader& rig) {
   std::array<CameraIntrinsics, 3> intrinsics;
   std::array<Eigen::Isometry3d, 3> X_WB;
-  ProblemList local;
+  std::array<SensorDevice, 3> devices;
   for (CameraRole role : kCameraRoles) {
     const int i = static_cast<int>(role);
     const std::string context = std::string("camera \"") + ToString(role) + "\"";
@@ -63,6 +63,8 @@ Rig Rig::Read(yaml::MapReader& rig) {
     k.distortion = camera.OptionalNumbers("distortion").value_or(std::vector<double>{});
     yaml::MapReader pose = camera.Map("pose", context);
     X_WB[i] = yaml::ReadPose(pose);
+    devices[i].uri = camera.String("uri", "");
+    devices[i].serial = camera.String("serial", "");
     if (camera.valid()) {
       for (const std::string& problem : k.Problems()) camera.Problem(problem);
     }
@@ -74,7 +76,9 @@ Rig Rig::Read(yaml::MapReader& rig) {
   for (CameraIntrinsics& k : intrinsics) {
     if (!k.Problems().empty()) k = CameraIntrinsics{1, 1, 1, 1, 0, 0, {}};
   }
-  return Rig(std::move(intrinsics), X_WB);
+  Rig result(std::move(intrinsics), X_WB);
+  for (CameraRole role : kCameraRoles) result.set_device(role, devices[static_cast<int>(role)]);
+  return result;
 }
 
 Rig Rig::Load(const std::filesystem::path& path) {
@@ -104,6 +108,8 @@ std::string Rig::ToYaml() const {
     out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << k.distortion;
     out << YAML::Key << "pose" << YAML::Value;
     yaml::EmitPose(out, X_WB(role));
+    if (!device(role).uri.empty()) out << YAML::Key << "uri" << YAML::Value << device(role).uri;
+    if (!device(role).serial.empty()) out << YAML::Key << "serial" << YAML::Value << device(role).serial;
     out << YAML::EndMap;
   }
   out << YAML::EndMap << YAML::EndMap;

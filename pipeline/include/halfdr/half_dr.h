@@ -57,6 +57,8 @@ class HalfDrPipeline {
 
   const std::vector<std::string>& warnings() const { return warnings_; }
   const HalfDrParams& params() const { return params_; }
+  // Changes the arm's opacity between frames (a live view's keys); clamped to [0, 1].
+  void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
 
   // Throws InputError when the frame does not fit the rig or the robot (image sizes and
   // types, joint angles) or the center view is missing.

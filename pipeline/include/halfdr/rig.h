@@ -9,7 +9,8 @@
 //   rig:
 //     left:   { width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5,
 //               distortion: [0, 0, 0, 0, 0],
-//               pose: { xyz_m: [x, y, z], rpy_deg: [roll, pitch, yaw] } }
+//               pose: { xyz_m: [x, y, z], rpy_deg: [roll, pitch, yaw] },
+//               uri: "...", serial: "..." }   # optional: the live sensor (openni2_source.h)
 //     center: { ... }
 //     right:  { ... }
 // pose is X_WB, the sensor body frame (x along the optical axis, y left, z up) in the
@@ -62,6 +63,12 @@ struct ParallelViewReport {
   std::string ToString() const;
 };
 
+// Which live device a camera is: its OpenNI2 URI or its serial number (either may be empty).
+struct SensorDevice {
+  std::string uri;
+  std::string serial;
+};
+
 class Rig {
  public:
   Rig() = default;
@@ -87,9 +94,13 @@ class Rig {
     return X_WB_[static_cast<int>(role)];
   }
 
+  const SensorDevice& device(CameraRole role) const { return devices_[static_cast<int>(role)]; }
+  void set_device(CameraRole role, SensorDevice device) { devices_[static_cast<int>(role)] = std::move(device); }
+
   ParallelViewReport ParallelView(const ParallelViewTolerance& tolerance = {}) const;
 
  private:
+  std::array<SensorDevice, 3> devices_;
   std::array<PinholeCamera, 3> cameras_;
   std::array<Eigen::Isometry3d, 3> X_WB_ = {Eigen::Isometry3d::Identity(),
                                             Eigen::Isometry3d::Identity(),

@@ -1,0 +1,95 @@
+#include "live_input.h"
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+
+#include "commands.h"
+#include "halfdr/error.h"
+#include "halfdr/joint_state.h"
+#include "halfdr/rig.h"
+#include "halfdr/trajectory.h"
+
+namespace halfdr::cli {
+
+void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
+  command->add_option("--driver", options->driver, "Sensors through OpenNI2: openni2 (live devices) or oni (recordings)")
+      ->check(CLI::IsMember({"openni2", "oni"}));
+  command->add_option("--uris", options->uris, "openni2: the devices' URIs LEFT,CENTER,RIGHT (default: the rig file's uri or serial)")
+      ->delimiter(',')->expected(3);
+  command->add_option("--files", options->files, "oni: the recordings LEFT.oni,CENTER.oni,RIGHT.oni")->delimiter(',')->expected(3);
+  command->add_option("--rig", options->rig, "Rig file of the sensors (with --driver)");
+  command->add_option("--robot", options->robot, "The robot's URDF (with --driver; default the shipped HP3J)");
+  command->add_option("--joints", options->joints,
+                      "Joint states (with --driver): an orbit file, or - for lines \"t_s q1_deg ... qN_deg\" on standard input");
+  command->add_option("--max-skew-ms", options->max_skew_ms, "Largest time between the frames of one triplet")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+}
+
+std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {
+  return options.robot.empty() ? DataPath("robots/hp3j/hp3j.urdf") : std::filesystem::path(options.robot);
+}
+
+std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
+                                               const cv::Mat& past_bgr, const std::string& oni_dir) {
+  OpenNi2Options o;
+  if (options.rig.empty()) throw InputError("--driver " + options.driver + ": give the sensors' rig file with --rig FILE");
+  o.rig = Rig::Load(options.rig);
+  o.urdf = LiveRobotPath(options);
+  o.past_bgr = past_bgr;
+  o.max_skew_us = static_cast<std::int64_t>(options.max_skew_ms * 1000.0);
+  o.oni_dir = oni_dir;
+  if (options.driver == "oni") {
+    if (options.files.size() != 3) throw InputError("--driver oni: give the three recordings with --files LEFT.oni,CENTER.oni,RIGHT.oni");
+    if (!options.uris.empty()) throw InputError("--uris: only with --driver openni2 (recordings are given with --files)");
+    o.input = OpenNi2Options::Input::kFiles;
+    for (int i = 0; i < 3; ++i) o.files[static_cast<std::size_t>(i)] = options.files[static_cast<std::size_t>(i)];
+  } else {
+    if (!options.files.empty()) throw InputError("--files: only with --driver oni (live devices are given with --uris)");
+    if (!options.uris.empty()) {
+      for (int i = 0; i < 3; ++i) o.uris[static_cast<std::size_t>(i)] = options.uris[static_cast<std::size_t>(i)];
+    }
+  }
+  std::unique_ptr<JointStateSource> joints;
+  if (!options.joints.empty()) {
+    HALFDR_CHECK(robot != nullptr);
+    if (options.joints == "-") {
+      joints = std::make_unique<StreamJointSource>(std::cin, "standard input", static_cast<int>(robot->num_positions()));
+    } else {
+      joints = std::make_unique<TrajectoryJointSource>(JointTrajectory::Load(options.joints), *robot, options.joints);
+    }
+  }
+  return OpenOpenNi2Source(o, std::move(joints));
+}
+
+namespace {
+
+std::atomic<LiveFrameSource*> g_source{nullptr};
+std::atomic<bool> g_stopped{false};
+
+extern "C" void HandleStopSignal(int signal_number) {
+  if (g_stopped.exchange(true)) {
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
+    return;
+  }
+  if (LiveFrameSource* source = g_source.load()) source->RequestStop();
+}
+
+}  // namespace
+
+StopOnSignals::StopOnSignals(LiveFrameSource* source) {
+  g_source.store(source);
+  std::signal(SIGINT, HandleStopSignal);
+  std::signal(SIGTERM, HandleStopSignal);
+}
+
+StopOnSignals::~StopOnSignals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  g_source.store(nullptr);
+}
+
+bool StopOnSignals::stopped() { return g_stopped.load(); }
+
+}  // namespace halfdr::cli

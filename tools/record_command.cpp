@@ -1,0 +1,93 @@
+// halfdr record: three sensors read through OpenNI2 (live, or .oni recordings) written as
+// a dataset directory, the format `halfdr render` writes, optionally with one .oni file
+// per sensor. Ctrl-C or SIGTERM ends the recording after the frame being written: every
+// frame written is complete and the dataset stays readable.
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "commands.h"
+#include "halfdr/dataset.h"
+#include "halfdr/error.h"
+#include "live_input.h"
+
+namespace halfdr::cli {
+
+void AddRecordCommand(CLI::App& app) {
+  struct Options {
+    LiveInputOptions input;
+    std::string out;
+    bool oni = false;
+    std::string past;
+    int count = 0;
+    bool overwrite = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* record = app.add_subcommand(
+      "record", "Record three sensors read through OpenNI2 (or play .oni recordings back) into a dataset directory");
+  AddLiveInputOptions(record, &options->input);
+  record->get_option("--driver")->required();
+  record->add_option("--out", options->out, "Output dataset directory")->required();
+  record->add_flag("--oni", options->oni, "Also record one .oni file per sensor into --out (openni2 only)");
+  record->add_option("--past", options->past, "A past image (center camera, no arm) to keep with the dataset");
+  record->add_option("--count", options->count, "Stop after this many frames (default: until the input ends or Ctrl-C)")
+      ->check(CLI::NonNegativeNumber);
+  record->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
+  record->callback([options] {
+    const LiveInputOptions& in = options->input;
+    if (options->oni && in.driver != "openni2") throw InputError("--oni: only with --driver openni2 (the input is already .oni)");
+    cv::Mat past;
+    if (!options->past.empty()) {
+      past = cv::imread(options->past, cv::IMREAD_COLOR);
+      if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
+    }
+    std::unique_ptr<RobotModel> robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(in)));
+
+    DatasetInfo info;
+    info.scene = "recorded with --driver " + in.driver;
+    info.rate_hz = 30;
+    if (!in.joints.empty()) info.joint_names = robot->position_names();
+    for (CameraRole role : kCameraRoles) {
+      info.images.push_back(std::string(ToString(role)) + "_color");
+      info.images.push_back(std::string(ToString(role)) + "_depth");
+    }
+    if (in.rig.empty()) throw InputError("--driver " + in.driver + ": give the sensors' rig file with --rig FILE");
+    DatasetWriter writer(options->out, Rig::Load(in.rig), robot->urdf_path(), info, options->overwrite);
+    if (!past.empty()) writer.WritePastImage(past);
+
+    std::unique_ptr<LiveFrameSource> source =
+        OpenLiveInput(in, robot.get(), past, options->oni ? options->out : std::string());
+    StopOnSignals stop_on_signals(source.get());
+    const auto print_messages = [&] {
+      for (const std::string& m : source->TakeMessages()) std::fprintf(stderr, "halfdr: %s\n", m.c_str());
+    };
+    Triplet triplet;
+    std::string lost;
+    while ((options->count == 0 || writer.frames_written() < options->count) && source->Next(&triplet)) {
+      print_messages();
+      for (CameraRole role : kCameraRoles) {
+        if (!triplet.views[static_cast<int>(role)].present()) lost = ToString(role);
+      }
+      if (!lost.empty()) break;
+      std::vector<std::pair<std::string, const cv::Mat*>> images;
+      for (CameraRole role : kCameraRoles) {
+        const RgbdView& view = triplet.views[static_cast<int>(role)];
+        images.emplace_back(std::string(ToString(role)) + "_color", &view.color_bgr);
+        images.emplace_back(std::string(ToString(role)) + "_depth", &view.depth_mm);
+      }
+      writer.WriteFrame(FrameRecord{triplet.index, triplet.timestamp_us, triplet.q}, images);
+    }
+    print_messages();
+    std::fprintf(stderr, "%s", source->Report().c_str());
+    const std::string summary = std::to_string(writer.frames_written()) + " complete frames in " + options->out;
+    if (!lost.empty()) {
+      throw InputError("record: the " + lost + " sensor has gone; the recording stopped with " + summary);
+    }
+    std::printf("%s%s\n", StopOnSignals::stopped() ? "stopped: " : "", summary.c_str());
+  });
+}
+
+}  // namespace halfdr::cli
