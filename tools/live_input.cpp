@@ -31,14 +31,13 @@ std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {
 }
 
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
-                                               const cv::Mat& past_bgr, const std::string& oni_dir) {
+                                               const cv::Mat& past_bgr) {
   OpenNi2Options o;
   if (options.rig.empty()) throw InputError("--driver " + options.driver + ": give the sensors' rig file with --rig FILE");
   o.rig = Rig::Load(options.rig);
   o.urdf = LiveRobotPath(options);
   o.past_bgr = past_bgr;
   o.max_skew_us = static_cast<std::int64_t>(options.max_skew_ms * 1000.0);
-  o.oni_dir = oni_dir;
   if (options.driver == "oni") {
     if (options.files.size() != 3) throw InputError("--driver oni: give the three recordings with --files LEFT.oni,CENTER.oni,RIGHT.oni");
     if (!options.uris.empty()) throw InputError("--uris: only with --driver openni2 (recordings are given with --files)");

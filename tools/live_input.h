@@ -35,7 +35,7 @@ std::filesystem::path LiveRobotPath(const LiveInputOptions& options);
 // Opens the sensors or recordings. `robot` is needed for --joints; `past` may be empty.
 // Throws InputError for bad options, with the option and value named.
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
-                                               const cv::Mat& past_bgr, const std::string& oni_dir = "");
+                                               const cv::Mat& past_bgr);
 
 // While alive, SIGINT and SIGTERM ask `source` to stop (its Next() then returns false)
 // instead of killing the process; a second signal kills it.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -31,7 +32,7 @@ void AddRecordCommand(CLI::App& app) {
   AddLiveInputOptions(record, &options->input);
   record->get_option("--driver")->required();
   record->add_option("--out", options->out, "Output dataset directory")->required();
-  record->add_flag("--oni", options->oni, "Also record one .oni file per sensor into --out (openni2 only)");
+  record->add_flag("--oni", options->oni, "Also write one .oni file per sensor into --out, through OpenNI2's recorder, once the frames are in");
   record->add_option("--past", options->past, "A past image (center camera, no arm) to keep with the dataset");
   record->add_option("--count", options->count, "Stop after this many frames (default: until the input ends or Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
@@ -58,9 +59,9 @@ void AddRecordCommand(CLI::App& app) {
     DatasetWriter writer(options->out, Rig::Load(in.rig), robot->urdf_path(), info, options->overwrite);
     if (!past.empty()) writer.WritePastImage(past);
 
-    std::unique_ptr<LiveFrameSource> source =
-        OpenLiveInput(in, robot.get(), past, options->oni ? options->out : std::string());
-    StopOnSignals stop_on_signals(source.get());
+    std::unique_ptr<LiveFrameSource> source = OpenLiveInput(in, robot.get(), past);
+    std::optional<StopOnSignals> stop_on_signals;
+    stop_on_signals.emplace(source.get());
     const auto print_messages = [&] {
       for (const std::string& m : source->TakeMessages()) std::fprintf(stderr, "halfdr: %s\n", m.c_str());
     };
@@ -87,6 +88,13 @@ void AddRecordCommand(CLI::App& app) {
       throw InputError("record: the " + lost + " sensor has gone; the recording stopped with " + summary);
     }
     std::printf("%s%s\n", StopOnSignals::stopped() ? "stopped: " : "", summary.c_str());
+    if (options->oni && writer.frames_written() > 0) {
+      // In the same OpenNI2 session: shutting OpenNI2 down and starting it again in one
+      // process is not reliable.
+      stop_on_signals.reset();
+      WriteOniRecordings(options->out, options->out);
+      std::printf("wrote left.oni, center.oni and right.oni in %s\n", options->out.c_str());
+    }
   });
 }
 

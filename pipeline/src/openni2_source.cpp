@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstdio>
 #include <deque>
 #include <exception>
@@ -20,6 +21,7 @@
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "halfdr/dataset.h"
 #include "halfdr/error.h"
 #include "halfdr/triplet_assembler.h"
 #include "halfdr/yaml_fields.h"
@@ -108,25 +110,33 @@ cv::Mat ToImage(const openni::VideoFrameRef& frame, StreamKind kind) {
   return image;
 }
 
-// The sensor's clock at a recording's first frame, per stream.
+// What OpenNI2's recorder does not keep, per stream of a recording: the sensor's clock at
+// the first frame (it starts every stream at 0) and the sensor's frame numbers (it counts
+// from 1).
 struct OniClock {
   std::array<std::int64_t, 2> first_timestamp_us{};
-  std::array<int, 2> first_frame_index{};
+  std::array<std::vector<int>, 2> frame_indices;
 };
 
 void WriteOniClock(const fs::path& oni_file, const OniClock& clock) {
   const fs::path path = OniClockPath(oni_file);
   const fs::path temp = path.string() + ".partial";
   {
-    std::ofstream out(temp);
-    out << "# The sensor's clock at the first frame of " << oni_file.filename().string()
-        << " (OpenNI2's recorder starts each stream at 0); halfdr's playback puts it back.\n";
+    YAML::Emitter out;
+    out << YAML::BeginMap;
     for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
       const int k = static_cast<int>(kind);
-      out << KindName(kind) << ": {first_timestamp_us: " << clock.first_timestamp_us[k]
-          << ", first_frame_index: " << clock.first_frame_index[k] << "}\n";
+      out << YAML::Key << KindName(kind) << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "first_timestamp_us" << YAML::Value << clock.first_timestamp_us[k];
+      out << YAML::Key << "frame_indices" << YAML::Value << YAML::Flow << clock.frame_indices[k];
+      out << YAML::EndMap;
     }
-    if (!out) throw InputError(temp.string() + ": cannot write the file");
+    out << YAML::EndMap;
+    std::ofstream file(temp);
+    file << "# The sensor's clock and frame numbers for " << oni_file.filename().string()
+         << " (OpenNI2's recorder starts each stream at time 0, frame 1); halfdr's playback puts them back.\n"
+         << out.c_str() << "\n";
+    if (!file) throw InputError(temp.string() + ": cannot write the file");
   }
   std::error_code error;
   fs::rename(temp, path, error);
@@ -144,7 +154,7 @@ std::optional<OniClock> ReadOniClock(const fs::path& oni_file) {
     yaml::MapReader stream = top.Map(KindName(kind), KindName(kind));
     const int k = static_cast<int>(kind);
     clock.first_timestamp_us[k] = static_cast<std::int64_t>(stream.Number("first_timestamp_us"));
-    clock.first_frame_index[k] = stream.Integer("first_frame_index");
+    for (double index : stream.Numbers("frame_indices")) clock.frame_indices[k].push_back(static_cast<int>(index));
     stream.RejectUnknownKeys();
   }
   top.RejectUnknownKeys();
@@ -157,10 +167,7 @@ struct Sensor {
   std::string name;  // the URI or file, for messages
   openni::Device device;
   std::array<openni::VideoStream, 2> streams;  // by StreamKind
-  std::unique_ptr<openni::Recorder> recorder;
-  fs::path oni_file;
-  OniClock clock;                    // recording: as first read; playback: from the clock file
-  std::array<bool, 2> clock_seen{};  // recording: first frame of the stream read
+  OniClock clock;                    // playback: from the clock file
   std::array<int, 2> frames_total{}; // playback: from the file
   std::array<int, 2> frames_read{};
   std::atomic<bool> gone{false};
@@ -192,7 +199,6 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       openni::OpenNI::removeDeviceDisconnectedListener(this);
     }
     for (auto& sensor : sensors_) {
-      if (sensor->recorder) sensor->recorder->destroy();  // finishes the .oni file
       for (openni::VideoStream& s : sensor->streams) {
         s.stop();
         s.destroy();
@@ -333,24 +339,6 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
                          "\": " + ExtendedError());
       }
       OpenStreams(sensor);
-    }
-    // Recorders before streams: each recording then begins at its stream's first frame,
-    // the one the clock file records.
-    if (!options_.oni_dir.empty()) {
-      for (auto& sensor : sensors_) {
-        sensor->oni_file = options_.oni_dir / (std::string(ToString(sensor->role)) + ".oni");
-        sensor->recorder = std::make_unique<openni::Recorder>();
-        if (sensor->recorder->create(sensor->oni_file.c_str()) != openni::STATUS_OK) {
-          throw InputError(sensor->oni_file.string() + ": cannot create the recording: " + ExtendedError());
-        }
-        for (openni::VideoStream& s : sensor->streams) {
-          if (sensor->recorder->attach(s, /*allowLossyCompression=*/false) != openni::STATUS_OK) {
-            throw InputError(sensor->oni_file.string() + ": cannot record the " + sensor->name + " streams: " +
-                             ExtendedError());
-          }
-        }
-        sensor->recorder->start();
-      }
     }
     for (auto& sensor : sensors_) {
       for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
@@ -545,15 +533,8 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
         if (streams[static_cast<std::size_t>(ready)]->readFrame(&frame) != openni::STATUS_OK) continue;
         last_frame = Clock::now();
         const int id = ids[static_cast<std::size_t>(ready)];
-        Sensor& sensor = *sensors_[static_cast<std::size_t>(id / 2)];
         const auto kind = static_cast<StreamKind>(id % 2);
         StreamFrame f{id, static_cast<std::int64_t>(frame.getTimestamp()), frame.getFrameIndex(), ToImage(frame, kind)};
-        if (sensor.recorder && !sensor.clock_seen[id % 2]) {
-          sensor.clock_seen[id % 2] = true;
-          sensor.clock.first_timestamp_us[id % 2] = f.timestamp_us;
-          sensor.clock.first_frame_index[id % 2] = f.frame_index;
-          if (sensor.clock_seen[0] && sensor.clock_seen[1]) WriteOniClock(sensor.oni_file, sensor.clock);
-        }
         std::lock_guard<std::mutex> lock(mutex_);
         assembler_.Push(std::move(f));
         CollectTriplets(/*flush=*/false);
@@ -643,11 +624,11 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       }
       ++sensor.frames_read[k];
       const auto kind = static_cast<StreamKind>(k);
+      const std::vector<int>& indices = sensor.clock.frame_indices[k];
+      const auto n = static_cast<std::size_t>(sensor.frames_read[k] - 1);
       StreamFrame f{StreamId(sensor.role, kind),
                     static_cast<std::int64_t>(frame.getTimestamp()) + sensor.clock.first_timestamp_us[k],
-                    sensor.clock.first_frame_index[k] == 0 ? frame.getFrameIndex()
-                                                           : frame.getFrameIndex() - 1 + sensor.clock.first_frame_index[k],
-                    ToImage(frame, kind)};
+                    n < indices.size() ? indices[n] : frame.getFrameIndex(), ToImage(frame, kind)};
       std::lock_guard<std::mutex> lock(mutex_);
       assembler_.Push(std::move(f));
       CollectTriplets(/*flush=*/false);
@@ -682,6 +663,77 @@ std::unique_ptr<LiveFrameSource> OpenOpenNi2Source(const OpenNi2Options& options
 }
 
 bool OpenNi2Available() { return true; }
+
+namespace {
+
+class DisconnectWaiter final : public openni::OpenNI::DeviceDisconnectedListener {
+ public:
+  explicit DisconnectWaiter(std::string uri) : uri_(std::move(uri)) {}
+  void onDeviceDisconnected(const openni::DeviceInfo* info) override {
+    if (uri_ != info->getUri()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    gone_ = true;
+    changed_.notify_all();
+  }
+  bool Wait(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return gone_; });
+  }
+
+ private:
+  std::string uri_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool gone_ = false;
+};
+
+}  // namespace
+
+void WriteOniRecordings(const fs::path& dataset_dir, const fs::path& out_dir) {
+  const DatasetReader dataset(dataset_dir);
+  if (dataset.num_frames() == 0) throw InputError(dataset_dir.string() + ": no frames to write as .oni recordings");
+  OniClock clock;
+  for (int k = 0; k < 2; ++k) {
+    clock.first_timestamp_us[k] = dataset.record(0).timestamp_us;
+    for (int i = 0; i < dataset.num_frames(); ++i) clock.frame_indices[k].push_back(dataset.record(i).index);
+  }
+  const std::shared_ptr<OpenNiSession> session = OpenNiSession::Get();
+  for (CameraRole role : kCameraRoles) {
+    const std::string uri = std::string("halfdr-dataset://") + ToString(role) + "@" + fs::absolute(dataset_dir).string();
+    const fs::path file = out_dir / (std::string(ToString(role)) + ".oni");
+    DisconnectWaiter done(uri);
+    openni::OpenNI::addDeviceDisconnectedListener(&done);
+    openni::Device device;
+    if (device.open(uri.c_str()) != openni::STATUS_OK) {
+      openni::OpenNI::removeDeviceDisconnectedListener(&done);
+      throw InputError(file.string() + ": cannot serve the dataset to OpenNI2's recorder (is halfdr's simulated-sensor "
+                       "driver in the OpenNI2 driver directory?): " + ExtendedError());
+    }
+    std::array<openni::VideoStream, 2> streams;
+    openni::Recorder recorder;
+    bool ok = streams[0].create(device, openni::SENSOR_DEPTH) == openni::STATUS_OK &&
+              streams[1].create(device, openni::SENSOR_COLOR) == openni::STATUS_OK &&
+              recorder.create(file.c_str()) == openni::STATUS_OK &&
+              recorder.attach(streams[0], /*allowLossyCompression=*/false) == openni::STATUS_OK &&
+              recorder.attach(streams[1], /*allowLossyCompression=*/false) == openni::STATUS_OK &&
+              recorder.start() == openni::STATUS_OK;
+    // The recorder takes its start message on a thread of its own; frames before it are not recorded.
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ok = ok && streams[0].start() == openni::STATUS_OK && streams[1].start() == openni::STATUS_OK;
+    const std::string error = ok ? "" : ExtendedError();
+    const bool finished = ok && done.Wait(10.0 + dataset.num_frames() / 10.0);
+    recorder.destroy();  // writes what is queued and closes the file
+    for (openni::VideoStream& stream : streams) {
+      stream.stop();
+      stream.destroy();
+    }
+    device.close();
+    openni::OpenNI::removeDeviceDisconnectedListener(&done);
+    if (!ok) throw InputError(file.string() + ": cannot record: " + error);
+    if (!finished) throw InputError(file.string() + ": the dataset's frames did not all arrive in time");
+    WriteOniClock(file, clock);
+  }
+}
 
 fs::path OniClockPath(const fs::path& oni_file) { return oni_file.string() + ".clock.yaml"; }
 

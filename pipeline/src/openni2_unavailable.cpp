@@ -13,6 +13,11 @@ std::unique_ptr<LiveFrameSource> OpenOpenNi2Source(const OpenNi2Options& options
 
 bool OpenNi2Available() { return false; }
 
+void WriteOniRecordings(const std::filesystem::path&, const std::filesystem::path&) {
+  throw InputError("--oni: this halfdr was built without OpenNI2; install libopenni2-dev and configure with "
+                   "-DHALFDR_WITH_OPENNI2=ON");
+}
+
 std::filesystem::path OniClockPath(const std::filesystem::path& oni_file) { return oni_file.string() + ".clock.yaml"; }
 
 }  // namespace halfdr

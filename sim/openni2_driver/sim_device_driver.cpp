@@ -5,8 +5,10 @@
 // `halfdr record` take the same code path on it as on real sensors.
 //
 // It is configured from the environment (README.md, "Simulated OpenNI2 sensors"):
-//   HALFDR_SIM_SCENE        the scene file; without it the driver offers no devices
-//   HALFDR_SIM_FRAMES       A:B, the orbit frames to serve (default all)
+//   HALFDR_SIM_SCENE        the scene file; without it (or a dataset) no devices
+//   HALFDR_SIM_DATASET      or a dataset directory (dataset.h), served frame by frame
+//                           with its own timestamps and frame numbers
+//   HALFDR_SIM_FRAMES       A:B, the frames to serve (default all)
 //   HALFDR_SIM_FPS          frames per second sent (default 30); timestamps are the
 //                           scene's frame times whatever the pace
 //   HALFDR_SIM_SENSORS      the devices that exist, e.g. left,center (default all three)
@@ -24,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -39,6 +42,7 @@
 #define XN_DELETE(p) delete (p)
 #include <Driver/OniDriverAPI.h>
 
+#include "halfdr/dataset.h"
 #include "halfdr/rig.h"
 #include "halfdr/sim/scene.h"
 #include "halfdr/sim/simulator.h"
@@ -54,6 +58,14 @@ std::string Env(const char* name) {
   return value != nullptr ? value : "";
 }
 
+// OpenNI2 loads drivers from another working directory than the process's: a relative path
+// is taken relative to the shell's ($PWD), where the user typed it.
+std::string FromUser(const std::string& path) {
+  if (path.empty() || path.front() == '/') return path;
+  const std::string pwd = Env("PWD");
+  return pwd.empty() ? path : pwd + "/" + path;
+}
+
 void Complain(const std::string& message) { std::fprintf(stderr, "halfdr-sim OpenNI2 driver: %s\n", message.c_str()); }
 
 std::optional<CameraRole> ParseRole(const std::string& text) {
@@ -66,6 +78,7 @@ std::optional<CameraRole> ParseRole(const std::string& text) {
 // What the environment asks for. Problems are printed and leave the driver without devices.
 struct Config {
   std::string scene;
+  std::string dataset;
   int begin = 0;
   int end = -1;
   double fps = kFps;
@@ -76,9 +89,11 @@ struct Config {
 
   static std::optional<Config> FromEnvironment() {
     Config c;
-    c.scene = Env("HALFDR_SIM_SCENE");
-    if (c.scene.empty()) return std::nullopt;
+    c.scene = FromUser(Env("HALFDR_SIM_SCENE"));
+    c.dataset = FromUser(Env("HALFDR_SIM_DATASET"));
+    if (c.scene.empty() && c.dataset.empty()) return std::nullopt;
     std::vector<std::string> problems;
+    if (!c.scene.empty() && !c.dataset.empty()) problems.push_back("HALFDR_SIM_SCENE and HALFDR_SIM_DATASET: set one");
     if (const std::string frames = Env("HALFDR_SIM_FRAMES"); !frames.empty()) {
       if (std::sscanf(frames.c_str(), "%d:%d", &c.begin, &c.end) != 2 || c.begin < 0 || c.end <= c.begin) {
         problems.push_back("HALFDR_SIM_FRAMES=\"" + frames + "\": expected A:B with 0 <= A < B");
@@ -130,7 +145,7 @@ struct Config {
 };
 
 class SimDevice;
-class SimDriver;
+class Feed;
 
 // One device's depth or color stream.
 class SimStream final : public oni::driver::StreamBase {
@@ -191,7 +206,7 @@ class SimStream final : public oni::driver::StreamBase {
         return Put(OniBool{FALSE}, data, size);
       case ONI_STREAM_PROPERTY_MAX_VALUE:
         if (type_ != ONI_SENSOR_DEPTH) return ONI_STATUS_NOT_SUPPORTED;
-        return Put(int{0xFFFF}, data, size);
+        return Put(int{10000}, data, size);  // an Xtion's, in mm
       case ONI_STREAM_PROPERTY_MIN_VALUE:
         if (type_ != ONI_SENSOR_DEPTH) return ONI_STATUS_NOT_SUPPORTED;
         return Put(int{0}, data, size);
@@ -272,7 +287,7 @@ class SimStream final : public oni::driver::StreamBase {
 
 class SimDevice final : public oni::driver::DeviceBase {
  public:
-  SimDevice(SimDriver& driver, CameraRole role, const PinholeCamera& camera);
+  SimDevice(Feed& feed, CameraRole role, const PinholeCamera& camera);
   ~SimDevice() override;
 
   CameraRole role() const { return role_; }
@@ -315,7 +330,7 @@ class SimDevice final : public oni::driver::DeviceBase {
   }
 
  private:
-  SimDriver& driver_;
+  Feed& feed_;
   CameraRole role_;
   const PinholeCamera& camera_;
   std::array<OniVideoMode, 2> modes_;
@@ -323,85 +338,76 @@ class SimDevice final : public oni::driver::DeviceBase {
   OniImageRegistrationMode registration_ = ONI_IMAGE_REGISTRATION_OFF;
 };
 
-class SimDriver final : public oni::driver::DriverBase {
+// One set of simulated devices and the thread that feeds them: the three devices the
+// environment configures, or one sensor of a dataset opened by URI.
+class Feed {
  public:
-  explicit SimDriver(OniDriverServices* services) : DriverBase(services) {}
-  ~SimDriver() override { shutdown(); }
+  using DeviceEvent = std::function<void(const OniDeviceInfo*)>;
 
-  OniStatus initialize(oni::driver::DeviceConnectedCallback connected,
-                       oni::driver::DeviceDisconnectedCallback disconnected,
-                       oni::driver::DeviceStateChangedCallback state_changed, void* cookie) override {
-    const OniStatus status = DriverBase::initialize(connected, disconnected, state_changed, cookie);
-    if (status != ONI_STATUS_OK) return status;
-    config_ = Config::FromEnvironment();
-    if (!config_) return ONI_STATUS_OK;  // no simulated devices wanted (or asked for wrongly)
+  // Loads the scene or dataset; false (after saying why) when it cannot be served.
+  bool Load(Config config, const std::string& uri_prefix, DeviceEvent connected, DeviceEvent disconnected) {
+    config_ = std::move(config);
+    disconnected_ = std::move(disconnected);
+    int num_frames = 0;
     try {
-      scene_ = std::make_unique<Scene>(Scene::Load(config_->scene));
-      simulator_ = std::make_unique<Simulator>(*scene_);
+      if (!config_.scene.empty()) {
+        scene_ = std::make_unique<Scene>(Scene::Load(config_.scene));
+        simulator_ = std::make_unique<Simulator>(*scene_);
+        rig_ = scene_->rig;
+        num_frames = simulator_->num_frames();
+      } else {
+        dataset_ = std::make_unique<DatasetReader>(config_.dataset);
+        rig_ = dataset_->rig();
+        num_frames = dataset_->num_frames();
+      }
     } catch (const std::exception& e) {
-      Complain(std::string("HALFDR_SIM_SCENE=") + config_->scene + ": " + e.what());
-      config_.reset();
-      return ONI_STATUS_OK;
+      Complain((config_.scene.empty() ? "dataset " + config_.dataset : "HALFDR_SIM_SCENE=" + config_.scene) + ": " +
+               e.what());
+      return false;
     }
-    if (config_->end < 0) config_->end = simulator_->num_frames();
-    if (config_->end > simulator_->num_frames()) {
-      Complain("HALFDR_SIM_FRAMES: the scene's orbit has " + std::to_string(simulator_->num_frames()) + " frames");
-      config_.reset();
-      return ONI_STATUS_OK;
+    if (config_.end < 0) config_.end = num_frames;
+    if (config_.end > num_frames) {
+      Complain("HALFDR_SIM_FRAMES: there are " + std::to_string(num_frames) + " frames");
+      return false;
     }
     for (CameraRole role : kCameraRoles) {
       const int i = static_cast<int>(role);
       OniDeviceInfo& info = infos_[i];
       std::memset(&info, 0, sizeof info);
-      std::snprintf(info.uri, sizeof info.uri, "%s%s", kUriPrefix, ToString(role));
+      std::snprintf(info.uri, sizeof info.uri, "%s%s", uri_prefix.c_str(), ToString(role));
       std::snprintf(info.vendor, sizeof info.vendor, "halfdr");
       std::snprintf(info.name, sizeof info.name, "simulated Xtion (%s)", ToString(role));
-      if (config_->present[i]) deviceConnected(&info);
+      if (config_.present[i]) connected(&info);
     }
-    return ONI_STATUS_OK;
+    return true;
   }
 
-  oni::driver::DeviceBase* deviceOpen(const char* uri, const char* /*mode*/) override {
-    if (!config_) return nullptr;
-    for (CameraRole role : kCameraRoles) {
-      const int i = static_cast<int>(role);
-      if (std::strcmp(uri, infos_[i].uri) != 0 || !config_->present[i] || gone_[i]) continue;
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (devices_[i] == nullptr) devices_[i] = new SimDevice(*this, role, scene_->rig.camera(role));
-      return devices_[i];
-    }
-    getServices().errorLoggerAppend("halfdr-sim: no device at URI '%s'", uri);
-    return nullptr;
-  }
-
-  void deviceClose(oni::driver::DeviceBase* device) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (SimDevice*& d : devices_) {
-      if (d == device) {
-        delete d;
-        d = nullptr;
-      }
-    }
-  }
-
-  OniStatus tryDevice(const char* uri) override {
-    if (!config_) return ONI_STATUS_ERROR;
-    for (const OniDeviceInfo& info : infos_) {
-      if (std::strcmp(uri, info.uri) == 0) return ONI_STATUS_OK;
-    }
-    return ONI_STATUS_ERROR;
-  }
-
-  void shutdown() override {
+  ~Feed() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stopping_ = true;
     }
     wake_.notify_all();
     if (thread_.joinable()) thread_.join();
+    for (SimDevice* d : devices_) delete d;
   }
 
-  // Streams call these as they are created and destroyed, started and stopped.
+  bool Offers(const char* uri) const {
+    for (CameraRole role : kCameraRoles) {
+      const int i = static_cast<int>(role);
+      if (std::strcmp(uri, infos_[i].uri) == 0 && config_.present[i]) return true;
+    }
+    return false;
+  }
+
+  SimDevice* Open(const char* uri);
+  bool Close(oni::driver::DeviceBase* device);
+  void Rename(CameraRole role, const std::string& uri) {
+    std::snprintf(infos_[static_cast<int>(role)].uri, sizeof infos_[0].uri, "%s", uri.c_str());
+  }
+  const OniDeviceInfo* info(CameraRole role) const { return &infos_[static_cast<int>(role)]; }
+
+  // Streams call these as they are created and destroyed.
   void AddStream(SimStream* stream) {
     std::lock_guard<std::mutex> lock(mutex_);
     streams_.push_back(stream);
@@ -417,10 +423,10 @@ class SimDriver final : public oni::driver::DriverBase {
 
  private:
   // Waits until every present device's two streams have started (or a second has passed),
-  // then renders the frames and sends them at the configured pace.
+  // then renders (or reads) the frames and sends them at the configured pace.
   void Serve() {
     int wanted = 0;
-    for (bool p : config_->present) wanted += p ? 2 : 0;
+    for (bool p : config_.present) wanted += p ? 2 : 0;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait_until(lock, first_stream_ + std::chrono::seconds(1), [&] {
@@ -428,28 +434,40 @@ class SimDriver final : public oni::driver::DriverBase {
                                           [](const SimStream* s) { return s->started(); }) >= wanted;
       });
     }
-    const auto period = std::chrono::duration<double>(1.0 / config_->fps);
+    const auto period = std::chrono::duration<double>(1.0 / config_.fps);
     const auto t0 = std::chrono::steady_clock::now();
     SimulatedFrame frame;
-    for (int f = config_->begin; f < config_->end; ++f) {
+    for (int f = config_.begin; f < config_.end; ++f) {
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period * (f - config_->begin));
+        const auto due = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period * (f - config_.begin));
         if (wake_.wait_until(lock, due, [&] { return stopping_; })) return;
       }
-      if (config_->unplug_role && f == config_->unplug_frame) Unplug(*config_->unplug_role);
+      if (config_.unplug_role && f == config_.unplug_frame) Unplug(*config_.unplug_role);
       try {
-        simulator_->Render(f, &frame);
+        if (simulator_) {
+          simulator_->Render(f, &frame);
+        } else {
+          const FrameRecord& record = dataset_->record(f);
+          frame.index = record.index;
+          frame.timestamp_us = record.timestamp_us;
+          for (CameraRole role : kCameraRoles) {
+            const int i = static_cast<int>(role);
+            if (!config_.present[i]) continue;
+            frame.views[i].color_bgr = dataset_->ReadImage(f, std::string(ToString(role)) + "_color");
+            frame.views[i].depth_mm = dataset_->ReadImage(f, std::string(ToString(role)) + "_depth");
+          }
+        }
       } catch (const std::exception& e) {
-        Complain(std::string("rendering frame ") + std::to_string(f) + ": " + e.what());
+        Complain(std::string("frame ") + std::to_string(f) + ": " + e.what());
         break;
       }
       std::lock_guard<std::mutex> lock(mutex_);
       for (SimStream* stream : streams_) {
         const int i = static_cast<int>(stream->role());
         if (!stream->started() || gone_[i]) continue;
-        stream->Send(frame.views[i], f,
-                     static_cast<std::uint64_t>(std::max<std::int64_t>(0, frame.timestamp_us + config_->clock_offset_us[i])));
+        stream->Send(frame.views[i], frame.index,
+                     static_cast<std::uint64_t>(std::max<std::int64_t>(0, frame.timestamp_us + config_.clock_offset_us[i])));
       }
     }
     // The cable is pulled a moment after the last frame, center first: a reader has
@@ -465,15 +483,18 @@ class SimDriver final : public oni::driver::DriverBase {
     const int i = static_cast<int>(role);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (gone_[i] || !config_->present[i]) return;
+      if (gone_[i] || !config_.present[i]) return;
       gone_[i] = true;
     }
-    deviceDisconnected(&infos_[i]);
+    disconnected_(&infos_[i]);
   }
 
-  std::optional<Config> config_;
+  Config config_;
+  DeviceEvent disconnected_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<Simulator> simulator_;
+  std::unique_ptr<DatasetReader> dataset_;
+  Rig rig_;
   std::array<OniDeviceInfo, 3> infos_{};
   std::array<SimDevice*, 3> devices_ = {nullptr, nullptr, nullptr};
   std::array<bool, 3> gone_ = {false, false, false};
@@ -485,8 +506,88 @@ class SimDriver final : public oni::driver::DriverBase {
   std::thread thread_;
 };
 
-SimDevice::SimDevice(SimDriver& driver, CameraRole role, const PinholeCamera& camera)
-    : driver_(driver), role_(role), camera_(camera) {
+class SimDriver final : public oni::driver::DriverBase {
+ public:
+  explicit SimDriver(OniDriverServices* services) : DriverBase(services) {}
+  ~SimDriver() override { shutdown(); }
+
+  OniStatus initialize(oni::driver::DeviceConnectedCallback connected,
+                       oni::driver::DeviceDisconnectedCallback disconnected,
+                       oni::driver::DeviceStateChangedCallback state_changed, void* cookie) override {
+    const OniStatus status = DriverBase::initialize(connected, disconnected, state_changed, cookie);
+    if (status != ONI_STATUS_OK) return status;
+    std::optional<Config> config = Config::FromEnvironment();
+    if (!config) return ONI_STATUS_OK;  // no simulated devices wanted (or asked for wrongly)
+    auto feed = std::make_unique<Feed>();
+    if (feed->Load(std::move(*config), kUriPrefix, Connected(), Disconnected())) feeds_.push_back(std::move(feed));
+    return ONI_STATUS_OK;
+  }
+
+  oni::driver::DeviceBase* deviceOpen(const char* uri, const char* /*mode*/) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& feed : feeds_) {
+      if (SimDevice* device = feed->Open(uri)) return device;
+    }
+    getServices().errorLoggerAppend("halfdr-sim: no device at URI '%s'", uri);
+    return nullptr;
+  }
+
+  void deviceClose(oni::driver::DeviceBase* device) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& feed : feeds_) {
+      if (feed->Close(device)) return;
+    }
+  }
+
+  // A dataset's sensor opened by URI: halfdr-dataset://ROLE@/absolute/dataset/dir. It
+  // serves the dataset's frames of that sensor at 100 per second, with their timestamps
+  // and frame numbers, then disconnects (this is how `halfdr record --oni` hands a dataset
+  // to OpenNI2's recorder).
+  OniStatus tryDevice(const char* uri) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& feed : feeds_) {
+      if (feed->Offers(uri)) return ONI_STATUS_OK;
+    }
+    const std::string text = uri;
+    const std::string scheme = "halfdr-dataset://";
+    const std::size_t at = text.find('@');
+    if (text.rfind(scheme, 0) != 0 || at == std::string::npos) return ONI_STATUS_ERROR;
+    const auto role = ParseRole(text.substr(scheme.size(), at - scheme.size()));
+    if (!role) return ONI_STATUS_ERROR;
+    Config config;
+    config.dataset = text.substr(at + 1);
+    config.fps = 100;
+    config.present = {false, false, false};
+    config.present[static_cast<int>(*role)] = true;
+    auto feed = std::make_unique<Feed>();
+    // The device's URI is the one asked for: prefix "halfdr-dataset://", the role, "@DIR".
+    const std::string prefix = scheme;
+    if (!feed->Load(std::move(config), prefix, [](const OniDeviceInfo*) {}, Disconnected())) return ONI_STATUS_ERROR;
+    feed->Rename(*role, text);
+    deviceConnected(feed->info(*role));
+    feeds_.push_back(std::move(feed));
+    return ONI_STATUS_OK;
+  }
+
+  void shutdown() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    feeds_.clear();
+  }
+
+ private:
+  Feed::DeviceEvent Connected() {
+    return [this](const OniDeviceInfo* info) { deviceConnected(info); };
+  }
+  Feed::DeviceEvent Disconnected() {
+    return [this](const OniDeviceInfo* info) { deviceDisconnected(info); };
+  }
+
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Feed>> feeds_;
+};
+
+SimDevice::SimDevice(Feed& feed, CameraRole role, const PinholeCamera& camera)
+    : feed_(feed), role_(role), camera_(camera) {
   const OniSensorType types[2] = {ONI_SENSOR_DEPTH, ONI_SENSOR_COLOR};
   for (int k = 0; k < 2; ++k) {
     modes_[k] = SimStream(role, types[k], camera).Mode();
@@ -498,16 +599,40 @@ SimDevice::SimDevice(SimDriver& driver, CameraRole role, const PinholeCamera& ca
 
 SimDevice::~SimDevice() = default;
 
+SimDevice* Feed::Open(const char* uri) {
+  for (CameraRole role : kCameraRoles) {
+    const int i = static_cast<int>(role);
+    if (std::strcmp(uri, infos_[i].uri) != 0 || !config_.present[i]) continue;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (gone_[i]) return nullptr;
+    if (devices_[i] == nullptr) devices_[i] = new SimDevice(*this, role, rig_.camera(role));
+    return devices_[i];
+  }
+  return nullptr;
+}
+
+bool Feed::Close(oni::driver::DeviceBase* device) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (SimDevice*& d : devices_) {
+    if (d == device) {
+      delete d;
+      d = nullptr;
+      return true;
+    }
+  }
+  return false;
+}
+
 oni::driver::StreamBase* SimDevice::createStream(OniSensorType type) {
   if (type != ONI_SENSOR_DEPTH && type != ONI_SENSOR_COLOR) return nullptr;
   auto* stream = new SimStream(role_, type, camera_);
-  driver_.AddStream(stream);
+  feed_.AddStream(stream);
   return stream;
 }
 
 void SimDevice::destroyStream(oni::driver::StreamBase* stream) {
   auto* sim_stream = static_cast<SimStream*>(stream);
-  driver_.RemoveStream(sim_stream);
+  feed_.RemoveStream(sim_stream);
   delete sim_stream;
 }
 

@@ -14,8 +14,8 @@
 // Playback: OpenNI2's manual speed (-1) hands out one frame per read, so every recorded
 // frame is read; the end is found by counting frames, since the player does not signal
 // it. OpenNI2's recorder starts every stream's timestamps and frame numbers afresh, so a
-// recording made by halfdr keeps the sensors' clock in a file beside each .oni
-// (NAME.oni.clock.yaml); playback puts the clock back from it.
+// recording made by halfdr keeps the sensor's clock and frame numbers in a file beside
+// each .oni (NAME.oni.clock.yaml); playback puts them back from it.
 //
 // Everything OpenNI2 is behind OpenOpenNi2Source: built without OpenNI2 it throws an
 // InputError saying how to enable it.
@@ -47,8 +47,6 @@ struct OpenNi2Options {
   std::int64_t max_skew_us = 17000;
   // This many center frames in a row without a triplet end the input with an error.
   int unmatched_limit = 30;
-  // kDevices: also record one .oni per sensor (left.oni, center.oni, right.oni) here.
-  std::filesystem::path oni_dir;
   // kDevices: no frame from any sensor for this long ends the input with an error.
   double stall_s = 3.0;
   // kDevices: triplets waiting for the consumer beyond this are dropped (oldest first)
@@ -76,6 +74,14 @@ std::unique_ptr<LiveFrameSource> OpenOpenNi2Source(const OpenNi2Options& options
 
 // Whether this build has OpenNI2.
 bool OpenNi2Available();
+
+// Writes one .oni per sensor of a dataset directory (DIR/left.oni, center.oni, right.oni,
+// each with its clock file) through OpenNI2's recorder, losslessly, one sensor after the
+// other: OpenNI2 2.2's lossless depth codec keeps its value table in one static array, so
+// recorders running at the same time corrupt each other's depth frames. The dataset is
+// served to the recorder by halfdr's simulated-sensor driver (URI
+// halfdr-dataset://ROLE@DIR). Throws InputError when a recording cannot be written.
+void WriteOniRecordings(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir);
 
 // The file beside a recording that keeps the sensor's clock ("left.oni.clock.yaml").
 std::filesystem::path OniClockPath(const std::filesystem::path& oni_file);
