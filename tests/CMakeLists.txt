@@ -14,9 +14,11 @@ add_executable(pipeline_tests
   pipeline/dataset_test.cpp
   pipeline/half_dr_test.cpp
   pipeline/hidden_area_test.cpp
+  pipeline/joint_state_test.cpp
   pipeline/rig_test.cpp
   pipeline/robot_model_test.cpp
   pipeline/trajectory_test.cpp
+  pipeline/triplet_assembler_test.cpp
   pipeline/yaml_fields_test.cpp
   test_support.cpp
 )
@@ -64,3 +66,14 @@ add_test(NAME robots.hp3j_meshes_reproducible
 set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.render_then_run
                      accuracy.paper_scene_perfect_sensors
                      PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# The live OpenNI2 path on halfdr's simulated sensors (tests/tools/openni2_sim.sh).
+if(HALFDR_WITH_OPENNI2)
+  foreach(scenario live_matches_inprocess record_playback faults unplug interrupt stdin_joints)
+    add_test(NAME openni2.${scenario}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/openni2_sim.sh ${scenario} $<TARGET_FILE:halfdr>
+                     ${HALFDR_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openni2_work/${scenario})
+    set_tests_properties(openni2.${scenario} PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" LABELS openni2
+                         TIMEOUT 300)
+  endforeach()
+endif()

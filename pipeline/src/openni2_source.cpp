@@ -310,8 +310,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       std::string tried;
       for (CameraRole role : kCameraRoles) {
         const std::string& uri = uris[static_cast<int>(role)];
+        const std::string& serial = options_.rig.device(role).serial;
         tried += std::string(tried.empty() ? "" : ", ") + ToString(role) + " " +
-                 (uri.empty() ? "serial \"" + options_.rig.device(role).serial + "\"" : uri);
+                 (!uri.empty() ? uri : serial.empty() ? "(no URI or serial given)" : "serial \"" + serial + "\"");
       }
       throw InputError("openni2: no devices found (tried " + tried +
                        "); are the sensors plugged in and their driver installed?");

@@ -96,12 +96,12 @@ bool TripletAssembler::Pop(AssembledTriplet* triplet, bool flush) {
         last_mismatch_ = text;
         continue;
       }
-      // The nearest frame in the window; wait while a nearer one may still come.
+      // The nearest frame in the window among those that have come. (At 30 Hz and a skew of
+      // at most half a period, a window holds one frame of a stream.)
       std::size_t best = 0;
       for (std::size_t k = 1; k < q.size() && q[k].timestamp_us <= t + max_skew_us_; ++k) {
         if (std::llabs(q[k].timestamp_us - t) < std::llabs(q[best].timestamp_us - t)) best = k;
       }
-      if (best + 1 == q.size() && q[best].timestamp_us < t && !flush) waiting = true;
       pick[s] = static_cast<int>(best);
     }
     if (impossible) {

@@ -60,7 +60,9 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
     k[i].distortion = {0.1 / 3, -0.2 / 7, 1e-4, -2e-5, 0.01 * i};
     X_WB[i] = PoseFromXyzRpy({0.1 * i - 1.0 / 3, 0.2 - 0.2 * i, 1.0 / 7}, {0.01 * i, DegToRad(33.3), -0.2});
   }
-  const Rig rig(k, X_WB);
+  Rig rig(k, X_WB);
+  rig.set_device(CameraRole::kLeft, {"halfdr-sim://left", ""});
+  rig.set_device(CameraRole::kRight, {"", "1208120014"});
   const auto path = dir.path() / "saved.yaml";
   rig.Save(path);
   const Rig back = Rig::Load(path);
@@ -72,6 +74,8 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
     EXPECT_EQ(a.fx, b.fx);
     EXPECT_EQ(a.cy, b.cy);
     EXPECT_EQ(a.distortion, b.distortion);
+    EXPECT_EQ(rig.device(role).uri, back.device(role).uri);
+    EXPECT_EQ(rig.device(role).serial, back.device(role).serial);
     // Poses pass through roll-pitch-yaw in degrees: exact to rounding, not bit for bit.
     EXPECT_TRUE(rig.camera(role).X_WC().isApprox(back.camera(role).X_WC(), 1e-13));
   }

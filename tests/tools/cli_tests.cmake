@@ -52,7 +52,7 @@ halfdr_cli_test(run_not_a_dataset FAIL ARGS "run|--input|.|--out|out" EXPECT "no
 halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--mode|magic"
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
 halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "alpha (2) should be in [0, 1]")
-halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET or --scene FILE")
+halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
 # The zero-crossing mode's gates are the goals of the validation issue; the paper mode is

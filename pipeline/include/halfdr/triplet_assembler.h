@@ -3,7 +3,7 @@
 // Assembles synchronized triplets from the six streams of three RGB-D sensors (a depth
 // and a color stream each) by timestamp. The reference is the center depth stream: a
 // triplet is one frame of every active stream, each within max_skew of the reference
-// frame's timestamp (the nearest one when several are). Frames that cannot be matched are
+// frame's timestamp (the nearest of those that have come when several are). Frames that cannot be matched are
 // dropped and counted, never mixed into a triplet: a reference frame for which some
 // active stream has only frames outside the window, and frames of the other streams that
 // fall behind every reference frame still to come. A frame whose timestamp is not after
