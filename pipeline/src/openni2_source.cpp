@@ -458,12 +458,6 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     changed_.notify_all();
   }
 
-  void End() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ended_ = true;
-    changed_.notify_all();
-  }
-
   // Called with mutex_ held after frames were pushed: moves complete triplets to the
   // consumer and watches for a skew that never lets a triplet through.
   void CollectTriplets(bool flush) {
