@@ -22,8 +22,10 @@ using RayHitPacket = RTCRayHit16;
 using RayPacket = RTCRay16;
 inline constexpr int kPacketSize = 16;
 inline constexpr unsigned kNoGeometry = RTC_INVALID_GEOMETRY_ID;
-// Lane masks as Embree wants them: -1 active, 0 inactive.
-using LaneMask = std::array<int, kPacketSize>;
+// Lane masks as Embree wants them: -1 active, 0 inactive, aligned to the packet size
+// (rtcIntersect16 loads the mask with aligned vector loads; a stack array that happens to
+// be aligned in one build faults in another, as the sanitizer build showed).
+struct alignas(sizeof(int) * kPacketSize) LaneMask : std::array<int, kPacketSize> {};
 
 // A triangle scene: static bodies, or the arm's links, each added as one mesh.
 class RayScene {
