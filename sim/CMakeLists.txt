@@ -32,4 +32,6 @@ if(HALFDR_WITH_OPENNI2)
     OUTPUT_NAME HalfdrSimDevice PREFIX lib SUFFIX .so.0
     LIBRARY_OUTPUT_DIRECTORY ${HALFDR_OPENNI2_DRIVER_DIR}
     CXX_VISIBILITY_PRESET hidden)
+  # Kept mapped after OpenNI2 unloads it at shutdown, so that leak reports can name its code.
+  target_link_options(halfdr_sim_openni2_driver PRIVATE -Wl,-z,nodelete)
 endif()

@@ -3,6 +3,7 @@
 #include "halfdr/openni2_source.h"
 
 #include <OpenNI.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <atomic>
@@ -63,7 +64,25 @@ class OpenNiSession {
   ~OpenNiSession() { openni::OpenNI::shutdown(); }
 
  private:
+  // OpenNI2 unloads its drivers at shutdown; what they never freed then shows in leak
+  // reports as "<unknown module>". Loading them once more with RTLD_NODELETE keeps them
+  // mapped for the process's life, so that such reports name the driver (and the test
+  // suite's leak suppressions can).
+  static void KeepDriversMapped() {
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&oniInitialize), &info) == 0 || info.dli_fname == nullptr) return;
+    const fs::path drivers = fs::path(info.dli_fname).parent_path() / "OpenNI2" / "Drivers";
+    std::error_code error;
+    for (const fs::directory_entry& entry : fs::directory_iterator(drivers, error)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("lib", 0) == 0 && name.size() > 5 && name.compare(name.size() - 5, 5, ".so.0") == 0) {
+        dlopen(entry.path().c_str(), RTLD_LAZY | RTLD_NODELETE);
+      }
+    }
+  }
+
   OpenNiSession() {
+    KeepDriversMapped();
     std::error_code error;
     const fs::path cwd = fs::current_path(error);
     const openni::Status status = openni::OpenNI::initialize();
