@@ -24,7 +24,7 @@ namespace halfdr::cli {
 
 void AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand("run", "Run the half-DR pipeline over a dataset (or a scene simulated in-process)");
+  CLI::App* run = app.add_subcommand("run", "Run the half-DR pipeline over a dataset, a scene simulated in-process, or live sensors (--driver)");
   auto* input = run->add_option("--input", options->input, "Dataset directory (written by halfdr render)");
   auto* scene = run->add_option("--scene", options->scene, "Scene file, simulated in-process instead of --input");
   input->excludes(scene);
