@@ -32,6 +32,7 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(sim_tests
   sim/physics_test.cpp
   sim/scene_test.cpp
+  sim/sensor_noise_test.cpp
   sim/simulator_frame_source_test.cpp
   sim/simulator_test.cpp
   sim/texture_test.cpp

@@ -1,7 +1,8 @@
 // Benchmarks of the simulator (Google Benchmark; run them with `halfdr bench`).
 //
 // BM_RenderSet: one full set per frame of the paper scene at 640x480: the three views with
-// the arm, the three arm-free views, and the ground truth of the center arm pixels.
+// the arm, the three arm-free views, and the ground truth of the center arm pixels; with
+// and without the Xtion preset's sensor noise.
 // BM_RawPacketTracing: the same primary rays (three cameras, one ray per pixel) traced with
 // Embree's 16-wide packets against the same geometry in one scene, nothing else: the
 // reference the renderer is compared with.
@@ -14,6 +15,7 @@
 #include <tbb/parallel_for.h>
 
 #include "../src/embree_scene.h"
+#include "halfdr/sim/sensor_noise.h"
 #include "halfdr/sim/simulator.h"
 
 namespace halfdr::sim {
@@ -27,10 +29,20 @@ const Scene& PaperScene() {
 // Frames where the arm is in front of the debris, as in the paper's figures.
 int BottomFrame(const Scene& scene) { return static_cast<int>(4.5 * scene.orbit.rate_hz()); }
 
+// The paper scene with the Xtion preset's noise (sensor_noise.h) on the delivered views.
+const Scene& NoisyPaperScene() {
+  static const Scene scene = [] {
+    Scene s = PaperScene();
+    s.sensor.noise = XtionNoise();
+    return s;
+  }();
+  return scene;
+}
+
 // range(0) = 1 keeps the arm-free views between frames (the default), 0 renders every
-// pixel of every view again.
+// pixel of every view again; range(1) = 1 adds the Xtion preset's noise.
 void BM_RenderSet(benchmark::State& state) {
-  const Scene& scene = PaperScene();
+  const Scene& scene = state.range(1) != 0 ? NoisyPaperScene() : PaperScene();
   Simulator simulator(scene, SimulatorOptions{state.range(0) != 0});
   int frame = BottomFrame(scene) - 30;
   SimulatedFrame set;
@@ -41,7 +53,14 @@ void BM_RenderSet(benchmark::State& state) {
   }
   state.counters["sets_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderSet)->ArgName("reuse_static_views")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderSet)
+    ->ArgNames({"reuse_static_views", "xtion_noise"})
+    ->Args({1, 0})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_RawPacketTracing(benchmark::State& state) {
   const Scene& scene = PaperScene();

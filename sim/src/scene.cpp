@@ -311,11 +311,28 @@ Scene Scene::Load(const fs::path& path) {
   if (s.Has("sensor")) {
     yaml::MapReader sensor = s.Map("sensor", "sensor");
     scene.sensor.name = sensor.String("model", "perfect");
-    if (scene.sensor.name != "perfect") {
-      sensor.Problem("model", "model (\"" + scene.sensor.name + "\") should be perfect");
+    if (scene.sensor.name == "xtion") {
+      scene.sensor.min_depth_m = 0.8;
+      scene.sensor.max_depth_m = 3.5;
+      scene.sensor.noise = XtionNoise();
+    } else if (scene.sensor.name != "perfect") {
+      sensor.Problem("model", "model (\"" + scene.sensor.name + "\") should be perfect or xtion");
     }
     scene.sensor.min_depth_m = sensor.Number("min_depth_m", scene.sensor.min_depth_m);
     scene.sensor.max_depth_m = sensor.Number("max_depth_m", scene.sensor.max_depth_m);
+    // Each part of the preset on or off, or set.
+    SensorNoise& noise = scene.sensor.noise;
+    noise.axial_noise = sensor.Boolean("axial_noise", noise.axial_noise);
+    noise.disparity_step_px = sensor.Number("disparity_step_px", noise.disparity_step_px);
+    noise.color_noise_sigma = sensor.Number("color_noise_sigma", noise.color_noise_sigma);
+    noise.color_gain_sigma = sensor.Number("color_gain_sigma", noise.color_gain_sigma);
+    if (!(noise.disparity_step_px >= 0 && noise.disparity_step_px <= 1)) {
+      sensor.Problem("disparity_step_px", "disparity_step_px (" + FormatNumber(noise.disparity_step_px) +
+                                             ") should be in [0, 1] (0: none; 0.125 for an Xtion)");
+    }
+    if (!(noise.color_noise_sigma >= 0) || !(noise.color_gain_sigma >= 0)) {
+      sensor.Problem("expected color_noise_sigma >= 0 and color_gain_sigma >= 0");
+    }
     if (!(scene.sensor.min_depth_m >= 0 && scene.sensor.max_depth_m > scene.sensor.min_depth_m)) {
       sensor.Problem("expected 0 <= min_depth_m < max_depth_m");
     }

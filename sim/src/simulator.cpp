@@ -1,5 +1,7 @@
 #include "halfdr/sim/simulator.h"
 
+#include "halfdr/sim/sensor_noise.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -424,6 +426,13 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options)
   SimulatedFrame frame;
   Render(0, &frame);
   past_view_ = frame.arm_free[static_cast<int>(CameraRole::kCenter)];
+  // The past image is a sensor's image too (frame -1 of its noise).
+  if (scene_.sensor.noise.any()) {
+    past_view_.color_bgr = past_view_.color_bgr.clone();
+    past_view_.depth_mm = past_view_.depth_mm.clone();
+    ApplySensorNoise(scene_.sensor.noise, scene_.seed, -1, CameraRole::kCenter, scene_.rig.center(),
+                     &past_view_.depth_mm, &past_view_.color_bgr);
+  }
 }
 
 Simulator::~Simulator() = default;
@@ -469,6 +478,15 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   const bool from_cache = s.cache_valid && !scene_.shadows && options_.reuse_static_views;
   for (CameraRole role : kCameraRoles) s.RenderCamera(role, from_cache, &frame);
   s.cache_valid = !scene_.shadows;
+  // What the sensors make of it (the delivered views only; the arm-free views and the
+  // ground truth stay exact).
+  if (scene_.sensor.noise.any()) {
+    for (CameraRole role : kCameraRoles) {
+      View& view = frame.views[static_cast<int>(role)];
+      ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, role, scene_.rig.camera(role), &view.depth_mm,
+                       &view.color_bgr);
+    }
+  }
 }
 
 void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame) {

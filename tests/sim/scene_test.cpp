@@ -85,6 +85,22 @@ TEST(SceneTest, MeshBodiesAreLoadedScaledAndPosed) {
   EXPECT_TRUE(scene.bodies[0].X_WO.translation().isApprox(Eigen::Vector3d(0.71, 0, 0.4)));
 }
 
+TEST(SceneTest, TheXtionPresetAndItsParts) {
+  const testing::ScratchDir dir;
+  const Scene xtion = Scene::Load(dir.Write("xtion.yaml", SceneText() + "  sensor: {model: xtion}\n"));
+  EXPECT_EQ(xtion.sensor.min_depth_m, 0.8);
+  EXPECT_EQ(xtion.sensor.max_depth_m, 3.5);
+  EXPECT_TRUE(xtion.sensor.noise.axial_noise);
+  EXPECT_EQ(xtion.sensor.noise.disparity_step_px, 0.125);
+  const Scene quiet = Scene::Load(
+      dir.Write("quiet.yaml", SceneText() + "  sensor: {model: xtion, axial_noise: false, color_noise_sigma: 0}\n"));
+  EXPECT_FALSE(quiet.sensor.noise.axial_noise);
+  EXPECT_EQ(quiet.sensor.noise.color_noise_sigma, 0);
+  EXPECT_EQ(quiet.sensor.noise.disparity_step_px, 0.125);
+  const Scene perfect = Scene::Load(dir.Write("perfect.yaml", SceneText()));
+  EXPECT_FALSE(perfect.sensor.noise.any());
+}
+
 TEST(SceneTest, ErrorsNameFileLineAndValue) {
   const ScratchDir dir;
   EXPECT_INPUT_ERROR(Scene::Load(dir.path() / "none.yaml"), "none.yaml: cannot open the file");
@@ -107,7 +123,9 @@ TEST(SceneTest, ErrorsNameFileLineAndValue) {
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("debris.yaml", Replace(SceneText(), "    poses:\n      - {xyz_m: [0.4, 0, 0.05]}\n", ""))),
                      "debris: debris needs exactly one of poses: [...] or scatter: {...}");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("sensor.yaml", SceneText() + "  sensor: {model: kinect}\n")),
-                     "sensor: model (\"kinect\") should be perfect");
+                     "sensor: model (\"kinect\") should be perfect or xtion");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("step.yaml", SceneText() + "  sensor: {model: xtion, disparity_step_px: 2}\n")),
+                     "disparity_step_px (2) should be in [0, 1]");
 }
 
 }  // namespace

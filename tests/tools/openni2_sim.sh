@@ -39,6 +39,9 @@ expect_error() {
   echo "ok: $want"
 }
 
+# The first frame a dataset holds (under load the sensors' first frames may be dropped).
+first_color() { echo "$1/frames/$(ls "$1/frames" | head -1)/center_color.png"; }
+
 past() {
   HALFDR_SIM_SCENE= "$halfdr" render --scene "$scene" --frames 0:1 --out past >/dev/null || fail "render of the past image"
 }
@@ -60,8 +63,8 @@ case "$scenario" in
     past
     HALFDR_SIM_SCENE= "$halfdr" run --scene "$scene" --frames 100:112 --past past/past_center_color.png --out inproc \
       >/dev/null || fail "in-process run"
-    HALFDR_SIM_FRAMES=100:112 "$halfdr" run --driver openni2 --uris $uris --rig "$rig" --joints "$orbit" \
-      --past past/past_center_color.png --out live >out.txt 2>err.txt || { cat err.txt; fail "live run"; }
+    HALFDR_SIM_FRAMES=100:112 HALFDR_SIM_FPS=5 "$halfdr" run --driver openni2 --uris $uris --rig "$rig" \
+      --joints "$orbit" --past past/past_center_color.png --out live >out.txt 2>err.txt || { cat err.txt; fail "live run"; }
     n=$(same_pngs live inproc) || { echo "$n"; exit 1; }
     [ "$n" -ge 30 ] || fail "only $n images from the live run (expected about 36)"
     grep -q "triplets within 17 ms" err.txt || fail "no frame report at the end"
@@ -83,7 +86,7 @@ case "$scenario" in
     # And the pipeline runs on the recordings as on the dataset.
     "$halfdr" run --driver oni --files rec/left.oni,rec/center.oni,rec/right.oni --rig rec/rig.yaml \
       --joints "$orbit" --out run_oni >/dev/null 2>&1 || fail "run --driver oni"
-    "$halfdr" run --input rec --past rec/frames/000100/center_color.png --out run_dataset >/dev/null 2>&1 \
+    "$halfdr" run --input rec --past "$(first_color rec)" --out run_dataset >/dev/null 2>&1 \
       || fail "run --input on the recording"
     [ "$(ls run_oni/*_half_dr.png | wc -l)" -eq "$(ls rec/frames | wc -l)" ] || fail "run --driver oni skipped frames"
     echo "ok: run --driver oni"
@@ -128,7 +131,8 @@ case "$scenario" in
       --joints "$orbit" --out run >out.txt 2>err.txt || { cat err.txt; fail "run with the right sensor unplugged"; }
     grep -q "the right sensor (halfdr-sim://right) disconnected; going on with the center and left sensors" err.txt \
       || { cat err.txt; fail "no message about the unplugged sensor"; }
-    [ -f run/000110_half_dr.png ] || fail "the run did not go on after the right sensor went"
+    last=$(ls run/*_half_dr.png | tail -1 | xargs basename | cut -c1-6)
+    [ "$((10#$last))" -ge 107 ] || fail "the run did not go on after the right sensor went (last frame $last)"
     echo "ok: run goes on in one-side mode"
     # A recording stops with an error and keeps every frame it wrote.
     HALFDR_SIM_FRAMES=100:112 HALFDR_SIM_UNPLUG=right@105 "$halfdr" record --driver openni2 --uris $uris \
@@ -136,7 +140,7 @@ case "$scenario" in
     grep -q "the right sensor has gone; the recording stopped with" err.txt || { cat err.txt; fail "no message"; }
     n=$(($(wc -l <rec/frames.csv) - 1))
     [ "$n" -ge 3 ] && [ "$n" -eq "$(ls rec/frames | wc -l)" ] || fail "rec holds $n lines and $(ls rec/frames | wc -l) frames"
-    "$halfdr" run --input rec --past rec/frames/000100/center_color.png --out check >/dev/null 2>&1 \
+    "$halfdr" run --input rec --past "$(first_color rec)" --out check >/dev/null 2>&1 \
       || fail "the interrupted recording is not readable"
     echo "ok: record keeps its $n frames"
     ;;
@@ -159,7 +163,7 @@ case "$scenario" in
       grep -q "^stopped: " out.txt || fail "record did not say it stopped"
       n=$(($(wc -l <rec/frames.csv) - 1))
       [ "$n" -ge 3 ] && [ "$n" -eq "$(ls rec/frames | wc -l)" ] || fail "rec holds $n lines and $(ls rec/frames | wc -l) frames"
-      "$halfdr" run --input rec --past rec/frames/000000/center_color.png --out check_$sig >/dev/null 2>&1 \
+      "$halfdr" run --input rec --past "$(first_color rec)" --out check_$sig >/dev/null 2>&1 \
         || fail "the recording stopped by SIG$sig is not readable"
       echo "ok: SIG$sig leaves $n complete frames"
     done

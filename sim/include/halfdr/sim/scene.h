@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "halfdr/rig.h"
+#include "halfdr/sim/sensor_noise.h"
 #include "halfdr/robot_model.h"
 #include "halfdr/sim/physics.h"
 #include "halfdr/sim/texture.h"
@@ -56,9 +57,10 @@ enum class ArmPhysics {
 };
 
 struct SensorModel {
-  std::string name = "perfect";
+  std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m and XtionNoise())
   double min_depth_m = 0.0;   // nearer returns are 0 (no return)
   double max_depth_m = 65.535;
+  SensorNoise noise;          // sensor_noise.h
 };
 
 struct Scene {
