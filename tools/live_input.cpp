@@ -4,6 +4,8 @@
 #include <csignal>
 #include <filesystem>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "commands.h"
 #include "halfdr/error.h"
 #include "halfdr/joint_state.h"
@@ -24,6 +26,13 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
                       "Joint states (with --driver): an orbit file, or - for lines \"t_s q1_deg ... qN_deg\" on standard input");
   command->add_option("--max-skew-ms", options->max_skew_ms, "Largest time between the frames of one triplet")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+}
+
+cv::Mat ReadPastImageOption(const std::string& path) {
+  if (path.empty()) return cv::Mat();
+  cv::Mat past = cv::imread(path, cv::IMREAD_COLOR);
+  if (past.empty()) throw InputError(path + ": cannot read the past image (expected a PNG or JPEG)");
+  return past;
 }
 
 std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {

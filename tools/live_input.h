@@ -32,6 +32,10 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options);
 // The robot the options name (the shipped HP3J by default).
 std::filesystem::path LiveRobotPath(const LiveInputOptions& options);
 
+// Reads a past image given with --past (BGR); empty for an empty path. Throws InputError
+// naming the file when it cannot be read.
+cv::Mat ReadPastImageOption(const std::string& path);
+
 // Opens the sensors or recordings. `robot` is needed for --joints; `past` may be empty.
 // Throws InputError for bad options, with the option and value named.
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,

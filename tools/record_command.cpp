@@ -8,7 +8,6 @@
 #include <memory>
 #include <optional>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "commands.h"
 #include "halfdr/dataset.h"
@@ -40,11 +39,7 @@ void AddRecordCommand(CLI::App& app) {
   record->callback([options] {
     const LiveInputOptions& in = options->input;
     if (options->oni && in.driver != "openni2") throw InputError("--oni: only with --driver openni2 (the input is already .oni)");
-    cv::Mat past;
-    if (!options->past.empty()) {
-      past = cv::imread(options->past, cv::IMREAD_COLOR);
-      if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
-    }
+    cv::Mat past = ReadPastImageOption(options->past);
     std::unique_ptr<RobotModel> robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(in)));
 
     DatasetInfo info;

@@ -63,11 +63,7 @@ void RunHalfDr(const RunOptions& opts) {
   params.alpha = options->alpha;
   params.margin_px = options->margin_px;
 
-  cv::Mat past;
-  if (!options->past.empty()) {
-    past = cv::imread(options->past, cv::IMREAD_COLOR);
-    if (past.empty()) throw InputError(options->past + ": cannot read the past image (expected a PNG or JPEG)");
-  }
+  cv::Mat past = ReadPastImageOption(options->past);
   std::unique_ptr<FrameSource> source;
   std::unique_ptr<sim::Scene> simulated;
   std::unique_ptr<RobotModel> robot;

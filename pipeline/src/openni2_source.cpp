@@ -749,6 +749,4 @@ void WriteOniRecordings(const fs::path& dataset_dir, const fs::path& out_dir) {
   }
 }
 
-fs::path OniClockPath(const fs::path& oni_file) { return oni_file.string() + ".clock.yaml"; }
-
 }  // namespace halfdr

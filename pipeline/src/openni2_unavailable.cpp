@@ -18,6 +18,4 @@ void WriteOniRecordings(const std::filesystem::path&, const std::filesystem::pat
                    "-DHALFDR_WITH_OPENNI2=ON");
 }
 
-std::filesystem::path OniClockPath(const std::filesystem::path& oni_file) { return oni_file.string() + ".clock.yaml"; }
-
 }  // namespace halfdr

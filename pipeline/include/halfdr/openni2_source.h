@@ -84,6 +84,8 @@ bool OpenNi2Available();
 void WriteOniRecordings(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir);
 
 // The file beside a recording that keeps the sensor's clock ("left.oni.clock.yaml").
-std::filesystem::path OniClockPath(const std::filesystem::path& oni_file);
+inline std::filesystem::path OniClockPath(const std::filesystem::path& oni_file) {
+  return oni_file.string() + ".clock.yaml";
+}
 
 }  // namespace halfdr
