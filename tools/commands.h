@@ -4,10 +4,13 @@
 // the parent app; the callback runs the command and throws halfdr::InputError on bad
 // input, which main turns into one message and a non-zero exit.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "live_input.h"
 
@@ -34,7 +37,7 @@ struct RunOptions {
 };
 void RunHalfDr(const RunOptions& options);
 
-// What `halfdr eval` does, for the demo.
+// What `halfdr eval` does, for the demo and the sweep.
 struct EvalOptions {
   std::string scene;
   std::string dataset;
@@ -44,7 +47,15 @@ struct EvalOptions {
   std::string json;
   std::string report;
   int report_frames = 4;
+  // With --scene: replace the scene's sensor model by a preset, scale its noise, or seed it.
+  std::string sensor;
+  std::optional<double> noise_level;
+  std::optional<std::uint64_t> seed;
+  bool progress = true;  // the progress line on stderr
 };
+// Runs the evaluation and returns eval's JSON (README.md, "eval JSON"), without writing it.
+nlohmann::json Evaluate(const EvalOptions& options);
+// Evaluate, then the summary table, the JSON file and the report.
 void RunEval(const EvalOptions& options);
 
 void AddRobotCommand(CLI::App& app);

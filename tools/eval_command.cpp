@@ -75,12 +75,59 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
       ->capture_default_str()
       ->check(CLI::Range(1, 50));
+  eval->add_option("--sensor", options->sensor, "With --scene: use this sensor model instead of the scene's (perfect or xtion)")
+      ->check(CLI::IsMember({"perfect", "xtion"}));
+  eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
+      ->check(CLI::Range(0.0, 100.0));
+  eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");
   eval->callback([options] { RunEval(*options); });
 }
 
-void RunEval(const EvalOptions& opts) {
+namespace {
+
+// The evaluation, and the frames the report shows.
+nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>* report_frames);
+
+}  // namespace
+
+nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, nullptr); }
+
+void RunEval(const EvalOptions& options) {
+  std::vector<ReportFrame> report_frames;
+  nlohmann::json out = EvaluateFrames(options, options.report.empty() ? nullptr : &report_frames);
+  std::ofstream file(options.json);
+  if (!file) throw InputError(options.json + ": cannot open the file for writing");
+  file << out.dump(2) << "\n";
+
+  std::printf("scene \"%s\", %d frames\n", out["scene"].get<std::string>().c_str(), out["frames"].get<int>());
+  std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
+  // The pipeline's mode first, as given.
+  std::vector<std::string> order = {out["mode"].get<std::string>()};
+  for (const auto& [mode, j] : out["modes"].items()) {
+    if (mode != order[0]) order.push_back(mode);
+  }
+  for (const std::string& mode : order) {
+    const nlohmann::json& j = out["modes"][mode];
+    std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", mode.c_str(), j["precision"].get<double>(), j["recall"].get<double>(),
+                j["class_c_detection"].get<double>(), Db(j["psnr_db"]["pipeline"]).c_str());
+  }
+  std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
+              Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+  std::printf("wrote %s\n", options.json.c_str());
+  if (!options.report.empty()) {
+    WriteReport(options.report, out, report_frames);
+    std::printf("wrote %s/index.html\n", options.report.c_str());
+  }
+}
+
+namespace {
+
+nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>* report_frames) {
   const EvalOptions* options = &opts;
   if (options->scene.empty() == options->dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
+  if (options->scene.empty() && (!options->sensor.empty() || options->noise_level || options->seed)) {
+    throw InputError("eval --dataset: --sensor, --noise-level and --seed change a simulated scene; the dataset's images are fixed");
+  }
   // The truth comes from the simulator in-process, or from a dataset written by render.
   std::unique_ptr<sim::Scene> scene;
   std::unique_ptr<sim::SimulatorFrameSource> simulated;
@@ -90,6 +137,9 @@ void RunEval(const EvalOptions& opts) {
   std::string name;
   if (!options->scene.empty()) {
     scene = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
+    if (!options->sensor.empty()) scene->sensor = sim::SensorPreset(options->sensor);
+    if (options->noise_level) sim::ScaleNoise(*options->noise_level, &scene->sensor.noise);
+    if (options->seed) scene->seed = *options->seed;
     const FrameRange range = ParseFrames(options->frames, scene->orbit.num_frames());
     simulated = std::make_unique<sim::SimulatorFrameSource>(*scene, range.begin, range.end, options->every);
     source = simulated.get();
@@ -126,11 +176,11 @@ void RunEval(const EvalOptions& opts) {
 
   std::vector<sim::Scores> totals(modes.size());
   nlohmann::json per_frame = nlohmann::json::array();
-  Progress progress("eval", source->num_frames());
+  std::optional<Progress> progress;
+  if (options->progress) progress.emplace("eval", source->num_frames());
   Triplet triplet;
   HalfDrResult result;
   int done = 0;
-  std::vector<ReportFrame> report_frames;
   const int report_every = std::max(1, source->num_frames() / options->report_frames);
   sim::SimulatedFrame recorded_truth;
   int read = 0;
@@ -146,8 +196,8 @@ void RunEval(const EvalOptions& opts) {
       totals[m].Add(scores);
       frame[ToString(modes[m])] = scores.ToJson();
       frame[ToString(modes[m])].erase("frames");
-      if (m == 0 && !options->report.empty() && done % report_every == report_every / 2 &&
-          static_cast<int>(report_frames.size()) < options->report_frames) {
+      if (m == 0 && report_frames != nullptr && done % report_every == report_every / 2 &&
+          static_cast<int>(report_frames->size()) < options->report_frames) {
         ReportFrame shown;
         shown.index = triplet.index;
         shown.t_s = truth.t_s;
@@ -159,13 +209,14 @@ void RunEval(const EvalOptions& opts) {
                         {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
                         {"cover error |cover - arm-free| (x4)",
                          ErrorHeatMap(result.cover_bgr, truth.arm_free[1].color_bgr, result.class_map != 0)}};
-        report_frames.push_back(std::move(shown));
+        report_frames->push_back(std::move(shown));
       }
     }
     per_frame.push_back(frame);
-    progress.Update(++done);
+    ++done;
+    if (progress) progress->Update(done);
   }
-  progress.Finish();
+  if (progress) progress->Finish();
 
   // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
   nlohmann::json out = totals[0].ToJson();
@@ -176,25 +227,12 @@ void RunEval(const EvalOptions& opts) {
     out["modes"][ToString(modes[m])] = totals[m].ToJson();
   }
   out["per_frame"] = per_frame;
-  std::ofstream file(options->json);
-  if (!file) throw InputError(options->json + ": cannot open the file for writing");
-  file << out.dump(2) << "\n";
-
-  std::printf("scene \"%s\", %d frames\n", name.c_str(), totals[0].frames);
-  std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");
-  for (std::size_t m = 0; m < modes.size(); ++m) {
-    const nlohmann::json j = totals[m].ToJson();
-    std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", ToString(modes[m]), totals[m].precision(), totals[m].recall(),
-                totals[m].class_c_detection(), Db(j["psnr_db"]["pipeline"]).c_str());
-  }
-  const nlohmann::json j = totals[0].ToJson();
-  std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(j["psnr_db"]["past_only"]).c_str(),
-              Db(j["psnr_db"]["homography"]).c_str(), Db(j["psnr_db"]["inpaint"]).c_str());
-  std::printf("wrote %s\n", options->json.c_str());
-  if (!options->report.empty()) {
-    WriteReport(options->report, out, report_frames);
-    std::printf("wrote %s/index.html\n", options->report.c_str());
-  }
+  out["sensor"] = scene ? nlohmann::json(scene->sensor.name) : nlohmann::json(nullptr);
+  out["seed"] = scene ? nlohmann::json(scene->seed) : nlohmann::json(nullptr);
+  out["noise_level"] = options->noise_level.value_or(1.0);
+  return out;
 }
+
+}  // namespace
 
 }  // namespace halfdr::cli

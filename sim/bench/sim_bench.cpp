@@ -62,6 +62,42 @@ BENCHMARK(BM_RenderSet)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The noise alone on one rendered set of the paper scene, by part: 0 all of the Xtion
+// preset, 1 axial (Nguyen) and quantization, 2 lateral jitter, 3 projector shadows,
+// 4 edge dropout, 5 interference, 6 color.
+void BM_SensorNoise(benchmark::State& state) {
+  const Scene& scene = PaperScene();
+  Simulator simulator(scene);
+  const SimulatedFrame perfect = simulator.Render(BottomFrame(scene));
+  const SensorNoise xtion = XtionNoise();
+  SensorNoise noise;
+  switch (state.range(0)) {
+    case 0: noise = xtion; break;
+    case 1: noise.axial = xtion.axial; noise.disparity_step_px = xtion.disparity_step_px; break;
+    case 2: noise.lateral_jitter = true; break;
+    case 3: noise.projector_shadows = true; break;
+    case 4: noise.edge_dropout = xtion.edge_dropout; break;
+    case 5: noise.interference_dropout = xtion.interference_dropout; break;
+    default: noise.color_noise_sigma = xtion.color_noise_sigma; noise.color_gain_sigma = xtion.color_gain_sigma; break;
+  }
+  std::array<cv::Mat, 3> depth, color;
+  int frame = 0;
+  for (auto _ : state) {
+    SensorImages images;
+    for (CameraRole role : kCameraRoles) {
+      const auto c = static_cast<std::size_t>(role);
+      perfect.views[c].depth_mm.copyTo(depth[c]);
+      perfect.views[c].color_bgr.copyTo(color[c]);
+      images.camera[c] = &scene.rig.camera(role);
+      images.depth_mm[c] = &depth[c];
+      images.color_bgr[c] = &color[c];
+    }
+    ApplySensorNoise(noise, scene.seed, frame++, images);
+    benchmark::DoNotOptimize(depth[0].data);
+  }
+}
+BENCHMARK(BM_SensorNoise)->ArgName("part")->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_RawPacketTracing(benchmark::State& state) {
   const Scene& scene = PaperScene();
   RayScene combined;

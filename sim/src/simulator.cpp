@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -426,12 +427,20 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options)
   SimulatedFrame frame;
   Render(0, &frame);
   past_view_ = frame.arm_free[static_cast<int>(CameraRole::kCenter)];
-  // The past image is a sensor's image too (frame -1 of its noise).
+  // The past image is a sensor's image too (frame -1 of its noise); the other sensors'
+  // projectors were on.
   if (scene_.sensor.noise.any()) {
     past_view_.color_bgr = past_view_.color_bgr.clone();
     past_view_.depth_mm = past_view_.depth_mm.clone();
-    ApplySensorNoise(scene_.sensor.noise, scene_.seed, -1, CameraRole::kCenter, scene_.rig.center(),
-                     &past_view_.depth_mm, &past_view_.color_bgr);
+    SensorImages images;
+    images.deliver = {false, true, false};
+    for (CameraRole role : kCameraRoles) {
+      const auto c = static_cast<std::size_t>(role);
+      images.camera[c] = &scene_.rig.camera(role);
+      images.depth_mm[c] = role == CameraRole::kCenter ? &past_view_.depth_mm : &frame.arm_free[c].depth_mm;
+    }
+    images.color_bgr[1] = &past_view_.color_bgr;
+    ApplySensorNoise(scene_.sensor.noise, scene_.seed, -1, images);
   }
 }
 
@@ -471,21 +480,36 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
     frame.debris = scene_.debris;
   }
   frame.contacts = s.physics->ArmContacts(X_WL);
-  s.PoseArm(X_WL);
 
   // Without shadows the arm-free views change only when debris moves: they are kept from
   // the last full render, and only the pixels the arm can cover are traced again.
   const bool from_cache = s.cache_valid && !scene_.shadows && options_.reuse_static_views;
-  for (CameraRole role : kCameraRoles) s.RenderCamera(role, from_cache, &frame);
+  // Unsynchronized sensors see the arm where it is at their own frame's time; the center's
+  // is the frame's time, which the joint angles and the ground truth belong to.
+  const std::array<double, 3> offsets = FrameOffsets(scene_.sensor, scene_.seed, scene_.orbit.rate_hz());
+  std::optional<double> posed_offset;
+  for (CameraRole role : kCameraRoles) {
+    const double offset = offsets[static_cast<std::size_t>(role)];
+    if (posed_offset != offset) {
+      s.PoseArm(offset == 0 ? X_WL
+                            : scene_.robot.ForwardKinematicsUnchecked(
+                                  scene_.orbit.RobotPositions(scene_.robot, frame.t_s + offset), scene_.X_WBase));
+      posed_offset = offset;
+    }
+    s.RenderCamera(role, from_cache, &frame);
+  }
   s.cache_valid = !scene_.shadows;
   // What the sensors make of it (the delivered views only; the arm-free views and the
   // ground truth stay exact).
   if (scene_.sensor.noise.any()) {
+    SensorImages images;
     for (CameraRole role : kCameraRoles) {
-      View& view = frame.views[static_cast<int>(role)];
-      ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, role, scene_.rig.camera(role), &view.depth_mm,
-                       &view.color_bgr);
+      const auto c = static_cast<std::size_t>(role);
+      images.camera[c] = &scene_.rig.camera(role);
+      images.depth_mm[c] = &frame.views[c].depth_mm;
+      images.color_bgr[c] = &frame.views[c].color_bgr;
     }
+    ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, images);
   }
 }
 

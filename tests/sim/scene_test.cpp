@@ -1,5 +1,7 @@
 #include "halfdr/sim/scene.h"
 
+#include <cmath>
+
 #include "halfdr/error.h"
 #include "test_support.h"
 
@@ -90,13 +92,28 @@ TEST(SceneTest, TheXtionPresetAndItsParts) {
   const Scene xtion = Scene::Load(dir.Write("xtion.yaml", SceneText() + "  sensor: {model: xtion}\n"));
   EXPECT_EQ(xtion.sensor.min_depth_m, 0.8);
   EXPECT_EQ(xtion.sensor.max_depth_m, 3.5);
-  EXPECT_TRUE(xtion.sensor.noise.axial_noise);
+  EXPECT_EQ(xtion.sensor.noise.axial, AxialNoise::kNguyen);
   EXPECT_EQ(xtion.sensor.noise.disparity_step_px, 0.125);
-  const Scene quiet = Scene::Load(
-      dir.Write("quiet.yaml", SceneText() + "  sensor: {model: xtion, axial_noise: false, color_noise_sigma: 0}\n"));
-  EXPECT_FALSE(quiet.sensor.noise.axial_noise);
+  EXPECT_TRUE(xtion.sensor.noise.projector_shadows);
+  EXPECT_TRUE(xtion.sensor.unsynchronized);
+  const Scene quiet = Scene::Load(dir.Write(
+      "quiet.yaml", SceneText() + "  sensor: {model: xtion, axial_noise: khoshelham, color_noise_sigma: 0, "
+                                  "projector_shadows: false, unsynchronized: false, noise_level: 2}\n"));
+  EXPECT_EQ(quiet.sensor.noise.axial, AxialNoise::kKhoshelham);
   EXPECT_EQ(quiet.sensor.noise.color_noise_sigma, 0);
+  EXPECT_EQ(quiet.sensor.noise.color_gain_sigma, 0.06);  // twice the preset's
+  EXPECT_EQ(quiet.sensor.noise.sigma_scale, 2);
   EXPECT_EQ(quiet.sensor.noise.disparity_step_px, 0.125);
+  EXPECT_FALSE(quiet.sensor.noise.projector_shadows);
+  EXPECT_FALSE(quiet.sensor.unsynchronized);
+  const Scene timed = Scene::Load(dir.Write("timed.yaml", SceneText() + "  sensor: {frame_offsets_ms: [-10, 0, 12]}\n"));
+  EXPECT_EQ(FrameOffsets(timed.sensor, 1, 30)[2], 0.012);
+  const auto drawn = FrameOffsets(xtion.sensor, 5, 30);
+  EXPECT_EQ(drawn[1], 0);
+  for (double offset : {drawn[0], drawn[2]}) EXPECT_LE(std::abs(offset), 0.5 / 30);
+  EXPECT_NE(drawn[0], drawn[2]);
+  EXPECT_EQ(drawn, FrameOffsets(xtion.sensor, 5, 30));
+  EXPECT_NE(drawn, FrameOffsets(xtion.sensor, 6, 30));
   const Scene perfect = Scene::Load(dir.Write("perfect.yaml", SceneText()));
   EXPECT_FALSE(perfect.sensor.noise.any());
 }
@@ -123,7 +140,13 @@ TEST(SceneTest, ErrorsNameFileLineAndValue) {
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("debris.yaml", Replace(SceneText(), "    poses:\n      - {xyz_m: [0.4, 0, 0.05]}\n", ""))),
                      "debris: debris needs exactly one of poses: [...] or scatter: {...}");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("sensor.yaml", SceneText() + "  sensor: {model: kinect}\n")),
-                     "sensor: model (\"kinect\") should be perfect or xtion");
+                     "sensor: sensor model \"kinect\": expected perfect or xtion");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("axial.yaml", SceneText() + "  sensor: {axial_noise: gauss}\n")),
+                     "axial_noise (\"gauss\") should be none, khoshelham or nguyen");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("drop.yaml", SceneText() + "  sensor: {edge_dropout: 1.5}\n")),
+                     "edge_dropout (1.5) should be a probability in [0, 1]");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("both.yaml", SceneText() + "  sensor: {model: xtion, frame_offsets_ms: [1, 0, 2]}\n")),
+                     "give frame_offsets_ms or unsynchronized: true, not both");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("step.yaml", SceneText() + "  sensor: {model: xtion, disparity_step_px: 2}\n")),
                      "disparity_step_px (2) should be in [0, 1]");
 }

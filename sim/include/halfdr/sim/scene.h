@@ -7,6 +7,7 @@
 // Paths in a scene file are relative to the file's directory. Problems throw InputError
 // listing every one with file and line; unknown keys are errors.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -57,11 +58,23 @@ enum class ArmPhysics {
 };
 
 struct SensorModel {
-  std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m and XtionNoise())
+  std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m, XtionNoise(), unsynchronized)
   double min_depth_m = 0.0;   // nearer returns are 0 (no return)
   double max_depth_m = 65.535;
   SensorNoise noise;          // sensor_noise.h
+  // Timing: each sensor's frame is taken this long after the frame's time (the center's
+  // is the reference the joint angles belong to). Unsynchronized sensors draw the side
+  // sensors' offsets from the scene seed, uniform within half a frame period either way.
+  std::array<double, 3> frame_offset_s{0, 0, 0};
+  bool unsynchronized = false;
 };
+
+// The named sensor models "perfect" and "xtion"; throws InputError for any other name.
+SensorModel SensorPreset(const std::string& name);
+
+// The frame offsets of a sensor model for a seed and frame rate (frame_offset_s, or drawn
+// when unsynchronized).
+std::array<double, 3> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz);
 
 struct Scene {
   std::string name;
