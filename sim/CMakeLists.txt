@@ -5,6 +5,7 @@ add_library(halfdr_sim SHARED
   src/evaluation.cpp
   src/physics.cpp
   src/scene.cpp
+  src/scene_generator.cpp
   src/sensor_noise.cpp
   src/simulator.cpp
   src/simulator_frame_source.cpp

@@ -1,5 +1,6 @@
 // halfdr eval: the pipeline against the simulator's ground truth and the baselines.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -43,6 +44,12 @@ void ReadTruth(const DatasetReader& reader, int i, const Triplet& triplet, sim::
   truth->arm_free[1].color_bgr = reader.ReadImage(i, "armfree_center_color");
   truth->arm_free[1].depth_mm = reader.ReadImage(i, "armfree_center_depth");
   truth->truth_class = reader.ReadImage(i, "truth_class");
+  const std::vector<std::string>& listed = reader.info().images;
+  truth->changed.release();
+  if (std::find(listed.begin(), listed.end(), "changed_center") != listed.end()) {
+    cv::Mat changed = reader.ReadImage(i, "changed_center");
+    if (cv::countNonZero(changed) > 0) truth->changed = changed;
+  }
 }
 
 // The truth classes in colors over the dimmed center view.
@@ -113,6 +120,12 @@ void RunEval(const EvalOptions& options) {
   }
   std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
               Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+  if (out.contains("changed")) {
+    const nlohmann::json& c = out["changed"];
+    std::printf("changed since the past image: %lld arm pixels; cover PSNR dB pipeline %s, past only %s; pipeline filled %.1f %% of them from the past image\n",
+                static_cast<long long>(c["pixels"].get<std::int64_t>()), Db(c["psnr_db"]["pipeline"]).c_str(),
+                Db(c["psnr_db"]["past_only"]).c_str(), 100 * c["pipeline_from_past"].get<double>());
+  }
   std::printf("wrote %s\n", options.json.c_str());
   if (!options.report.empty()) {
     WriteReport(options.report, out, report_frames);

@@ -63,6 +63,7 @@ void AddRenderCommand(CLI::App& app) {
       info.images.push_back("armfree_" + name + "_depth");
     }
     info.images.push_back("truth_class");
+    info.images.push_back("changed_center");
     DatasetWriter writer(options->out, scene.rig, scene.robot.urdf_path(), info, options->overwrite);
     writer.WritePastImage(simulator.past_view().color_bgr);
 
@@ -86,6 +87,9 @@ void AddRenderCommand(CLI::App& app) {
         images.emplace_back("armfree_" + name + "_depth", &frame.arm_free[c].depth_mm);
       }
       images.emplace_back("truth_class", &frame.truth_class);
+      // Zeros while nothing has changed since the past image.
+      const cv::Mat changed = frame.changed.empty() ? cv::Mat::zeros(frame.truth_class.size(), CV_8UC1) : frame.changed;
+      images.emplace_back("changed_center", &changed);
       writer.WriteFrame({frame.index, frame.timestamp_us, frame.q}, images);
       std::array<std::int64_t, 6> counts{};
       for (auto it = frame.truth_class.begin<std::uint8_t>(); it != frame.truth_class.end<std::uint8_t>(); ++it) {

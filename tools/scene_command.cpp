@@ -1,4 +1,5 @@
 // halfdr scene check: what a scene file sets up, after the debris has settled.
+// halfdr scene generate / kinds: hard scenes from a kind and a seed.
 
 #include <cmath>
 #include <cstdio>
@@ -7,11 +8,12 @@
 #include "commands.h"
 #include "halfdr/geometry.h"
 #include "halfdr/sim/scene.h"
+#include "halfdr/sim/scene_generator.h"
 
 namespace halfdr::cli {
 
 void AddSceneCommand(CLI::App& app) {
-  CLI::App* scene_app = app.add_subcommand("scene", "Inspect scene files");
+  CLI::App* scene_app = app.add_subcommand("scene", "Inspect and generate scene files");
   scene_app->require_subcommand(1);
   auto file = std::make_shared<std::string>();
   CLI::App* check = scene_app->add_subcommand(
@@ -39,6 +41,37 @@ void AddSceneCommand(CLI::App& app) {
                   block.name.c_str(), p.x(), p.y(), p.z(), RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z()),
                   std::hypot(p.x() - base.x(), p.y() - base.y()), nearest);
     }
+  });
+
+  struct GenerateOptions {
+    std::string kind;
+    std::uint64_t seed = 1;
+    std::string out;
+  };
+  auto generate_options = std::make_shared<GenerateOptions>();
+  CLI::App* generate = scene_app->add_subcommand(
+      "generate", "Write a scene that is hard for the method (a concave or cluttered layout) from a kind and a seed");
+  generate->add_option("--kind", generate_options->kind, "What to build (halfdr scene kinds lists them)")->required();
+  generate->add_option("--seed", generate_options->seed, "Varies sizes, positions and yaws")->capture_default_str();
+  generate->add_option("--out", generate_options->out, "The scene file to write (meshes go beside it)")->required();
+  generate->callback([generate_options] {
+    const GenerateOptions& o = *generate_options;
+    sim::SceneAssets assets;
+    assets.rig = DataPath("scenes/rigs/paper_rig.yaml");
+    assets.urdf = DataPath("robots/hp3j/hp3j.urdf");
+    assets.orbit = DataPath("robots/hp3j/debris_removal_orbit.yaml");
+    assets.texture = DataPath("scenes/textures/brick_wall.png");
+    const auto written = sim::GenerateScene(o.kind, o.seed, o.out, assets);
+    // Loading it settles the debris and checks every path in it.
+    const sim::Scene scene = sim::Scene::Load(o.out);
+    for (const auto& path : written) std::printf("wrote %s\n", path.string().c_str());
+    std::printf("scene \"%s\": %zu bodies, %zu debris blocks; %s\n", scene.name.c_str(), scene.bodies.size(),
+                scene.debris.size(), sim::KindDescription(o.kind).c_str());
+  });
+
+  CLI::App* kinds = scene_app->add_subcommand("kinds", "List the kinds scene generate builds, with what makes each hard");
+  kinds->callback([] {
+    for (const std::string& kind : sim::SceneKinds()) std::printf("%-18s %s\n", kind.c_str(), sim::KindDescription(kind).c_str());
   });
 }
 

@@ -68,6 +68,9 @@ void Scores::Add(const Scores& o) {
     color[m].Add(o.color[m]);
     for (std::size_t c = 0; c < color_by_class[m].size(); ++c) color_by_class[m][c].Add(o.color_by_class[m][c]);
   }
+  changed += o.changed;
+  changed_from_past += o.changed_from_past;
+  for (std::size_t m = 0; m < color_changed.size(); ++m) color_changed[m].Add(o.color_changed[m]);
   times.arm_area_ms += o.times.arm_area_ms;
   times.hidden_area_ms += o.times.hidden_area_ms;
   times.fill_ms += o.times.fill_ms;
@@ -110,6 +113,11 @@ nlohmann::json Scores::ToJson() const {
     for (OcclusionClass c : kTrueClasses) {
       out["confusion"][ToString(p)][ToString(c)] = confusion[static_cast<int>(p)][static_cast<int>(c)];
     }
+  }
+  if (changed > 0) {
+    out["changed"]["pixels"] = changed;
+    out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
+    for (CoverMethod m : kCoverMethods) out["changed"]["psnr_db"][ToString(m)] = Number(color_changed[static_cast<int>(m)].psnr_db());
   }
   const std::int64_t wrong = recovered - correct;
   out["depth_error_mm"] = {{"correct", Number(correct > 0 ? depth_error_correct_mm / static_cast<double>(correct) : NAN)},
@@ -201,6 +209,7 @@ Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const
   const std::array<const cv::Mat*, 4> covers = {&result.cover_bgr, &baselines.past_only, &baselines.homography,
                                                 &baselines.inpaint};
   for (int v = 0; v < truth_class.rows; ++v) {
+    const std::uint8_t* changed = truth.changed.empty() ? nullptr : truth.changed.ptr<std::uint8_t>(v);
     for (int u = 0; u < truth_class.cols; ++u) {
       const int pipeline_class = result.class_map.at<std::uint8_t>(v, u);
       const auto cls = static_cast<OcclusionClass>(truth_class.at<std::uint8_t>(v, u));
@@ -212,6 +221,11 @@ Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const
         const cv::Vec3b want = truth_color.at<cv::Vec3b>(v, u);
         s.color[static_cast<int>(m)].Add(got, want);
         s.color_by_class[static_cast<int>(m)][static_cast<int>(cls)].Add(got, want);
+        if (changed != nullptr && changed[u] != 0) s.color_changed[static_cast<int>(m)].Add(got, want);
+      }
+      if (changed != nullptr && changed[u] != 0) {
+        ++s.changed;
+        if (pipeline_class == static_cast<int>(CoverClass::kPast)) ++s.changed_from_past;
       }
       const bool left_sees = cls == OcclusionClass::kLeftOnly || cls == OcclusionClass::kBoth;
       const bool right_sees = cls == OcclusionClass::kRightOnly || cls == OcclusionClass::kBoth;

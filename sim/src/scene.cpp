@@ -281,6 +281,16 @@ Scene Scene::Load(const fs::path& path) {
   // Lights.
   scene.ambient = static_cast<float>(s.Number("ambient", 0.3));
   scene.shadows = s.Boolean("shadows", false);
+  if (s.Has("lighting_change")) {
+    yaml::MapReader change = s.Map("lighting_change", "lighting_change");
+    LightingChange c;
+    c.at_s = change.Number("at_s", 0.0);
+    c.scale = static_cast<float>(change.Number("scale", 1.0));
+    if (!(c.at_s > 0)) change.Problem("at_s", "at_s (" + FormatNumber(c.at_s) + ") should be > 0: the past image is taken at the start");
+    if (!(c.scale >= 0 && c.scale <= 10)) change.Problem("scale", "scale (" + FormatNumber(c.scale) + ") should be in [0, 10]");
+    change.RejectUnknownKeys();
+    scene.lighting_change = c;
+  }
   const YAML::Node lights = s.Child("lights");
   if (lights.IsDefined() && !lights.IsSequence()) {
     s.Problem("lights", "lights (" + yaml::Describe(lights) + ") should be a sequence of lights");

@@ -172,6 +172,8 @@ struct Simulator::Impl {
   std::array<cv::Mat, 3> cached_t;
   bool cache_valid = false;
   std::vector<Cuboid> placed_debris;  // the debris poses the static scene holds
+  std::vector<TriangleMesh> static_meshes;  // per static surface, in W (lighting changes)
+  float light_scale = 1.0f;
 
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
 
@@ -188,7 +190,15 @@ struct Simulator::Impl {
   float DirectionalLight(const Eigen::Vector3f& n) const {
     float light = scene.ambient;
     for (const Light& l : scene.lights) light += l.intensity * std::max(0.0f, -n.dot(l.direction.cast<float>()));
-    return light;
+    return light * light_scale;
+  }
+
+  // A lighting change: every surface's light tables again, and no cached views.
+  void SetLightScale(float scale) {
+    if (scale == light_scale) return;
+    light_scale = scale;
+    cache_valid = false;
+    for (std::size_t g = 0; g < static_surfaces.size(); ++g) ComputeTriangleTables(&static_surfaces[g], static_meshes[g]);
   }
 
   // Per-triangle normals, texture maps and (with flat lighting) light and colors.
@@ -229,6 +239,7 @@ struct Simulator::Impl {
 
   void AddStatic(const TriangleMesh& mesh_W, Surface surface) {
     statics.AddMesh(mesh_W);
+    static_meshes.push_back(mesh_W);
     ComputeTriangleTables(&surface, mesh_W);
     static_surfaces.push_back(std::move(surface));
   }
@@ -298,6 +309,7 @@ struct Simulator::Impl {
     for (std::size_t i = 0; i < debris.size(); ++i) {
       const TriangleMesh mesh_W = BoxMesh(debris[i].size_m).Transformed(debris[i].X_WO);
       statics.UpdateVertices(debris_geometry[i], mesh_W);
+      static_meshes[debris_geometry[i]] = mesh_W;
       Surface& surface = static_surfaces[debris_geometry[i]];
       surface.X_OW = debris[i].X_WO.inverse().cast<float>();
       ComputeTriangleTables(&surface, mesh_W);
@@ -360,7 +372,7 @@ struct Simulator::Impl {
           l.position_m ? (l.position_m->cast<float>() - p_W).normalized() : Eigen::Vector3f(-l.direction.cast<float>());
       light += l.intensity * std::max(0.0f, n.dot(to_light));
     }
-    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, -n.dot(view)) * light);
+    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, -n.dot(view)) * (light * light_scale));
   }
 
   // Which lights reach the hits of a packet: for the arm-free view (static occluders) and
@@ -427,6 +439,9 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options)
   SimulatedFrame frame;
   Render(0, &frame);
   past_view_ = frame.arm_free[static_cast<int>(CameraRole::kCenter)];
+  past_truth_.color_bgr = past_view_.color_bgr.clone();
+  past_truth_.depth_mm = past_view_.depth_mm.clone();
+  past_truth_.label = past_view_.label.clone();
   // The past image is a sensor's image too (frame -1 of its noise); the other sensors'
   // projectors were on.
   if (scene_.sensor.noise.any()) {
@@ -480,6 +495,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
     frame.debris = scene_.debris;
   }
   frame.contacts = s.physics->ArmContacts(X_WL);
+  s.SetLightScale(scene_.LightScale(frame.t_s));
 
   // Without shadows the arm-free views change only when debris moves: they are kept from
   // the last full render, and only the pixels the arm can cover are traced again.
@@ -499,6 +515,14 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
     s.RenderCamera(role, from_cache, &frame);
   }
   s.cache_valid = !scene_.shadows;
+  // What changed since the past image (nothing static moves before the physics or the light
+  // does; the past image itself is being rendered while past_truth_ is empty).
+  const bool static_changed = !SamePoses(frame.debris, scene_.debris) || scene_.LightScale(frame.t_s) != 1.0f;
+  if (static_changed && !past_truth_.depth_mm.empty()) {
+    ChangedRegion(past_truth_, frame.arm_free[static_cast<int>(CameraRole::kCenter)], &frame.changed);
+  } else {
+    frame.changed.release();
+  }
   // What the sensors make of it (the delivered views only; the arm-free views and the
   // ground truth stay exact).
   if (scene_.sensor.noise.any()) {
@@ -511,6 +535,25 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
     }
     ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, images);
   }
+}
+
+void ChangedRegion(const View& then, const View& now, cv::Mat* changed) {
+  changed->create(now.depth_mm.size(), CV_8UC1);
+  tbb::parallel_for(0, now.depth_mm.rows, [&](int v) {
+    const auto* label0 = then.label.ptr<std::uint16_t>(v);
+    const auto* label1 = now.label.ptr<std::uint16_t>(v);
+    const auto* depth0 = then.depth_mm.ptr<std::uint16_t>(v);
+    const auto* depth1 = now.depth_mm.ptr<std::uint16_t>(v);
+    const auto* color0 = then.color_bgr.ptr<cv::Vec3b>(v);
+    const auto* color1 = now.color_bgr.ptr<cv::Vec3b>(v);
+    auto* out = changed->ptr<std::uint8_t>(v);
+    for (int u = 0; u < now.depth_mm.cols; ++u) {
+      const int dz = std::abs(static_cast<int>(depth1[u]) - static_cast<int>(depth0[u]));
+      bool moved = label0[u] != label1[u] || dz > std::max(10, depth0[u] / 100);
+      for (int ch = 0; ch < 3 && !moved; ++ch) moved = std::abs(static_cast<int>(color1[u][ch]) - static_cast<int>(color0[u][ch])) > 6;
+      out[u] = moved ? 255 : 0;
+    }
+  });
 }
 
 void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame) {

@@ -12,6 +12,9 @@
 //   class_c_detection  class c pixels sent to the past image / class c pixels
 // The color error of a cover image is measured against the arm-free center render inside
 // the arm area: PSNR (peak 255) and mean absolute error in 8-bit levels, per channel.
+// In a scene that changed after the past image was taken, the same is measured inside the
+// changed region, where the past image is stale: the pipeline's past fill and the
+// past-only baseline are scored against what is there now.
 
 #include <array>
 #include <cstdint>
@@ -62,6 +65,11 @@ struct Scores {
   double depth_error_wrong_mm = 0;
   std::array<ColorError, 4> color;                  // by CoverMethod, all arm pixels with a background
   std::array<std::array<ColorError, 6>, 4> color_by_class{};  // [CoverMethod][OcclusionClass]
+  // Inside the changed region (SimulatedFrame::changed) of the true arm area: the pixels,
+  // each method's color error, and the pixels the pipeline filled from the past image.
+  std::int64_t changed = 0;
+  std::int64_t changed_from_past = 0;
+  std::array<ColorError, 4> color_changed{};  // by CoverMethod
   StageTimes times;
   int frames = 0;
 

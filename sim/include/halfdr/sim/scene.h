@@ -57,6 +57,13 @@ enum class ArmPhysics {
   kPush,    // the arm is a kinematic body that pushes debris, which then moves
 };
 
+// The light changes after the past image: from at_s on, every light and the ambient are
+// scaled by `scale` (a lamp switched, a cloud, the sun coming round).
+struct LightingChange {
+  double at_s = 0;
+  float scale = 1.0f;
+};
+
 struct SensorModel {
   std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m, XtionNoise(), unsynchronized)
   double min_depth_m = 0.0;   // nearer returns are 0 (no return)
@@ -97,6 +104,11 @@ struct Scene {
   std::vector<Light> lights;
   float ambient = 0.3f;
   bool shadows = false;
+  std::optional<LightingChange> lighting_change;
+  // The scale of the lights at time t_s (1 before any change).
+  float LightScale(double t_s) const {
+    return lighting_change && t_s >= lighting_change->at_s ? lighting_change->scale : 1.0f;
+  }
   SensorModel sensor;
 
   // Reads a scene file, loads the rig, robot, orbit, textures and meshes it names, and

@@ -62,6 +62,11 @@ struct SimulatedFrame {
   std::array<View, 3> arm_free;     // the same instant without the arm
   std::array<cv::Mat, 3> arm_mask;  // by CameraRole
   cv::Mat truth_class;              // center camera
+  // Center camera, 255 where the arm-free view is no longer what the past image was taken
+  // of (exactly, before the sensor's noise): another surface, depth more than 10 mm or 1 %
+  // away, or color more than 6 levels away in a channel. Empty while nothing has changed
+  // since the start (no debris moved, no lighting change).
+  cv::Mat changed;
   std::vector<ArmContact> contacts; // where the arm touches debris or bodies
   std::vector<Cuboid> debris;       // debris poses at this instant
 };
@@ -91,8 +96,11 @@ class Simulator {
   // The same into `frame`, reusing its images' buffers.
   void Render(int index, SimulatedFrame* frame);
 
-  // The arm-free center view at the start of the sequence, before anything moves.
+  // The arm-free center view at the start of the sequence, before anything moves, as the
+  // center sensor delivers it (with its noise).
   const View& past_view() const { return past_view_; }
+  // The same, exact: what SimulatedFrame::changed compares with.
+  const View& past_truth() const { return past_truth_; }
 
  private:
   struct Impl;
@@ -101,6 +109,10 @@ class Simulator {
   std::unique_ptr<Impl> impl_;
   std::map<std::uint16_t, std::string> labels_;
   View past_view_;
+  View past_truth_;
 };
+
+// The changed mask of SimulatedFrame::changed: `now` against `then`, two exact views.
+void ChangedRegion(const View& then, const View& now, cv::Mat* changed);
 
 }  // namespace halfdr::sim
