@@ -31,6 +31,7 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 # Unit tests of sim/.
 add_executable(sim_tests
   sim/physics_test.cpp
+  sim/scene_generator_test.cpp
   sim/scene_test.cpp
   sim/sensor_noise_test.cpp
   sim/simulator_frame_source_test.cpp

@@ -22,8 +22,9 @@ scene:
       box_m: [0.02, 1.0, 0.8]
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
-  # Three blocks where the paper scene's settle, and a fourth left on top of the first,
-  # more than half of it overhanging: it topples off the pile once the sequence starts.
+  # Three blocks on the floor, and a fourth left above the first,
+  # 4 cm above it and more than half of it overhanging: it drops onto the edge and
+  # topples off the pile once the sequence starts.
   debris:
     size_m: [0.2, 0.2, 0.1]
     mass_kg: 2.0
@@ -31,8 +32,8 @@ scene:
     poses:
       - {xyz_m: [0.333, 0.028, 0.050], rpy_deg: [0, 0, -24.1]}
       - {xyz_m: [0.367, -0.258, 0.050], rpy_deg: [0, 0, 18.1]}
-      - {xyz_m: [0.456, 0.194, 0.050], rpy_deg: [0, 0, -114.0]}
-      - {xyz_m: [0.300, 0.150, 0.150], rpy_deg: [0, 0, -24.1]}
+      - {xyz_m: [0.560, 0.000, 0.050], rpy_deg: [0, 0, 10.0]}
+      - {xyz_m: [0.390, 0.156, 0.190], rpy_deg: [0, 0, -24.1]}
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}
     - {direction: [-0.6, 0.5, -0.4], intensity: 0.25}

@@ -33,7 +33,7 @@ const std::vector<Kind>& Kinds() {
                  "views disagree"},
       {"pipes", "pipes across the work area, one raised: curved surfaces at grazing angles and a gap under a pipe that "
                 "only some views see into"},
-      {"debris_pile", "ten blocks dropped into one pile: clutter, self-occlusion and small gaps between blocks"},
+      {"debris_pile", "seven blocks dropped into one pile: clutter, self-occlusion and small gaps between blocks"},
       {"overhang", "a shelf over the work area: a surface in front of the background that hides it from the sensors "
                    "above, and a second depth layer"},
       {"arm_close", "a tall block right under the gripper's lowest point: the arm works a few centimetres above a surface, "
@@ -215,8 +215,8 @@ std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed,
     scatter = {2, small_block, {0.34, -0.2}, {0.52, 0.2}, 0.3};
   } else if (kind == "debris_pile") {
     const double x0 = draw.Jitter(0.37, 0.05), y0 = draw(-0.03, 0.03);
-    scatter = {10, Eigen::Vector3d(draw.Jitter(0.16, 0.1), draw.Jitter(0.12, 0.1), draw.Jitter(0.08, 0.1)),
-               {x0 - 0.06, y0 - 0.08}, {x0 + 0.06, y0 + 0.08}, 0.05};
+    scatter = {7, Eigen::Vector3d(draw.Jitter(0.14, 0.1), draw.Jitter(0.11, 0.1), draw.Jitter(0.07, 0.1)),
+               {x0 - 0.04, y0 - 0.05}, {x0 + 0.04, y0 + 0.05}, 0.02};
   } else if (kind == "overhang") {
     const double height = draw(0.40, 0.46), depth = draw.Jitter(0.28, 0.1), x0 = draw.Jitter(0.53, 0.04);
     const double yaw = draw(-6, 6);

@@ -141,6 +141,8 @@ TEST(SceneTest, ErrorsNameFileLineAndValue) {
                      "debris: debris needs exactly one of poses: [...] or scatter: {...}");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("sensor.yaml", SceneText() + "  sensor: {model: kinect}\n")),
                      "sensor: sensor model \"kinect\": expected perfect or xtion");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("light.yaml", SceneText() + "  lighting_change: {at_s: 0, scale: 0.5}\n")),
+                     "at_s (0) should be > 0: the past image is taken at the start");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("axial.yaml", SceneText() + "  sensor: {axial_noise: gauss}\n")),
                      "axial_noise (\"gauss\") should be none, khoshelham or nguyen");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("drop.yaml", SceneText() + "  sensor: {edge_dropout: 1.5}\n")),

@@ -306,5 +306,65 @@ TEST(SimulatorTest, ShadowsDarkenOnlyTheViewWithTheArm) {
   for (int u = 0; u < kWidth; ++u) EXPECT_EQ(free.at<cv::Vec3b>(120, u), first) << u;
 }
 
+TEST(SimulatorTest, XtionSensorsGiveTheSameBytesForTheSameSeedAndOthersForAnother) {
+  Scene scene = Scene::Load(SourcePath("scenes/paper_debris.yaml"));
+  scene.sensor = SensorPreset("xtion");
+  const int bottom = static_cast<int>(std::lround(4.5 * scene.orbit.rate_hz()));
+  Simulator first(scene), second(scene);
+  const SimulatedFrame a = first.Render(bottom);
+  ExpectSameImages(a, second.Render(bottom));
+  EXPECT_EQ(cv::norm(first.past_view().depth_mm, second.past_view().depth_mm, cv::NORM_INF), 0);
+  scene.seed += 1;
+  Simulator other(scene);
+  const SimulatedFrame b = other.Render(bottom);
+  EXPECT_GT(cv::countNonZero(a.views[1].depth_mm != b.views[1].depth_mm), 10000);
+  // The truth stays exact: the arm-free views and the classes do not depend on the noise.
+  EXPECT_EQ(cv::norm(a.arm_free[1].depth_mm, b.arm_free[1].depth_mm, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0);
+}
+
+TEST(SimulatorTest, UnsynchronizedSideSensorsSeeTheArmElsewhere) {
+  Scene scene = Scene::Load(SourcePath("scenes/paper_debris.yaml"));
+  const int frame = static_cast<int>(std::lround(3.5 * scene.orbit.rate_hz()));  // the arm moving down
+  Simulator synchronized(scene);
+  const SimulatedFrame a = synchronized.Render(frame);
+  scene.sensor.frame_offset_s = {-0.016, 0, 0.016};
+  Simulator offset(scene);
+  const SimulatedFrame b = offset.Render(frame);
+  EXPECT_EQ(cv::norm(a.arm_mask[1], b.arm_mask[1], cv::NORM_INF), 0);  // the center is the reference
+  EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0);
+  // Half a frame period apart, the arm's outline moves by a pixel or two.
+  for (int side : {0, 2}) EXPECT_GT(cv::countNonZero(a.arm_mask[side] != b.arm_mask[side]), 50) << side;
+  EXPECT_EQ(cv::norm(a.arm_free[0].depth_mm, b.arm_free[0].depth_mm, cv::NORM_INF), 0);
+}
+
+TEST(SimulatorTest, ALightingChangeMarksTheWholeViewChangedFromThenOn) {
+  const Scene scene = Scene::Load(SourcePath("scenes/changing/lights_dim.yaml"));
+  ASSERT_TRUE(scene.lighting_change.has_value());
+  Simulator simulator(scene);
+  const int before = static_cast<int>(std::lround(2.9 * scene.orbit.rate_hz()));
+  const int after = static_cast<int>(std::lround(3.1 * scene.orbit.rate_hz()));
+  EXPECT_TRUE(simulator.Render(before).changed.empty());
+  const SimulatedFrame dim = simulator.Render(after);
+  ASSERT_FALSE(dim.changed.empty());
+  // Everything lit is darker by 40 % in linear light (about 20 % in sRGB levels): more
+  // than 6 levels except in the darkest places.
+  EXPECT_GT(cv::countNonZero(dim.changed), 0.8 * static_cast<double>(dim.changed.total()));
+  EXPECT_LT(cv::mean(dim.arm_free[1].color_bgr)[1], 0.9 * cv::mean(simulator.past_truth().color_bgr)[1]);
+  // Back before the change: the same light as the past image again.
+  EXPECT_TRUE(simulator.Render(before).changed.empty());
+}
+
+TEST(SimulatorTest, AFallingBlockIsAChangedRegionWhereItWasAndWhereItLies) {
+  const Scene scene = Scene::Load(SourcePath("scenes/changing/block_falls.yaml"));
+  Simulator simulator(scene);
+  const SimulatedFrame later = simulator.Render(static_cast<int>(std::lround(2.0 * scene.orbit.rate_hz())));
+  ASSERT_FALSE(later.changed.empty());
+  const Eigen::Vector3d fell = later.debris[3].X_WO.translation() - scene.debris[3].X_WO.translation();
+  EXPECT_LT(fell.z(), -0.04);  // it came down from the pile
+  EXPECT_GT(cv::countNonZero(later.changed), 2000);
+  EXPECT_LT(cv::countNonZero(later.changed), 0.2 * static_cast<double>(later.changed.total()));
+}
+
 }  // namespace
 }  // namespace halfdr::sim

@@ -1,11 +1,16 @@
 # Runs halfdr eval on a scene and fails when a figure is below its gate.
 #   EXE, SCENE, WORK, EVERY    the binary, the scene, a scratch directory, the frame step
+#   ARGS                       more eval arguments, separated by "|" (optional)
 #   GATES                      "mode:key:minimum|..." with key precision, recall,
 #                              class_c_detection or psnr_db, or "mode:beats:method": the
-#                              mode's cover PSNR above a baseline's (homography, inpaint)
+#                              mode's cover PSNR above a baseline's (homography, inpaint),
+#                              or "changed:beats:method": the pipeline's cover PSNR above
+#                              the method's inside the region that changed since the past
+#                              image
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND "${EXE}" eval --scene "${SCENE}" --every ${EVERY} --json "${WORK}/eval.json"
+string(REPLACE "|" ";" extra "${ARGS}")
+execute_process(COMMAND "${EXE}" eval --scene "${SCENE}" --every ${EVERY} --json "${WORK}/eval.json" ${extra}
                 RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT exit_code EQUAL 0)
@@ -19,6 +24,20 @@ foreach(gate ${gates})
   list(GET parts 0 mode)
   list(GET parts 1 key)
   list(GET parts 2 minimum)
+  if(mode STREQUAL "changed")
+    string(JSON value ERROR_VARIABLE missing GET "${json}" changed psnr_db pipeline)
+    if(missing)
+      string(APPEND failed "  no region changed in ${SCENE}\n")
+      continue()
+    endif()
+    string(JSON other GET "${json}" changed psnr_db ${minimum})
+    if(NOT value GREATER other)
+      string(APPEND failed "  in the changed region the pipeline's PSNR ${value} dB does not beat ${minimum} (${other} dB)\n")
+    else()
+      message("in the changed region the pipeline's PSNR ${value} dB beats ${minimum} (${other} dB)")
+    endif()
+    continue()
+  endif()
   if(key STREQUAL "beats")
     string(JSON value GET "${json}" modes ${mode} psnr_db pipeline)
     string(JSON other GET "${json}" modes ${mode} psnr_db ${minimum})

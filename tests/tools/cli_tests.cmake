@@ -65,6 +65,40 @@ add_test(NAME accuracy.paper_scene_perfect_sensors
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
 
+# The same scene through Xtion-like sensors (the xtion preset: noise, holes, unsynchronized
+# sensors). Measured every 10th frame when the gate was set: zero-crossing precision
+# 0.9663, recall 0.8605, class-c detection 0.9946, 31.9 dB; paper 0.8134, 0.7432, 0.9839,
+# 31.3 dB. The gates sit just below, rounded down: the figures are deterministic, and the
+# margin only absorbs floating-point differences between machines.
+add_test(NAME accuracy.paper_scene_xtion_sensors
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DARGS=--sensor|xtion
+                 "-DGATES=zero-crossing:precision:0.96|zero-crossing:recall:0.85|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:31.5|paper:precision:0.80|paper:recall:0.73|paper:class_c_detection:0.98|paper:psnr_db:31|zero-crossing:beats:homography|zero-crossing:beats:inpaint|zero-crossing:beats:past_only"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
+
+# Scenes that change after the past image was taken: inside the changed region the past
+# image is stale, and the pipeline (which fills from the side sensors where it can) must
+# beat the past image alone there, with perfect and with Xtion-like sensors.
+foreach(changing block_falls lights_dim)
+  foreach(sensor perfect xtion)
+    add_test(NAME accuracy.changed_${changing}_${sensor}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/changing/${changing}.yaml
+                     -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}" "-DGATES=changed:beats:past_only"
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${changing}_${sensor}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+    set_tests_properties(accuracy.changed_${changing}_${sensor} PROPERTIES LABELS accuracy TIMEOUT 600)
+  endforeach()
+endforeach()
+
+# Hard scenes.
+halfdr_cli_test(scene_generate ARGS "scene|generate|--kind|u_channel|--seed|4|--out|u.yaml" EXPECT "scene \"u_channel_4\": 4 bodies")
+halfdr_cli_test(scene_kinds ARGS "scene|kinds" EXPECT "debris_near_board")
+halfdr_cli_test(scene_generate_bad_kind FAIL ARGS "scene|generate|--kind|maze|--out|m.yaml"
+                EXPECT "scene kind \"maze\": expected one of u_channel, bin")
+halfdr_cli_test(eval_sensor_on_dataset FAIL ARGS "eval|--dataset|absent|--sensor|xtion|--json|e.json"
+                EXPECT "--sensor, --noise-level and --seed change a simulated scene")
+
 # Validation.
 halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|--mode|zero-crossing|--json|e.json|--report|rep"
                 EXPECT "wrote rep/index.html")
