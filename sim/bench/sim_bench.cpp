@@ -29,11 +29,11 @@ const Scene& PaperScene() {
 // Frames where the arm is in front of the debris, as in the paper's figures.
 int BottomFrame(const Scene& scene) { return static_cast<int>(4.5 * scene.orbit.rate_hz()); }
 
-// The paper scene with the Xtion preset's noise (sensor_noise.h) on the delivered views.
+// The paper scene with the Xtion preset (sensor_noise.h and the unsynchronized sensors).
 const Scene& NoisyPaperScene() {
   static const Scene scene = [] {
     Scene s = PaperScene();
-    s.sensor.noise = XtionNoise();
+    s.sensor = SensorPreset("xtion");
     return s;
   }();
   return scene;
@@ -64,7 +64,8 @@ BENCHMARK(BM_RenderSet)
 
 // The noise alone on one rendered set of the paper scene, by part: 0 all of the Xtion
 // preset, 1 axial (Nguyen) and quantization, 2 lateral jitter, 3 projector shadows,
-// 4 edge dropout, 5 interference, 6 color.
+// 4 edge dropout, 5 interference, 6 color, 7 none (the benchmark's own copying of the
+// six images, to subtract).
 void BM_SensorNoise(benchmark::State& state) {
   const Scene& scene = PaperScene();
   Simulator simulator(scene);
@@ -78,7 +79,8 @@ void BM_SensorNoise(benchmark::State& state) {
     case 3: noise.projector_shadows = true; break;
     case 4: noise.edge_dropout = xtion.edge_dropout; break;
     case 5: noise.interference_dropout = xtion.interference_dropout; break;
-    default: noise.color_noise_sigma = xtion.color_noise_sigma; noise.color_gain_sigma = xtion.color_gain_sigma; break;
+    case 6: noise.color_noise_sigma = xtion.color_noise_sigma; noise.color_gain_sigma = xtion.color_gain_sigma; break;
+    default: break;
   }
   std::array<cv::Mat, 3> depth, color;
   int frame = 0;
@@ -96,7 +98,7 @@ void BM_SensorNoise(benchmark::State& state) {
     benchmark::DoNotOptimize(depth[0].data);
   }
 }
-BENCHMARK(BM_SensorNoise)->ArgName("part")->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SensorNoise)->ArgName("part")->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RawPacketTracing(benchmark::State& state) {
   const Scene& scene = PaperScene();
