@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   halfdr::cli::AddRunCommand(app);
   halfdr::cli::AddRecordCommand(app);
   halfdr::cli::AddEvalCommand(app);
+  halfdr::cli::AddSweepCommand(app);
+  halfdr::cli::AddReportCommand(app);
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);

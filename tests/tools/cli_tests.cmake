@@ -104,3 +104,29 @@ halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|-
                 EXPECT "wrote rep/index.html")
 halfdr_cli_test(eval_bad_mode FAIL ARGS "eval|--scene|${paper_scene}|--frames|130:131|--mode|magic|--json|e.json"
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
+
+# Sweeps and their reports (tests/tools/sweep.cmake): a tiny grid run, run again, restarted
+# and sharded; the grid's errors; the report of the shards and of made-up results, which
+# reads what cli.sweep_grid leaves.
+foreach(scenario grid errors report)
+  set(name cli.sweep_${scenario})
+  if(scenario STREQUAL "report")
+    set(name cli.report_sweep)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DSCENARIO=${scenario}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/sweep_${scenario}
+                   -DGRID_WORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/sweep_grid
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/sweep.cmake)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+endforeach()
+set_tests_properties(cli.sweep_grid PROPERTIES FIXTURES_SETUP sweep_results)
+set_tests_properties(cli.report_sweep PROPERTIES FIXTURES_REQUIRED sweep_results)
+halfdr_cli_test(sweep_missing_grid FAIL ARGS "sweep|--grid|absent.yaml|--out|r.jsonl"
+                EXPECT "absent.yaml: cannot open the file (does it exist?)")
+halfdr_cli_test(sweep_bad_shard FAIL ARGS "sweep|--grid|absent.yaml|--out|r.jsonl|--shard|3/2"
+                EXPECT "--shard \"3/2\": expected K/N with 0 <= K < N")
+halfdr_cli_test(sweep_shard_not_a_number FAIL ARGS "sweep|--grid|absent.yaml|--out|r.jsonl|--shard|x"
+                EXPECT "--shard \"x\": expected K/N with 0 <= K < N")
+halfdr_cli_test(report_missing_file FAIL ARGS "report|absent.jsonl|--out|rep"
+                EXPECT "absent.jsonl: cannot open the file")
