@@ -75,7 +75,8 @@ add_test(NAME accuracy.paper_scene_xtion_sensors
                  "-DGATES=zero-crossing:precision:0.96|zero-crossing:recall:0.85|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:31.5|paper:precision:0.80|paper:recall:0.73|paper:class_c_detection:0.98|paper:psnr_db:31|zero-crossing:beats:homography|zero-crossing:beats:inpaint|zero-crossing:beats:past_only"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
-set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
+set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600
+                     ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Scenes that change after the past image was taken: inside the changed region the past
 # image is stale, and the pipeline (which fills from the side sensors where it can) must
@@ -87,7 +88,8 @@ foreach(changing block_falls lights_dim)
                      -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}" "-DGATES=changed:beats:past_only"
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${changing}_${sensor}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
-    set_tests_properties(accuracy.changed_${changing}_${sensor} PROPERTIES LABELS accuracy TIMEOUT 600)
+    set_tests_properties(accuracy.changed_${changing}_${sensor} PROPERTIES LABELS accuracy TIMEOUT 600
+                         ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
   endforeach()
 endforeach()
 
