@@ -21,6 +21,7 @@
 
 #include "commands.h"
 #include "halfdr/error.h"
+#include "report.h"
 
 namespace halfdr::cli {
 
@@ -90,15 +91,6 @@ struct Result {
   nlohmann::json figures;
 };
 
-std::string NumberText(double value) {
-  char text[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
-}
-
 // Reads the result lines of one sweep output. A last line without its newline that is not
 // valid JSON is a run still being written (or interrupted): skipped with a warning.
 void ReadResults(const std::string& file, std::vector<Result>* results, ProblemList* problems) {
@@ -164,7 +156,7 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
         r.axis[a] = std::to_string(value.get<std::uint64_t>());
         r.axis_number[a] = value.get<double>();
       } else {
-        r.axis[a] = NumberText(value.get<double>());
+        r.axis[a] = ShortestNumber(value.get<double>());
         r.axis_number[a] = value.get<double>();
       }
     }
@@ -335,7 +327,7 @@ std::string AxisChart(const std::string& title, const std::string& x_label, cons
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(series[s].values[i])) continue;
       svg << "<circle cx=\"" << X(i, s) << "\" cy=\"" << Y(series[s].values[i]) << "\" r=\"3.5\" fill=\"" << color
-          << "\"><title>" << Html(series[s].name) << ", " << Html(x_text[i]) << ": " << NumberText(series[s].values[i])
+          << "\"><title>" << Html(series[s].name) << ", " << Html(x_text[i]) << ": " << ShortestNumber(series[s].values[i])
           << "</title></circle>";
     }
     const double ly = top + 12 + 16.0 * static_cast<double>(s);

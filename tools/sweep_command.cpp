@@ -21,6 +21,7 @@
 
 #include "commands.h"
 #include "frame_range.h"
+#include "report.h"
 #include "halfdr/error.h"
 #include "halfdr/hidden_area.h"
 #include "halfdr/sim/scene.h"
@@ -59,16 +60,6 @@ struct Run {
   std::string mode;
   std::uint64_t seed = 0;
 };
-
-// The shortest text that reads back as the same double: 0.5, 1, 2, 0.1.
-std::string ShortestNumber(double value) {
-  char text[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
-}
 
 // Adds a problem about element i of the sequence under `key`, located at that element.
 void ElementProblem(yaml::MapReader& map, const YAML::Node& sequence, std::size_t i, const std::string& key,

@@ -174,10 +174,11 @@ struct Simulator::Impl {
   std::vector<Cuboid> placed_debris;  // the debris poses the static scene holds
   std::vector<TriangleMesh> static_meshes;  // per static surface, in W (lighting changes)
   float light_scale = 1.0f;
+  std::array<double, 3> frame_offsets{};  // per CameraRole, the sensor's frame time after the frame's
 
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
 
-  explicit Impl(const Scene& s) : scene(s) {
+  explicit Impl(const Scene& s) : scene(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
     flat_lighting = !scene.shadows;
     for (const Light& light : scene.lights) flat_lighting = flat_lighting && !light.position_m;
   }
@@ -502,10 +503,9 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   const bool from_cache = s.cache_valid && !scene_.shadows && options_.reuse_static_views;
   // Unsynchronized sensors see the arm where it is at their own frame's time; the center's
   // is the frame's time, which the joint angles and the ground truth belong to.
-  const std::array<double, 3> offsets = FrameOffsets(scene_.sensor, scene_.seed, scene_.orbit.rate_hz());
   std::optional<double> posed_offset;
   for (CameraRole role : kCameraRoles) {
-    const double offset = offsets[static_cast<std::size_t>(role)];
+    const double offset = s.frame_offsets[static_cast<std::size_t>(role)];
     if (posed_offset != offset) {
       s.PoseArm(offset == 0 ? X_WL
                             : scene_.robot.ForwardKinematicsUnchecked(
