@@ -3,6 +3,7 @@ add_library(halfdr_pipeline SHARED
   src/arm_area.cpp
   src/camera.cpp
   src/dataset.cpp
+  src/common/format.cpp
   src/error.cpp
   src/frame_source.cpp
   src/geometry.cpp

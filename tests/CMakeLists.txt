@@ -11,6 +11,8 @@ endif()
 add_executable(pipeline_tests
   pipeline/arm_area_test.cpp
   pipeline/camera_test.cpp
+  pipeline/common/format_test.cpp
+  pipeline/common/random_test.cpp
   pipeline/dataset_test.cpp
   pipeline/half_dr_test.cpp
   pipeline/hidden_area_test.cpp
@@ -65,7 +67,7 @@ add_test(NAME robots.hp3j_meshes_reproducible
 
 # The tests added with add_test above and in tools/cli_tests.cmake that are not
 # halfdr_cli_test calls.
-set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.render_then_run
+set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.paper_scene_digests cli.render_then_run
                      accuracy.paper_scene_perfect_sensors
                      PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 

@@ -109,23 +109,10 @@ double Get(const nlohmann::json& j, std::initializer_list<const char*> path) {
   return node->is_number() ? node->get<double>() : NAN;
 }
 
-std::string Fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+// A figure of the tables; "n/a" where there is none.
+std::string Fixed(double v, int digits) { return std::isfinite(v) ? FormatFixed(v, digits) : "n/a"; }
 
 }  // namespace
-
-std::string ShortestNumber(double value) {
-  char text[40];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    if (std::strtod(text, nullptr) == value) break;
-  }
-  return text;
-}
 
 cv::Mat ErrorHeatMap(const cv::Mat& cover_bgr, const cv::Mat& truth_bgr, const cv::Mat& mask) {
   cv::Mat difference;

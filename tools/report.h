@@ -23,10 +23,6 @@ struct ReportFrame {
 // and the chosen frames. Throws InputError when DIR cannot be written.
 void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames);
 
-// The shortest text that reads back as the same double: 0.5, 1, 2, 0.1 (the sweep's run
-// ids and the sweep report's axis values).
-std::string ShortestNumber(double value);
-
 // |cover - truth| averaged over the channels inside the mask, as a heat map (black
 // outside): what the report shows as the cover image's error.
 cv::Mat ErrorHeatMap(const cv::Mat& cover_bgr, const cv::Mat& truth_bgr, const cv::Mat& mask);

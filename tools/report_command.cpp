@@ -156,7 +156,7 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
         r.axis[a] = std::to_string(value.get<std::uint64_t>());
         r.axis_number[a] = value.get<double>();
       } else {
-        r.axis[a] = ShortestNumber(value.get<double>());
+        r.axis[a] = FormatNumber(value.get<double>());
         r.axis_number[a] = value.get<double>();
       }
     }
@@ -327,7 +327,7 @@ std::string AxisChart(const std::string& title, const std::string& x_label, cons
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(series[s].values[i])) continue;
       svg << "<circle cx=\"" << X(i, s) << "\" cy=\"" << Y(series[s].values[i]) << "\" r=\"3.5\" fill=\"" << color
-          << "\"><title>" << Html(series[s].name) << ", " << Html(x_text[i]) << ": " << ShortestNumber(series[s].values[i])
+          << "\"><title>" << Html(series[s].name) << ", " << Html(x_text[i]) << ": " << FormatNumber(series[s].values[i])
           << "</title></circle>";
     }
     const double ly = top + 12 + 16.0 * static_cast<double>(s);

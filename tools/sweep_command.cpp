@@ -78,7 +78,7 @@ std::string Canonical(const YAML::Node& element) {
   }
   char* end = nullptr;
   const double number = std::strtod(text.c_str(), &end);
-  return end != text.c_str() && *end == '\0' ? ShortestNumber(number) : text;
+  return end != text.c_str() && *end == '\0' ? FormatNumber(number) : text;
 }
 
 // The sequence under `key`, which must not be empty, nor list a value twice.
@@ -225,7 +225,7 @@ std::vector<Run> ListRuns(const Grid& grid) {
             run.noise_level = level;
             run.mode = mode;
             run.seed = seed;
-            run.id = scene.as_written + "|" + sensor + "|" + ShortestNumber(level) + "|" + mode + "|" + std::to_string(seed);
+            run.id = scene.as_written + "|" + sensor + "|" + FormatNumber(level) + "|" + mode + "|" + std::to_string(seed);
             runs.push_back(run);
           }
         }
@@ -347,11 +347,8 @@ nlohmann::json Figures(nlohmann::json eval) {
   return eval;
 }
 
-std::string Fixed(const nlohmann::json& value, const char* format) {
-  if (!value.is_number()) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, format, value.get<double>());
-  return text;
+std::string Fixed(const nlohmann::json& value, int digits) {
+  return value.is_number() ? FormatFixed(value.get<double>(), digits) : "n/a";
 }
 
 std::string Runs(std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); }
@@ -434,8 +431,8 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
     ++count;
     const nlohmann::json psnr = figures.contains("psnr_db") ? figures["psnr_db"].value("pipeline", nlohmann::json()) : nlohmann::json();
     std::printf("run %d/%zu %s: precision %s recall %s PSNR %s dB\n", count, todo.size(), run->id.c_str(),
-                Fixed(figures.value("precision", nlohmann::json()), "%.4f").c_str(),
-                Fixed(figures.value("recall", nlohmann::json()), "%.4f").c_str(), Fixed(psnr, "%.1f").c_str());
+                Fixed(figures.value("precision", nlohmann::json()), 4).c_str(),
+                Fixed(figures.value("recall", nlohmann::json()), 4).c_str(), Fixed(psnr, 1).c_str());
     std::fflush(stdout);
   }
   std::printf("sweep done: %s made, %d skipped; %s holds all %s of %s\n", Runs(static_cast<std::size_t>(count)).c_str(),

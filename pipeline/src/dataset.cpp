@@ -66,12 +66,11 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   info_.urdf = fs::relative(robot_dir / urdf_source.filename(), dir_);
 
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
   out << YAML::BeginMap << YAML::Key << "dataset" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kFormat;
   out << YAML::Key << "version" << YAML::Value << kVersion;
   out << YAML::Key << "scene" << YAML::Value << info_.scene;
-  out << YAML::Key << "rate_hz" << YAML::Value << info_.rate_hz;
+  out << YAML::Key << "rate_hz" << YAML::Value << FormatNumber(info_.rate_hz);
   out << YAML::Key << "rig" << YAML::Value << "rig.yaml";
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "urdf" << YAML::Value << info_.urdf.string();

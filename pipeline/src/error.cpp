@@ -1,7 +1,5 @@
 #include "halfdr/error.h"
 
-#include <sstream>
-
 namespace halfdr {
 
 void ProblemList::ThrowIfAny() const {
@@ -12,12 +10,6 @@ void ProblemList::ThrowIfAny() const {
     message += problem;
   }
   throw InputError(message);
-}
-
-std::string FormatNumber(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
 }
 
 void ThrowCheckFailure(const char* condition, const char* file, int line) {

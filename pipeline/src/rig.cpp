@@ -94,18 +94,18 @@ Rig Rig::Load(const std::filesystem::path& path) {
 
 std::string Rig::ToYaml() const {
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
   out << YAML::BeginMap << YAML::Key << "rig" << YAML::Value << YAML::BeginMap;
   for (CameraRole role : kCameraRoles) {
     const CameraIntrinsics& k = camera(role).intrinsics();
     out << YAML::Key << ToString(role) << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "width" << YAML::Value << k.width;
     out << YAML::Key << "height" << YAML::Value << k.height;
-    out << YAML::Key << "fx" << YAML::Value << k.fx;
-    out << YAML::Key << "fy" << YAML::Value << k.fy;
-    out << YAML::Key << "cx" << YAML::Value << k.cx;
-    out << YAML::Key << "cy" << YAML::Value << k.cy;
-    out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << k.distortion;
+    out << YAML::Key << "fx" << YAML::Value << FormatNumber(k.fx);
+    out << YAML::Key << "fy" << YAML::Value << FormatNumber(k.fy);
+    out << YAML::Key << "cx" << YAML::Value << FormatNumber(k.cx);
+    out << YAML::Key << "cy" << YAML::Value << FormatNumber(k.cy);
+    out << YAML::Key << "distortion" << YAML::Value;
+    yaml::EmitNumbers(out, k.distortion);
     out << YAML::Key << "pose" << YAML::Value;
     yaml::EmitPose(out, X_WB(role));
     if (!device(role).uri.empty()) out << YAML::Key << "uri" << YAML::Value << device(role).uri;
@@ -158,27 +158,21 @@ SideAlignment Align(const PinholeCamera& center, const PinholeCamera& side,
   return a;
 }
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
-
 void AddDeviations(const char* name, const SideAlignment& a, const ParallelViewTolerance& t,
                    std::vector<std::string>* deviations) {
   const std::string side = std::string(name) + " camera: ";
   if (!(a.row_error_px <= t.max_row_error_px)) {
-    deviations->push_back(side + "rows are off by up to " + Fixed(a.row_error_px, 2) +
-                          " px at " + Fixed(t.reference_depth_m, 2) + " m (limit " +
-                          Fixed(t.max_row_error_px, 2) + " px): rotation " +
-                          Fixed(a.rotation_deg, 3) + " deg from the center camera, vertical offset " +
-                          Fixed(a.offset_C_mm.y(), 1) + " mm, depth offset " +
-                          Fixed(a.offset_C_mm.z(), 1) + " mm");
+    deviations->push_back(side + "rows are off by up to " + FormatFixed(a.row_error_px, 2) +
+                          " px at " + FormatFixed(t.reference_depth_m, 2) + " m (limit " +
+                          FormatFixed(t.max_row_error_px, 2) + " px): rotation " +
+                          FormatFixed(a.rotation_deg, 3) + " deg from the center camera, vertical offset " +
+                          FormatFixed(a.offset_C_mm.y(), 1) + " mm, depth offset " +
+                          FormatFixed(a.offset_C_mm.z(), 1) + " mm");
   }
   if (!(a.focal_mismatch <= t.max_focal_mismatch)) {
     deviations->push_back(side + "focal length differs from the center camera's by " +
-                          Fixed(100 * a.focal_mismatch, 2) + "% (limit " +
-                          Fixed(100 * t.max_focal_mismatch, 2) + "%)");
+                          FormatFixed(100 * a.focal_mismatch, 2) + "% (limit " +
+                          FormatFixed(100 * t.max_focal_mismatch, 2) + "%)");
   }
 }
 
@@ -193,12 +187,12 @@ ParallelViewReport Rig::ParallelView(const ParallelViewTolerance& tolerance) con
   AddDeviations("right", report.right, tolerance, &report.deviations);
   if (!(report.left.offset_C_mm.x() < 0)) {
     report.deviations.push_back("left camera: it is not to the left of the center camera (x = " +
-                                Fixed(report.left.offset_C_mm.x(), 1) +
+                                FormatFixed(report.left.offset_C_mm.x(), 1) +
                                 " mm in the center optical frame; expected negative)");
   }
   if (!(report.right.offset_C_mm.x() > 0)) {
     report.deviations.push_back("right camera: it is not to the right of the center camera (x = " +
-                                Fixed(report.right.offset_C_mm.x(), 1) +
+                                FormatFixed(report.right.offset_C_mm.x(), 1) +
                                 " mm in the center optical frame; expected positive)");
   }
   return report;
@@ -208,15 +202,15 @@ std::string ParallelViewReport::ToString() const {
   std::ostringstream out;
   for (const auto& [name, a] : {std::pair<const char*, const SideAlignment&>{"left", left},
                                 {"right", right}}) {
-    out << name << ": baseline " << Fixed(a.baseline_mm, 1) << " mm (x " << Fixed(a.offset_C_mm.x(), 1)
-        << ", y " << Fixed(a.offset_C_mm.y(), 1) << ", z " << Fixed(a.offset_C_mm.z(), 1)
-        << " mm in the center optical frame), rotation " << Fixed(a.rotation_deg, 3)
-        << " deg, row error " << Fixed(a.row_error_px, 2) << " px at "
-        << Fixed(tolerance.reference_depth_m, 2) << " m, focal mismatch "
-        << Fixed(100 * a.focal_mismatch, 2) << "%\n";
+    out << name << ": baseline " << FormatFixed(a.baseline_mm, 1) << " mm (x " << FormatFixed(a.offset_C_mm.x(), 1)
+        << ", y " << FormatFixed(a.offset_C_mm.y(), 1) << ", z " << FormatFixed(a.offset_C_mm.z(), 1)
+        << " mm in the center optical frame), rotation " << FormatFixed(a.rotation_deg, 3)
+        << " deg, row error " << FormatFixed(a.row_error_px, 2) << " px at "
+        << FormatFixed(tolerance.reference_depth_m, 2) << " m, focal mismatch "
+        << FormatFixed(100 * a.focal_mismatch, 2) << "%\n";
   }
   if (parallel()) {
-    out << "parallel-view: yes (within " << Fixed(tolerance.max_row_error_px, 2) << " px)\n";
+    out << "parallel-view: yes (within " << FormatFixed(tolerance.max_row_error_px, 2) << " px)\n";
   } else {
     out << "parallel-view: NO\n";
     for (const std::string& d : deviations) out << "  " << d << "\n";

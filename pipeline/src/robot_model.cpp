@@ -418,8 +418,9 @@ void RobotModel::CheckPositions(const Eigen::VectorXd& q, const std::string& wha
   for (int i = 0; i < num_positions(); ++i) {
     const Joint& joint = position_joint(i);
     const bool angular = joint.type != JointType::kPrismatic;
+    // Seven digits: the degrees went through radians and back.
     const auto show = [angular](double v) {
-      return angular ? FormatNumber(RadToDeg(v)) + " deg" : FormatNumber(v) + " m";
+      return angular ? FormatNumber(RadToDeg(v), 7) + " deg" : FormatNumber(v) + " m";
     };
     if (!std::isfinite(q[i])) {
       problems.Add(what + ": joint \"" + joint.name + "\" position (" + FormatNumber(q[i]) +

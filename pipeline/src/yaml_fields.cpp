@@ -267,11 +267,17 @@ void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& X) {
   const Eigen::Vector3d xyz = X.translation();
   const Eigen::Vector3d rpy = RpyFromRotation(X.linear());
   out << YAML::BeginMap;
-  out << YAML::Key << "xyz_m" << YAML::Value << YAML::Flow << YAML::BeginSeq << xyz.x() << xyz.y()
-      << xyz.z() << YAML::EndSeq;
-  out << YAML::Key << "rpy_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << RadToDeg(rpy.x())
-      << RadToDeg(rpy.y()) << RadToDeg(rpy.z()) << YAML::EndSeq;
+  out << YAML::Key << "xyz_m" << YAML::Value;
+  EmitNumbers(out, {xyz.x(), xyz.y(), xyz.z()});
+  out << YAML::Key << "rpy_deg" << YAML::Value;
+  EmitNumbers(out, {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())});
   out << YAML::EndMap;
+}
+
+void EmitNumbers(YAML::Emitter& out, const std::vector<double>& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double value : values) out << FormatNumber(value);
+  out << YAML::EndSeq;
 }
 
 }  // namespace halfdr::yaml

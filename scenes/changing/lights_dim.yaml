@@ -22,18 +22,17 @@ scene:
       box_m: [0.02, 1.0, 0.8]
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
-  # Four blocks dropped one after another onto the floor; with this seed three lie on the
-  # floor and one on top of another straight in front of the robot, where the orbit's
-  # gripper comes down on the pile (`halfdr scene check` prints the settled poses).
+  # The debris of scenes/paper_debris.yaml, where it settled: three blocks on the floor
+  # and one on top of another straight in front of the robot.
   debris:
     size_m: [0.2, 0.2, 0.1]
     mass_kg: 2.0
     material: debris
-    scatter:
-      count: 4
-      region_min_m: [0.30, -0.22]
-      region_max_m: [0.48, 0.22]
-      drop_height_m: 0.06
+    poses:
+      - {xyz_m: [0.33271, 0.02797, 0.05], rpy_deg: [0, 0, -24.0634]}
+      - {xyz_m: [0.36708, -0.25834, 0.05], rpy_deg: [0, 0, 18.1214]}
+      - {xyz_m: [0.45603, 0.19371, 0.05], rpy_deg: [0, 0, -113.9647]}
+      - {xyz_m: [0.35029, 0.02342, 0.15], rpy_deg: [0, 0, 95.2142]}
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}
     - {direction: [-0.6, 0.5, -0.4], intensity: 0.25}

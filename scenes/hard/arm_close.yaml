@@ -23,8 +23,8 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
     - name: pedestal
-      box_m: [0.153, 0.326, 0.169]
-      pose: {xyz_m: [0.368, -0.012, 0.084], rpy_deg: [0, 0, -4.4]}
+      box_m: [0.157, 0.290, 0.169]
+      pose: {xyz_m: [0.349, -0.020, 0.084], rpy_deg: [0, 0, -4.8]}
       material: debris
   debris:
     size_m: [0.120, 0.120, 0.080]

@@ -23,20 +23,20 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
     - name: bin_left
-      box_m: [0.346, 0.020, 0.193]
-      pose: {xyz_m: [0.389, 0.149, 0.096], rpy_deg: [0, 0, 7.0]}
+      box_m: [0.346, 0.020, 0.161]
+      pose: {xyz_m: [0.434, 0.154, 0.081], rpy_deg: [0, 0, -9.5]}
       material: steel
     - name: bin_right
-      box_m: [0.346, 0.020, 0.193]
-      pose: {xyz_m: [0.428, -0.174, 0.096], rpy_deg: [0, 0, 7.0]}
+      box_m: [0.346, 0.020, 0.161]
+      pose: {xyz_m: [0.381, -0.167, 0.081], rpy_deg: [0, 0, -9.5]}
       material: steel
     - name: bin_front
-      box_m: [0.020, 0.306, 0.193]
-      pose: {xyz_m: [0.247, -0.033, 0.096], rpy_deg: [0, 0, 7.0]}
+      box_m: [0.020, 0.306, 0.161]
+      pose: {xyz_m: [0.247, 0.021, 0.081], rpy_deg: [0, 0, -9.5]}
       material: steel
     - name: bin_back
-      box_m: [0.020, 0.306, 0.193]
-      pose: {xyz_m: [0.570, 0.007, 0.096], rpy_deg: [0, 0, 7.0]}
+      box_m: [0.020, 0.306, 0.161]
+      pose: {xyz_m: [0.568, -0.033, 0.081], rpy_deg: [0, 0, -9.5]}
       material: steel
   debris:
     size_m: [0.120, 0.120, 0.080]
@@ -44,8 +44,8 @@ scene:
     material: debris
     scatter:
       count: 3
-      region_min_m: [0.339, -0.083]
-      region_max_m: [0.479, 0.057]
+      region_min_m: [0.337, -0.076]
+      region_max_m: [0.477, 0.064]
       drop_height_m: 0.050
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}

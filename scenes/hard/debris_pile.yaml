@@ -23,13 +23,13 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
   debris:
-    size_m: [0.150, 0.104, 0.067]
+    size_m: [0.127, 0.103, 0.069]
     mass_kg: 1.0
     material: debris
     scatter:
       count: 7
-      region_min_m: [0.320, -0.024]
-      region_max_m: [0.400, 0.076]
+      region_min_m: [0.320, -0.060]
+      region_max_m: [0.400, 0.040]
       drop_height_m: 0.020
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}

@@ -23,16 +23,16 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
     - name: shelf
-      box_m: [0.305, 0.700, 0.020]
-      pose: {xyz_m: [0.520, -0.030, 0.423], rpy_deg: [0, 0, -3.3]}
+      box_m: [0.271, 0.700, 0.020]
+      pose: {xyz_m: [0.524, -0.033, 0.423], rpy_deg: [0, 0, -3.6]}
       material: steel
     - name: post_right
       box_m: [0.030, 0.030, 0.413]
-      pose: {xyz_m: [0.501, -0.369, 0.207], rpy_deg: [0, 0, -3.3]}
+      pose: {xyz_m: [0.503, -0.372, 0.207], rpy_deg: [0, 0, -3.6]}
       material: steel
     - name: post_left
       box_m: [0.030, 0.030, 0.413]
-      pose: {xyz_m: [0.539, 0.310, 0.207], rpy_deg: [0, 0, -3.3]}
+      pose: {xyz_m: [0.546, 0.306, 0.207], rpy_deg: [0, 0, -3.6]}
       material: steel
   debris:
     size_m: [0.200, 0.200, 0.100]
@@ -43,6 +43,7 @@ scene:
       region_min_m: [0.340, -0.200]
       region_max_m: [0.550, 0.200]
       drop_height_m: 0.060
+      seed: 1448800798
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}
     - {direction: [-0.6, 0.5, -0.4], intensity: 0.25}

@@ -24,26 +24,26 @@ scene:
       material: brick_picture
     - name: pipe_0
       mesh: pipes_pipe.obj
-      scale: [0.0585, 0.7000, 0.0585]
-      pose: {xyz_m: [0.295, -0.013, 0.059], rpy_deg: [0, 0, -5.6]}
+      scale: [0.0433, 0.7000, 0.0433]
+      pose: {xyz_m: [0.295, -0.006, 0.043], rpy_deg: [0, 0, -5.6]}
       material: steel
     - name: pipe_1
       mesh: pipes_pipe.obj
-      scale: [0.0563, 0.7000, 0.0563]
-      pose: {xyz_m: [0.429, -0.006, 0.231], rpy_deg: [0, 0, -5.6]}
+      scale: [0.0356, 0.7000, 0.0356]
+      pose: {xyz_m: [0.435, -0.007, 0.199], rpy_deg: [0, 0, -5.6]}
       material: steel
     - name: support_0
-      box_m: [0.060, 0.040, 0.175]
-      pose: {xyz_m: [0.403, -0.291, 0.087], rpy_deg: [0, 0, -5.6]}
+      box_m: [0.060, 0.040, 0.164]
+      pose: {xyz_m: [0.409, -0.292, 0.082], rpy_deg: [0, 0, -5.6]}
       material: steel
     - name: support_1
-      box_m: [0.060, 0.040, 0.175]
-      pose: {xyz_m: [0.451, 0.207, 0.087], rpy_deg: [0, 0, -5.6]}
+      box_m: [0.060, 0.040, 0.164]
+      pose: {xyz_m: [0.458, 0.206, 0.082], rpy_deg: [0, 0, -5.6]}
       material: steel
     - name: pipe_2
       mesh: pipes_pipe.obj
-      scale: [0.0360, 0.7000, 0.0360]
-      pose: {xyz_m: [0.584, 0.010, 0.036], rpy_deg: [0, 0, -5.6]}
+      scale: [0.0385, 0.7000, 0.0385]
+      pose: {xyz_m: [0.576, -0.005, 0.039], rpy_deg: [0, 0, -5.6]}
       material: steel
   debris:
     size_m: [0.120, 0.120, 0.080]

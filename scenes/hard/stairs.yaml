@@ -23,20 +23,20 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
     - name: step_0
-      box_m: [0.076, 0.526, 0.079]
-      pose: {xyz_m: [0.348, 0.026, 0.040], rpy_deg: [0, 0, 4.2]}
+      box_m: [0.075, 0.538, 0.066]
+      pose: {xyz_m: [0.346, -0.035, 0.033], rpy_deg: [0, 0, -5.7]}
       material: steel
     - name: step_1
-      box_m: [0.076, 0.526, 0.159]
-      pose: {xyz_m: [0.423, 0.031, 0.079], rpy_deg: [0, 0, 4.2]}
+      box_m: [0.075, 0.538, 0.133]
+      pose: {xyz_m: [0.422, -0.042, 0.066], rpy_deg: [0, 0, -5.7]}
       material: steel
     - name: step_2
-      box_m: [0.076, 0.526, 0.238]
-      pose: {xyz_m: [0.499, 0.037, 0.119], rpy_deg: [0, 0, 4.2]}
+      box_m: [0.075, 0.538, 0.199]
+      pose: {xyz_m: [0.497, -0.050, 0.100], rpy_deg: [0, 0, -5.7]}
       material: steel
     - name: step_3
-      box_m: [0.076, 0.526, 0.317]
-      pose: {xyz_m: [0.574, 0.042, 0.159], rpy_deg: [0, 0, 4.2]}
+      box_m: [0.075, 0.538, 0.266]
+      pose: {xyz_m: [0.572, -0.057, 0.133], rpy_deg: [0, 0, -5.7]}
       material: steel
   debris:
     size_m: [0.120, 0.120, 0.080]
@@ -44,8 +44,8 @@ scene:
     material: debris
     scatter:
       count: 2
-      region_min_m: [0.311, -0.150]
-      region_max_m: [0.538, 0.150]
+      region_min_m: [0.310, -0.150]
+      region_max_m: [0.537, 0.150]
       drop_height_m: 0.300
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}

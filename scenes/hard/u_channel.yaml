@@ -23,16 +23,16 @@ scene:
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
     - name: wall_left
-      box_m: [0.321, 0.020, 0.206]
-      pose: {xyz_m: [0.417, 0.134, 0.103], rpy_deg: [0, 0, 6.6]}
+      box_m: [0.321, 0.020, 0.213]
+      pose: {xyz_m: [0.391, 0.117, 0.107], rpy_deg: [0, 0, 3.7]}
       material: steel
     - name: wall_right
-      box_m: [0.321, 0.020, 0.206]
-      pose: {xyz_m: [0.452, -0.167, 0.103], rpy_deg: [0, 0, 6.6]}
+      box_m: [0.321, 0.020, 0.213]
+      pose: {xyz_m: [0.409, -0.153, 0.107], rpy_deg: [0, 0, 3.7]}
       material: steel
     - name: wall_back
-      box_m: [0.020, 0.323, 0.206]
-      pose: {xyz_m: [0.604, 0.003, 0.103], rpy_deg: [0, 0, 6.6]}
+      box_m: [0.020, 0.291, 0.213]
+      pose: {xyz_m: [0.570, -0.007, 0.107], rpy_deg: [0, 0, 3.7]}
       material: steel
   debris:
     size_m: [0.120, 0.120, 0.080]
@@ -40,8 +40,8 @@ scene:
     material: debris
     scatter:
       count: 2
-      region_min_m: [0.355, -0.056]
-      region_max_m: [0.515, 0.024]
+      region_min_m: [0.320, -0.058]
+      region_max_m: [0.480, 0.022]
       drop_height_m: 0.050
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}

@@ -6,11 +6,11 @@
 #include <map>
 #include <numeric>
 #include <optional>
-#include <random>
 
 #include <LinearMath/btConvexHullComputer.h>
 #include <btBulletDynamicsCommon.h>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 #include "halfdr/geometry.h"
 
@@ -335,11 +335,7 @@ std::vector<Cuboid> ScatterDebris(const ScatterSpec& spec, const std::vector<Sta
   // scatter far beyond the region.
   const double radius_m = spec.size_m.norm() / 2;
   const auto release_steps = static_cast<long>(std::lround(kReleaseInterval_s / kPhysicsStep_s));
-  std::mt19937_64 random(spec.seed);
-  std::uniform_real_distribution<double> x_m(spec.region_min_m.x(), spec.region_max_m.x());
-  std::uniform_real_distribution<double> y_m(spec.region_min_m.y(), spec.region_max_m.y());
-  std::uniform_real_distribution<double> angle_rad(-kPi, kPi);
-  std::uniform_real_distribution<double> tilt_rad(0, kMaxDropTilt_rad);
+  Random random(spec.seed, RandomPurpose::kDebrisScatter);
 
   std::vector<Cuboid> debris(static_cast<std::size_t>(spec.count));
   std::vector<btRigidBody*> bodies;
@@ -350,11 +346,11 @@ std::vector<Cuboid> ScatterDebris(const ScatterSpec& spec, const std::vector<Sta
     cuboid.mass_kg = spec.mass_kg;
     // One draw per statement: the order of evaluation of function arguments is unspecified,
     // and the draws must come in a fixed order for the poses to repeat.
-    const double x = x_m(random);
-    const double y = y_m(random);
-    const double yaw = angle_rad(random);
-    const double tilt_axis = angle_rad(random);
-    const double tilt = tilt_rad(random);
+    const double x = random.Uniform(spec.region_min_m.x(), spec.region_max_m.x());
+    const double y = random.Uniform(spec.region_min_m.y(), spec.region_max_m.y());
+    const double yaw = random.Uniform(-kPi, kPi);
+    const double tilt_axis = random.Uniform(-kPi, kPi);
+    const double tilt = random.Uniform(0, kMaxDropTilt_rad);
     const double z = ReleaseHeight_m(world.world(), Eigen::Vector2d(x, y), spec.drop_height_m, radius_m);
     cuboid.X_WO = Eigen::Isometry3d::Identity();
     cuboid.X_WO.translation() = Eigen::Vector3d(x, y, z);

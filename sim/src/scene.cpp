@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <map>
-#include <random>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 #include "halfdr/geometry.h"
 #include "halfdr/yaml_fields.h"
@@ -409,10 +409,9 @@ std::array<double, 3> FrameOffsets(const SensorModel& sensor, std::uint64_t seed
   if (!sensor.unsynchronized) return sensor.frame_offset_s;
   // Uniform in [-T/2, T/2) from the seed: a side sensor's nearest frame to the center's.
   std::array<double, 3> offsets{0, 0, 0};
-  std::mt19937_64 random(seed ^ 0x5eed0ff5e7ull);
+  Random random(seed, RandomPurpose::kFrameOffsets);
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
-    const double uniform = static_cast<double>(random() >> 11) * 0x1.0p-53;  // [0, 1), the same on every platform
-    offsets[static_cast<std::size_t>(role)] = (uniform - 0.5) / rate_hz;
+    offsets[static_cast<std::size_t>(role)] = (random.Uniform() - 0.5) / rate_hz;
   }
   return offsets;
 }

@@ -6,36 +6,20 @@
 
 #include <tbb/parallel_for.h>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 
 namespace halfdr::sim {
 
 namespace {
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// The per-pixel hash: a pixel's bits from its frame's key (Stafford's mix 13 after one
-// multiply; every output bit depends on every input bit).
-std::uint64_t PixelBits(std::uint64_t key, std::uint64_t pixel) {
-  std::uint64_t x = (key ^ pixel) * 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
 // What a key stands for.
 enum Stream : int { kDepthBits = 0, kColorBits = 1, kInterferenceBits = 2, kGainBits = 10 };
 
 // One key per (seed, frame, camera, stream).
 std::uint64_t Key(std::uint64_t seed, int frame, CameraRole role, int stream) {
-  std::uint64_t k = SplitMix64(seed);
-  k = SplitMix64(k ^ static_cast<std::uint64_t>(frame + 1));
-  return SplitMix64(k ^ (static_cast<std::uint64_t>(role) << 8 | static_cast<std::uint64_t>(stream)));
+  return StreamKey(seed, {static_cast<std::uint64_t>(frame + 1),
+                          static_cast<std::uint64_t>(role) << 8 | static_cast<std::uint64_t>(stream)});
 }
 
 // Quantiles of the standard normal at (i + 0.5) / 65536: drawing an index uniformly gives
@@ -93,19 +77,8 @@ const std::vector<float>& CoarseNormalQuantiles() {
   return table;
 }
 
-// A fast generator per image row (wyrand, by Wang Yi): each row is its own stream keyed
-// by (frame key, row), so the draws do not depend on how rows are shared among threads.
-__extension__ typedef unsigned __int128 Uint128;
-struct RowRandom {
-  std::uint64_t state;
-  RowRandom(std::uint64_t key, int row) : state(PixelBits(key, static_cast<std::uint64_t>(row))) {}
-  std::uint64_t Next() {
-    state += 0xa0761d6478bd642full;
-    const Uint128 t = static_cast<Uint128>(state) * (state ^ 0xe7037ed1a0b428dbull);
-    return static_cast<std::uint64_t>(t >> 64) ^ static_cast<std::uint64_t>(t);
-  }
-};
-
+// Each image row is its own stream of its frame's key (halfdr/common/random.h), so the
+// draws do not depend on how rows are shared among threads.
 int FloorToInt(float x) {
   const int i = static_cast<int>(x);
   return i - (x < static_cast<float>(i) ? 1 : 0);
@@ -248,7 +221,7 @@ void MarkInterference(double dropout, std::uint64_t key, const std::array<const 
         }
       }
       const std::uint64_t window = static_cast<std::uint64_t>(j) * 4096u + static_cast<std::uint64_t>(i);
-      if (lit && (PixelBits(key, window) >> 48) < threshold) lost->at<std::uint8_t>(j, i) = 1;
+      if (lit && (HashBits(key, window) >> 48) < threshold) lost->at<std::uint8_t>(j, i) = 1;
     }
   });
 }
@@ -322,7 +295,7 @@ void NoisyDepth(const SensorNoise& noise, std::uint64_t key, const PinholeCamera
   const bool have_lost = !maps.lost.empty();
   const bool have_ratio = !maps.ratio.empty();
   tbb::parallel_for(0, h, [&](int v) {
-    RowRandom random(key, v);
+    Random random(key, static_cast<std::uint64_t>(v));
     std::uint16_t* d = out->ptr<std::uint16_t>(v);
     const std::uint16_t* row = perfect.ptr<std::uint16_t>(v);
     const float* ratio_row = have_ratio ? maps.ratio.ptr<float>(v / kWindow) : nullptr;
@@ -392,7 +365,7 @@ void NoisyColor(const SensorNoise& noise, std::uint64_t seed, int frame, CameraR
   const int w = color_bgr->cols;
   tbb::parallel_for(0, color_bgr->rows, [&](int v) {
     std::uint8_t* c = color_bgr->ptr<std::uint8_t>(v);
-    RowRandom random(color_key, v);
+    Random random(color_key, static_cast<std::uint64_t>(v));
     for (int u = 0; u < w; ++u) {
       // One 64-bit draw gives the three channels' noise, 12 bits each.
       const std::uint64_t bits = draw ? random.Next() : 0;

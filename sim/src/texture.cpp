@@ -7,9 +7,9 @@
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <random>
 #include <string>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 
 namespace halfdr::sim {
@@ -62,24 +62,6 @@ inline Bgr Bilinear(const cv::Mat& level, float u, float v) {
 
 // NaN compares false, so it lands on 0 instead of indexing outside the image.
 inline float Clamp01(float t) { return t > 0.0f ? (t < 1.0f ? t : 1.0f) : 0.0f; }
-
-// Uniform numbers drawn from the top 53 bits of mt19937_64, whose output the standard
-// fixes, so the brick wall is the same with any standard library (the standard leaves the
-// algorithms of its distributions to the implementation).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double Uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-  bool Chance(double p) { return Uniform() < p; }
-  // Approximately normal with unit variance (Irwin-Hall of 4), cheap and portable.
-  double Gaussian() {
-    return (Uniform() + Uniform() + Uniform() + Uniform() - 2.0) * std::sqrt(3.0);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 // Smooth noise in [-1, 1] whose features are about cell_px wide: random values on a
 // lattice, interpolated with a smoothstep so that no lattice lines show.
@@ -424,7 +406,7 @@ Eigen::Vector3f Texture::Sample(float u, float v, float footprint_texels) const 
 
 cv::Mat GenerateBrickWall(const BrickWallSpec& spec) {
   CheckSpec(spec);
-  Random random(spec.seed);
+  Random random(spec.seed, RandomPurpose::kTexture);
   const BrickLayout layout(random, spec);
   const int w = spec.width_px;
   const int h = spec.height_px;

@@ -1,12 +1,12 @@
 #include "halfdr/camera.h"
 
-#include <random>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 #include "halfdr/geometry.h"
 #include "halfdr/rig.h"
@@ -33,16 +33,18 @@ TEST(CameraTest, OpticalFrameFollowsTheConventions) {
 }
 
 TEST(CameraTest, ProjectUnprojectRoundTrip) {
-  std::mt19937 random(20261214);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
-  std::uniform_real_distribution<double> position(-2.0, 2.0);
-  std::uniform_real_distribution<double> u(-0.5, 639.5), v(-0.5, 479.5), depth(0.3, 6.0);
+  Random random(20261214);
+  const auto angle = [&] { return random.Uniform(-kPi, kPi); };
+  const auto position = [&] { return random.Uniform(-2.0, 2.0); };
   for (int trial = 0; trial < 1000; ++trial) {
-    const Eigen::Isometry3d X_WB = PoseFromXyzRpy({position(random), position(random), position(random)},
-                                                  {angle(random), angle(random) / 2, angle(random)});
+    // One draw per statement, so that the draws come in a fixed order.
+    const double x = position(), y = position(), z_m = position();
+    const double roll = angle(), pitch = angle() / 2, yaw = angle();
+    const Eigen::Isometry3d X_WB = PoseFromXyzRpy({x, y, z_m}, {roll, pitch, yaw});
     const PinholeCamera camera(Xtion(), OpticalPose(X_WB));
-    const Eigen::Vector2d uv(u(random), v(random));
-    const double z = depth(random);
+    const double u = random.Uniform(-0.5, 639.5);
+    const Eigen::Vector2d uv(u, random.Uniform(-0.5, 479.5));
+    const double z = random.Uniform(0.3, 6.0);
     const Eigen::Vector3d p_W = camera.Unproject(uv, z);
     double z_back = 0;
     const Eigen::Vector2d uv_back = camera.Project(p_W, &z_back);
@@ -60,10 +62,10 @@ TEST(CameraTest, ProjectUnprojectRoundTrip) {
 TEST(CameraTest, ProjectionMatrixIsKTimesWorldToCamera) {
   const PinholeCamera camera(Xtion(), OpticalPose(PoseFromXyzRpy({-0.55, 0.2, 1.05}, {0, DegToRad(40), 0})));
   const Eigen::Matrix<double, 3, 4> P = camera.ProjectionMatrix();
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  Random random(7);
   for (int trial = 0; trial < 100; ++trial) {
-    const Eigen::Vector3d p_W(0.5 + coordinate(random), coordinate(random), coordinate(random));
+    const double x = random.Uniform(-1.0, 1.0), y = random.Uniform(-1.0, 1.0);
+    const Eigen::Vector3d p_W(0.5 + x, y, random.Uniform(-1.0, 1.0));
     const Eigen::Vector3d m = P * p_W.homogeneous();
     const Eigen::Vector2d expected = camera.Project(p_W);
     EXPECT_NEAR(m.x() / m.z(), expected.x(), 1e-9);

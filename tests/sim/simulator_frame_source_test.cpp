@@ -1,6 +1,8 @@
 #include "halfdr/sim/simulator_frame_source.h"
 
 #include <map>
+#include <memory>
+#include <vector>
 
 #include "halfdr/arm_area.h"
 #include "halfdr/half_dr.h"
@@ -61,51 +63,63 @@ namespace {
 // Both modes against the simulator's ground truth on frames of the paper scene: a
 // recovered pixel is correct when its depth is within half a pixel of disparity of the
 // arm-free depth behind it. The zero-crossing mode must do at least as well as the paper
-// mode on precision and on the color error of the cover image.
+// mode on precision, and on the color error of the cover image over the pixels that both
+// modes recovered (each mode's own mean would weigh the zero-crossing mode's extra, harder
+// pixels against it).
 struct ModeScore {
   double found = 0, correct = 0, color_error = 0;
   double precision() const { return found > 0 ? correct / found : 0; }
-  double mean_color_error() const { return found > 0 ? color_error / found : 0; }
 };
 
 TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTruth) {
   const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
-  std::map<HiddenAreaMode, ModeScore> scores;
-  for (HiddenAreaMode mode : {HiddenAreaMode::kPaper, HiddenAreaMode::kZeroCrossing}) {
-    SimulatorFrameSource source(scene, 60, 211, 50);
+  constexpr HiddenAreaMode kModes[2] = {HiddenAreaMode::kPaper, HiddenAreaMode::kZeroCrossing};
+  SimulatorFrameSource source(scene, 60, 211, 50);
+  std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
+  for (HiddenAreaMode mode : kModes) {
     HalfDrParams params;
     params.hidden.mode = mode;
-    HalfDrPipeline pipeline(source.rig(), &scene.robot, source.X_WBase(), params);
-    Triplet triplet;
-    HalfDrResult result;
-    ModeScore& score = scores[mode];
-    const double fb_mm = scene.rig.center().intrinsics().fx * 200.0;
-    while (source.Next(&triplet)) {
-      pipeline.Process(triplet, source.PastImage(), &result);
-      const cv::Mat& truth_depth = source.last().arm_free[1].depth_mm;
-      const cv::Mat& truth_color = source.last().arm_free[1].color_bgr;
-      for (int v = 0; v < result.class_map.rows; ++v) {
-        for (int u = 0; u < result.class_map.cols; ++u) {
-          const int cls = result.class_map.at<std::uint8_t>(v, u);
-          if (cls == 0 || cls == static_cast<int>(CoverClass::kPast)) continue;
+    pipelines.push_back(std::make_unique<HalfDrPipeline>(source.rig(), &scene.robot, source.X_WBase(), params));
+  }
+  const double fb_mm = scene.rig.center().intrinsics().fx * 200.0;
+  ModeScore scores[2];
+  double both_found = 0;
+  Triplet triplet;
+  HalfDrResult results[2];
+  while (source.Next(&triplet)) {
+    for (int m = 0; m < 2; ++m) pipelines[static_cast<std::size_t>(m)]->Process(triplet, source.PastImage(), &results[m]);
+    const cv::Mat& truth_depth = source.last().arm_free[1].depth_mm;
+    const cv::Mat& truth_color = source.last().arm_free[1].color_bgr;
+    for (int v = 0; v < truth_depth.rows; ++v) {
+      for (int u = 0; u < truth_depth.cols; ++u) {
+        bool found[2];
+        for (int m = 0; m < 2; ++m) {
+          const int cls = results[m].class_map.at<std::uint8_t>(v, u);
+          found[m] = cls != 0 && cls != static_cast<int>(CoverClass::kPast);
+          if (!found[m]) continue;
           const double z_mm = truth_depth.at<std::uint16_t>(v, u);
-          const double recovered_mm = 1e3 * result.hidden.depth_m.at<float>(v, u);
+          const double recovered_mm = 1e3 * results[m].hidden.depth_m.at<float>(v, u);
           // Half a pixel of disparity in depth: z^2 / (2 f b).
-          score.found += 1;
-          score.correct += std::abs(recovered_mm - z_mm) < z_mm * z_mm / (2 * fb_mm);
-          const cv::Vec3b a = result.cover_bgr.at<cv::Vec3b>(v, u);
-          const cv::Vec3b b = truth_color.at<cv::Vec3b>(v, u);
-          score.color_error += (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
+          scores[m].found += 1;
+          scores[m].correct += std::abs(recovered_mm - z_mm) < z_mm * z_mm / (2 * fb_mm);
+        }
+        if (!found[0] || !found[1]) continue;
+        both_found += 1;
+        const cv::Vec3b b = truth_color.at<cv::Vec3b>(v, u);
+        for (int m = 0; m < 2; ++m) {
+          const cv::Vec3b a = results[m].cover_bgr.at<cv::Vec3b>(v, u);
+          scores[m].color_error += (std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / 3.0;
         }
       }
     }
-    RecordProperty(std::string(ToString(mode)) + "_precision", std::to_string(score.precision()));
-    RecordProperty(std::string(ToString(mode)) + "_color_mae", std::to_string(score.mean_color_error()));
   }
-  const ModeScore& paper = scores[HiddenAreaMode::kPaper];
-  const ModeScore& zero = scores[HiddenAreaMode::kZeroCrossing];
-  EXPECT_GE(zero.precision(), paper.precision());
-  EXPECT_LT(zero.mean_color_error(), paper.mean_color_error());
+  ASSERT_GT(both_found, 1000);
+  for (int m = 0; m < 2; ++m) {
+    RecordProperty(std::string(ToString(kModes[m])) + "_precision", std::to_string(scores[m].precision()));
+    RecordProperty(std::string(ToString(kModes[m])) + "_color_mae", std::to_string(scores[m].color_error / both_found));
+  }
+  EXPECT_GE(scores[1].precision(), scores[0].precision());
+  EXPECT_LT(scores[1].color_error, scores[0].color_error);
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <random>
 
+#include "halfdr/common/random.h"
 #include "halfdr/error.h"
 #include "test_support.h"
 
@@ -23,10 +23,10 @@ using halfdr::testing::SourcePath;
 constexpr float kSampleTolerance = 1e-5f;
 
 cv::Mat RandomImage(int width, int height, std::uint64_t seed) {
-  std::mt19937_64 engine(seed);
+  Random random(seed);
   cv::Mat bgr(height, width, CV_8UC3);
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < 3 * width; ++x) bgr.ptr<std::uint8_t>(y)[x] = engine() & 0xFF;
+    for (int x = 0; x < 3 * width; ++x) bgr.ptr<std::uint8_t>(y)[x] = random.Next() & 0xFF;
   }
   return bgr;
 }

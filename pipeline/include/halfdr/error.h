@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "halfdr/common/format.h"  // FormatNumber, for messages
+
 namespace halfdr {
 
 class InputError : public std::runtime_error {
@@ -32,9 +34,6 @@ class ProblemList {
  private:
   std::vector<std::string> problems_;
 };
-
-// A number as messages show it: shortest natural form ("570.3", "-13", "nan").
-std::string FormatNumber(double value);
 
 [[noreturn]] void ThrowCheckFailure(const char* condition, const char* file, int line);
 

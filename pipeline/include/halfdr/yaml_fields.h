@@ -86,6 +86,8 @@ class MapReader {
 Eigen::Isometry3d ReadPose(MapReader& pose);
 // Writes a pose in the form ReadPose reads, with enough digits to read back exactly.
 void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& X);
+// Numbers as a flow sequence, each in its shortest form (FormatNumber).
+void EmitNumbers(YAML::Emitter& out, const std::vector<double>& values);
 
 // Scalar text of a node for messages ("abc", or <map>/<sequence>).
 std::string Describe(const YAML::Node& node);

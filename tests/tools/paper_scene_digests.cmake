@@ -1,0 +1,47 @@
+# The paper scene's render, run and eval outputs, byte for byte, against digests recorded
+# in paper_scene_digests.txt: a change of structure must not change what halfdr computes.
+#   EXE, SCENE, WORK    the binary, scenes/paper_debris.yaml, a scratch directory
+#   DIGESTS             the recorded digests (tests/tools/paper_scene_digests.txt)
+#   RECORD              ON to write DIGESTS anew, after a change meant to alter outputs:
+#                       cmake -DRECORD=ON ... -P tests/tools/paper_scene_digests.cmake
+file(REMOVE_RECURSE "${WORK}")
+function(run_halfdr)
+  execute_process(COMMAND "${EXE}" ${ARGN} RESULT_VARIABLE exit_code OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT exit_code EQUAL 0)
+    message(FATAL_ERROR "halfdr ${ARGN} failed (${exit_code}): ${err}")
+  endif()
+endfunction()
+run_halfdr(render --scene "${SCENE}" --out "${WORK}/ds" --frames 133:136)
+run_halfdr(run --input "${WORK}/ds" --out "${WORK}/zero")
+run_halfdr(run --input "${WORK}/ds" --out "${WORK}/paper" --mode paper)
+run_halfdr(eval --scene "${SCENE}" --frames 130:141 --every 5 --json "${WORK}/eval.json")
+
+# eval's figures without its timings (every "ms_per_frame" object, overall and per frame),
+# which differ from run to run.
+file(READ "${WORK}/eval.json" eval)
+string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" eval "${eval}")
+file(WRITE "${WORK}/eval_figures.json" "${eval}")
+
+file(GLOB_RECURSE files RELATIVE "${WORK}" "${WORK}/ds/*" "${WORK}/zero/*.png" "${WORK}/paper/*.png")
+list(SORT files)
+list(APPEND files eval_figures.json)
+set(manifest "")
+foreach(name ${files})
+  file(SHA256 "${WORK}/${name}" digest)
+  string(APPEND manifest "${digest}  ${name}\n")
+endforeach()
+
+if(RECORD)
+  file(WRITE "${DIGESTS}" "${manifest}")
+  list(LENGTH files count)
+  message("recorded ${count} digests in ${DIGESTS}")
+  return()
+endif()
+file(READ "${DIGESTS}" recorded)
+if(NOT manifest STREQUAL recorded)
+  file(WRITE "${WORK}/digests.txt" "${manifest}")
+  execute_process(COMMAND diff "${DIGESTS}" "${WORK}/digests.txt" OUTPUT_VARIABLE difference)
+  message(FATAL_ERROR "the paper scene's outputs differ from the recorded ones (< recorded, > now):\n${difference}")
+endif()
+list(LENGTH files count)
+message("${count} outputs identical to the recorded digests")
