@@ -1,15 +1,15 @@
 # halfdr_sim: what only the simulator needs (Embree, Bullet). Depends on the pipeline,
 # never the other way round.
 add_library(halfdr_sim SHARED
-  src/embree_scene.cpp
-  src/evaluation.cpp
-  src/physics.cpp
-  src/scene.cpp
-  src/scene_generator.cpp
-  src/sensor_noise.cpp
-  src/simulator.cpp
-  src/simulator_frame_source.cpp
-  src/texture.cpp
+  src/physics/physics.cpp
+  src/render/embree_scene.cpp
+  src/render/simulator.cpp
+  src/render/simulator_frame_source.cpp
+  src/scene/scene.cpp
+  src/scene/scene_generator.cpp
+  src/scene/texture.cpp
+  src/sensor/sensor_noise.cpp
+  src/truth/evaluation.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)
 target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

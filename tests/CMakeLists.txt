@@ -9,19 +9,19 @@ endif()
 
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
-  pipeline/arm_area_test.cpp
-  pipeline/camera_test.cpp
   pipeline/common/format_test.cpp
   pipeline/common/random_test.cpp
-  pipeline/dataset_test.cpp
-  pipeline/half_dr_test.cpp
-  pipeline/hidden_area_test.cpp
-  pipeline/joint_state_test.cpp
-  pipeline/rig_test.cpp
-  pipeline/robot_model_test.cpp
-  pipeline/trajectory_test.cpp
-  pipeline/triplet_assembler_test.cpp
-  pipeline/yaml_fields_test.cpp
+  pipeline/common/yaml_fields_test.cpp
+  pipeline/geometry/camera_test.cpp
+  pipeline/geometry/rig_test.cpp
+  pipeline/input/dataset_test.cpp
+  pipeline/input/triplet_assembler_test.cpp
+  pipeline/method/half_dr_test.cpp
+  pipeline/method/hidden_area_test.cpp
+  pipeline/robot/arm_area_test.cpp
+  pipeline/robot/joint_state_test.cpp
+  pipeline/robot/robot_model_test.cpp
+  pipeline/robot/trajectory_test.cpp
   test_support.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
@@ -32,13 +32,13 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 
 # Unit tests of sim/.
 add_executable(sim_tests
-  sim/physics_test.cpp
-  sim/scene_generator_test.cpp
-  sim/scene_test.cpp
-  sim/sensor_noise_test.cpp
-  sim/simulator_frame_source_test.cpp
-  sim/simulator_test.cpp
-  sim/texture_test.cpp
+  sim/physics/physics_test.cpp
+  sim/render/simulator_frame_source_test.cpp
+  sim/render/simulator_test.cpp
+  sim/scene/scene_generator_test.cpp
+  sim/scene/scene_test.cpp
+  sim/scene/texture_test.cpp
+  sim/sensor/sensor_noise_test.cpp
   test_support.cpp
 )
 target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock

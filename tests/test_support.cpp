@@ -3,8 +3,8 @@
 #include <fstream>
 #include <random>
 
-#include "halfdr/geometry.h"
-#include "halfdr/robot_model.h"
+#include "halfdr/geometry/pose.h"
+#include "halfdr/robot/robot_model.h"
 
 namespace halfdr::testing {
 

@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 
 #include "commands.h"
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 
 namespace halfdr::cli {
 

@@ -10,10 +10,10 @@
 
 #include "commands.h"
 #include "frame_range.h"
-#include "halfdr/error.h"
-#include "halfdr/half_dr.h"
-#include "halfdr/sim/evaluation.h"
-#include "halfdr/sim/simulator_frame_source.h"
+#include "halfdr/common/error.h"
+#include "halfdr/method/half_dr.h"
+#include "halfdr/sim/truth/evaluation.h"
+#include "halfdr/sim/render/simulator_frame_source.h"
 #include "progress.h"
 #include "report.h"
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 
 namespace halfdr::cli {
 

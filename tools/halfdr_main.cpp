@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 
 namespace halfdr::cli {
 

@@ -7,10 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/joint_state.h"
-#include "halfdr/rig.h"
-#include "halfdr/trajectory.h"
+#include "halfdr/common/error.h"
+#include "halfdr/robot/joint_state.h"
+#include "halfdr/geometry/rig.h"
+#include "halfdr/robot/trajectory.h"
 
 namespace halfdr::cli {
 

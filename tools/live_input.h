@@ -10,8 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "halfdr/openni2_source.h"
-#include "halfdr/robot_model.h"
+#include "halfdr/input/openni2_source.h"
+#include "halfdr/robot/robot_model.h"
 
 namespace halfdr::cli {
 

@@ -4,7 +4,7 @@
 // Keys: + and - change the arm's opacity by 0.1, c toggles the class map, q or Esc stops.
 // Without a display it says so once and the run goes on headless.
 
-#include "halfdr/half_dr.h"
+#include "halfdr/method/half_dr.h"
 
 namespace halfdr::cli {
 

@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/geometry.h"
-#include "halfdr/robot_model.h"
-#include "halfdr/trajectory.h"
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "halfdr/robot/robot_model.h"
+#include "halfdr/robot/trajectory.h"
 
 namespace halfdr::cli {
 

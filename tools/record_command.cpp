@@ -10,8 +10,8 @@
 
 
 #include "commands.h"
-#include "halfdr/dataset.h"
-#include "halfdr/error.h"
+#include "halfdr/input/dataset.h"
+#include "halfdr/common/error.h"
 #include "live_input.h"
 
 namespace halfdr::cli {

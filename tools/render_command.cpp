@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "halfdr/dataset.h"
-#include "halfdr/error.h"
-#include "halfdr/sim/simulator.h"
+#include "halfdr/input/dataset.h"
+#include "halfdr/common/error.h"
+#include "halfdr/sim/render/simulator.h"
 #include "frame_range.h"
 #include "progress.h"
 

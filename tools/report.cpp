@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 
 namespace halfdr::cli {
 

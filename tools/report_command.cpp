@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 #include "report.h"
 
 namespace halfdr::cli {

@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/geometry.h"
-#include "halfdr/rig.h"
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "halfdr/geometry/rig.h"
 
 namespace halfdr::cli {
 

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/geometry.h"
-#include "halfdr/robot_model.h"
-#include "halfdr/trajectory.h"
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "halfdr/robot/robot_model.h"
+#include "halfdr/robot/trajectory.h"
 
 namespace halfdr::cli {
 

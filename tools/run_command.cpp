@@ -13,9 +13,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/half_dr.h"
-#include "halfdr/sim/simulator_frame_source.h"
+#include "halfdr/common/error.h"
+#include "halfdr/method/half_dr.h"
+#include "halfdr/sim/render/simulator_frame_source.h"
 #include "frame_range.h"
 #include "live_view.h"
 #include "progress.h"

@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "halfdr/geometry.h"
-#include "halfdr/sim/scene.h"
-#include "halfdr/sim/scene_generator.h"
+#include "halfdr/geometry/pose.h"
+#include "halfdr/sim/scene/scene.h"
+#include "halfdr/sim/scene/scene_generator.h"
 
 namespace halfdr::cli {
 

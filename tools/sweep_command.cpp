@@ -22,10 +22,10 @@
 #include "commands.h"
 #include "frame_range.h"
 #include "report.h"
-#include "halfdr/error.h"
-#include "halfdr/hidden_area.h"
-#include "halfdr/sim/scene.h"
-#include "halfdr/yaml_fields.h"
+#include "halfdr/common/error.h"
+#include "halfdr/method/hidden_area.h"
+#include "halfdr/sim/scene/scene.h"
+#include "halfdr/common/yaml_fields.h"
 
 namespace halfdr::cli {
 

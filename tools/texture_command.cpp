@@ -7,8 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.h"
-#include "halfdr/error.h"
-#include "halfdr/sim/texture.h"
+#include "halfdr/common/error.h"
+#include "halfdr/sim/scene/texture.h"
 
 namespace halfdr::cli {
 

@@ -14,9 +14,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "../src/embree_scene.h"
-#include "halfdr/sim/sensor_noise.h"
-#include "halfdr/sim/simulator.h"
+#include "../src/render/embree_scene.h"
+#include "halfdr/sim/sensor/sensor_noise.h"
+#include "halfdr/sim/render/simulator.h"
 
 namespace halfdr::sim {
 namespace {

@@ -42,10 +42,10 @@
 #define XN_DELETE(p) delete (p)
 #include <Driver/OniDriverAPI.h>
 
-#include "halfdr/dataset.h"
-#include "halfdr/rig.h"
-#include "halfdr/sim/scene.h"
-#include "halfdr/sim/simulator.h"
+#include "halfdr/input/dataset.h"
+#include "halfdr/geometry/rig.h"
+#include "halfdr/sim/scene/scene.h"
+#include "halfdr/sim/render/simulator.h"
 
 namespace halfdr::sim {
 namespace {

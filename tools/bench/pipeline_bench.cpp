@@ -15,10 +15,10 @@
 #include <limits>
 #include <map>
 
-#include "halfdr/arm_area.h"
-#include "halfdr/half_dr.h"
-#include "halfdr/hidden_area.h"
-#include "halfdr/sim/simulator_frame_source.h"
+#include "halfdr/robot/arm_area.h"
+#include "halfdr/method/half_dr.h"
+#include "halfdr/method/hidden_area.h"
+#include "halfdr/sim/render/simulator_frame_source.h"
 
 namespace halfdr {
 namespace {

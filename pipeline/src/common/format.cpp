@@ -3,7 +3,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "halfdr/error.h"
+#include "halfdr/common/error.h"
 
 namespace halfdr {
 

@@ -1,0 +1,113 @@
+#pragma once
+
+// The three-sensor rig: left, center and right RGB-D cameras (see camera.h for frames and
+// image conventions). The paper's method assumes a parallel-view rig: same orientation,
+// same height, baselines along the image rows. ParallelViewReport says how far a rig is
+// from that.
+//
+// Rig files are plain YAML (documented in README.md, "Rig file"):
+//   rig:
+//     left:   { width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5,
+//               distortion: [0, 0, 0, 0, 0],
+//               pose: { xyz_m: [x, y, z], rpy_deg: [roll, pitch, yaw] },
+//               uri: "...", serial: "..." }   # optional: the live sensor (openni2_source.h)
+//     center: { ... }
+//     right:  { ... }
+// pose is X_WB, the sensor body frame (x along the optical axis, y left, z up) in the
+// world; the optical frame is X_WC = X_WB * [OpticalInBody(), 0].
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "halfdr/geometry/camera.h"
+
+namespace halfdr {
+
+namespace yaml {
+class MapReader;
+}
+
+enum class CameraRole { kLeft = 0, kCenter = 1, kRight = 2 };
+inline constexpr std::array<CameraRole, 3> kCameraRoles = {CameraRole::kLeft, CameraRole::kCenter,
+                                                           CameraRole::kRight};
+const char* ToString(CameraRole role);
+
+// How one side camera deviates from the ideal parallel placement beside the center.
+struct SideAlignment {
+  double baseline_mm = 0;        // distance between the optical centers
+  Eigen::Vector3d offset_C_mm;   // side optical center in the center optical frame
+  double rotation_deg = 0;       // angle of R_CS, the side orientation relative to center
+  // Largest |v_actual - v_ideal| over the center image's corners and middle for points at
+  // the reference depth, where "ideal" is the same camera moved onto the center's x axis
+  // with the center's orientation. This is what breaks the row-wise search of eqs. 2-6.
+  double row_error_px = 0;
+  double focal_mismatch = 0;  // max(|fx_S - fx_C|, |fy_S - fy_C|) / fx_C
+};
+
+struct ParallelViewTolerance {
+  double reference_depth_m = 1.0;
+  double max_row_error_px = 0.5;
+  double max_focal_mismatch = 0.005;
+};
+
+struct ParallelViewReport {
+  SideAlignment left;
+  SideAlignment right;
+  ParallelViewTolerance tolerance;
+  // One line per deviation beyond the tolerance; empty for a parallel rig.
+  std::vector<std::string> deviations;
+  bool parallel() const { return deviations.empty(); }
+  // Human-readable, several lines.
+  std::string ToString() const;
+};
+
+// Which live device a camera is: its OpenNI2 URI or its serial number (either may be empty).
+struct SensorDevice {
+  std::string uri;
+  std::string serial;
+};
+
+class Rig {
+ public:
+  Rig() = default;
+  // X_WB poses of the sensor bodies.
+  Rig(std::array<CameraIntrinsics, 3> intrinsics, std::array<Eigen::Isometry3d, 3> X_WB);
+
+  // Reads a rig file. Throws InputError listing every problem with file and line.
+  static Rig Load(const std::filesystem::path& path);
+  // Reads the mapping under "rig:" (also used for rigs inline in scene files). Problems go
+  // to the reader's ProblemList.
+  static Rig Read(yaml::MapReader& rig);
+  // Writes a rig file that Load reads back to the same cameras (17 significant digits).
+  void Save(const std::filesystem::path& path) const;
+  std::string ToYaml() const;
+
+  const PinholeCamera& camera(CameraRole role) const {
+    return cameras_[static_cast<int>(role)];
+  }
+  const PinholeCamera& left() const { return camera(CameraRole::kLeft); }
+  const PinholeCamera& center() const { return camera(CameraRole::kCenter); }
+  const PinholeCamera& right() const { return camera(CameraRole::kRight); }
+  const Eigen::Isometry3d& X_WB(CameraRole role) const {
+    return X_WB_[static_cast<int>(role)];
+  }
+
+  const SensorDevice& device(CameraRole role) const { return devices_[static_cast<int>(role)]; }
+  void set_device(CameraRole role, SensorDevice device) { devices_[static_cast<int>(role)] = std::move(device); }
+
+  ParallelViewReport ParallelView(const ParallelViewTolerance& tolerance = {}) const;
+
+ private:
+  std::array<SensorDevice, 3> devices_;
+  std::array<PinholeCamera, 3> cameras_;
+  std::array<Eigen::Isometry3d, 3> X_WB_ = {Eigen::Isometry3d::Identity(),
+                                            Eigen::Isometry3d::Identity(),
+                                            Eigen::Isometry3d::Identity()};
+};
+
+// X_WC of the optical frame for a sensor body pose X_WB.
+Eigen::Isometry3d OpticalPose(const Eigen::Isometry3d& X_WB);
+
+}  // namespace halfdr

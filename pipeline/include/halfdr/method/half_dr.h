@@ -1,0 +1,81 @@
+#pragma once
+
+// The half-DR pipeline, per frame (../shared/method.md, section 2): the arm area in the
+// three cameras, the hidden area from the side cameras, the past image where neither sees
+// the background, and the translucent arm blended over it (eq. 7):
+//   I_out = alpha I_arm + (1 - alpha) I_cover inside the arm area, the center image outside.
+// alpha = 0 shows only the background, 1 only the arm.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/robot/arm_area.h"
+#include "halfdr/input/frame_source.h"
+#include "halfdr/method/hidden_area.h"
+#include "halfdr/geometry/rig.h"
+#include "halfdr/robot/robot_model.h"
+
+namespace halfdr {
+
+struct HalfDrParams {
+  HiddenAreaParams hidden;
+  double alpha = 0.5;
+  int margin_px = 0;  // arm masks grown by this much for calibration error
+};
+
+struct StageTimes {
+  double arm_area_ms = 0;
+  double hidden_area_ms = 0;
+  double fill_ms = 0;
+  double blend_ms = 0;
+  double total_ms() const { return arm_area_ms + hidden_area_ms + fill_ms + blend_ms; }
+};
+
+struct HalfDrResult {
+  cv::Mat half_dr_bgr;  // CV_8UC3, the output image
+  cv::Mat cover_bgr;    // CV_8UC3, the recovered background inside the arm area, 0 outside
+  cv::Mat class_map;    // CV_8UC1, CoverClass per pixel
+  cv::Mat class_bgr;    // CV_8UC3, the class map in the paper's colors over the dimmed image
+  HiddenArea hidden;    // source camera, match column and recovered depth per pixel
+  std::array<ArmArea, 3> arm;  // by CameraRole
+  StageTimes times;
+  std::vector<std::string> notes;  // what the frame lacked (a camera, the past image)
+};
+
+class HalfDrPipeline {
+ public:
+  // robot may be null when every frame brings its arm masks. The rig is checked for
+  // parallel-view; deviations land in warnings(). Throws InputError when an arm area is
+  // needed and no rasterizer can be made.
+  HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Eigen::Isometry3d& X_WBase, HalfDrParams params);
+  ~HalfDrPipeline();
+
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  const HalfDrParams& params() const { return params_; }
+  // Changes the arm's opacity between frames (a live view's keys); clamped to [0, 1].
+  void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
+
+  // Throws InputError when the frame does not fit the rig or the robot (image sizes and
+  // types, joint angles) or the center view is missing.
+  void Process(const Triplet& frame, const cv::Mat& past_bgr, HalfDrResult* result);
+
+ private:
+  Rig rig_;
+  const RobotModel* robot_;
+  Eigen::Isometry3d X_WBase_;
+  HalfDrParams params_;
+  std::unique_ptr<ArmRasterizer> rasterizer_;
+  std::vector<std::string> warnings_;
+  std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
+};
+
+// The cover image completed from the past image and blended (eq. 7) with the center image.
+void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,
+                  HiddenArea* hidden, cv::Mat* half_dr_bgr);
+
+}  // namespace halfdr

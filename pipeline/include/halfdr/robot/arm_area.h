@@ -1,0 +1,42 @@
+#pragma once
+
+// The arm area (eq. 1 of the paper, m ~ P w): the posed robot model projected into a
+// camera with P = K [R | t], as a mask and the arm's depth.
+//
+// Images (conventions in camera.h):
+//   mask     CV_8UC1, 255 where the arm is, 0 elsewhere
+//   depth_m  CV_32FC1, z of the arm's nearest surface in metres, 0 where there is no arm
+//
+// Pixels are covered when their center is inside a projected triangle (OpenGL's rule),
+// the same sampling as ray casting through pixel centers.
+
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/geometry/camera.h"
+#include "halfdr/robot/robot_model.h"
+
+namespace halfdr {
+
+struct ArmArea {
+  cv::Mat mask;
+  cv::Mat depth_m;
+};
+
+class ArmRasterizer {
+ public:
+  virtual ~ArmRasterizer() = default;
+  // Rasterizes a mesh given in the world frame into the camera's image.
+  virtual void Rasterize(const PinholeCamera& camera, const TriangleMesh& mesh_W, ArmArea* area) = 0;
+};
+
+// Offscreen OpenGL through OSMesa: no display needed. Throws InputError when halfdr was
+// built without it, saying how to enable it.
+std::unique_ptr<ArmRasterizer> MakeOsMesaRasterizer();
+
+// Grows a mask by `margin_px` pixels (a disc), for calibration error; the depth of added
+// pixels is the nearest arm depth around them.
+void DilateArmArea(int margin_px, ArmArea* area);
+
+}  // namespace halfdr

@@ -1,0 +1,283 @@
+#include "halfdr/common/yaml_fields.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "halfdr/geometry/pose.h"
+
+namespace halfdr::yaml {
+
+YAML::Node LoadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the file (does it exist?)");
+  try {
+    YAML::Node root = YAML::Load(in);
+    if (!root.IsDefined() || root.IsNull()) {
+      throw InputError(path.string() + ": the file is empty; expected a YAML mapping");
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
+  }
+}
+
+std::string Where(const std::string& file, const YAML::Node& node) {
+  if (!node.IsDefined() || node.Mark().is_null()) return file;
+  return file + ":" + std::to_string(node.Mark().line + 1);
+}
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "<missing>";
+  if (node.IsNull()) return "<empty>";
+  if (node.IsMap()) return "<a mapping>";
+  if (node.IsSequence()) return "<a sequence>";
+  return "\"" + node.Scalar() + "\"";
+}
+
+MapReader::MapReader(YAML::Node node, std::string file, std::string context,
+                     ProblemList* problems)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      context_(std::move(context)),
+      problems_(problems) {
+  HALFDR_CHECK(problems_ != nullptr);
+  if (!node_.IsMap()) {
+    valid_ = false;
+    problems_->Add(Prefix(node_) + "expected a mapping of keys to values, found " +
+                   Describe(node_));
+  }
+}
+
+std::string MapReader::Prefix(const YAML::Node& at) const {
+  std::string prefix = Where(file_, at.IsDefined() ? at : node_) + ": ";
+  if (!context_.empty()) prefix += context_ + ": ";
+  return prefix;
+}
+
+bool MapReader::Has(const std::string& key) const {
+  read_keys_.insert(key);
+  const YAML::Node& const_node = node_;
+  return valid_ && const_node[key].IsDefined();
+}
+
+YAML::Node MapReader::Child(const std::string& key) {
+  read_keys_.insert(key);
+  if (!valid_) return YAML::Node(YAML::NodeType::Undefined);
+  // A const lookup does not insert the key into the map.
+  const YAML::Node& const_node = node_;
+  return const_node[key];
+}
+
+void MapReader::Problem(const std::string& key, const std::string& message) {
+  const YAML::Node at = Child(key);
+  problems_->Add(Prefix(at) + message);
+}
+
+void MapReader::Problem(const std::string& message) { problems_->Add(Prefix(node_) + message); }
+
+MapReader MapReader::Map(const std::string& key, const std::string& child_context,
+                         bool required) {
+  const YAML::Node child = Child(key);
+  const std::string context =
+      context_.empty() ? child_context : (child_context.empty() ? context_ : child_context);
+  if (!child.IsDefined()) {
+    ProblemList ignored;
+    MapReader absent(YAML::Node(YAML::NodeType::Map), file_, context,
+                     required ? problems_ : &ignored);
+    absent.valid_ = false;
+    if (required && valid_) Problem("missing \"" + key + "\" (a mapping)");
+    return absent;
+  }
+  return MapReader(child, file_, context, problems_);
+}
+
+std::optional<double> MapReader::ParseNumber(const std::string& key, const YAML::Node& value) {
+  if (value.IsScalar()) {
+    try {
+      const double number = value.as<double>();
+      if (std::isfinite(number)) return number;
+    } catch (const YAML::Exception&) {
+    }
+  }
+  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be a finite number");
+  return std::nullopt;
+}
+
+double MapReader::Number(const std::string& key) {
+  const YAML::Node value = Child(key);
+  if (!valid_) return 0.0;
+  if (!value.IsDefined()) {
+    Problem("missing \"" + key + "\" (a number)");
+    return 0.0;
+  }
+  return ParseNumber(key, value).value_or(0.0);
+}
+
+double MapReader::Number(const std::string& key, double fallback) {
+  if (!Has(key)) {
+    read_keys_.insert(key);
+    return fallback;
+  }
+  return ParseNumber(key, Child(key)).value_or(fallback);
+}
+
+int MapReader::Integer(const std::string& key) {
+  const YAML::Node value = Child(key);
+  if (!valid_) return 0;
+  if (!value.IsDefined()) {
+    Problem("missing \"" + key + "\" (an integer)");
+    return 0;
+  }
+  if (value.IsScalar()) {
+    try {
+      return value.as<int>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be an integer");
+  return 0;
+}
+
+int MapReader::Integer(const std::string& key, int fallback) {
+  if (!Has(key)) {
+    read_keys_.insert(key);
+    return fallback;
+  }
+  return Integer(key);
+}
+
+bool MapReader::Boolean(const std::string& key, bool fallback) {
+  const YAML::Node value = Child(key);
+  if (!valid_ || !value.IsDefined()) return fallback;
+  if (value.IsScalar()) {
+    try {
+      return value.as<bool>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be true or false");
+  return fallback;
+}
+
+std::string MapReader::String(const std::string& key) {
+  const YAML::Node value = Child(key);
+  if (!valid_) return {};
+  if (!value.IsDefined()) {
+    Problem("missing \"" + key + "\" (a string)");
+    return {};
+  }
+  if (!value.IsScalar()) {
+    problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be a string");
+    return {};
+  }
+  return value.Scalar();
+}
+
+std::string MapReader::String(const std::string& key, const std::string& fallback) {
+  if (!Has(key)) {
+    read_keys_.insert(key);
+    return fallback;
+  }
+  return String(key);
+}
+
+std::optional<std::vector<double>> MapReader::OptionalNumbers(const std::string& key,
+                                                              std::size_t expected_size) {
+  const YAML::Node value = Child(key);
+  if (!valid_ || !value.IsDefined()) return std::nullopt;
+  const std::string expected =
+      expected_size == 0 ? "a sequence of numbers"
+                         : "a sequence of " + std::to_string(expected_size) + " numbers";
+  if (!value.IsSequence()) {
+    problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be " + expected);
+    return std::vector<double>(expected_size, 0.0);
+  }
+  if (expected_size != 0 && value.size() != expected_size) {
+    problems_->Add(Prefix(value) + key + " has " + std::to_string(value.size()) +
+                   " values; expected " + std::to_string(expected_size));
+    return std::vector<double>(expected_size, 0.0);
+  }
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    numbers.push_back(
+        ParseNumber(key + "[" + std::to_string(i) + "]", value[i]).value_or(0.0));
+  }
+  return numbers;
+}
+
+std::vector<double> MapReader::Numbers(const std::string& key, std::size_t expected_size) {
+  if (valid_ && !Has(key)) {
+    Problem("missing \"" + key + "\" (" +
+            (expected_size == 0 ? std::string("a sequence of numbers")
+                                : "a sequence of " + std::to_string(expected_size) + " numbers") +
+            ")");
+    return std::vector<double>(expected_size, 0.0);
+  }
+  return OptionalNumbers(key, expected_size).value_or(std::vector<double>(expected_size, 0.0));
+}
+
+std::vector<std::string> MapReader::Strings(const std::string& key) {
+  const YAML::Node value = Child(key);
+  if (!valid_) return {};
+  if (!value.IsDefined()) {
+    Problem("missing \"" + key + "\" (a sequence of strings)");
+    return {};
+  }
+  if (!value.IsSequence()) {
+    problems_->Add(Prefix(value) + key + " (" + Describe(value) +
+                   ") should be a sequence of strings");
+    return {};
+  }
+  std::vector<std::string> strings;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    if (!value[i].IsScalar()) {
+      problems_->Add(Prefix(value[i]) + key + "[" + std::to_string(i) + "] (" +
+                     Describe(value[i]) + ") should be a string");
+      continue;
+    }
+    strings.push_back(value[i].Scalar());
+  }
+  return strings;
+}
+
+void MapReader::RejectUnknownKeys(const std::vector<std::string>& also_known) {
+  if (!valid_) return;
+  std::set<std::string> known = read_keys_;
+  known.insert(also_known.begin(), also_known.end());
+  std::string expected;
+  for (const std::string& key : known) expected += (expected.empty() ? "" : ", ") + key;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "<non-scalar key>";
+    if (known.count(key) != 0) continue;
+    problems_->Add(Where(file_, entry.first) + ": " + (context_.empty() ? "" : context_ + ": ") +
+                   "unknown key \"" + key + "\"; expected one of: " + expected);
+  }
+}
+
+Eigen::Isometry3d ReadPose(MapReader& pose) {
+  const std::vector<double> xyz = pose.OptionalNumbers("xyz_m", 3).value_or(std::vector<double>(3, 0.0));
+  const std::vector<double> rpy = pose.OptionalNumbers("rpy_deg", 3).value_or(std::vector<double>(3, 0.0));
+  pose.RejectUnknownKeys();
+  return PoseFromXyzRpy({xyz[0], xyz[1], xyz[2]},
+                        {DegToRad(rpy[0]), DegToRad(rpy[1]), DegToRad(rpy[2])});
+}
+
+void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d xyz = X.translation();
+  const Eigen::Vector3d rpy = RpyFromRotation(X.linear());
+  out << YAML::BeginMap;
+  out << YAML::Key << "xyz_m" << YAML::Value;
+  EmitNumbers(out, {xyz.x(), xyz.y(), xyz.z()});
+  out << YAML::Key << "rpy_deg" << YAML::Value;
+  EmitNumbers(out, {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())});
+  out << YAML::EndMap;
+}
+
+void EmitNumbers(YAML::Emitter& out, const std::vector<double>& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double value : values) out << FormatNumber(value);
+  out << YAML::EndSeq;
+}
+
+}  // namespace halfdr::yaml

@@ -1,0 +1,131 @@
+#include "halfdr/geometry/camera.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "halfdr/common/error.h"
+
+namespace halfdr {
+
+std::uint16_t DepthMToMm(double depth_m) {
+  // Rounds half up, which for positive depths is std::round without its library call
+  // (this runs for every pixel of every rendered image).
+  const double shifted_mm = depth_m * 1e3 + 0.5;
+  if (!(shifted_mm >= 1.0 && shifted_mm < 65536.0)) return kNoDepth;
+  return static_cast<std::uint16_t>(shifted_mm);
+}
+
+const Eigen::Matrix3d& OpticalInBody() {
+  // Columns are the optical axes expressed in the body frame: x_C = -y_B (right),
+  // y_C = -z_B (down), z_C = x_B (forward).
+  static const Eigen::Matrix3d R_BC = (Eigen::Matrix3d() << 0, 0, 1,  //
+                                       -1, 0, 0,                      //
+                                       0, -1, 0)
+                                          .finished();
+  return R_BC;
+}
+
+Eigen::Matrix3d CameraIntrinsics::K() const {
+  Eigen::Matrix3d K;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return K;
+}
+
+std::vector<std::string> CameraIntrinsics::Problems() const {
+  std::vector<std::string> problems;
+  if (width <= 0) problems.push_back("width (" + std::to_string(width) + ") should be positive");
+  if (height <= 0) {
+    problems.push_back("height (" + std::to_string(height) + ") should be positive");
+  }
+  if (!(std::isfinite(fx) && fx > 0)) problems.push_back("fx (" + FormatNumber(fx) + ") should be a positive number of pixels");
+  if (!(std::isfinite(fy) && fy > 0)) problems.push_back("fy (" + FormatNumber(fy) + ") should be a positive number of pixels");
+  if (!std::isfinite(cx)) problems.push_back("cx (" + FormatNumber(cx) + ") should be a finite number of pixels");
+  if (!std::isfinite(cy)) problems.push_back("cy (" + FormatNumber(cy) + ") should be a finite number of pixels");
+  const std::size_t n = distortion.size();
+  if (!(n == 0 || n == 4 || n == 5 || n == 8)) {
+    problems.push_back("distortion has " + std::to_string(n) +
+                       " coefficients; expected 0, 4, 5 or 8 in OpenCV order "
+                       "(k1, k2, p1, p2[, k3[, k4, k5, k6]])");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(distortion[i])) {
+      problems.push_back("distortion[" + std::to_string(i) + "] (" + FormatNumber(distortion[i]) +
+                         ") should be finite");
+    }
+  }
+  return problems;
+}
+
+PinholeCamera::PinholeCamera(CameraIntrinsics intrinsics, const Eigen::Isometry3d& X_WC)
+    : intrinsics_(std::move(intrinsics)), X_WC_(X_WC), X_CW_(X_WC.inverse()) {
+  ProblemList problems;
+  for (std::string& problem : intrinsics_.Problems()) problems.Add(std::move(problem));
+  problems.ThrowIfAny();
+}
+
+Eigen::Matrix<double, 3, 4> PinholeCamera::ProjectionMatrix() const {
+  Eigen::Matrix<double, 3, 4> Rt;
+  Rt.leftCols<3>() = X_CW_.linear();
+  Rt.col(3) = X_CW_.translation();
+  return intrinsics_.K() * Rt;
+}
+
+Eigen::Vector2d PinholeCamera::ProjectFromCamera(const Eigen::Vector3d& p_CQ) const {
+  return {intrinsics_.fx * p_CQ.x() / p_CQ.z() + intrinsics_.cx,
+          intrinsics_.fy * p_CQ.y() / p_CQ.z() + intrinsics_.cy};
+}
+
+Eigen::Vector2d PinholeCamera::Project(const Eigen::Vector3d& p_WQ, double* depth_m) const {
+  const Eigen::Vector3d p_CQ = X_CW_ * p_WQ;
+  if (depth_m != nullptr) *depth_m = p_CQ.z();
+  return ProjectFromCamera(p_CQ);
+}
+
+Eigen::Vector3d PinholeCamera::UnprojectToCamera(const Eigen::Vector2d& uv, double depth_m) const {
+  return {(uv.x() - intrinsics_.cx) / intrinsics_.fx * depth_m,
+          (uv.y() - intrinsics_.cy) / intrinsics_.fy * depth_m, depth_m};
+}
+
+Eigen::Vector3d PinholeCamera::Unproject(const Eigen::Vector2d& uv, double depth_m) const {
+  return X_WC_ * UnprojectToCamera(uv, depth_m);
+}
+
+Eigen::Vector3d PinholeCamera::RayDirection(const Eigen::Vector2d& uv) const {
+  return (X_WC_.linear() * UnprojectToCamera(uv, 1.0)).normalized();
+}
+
+bool PinholeCamera::Contains(const Eigen::Vector2d& uv) const {
+  return uv.x() >= -0.5 && uv.x() < intrinsics_.width - 0.5 && uv.y() >= -0.5 &&
+         uv.y() < intrinsics_.height - 0.5;
+}
+
+void PinholeCamera::UndistortImage(const cv::Mat& distorted, cv::Mat* undistorted) const {
+  HALFDR_CHECK(undistorted != nullptr);
+  if (distorted.cols != intrinsics_.width || distorted.rows != intrinsics_.height) {
+    throw InputError("image of " + std::to_string(distorted.cols) + "x" +
+                     std::to_string(distorted.rows) + " pixels given to a camera of " +
+                     std::to_string(intrinsics_.width) + "x" +
+                     std::to_string(intrinsics_.height));
+  }
+  bool any = false;
+  for (double k : intrinsics_.distortion) any = any || k != 0.0;
+  if (!any) {
+    distorted.copyTo(*undistorted);
+    return;
+  }
+  cv::Mat K;
+  cv::eigen2cv(intrinsics_.K(), K);
+  const cv::Mat D(intrinsics_.distortion, /*copyData=*/true);
+  // Depth must not be blended across edges, so 16-bit images are resampled nearest.
+  const int interpolation = distorted.depth() == CV_16U ? cv::INTER_NEAREST : cv::INTER_LINEAR;
+  cv::Mat map1, map2;
+  cv::initUndistortRectifyMap(K, D, cv::Mat(), K, distorted.size(), CV_32FC1, map1, map2);
+  cv::remap(distorted, *undistorted, map1, map2, interpolation, cv::BORDER_CONSTANT);
+}
+
+}  // namespace halfdr

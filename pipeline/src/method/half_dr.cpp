@@ -1,0 +1,170 @@
+#include "halfdr/method/half_dr.h"
+
+#include <chrono>
+
+#include "halfdr/common/error.h"
+
+namespace halfdr {
+
+namespace {
+
+double MillisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void CheckView(const RgbdView& view, const PinholeCamera& camera, const char* name, ProblemList* problems) {
+  const std::string prefix = std::string(name) + " camera: ";
+  const cv::Size size(camera.width(), camera.height());
+  const auto check = [&](const cv::Mat& image, int type, const char* what, const char* expected) {
+    if (image.empty()) return;
+    if (image.type() != type) problems->Add(prefix + what + " image should be " + expected);
+    if (image.size() != size) {
+      problems->Add(prefix + what + " image of " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                    " pixels; the rig says " + std::to_string(size.width) + "x" + std::to_string(size.height));
+    }
+  };
+  check(view.color_bgr, CV_8UC3, "color", "8-bit BGR (CV_8UC3)");
+  check(view.depth_mm, CV_16UC1, "depth", "16-bit millimetres (CV_16UC1)");
+  check(view.arm_mask, CV_8UC1, "arm mask", "8-bit (CV_8UC1)");
+  if (view.present() && view.depth_mm.empty()) problems->Add(prefix + "color without depth");
+}
+
+}  // namespace
+
+HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Eigen::Isometry3d& X_WBase,
+                               HalfDrParams params)
+    : rig_(rig), robot_(robot), X_WBase_(X_WBase), params_(params) {
+  ProblemList problems;
+  if (!(params_.alpha >= 0 && params_.alpha <= 1)) problems.Add("alpha (" + FormatNumber(params_.alpha) + ") should be in [0, 1]");
+  if (params_.margin_px < 0) problems.Add("margin (" + std::to_string(params_.margin_px) + " px) should not be negative");
+  problems.ThrowIfAny();
+  if (robot_ != nullptr) rasterizer_ = MakeOsMesaRasterizer();
+  const ParallelViewReport report = rig_.ParallelView();
+  side_baselines_m_ = {std::abs(report.left.offset_C_mm.x()) * 1e-3, std::abs(report.right.offset_C_mm.x()) * 1e-3};
+  for (const std::string& deviation : report.deviations) {
+    warnings_.push_back("the rig is not parallel-view, which the method assumes: " + deviation);
+  }
+}
+
+HalfDrPipeline::~HalfDrPipeline() = default;
+
+void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, HalfDrResult* result) {
+  HALFDR_CHECK(result != nullptr);
+  result->notes.clear();
+  ProblemList problems;
+  const RgbdView& center = frame.views[static_cast<int>(CameraRole::kCenter)];
+  if (!center.present()) problems.Add("frame " + std::to_string(frame.index) + ": the center camera's view is missing");
+  for (CameraRole role : kCameraRoles) CheckView(frame.views[static_cast<int>(role)], rig_.camera(role), ToString(role), &problems);
+  if (!past_bgr.empty() && (past_bgr.type() != CV_8UC3 || past_bgr.size() != center.color_bgr.size())) {
+    problems.Add("past image: should be 8-bit BGR of the center camera's size");
+  }
+  problems.ThrowIfAny();
+
+  // A. The arm area in the three cameras.
+  auto start = std::chrono::steady_clock::now();
+  std::vector<Eigen::Isometry3d> X_WL;
+  TriangleMesh arm_W;
+  const bool need_model = std::any_of(frame.views.begin(), frame.views.end(),
+                                      [](const RgbdView& v) { return v.present() && v.arm_mask.empty(); });
+  if (need_model) {
+    if (robot_ == nullptr) {
+      throw InputError("frame " + std::to_string(frame.index) + ": no arm mask given and no robot model to compute one");
+    }
+    robot_->CheckPositions(frame.q, "frame " + std::to_string(frame.index));
+    arm_W = robot_->PosedMesh(robot_->ForwardKinematics(frame.q, X_WBase_));
+  }
+  for (CameraRole role : kCameraRoles) {
+    const int c = static_cast<int>(role);
+    const RgbdView& view = frame.views[c];
+    ArmArea& area = result->arm[c];
+    if (!view.present()) {
+      area = ArmArea{};
+      continue;
+    }
+    if (!view.arm_mask.empty()) {
+      area.mask = view.arm_mask.clone();
+      area.depth_m = cv::Mat();
+    } else {
+      rasterizer_->Rasterize(rig_.camera(role), arm_W, &area);
+    }
+    if (!area.depth_m.empty()) {
+      DilateArmArea(params_.margin_px, &area);
+    } else if (params_.margin_px > 0) {
+      ArmArea without_depth{area.mask, cv::Mat::zeros(area.mask.size(), CV_32FC1)};
+      DilateArmArea(params_.margin_px, &without_depth);
+      area.mask = without_depth.mask;
+    }
+  }
+  result->times.arm_area_ms = MillisecondsSince(start);
+
+  // B. The hidden area.
+  start = std::chrono::steady_clock::now();
+  HiddenAreaInput input;
+  const ArmArea& center_area = result->arm[static_cast<int>(CameraRole::kCenter)];
+  input.center_arm_mask = center_area.mask;
+  input.center_arm_depth_m = center_area.depth_m;
+  input.center_depth_mm = center.depth_mm;
+  input.focal_px = rig_.center().intrinsics().fx;
+  for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
+    const int c = static_cast<int>(role);
+    SideImages& side = role == CameraRole::kLeft ? input.left : input.right;
+    const RgbdView& view = frame.views[c];
+    if (!view.present()) {
+      result->notes.push_back(std::string(ToString(role)) + " camera missing: its half of the arm area was searched in the other camera");
+      continue;
+    }
+    if (cv::countNonZero(view.depth_mm) == 0) {
+      result->notes.push_back(std::string(ToString(role)) + " camera: its depth image is all zero (no returns)");
+    }
+    side.color_bgr = view.color_bgr;
+    side.depth_mm = view.depth_mm;
+    side.arm_mask = result->arm[c].mask;
+    side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
+  }
+  EstimateHiddenArea(input, params_.hidden, &result->hidden);
+  result->times.hidden_area_ms = MillisecondsSince(start);
+
+  // C. The past image where nobody saw the background, and the blend.
+  start = std::chrono::steady_clock::now();
+  if (past_bgr.empty()) result->notes.push_back("no past image: deficient pixels stay black");
+  FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
+  result->cover_bgr = result->hidden.cover_bgr;
+  result->class_map = result->hidden.cover_class;
+  result->times.fill_ms = MillisecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  result->class_bgr.create(center.color_bgr.size(), CV_8UC3);
+  for (int v = 0; v < result->class_map.rows; ++v) {
+    const auto* cls = result->class_map.ptr<std::uint8_t>(v);
+    const auto* image = center.color_bgr.ptr<cv::Vec3b>(v);
+    auto* out = result->class_bgr.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < result->class_map.cols; ++u) {
+      out[u] = cls[u] != 0 ? DisplayColor(static_cast<CoverClass>(cls[u])) : image[u] / 3;
+    }
+  }
+  result->times.blend_ms = MillisecondsSince(start);
+}
+
+void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,
+                  HiddenArea* hidden, cv::Mat* half_dr_bgr) {
+  HALFDR_CHECK(hidden != nullptr && half_dr_bgr != nullptr);
+  center_bgr.copyTo(*half_dr_bgr);
+  const float a = static_cast<float>(alpha);
+  for (int v = 0; v < center_bgr.rows; ++v) {
+    const auto* mask = arm_mask.ptr<std::uint8_t>(v);
+    const auto* cls = hidden->cover_class.ptr<std::uint8_t>(v);
+    const auto* arm = center_bgr.ptr<cv::Vec3b>(v);
+    const auto* past = past_bgr.empty() ? nullptr : past_bgr.ptr<cv::Vec3b>(v);
+    auto* cover = hidden->cover_bgr.ptr<cv::Vec3b>(v);
+    auto* out = half_dr_bgr->ptr<cv::Vec3b>(v);
+    for (int u = 0; u < center_bgr.cols; ++u) {
+      if (mask[u] == 0) continue;
+      if (cls[u] == static_cast<std::uint8_t>(CoverClass::kPast) && past != nullptr) cover[u] = past[u];
+      for (int k = 0; k < 3; ++k) {
+        out[u][k] = static_cast<std::uint8_t>(a * arm[u][k] + (1.0f - a) * cover[u][k] + 0.5f);
+      }
+    }
+  }
+}
+
+}  // namespace halfdr

@@ -1,0 +1,341 @@
+#include "halfdr/method/hidden_area.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "halfdr/geometry/camera.h"
+#include "halfdr/common/error.h"
+
+namespace halfdr {
+
+const char* ToString(HiddenAreaMode mode) {
+  switch (mode) {
+    case HiddenAreaMode::kPaper:
+      return "paper";
+    case HiddenAreaMode::kZeroCrossing:
+      return "zero-crossing";
+  }
+  return "?";
+}
+
+HiddenAreaMode ParseHiddenAreaMode(const std::string& name) {
+  if (name == "paper") return HiddenAreaMode::kPaper;
+  if (name == "zero-crossing") return HiddenAreaMode::kZeroCrossing;
+  throw InputError("mode \"" + name + "\": expected paper or zero-crossing");
+}
+
+const char* ToString(CoverClass c) {
+  switch (c) {
+    case CoverClass::kNotArm:
+      return "not_arm";
+    case CoverClass::kOwnSide:
+      return "green_own_side";
+    case CoverClass::kLeftFromRight:
+      return "red_left_half_from_right";
+    case CoverClass::kRightFromLeft:
+      return "blue_right_half_from_left";
+    case CoverClass::kPast:
+      return "yellow_past_image";
+  }
+  return "?";
+}
+
+cv::Vec3b DisplayColor(CoverClass c) {
+  switch (c) {
+    case CoverClass::kNotArm:
+      return {0, 0, 0};
+    case CoverClass::kOwnSide:
+      return {0, 200, 0};
+    case CoverClass::kLeftFromRight:
+      return {0, 0, 230};
+    case CoverClass::kRightFromLeft:
+      return {230, 60, 0};
+    case CoverClass::kPast:
+      return {0, 220, 240};
+  }
+  return {0, 0, 0};
+}
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// One side camera's best match for every center pixel of a row.
+struct RowMatches {
+  std::vector<float> disparity;  // px; 0 = none
+  std::vector<float> match_u;
+  std::vector<cv::Vec3b> color;
+  void Reset(int width, int first, int last) {
+    disparity.resize(static_cast<std::size_t>(width));
+    match_u.resize(static_cast<std::size_t>(width));
+    color.resize(static_cast<std::size_t>(width));
+    std::fill(disparity.begin() + first, disparity.begin() + last + 1, 0.0f);
+  }
+};
+
+// What a row needs of one side camera. sign: +1 for the left camera (u_side = u_C + D),
+// -1 for the right (u_side = u_C - D).
+struct SideRow {
+  const cv::Vec3b* color = nullptr;
+  const std::uint16_t* depth_mm = nullptr;
+  const std::uint8_t* arm = nullptr;
+  double fb_mm_px = 0;  // f b in millimetre-pixels: disparity = fb / z_mm
+  int sign = 1;
+  bool Valid(int i) const { return depth_mm[i] != kNoDepth && arm[i] == 0; }
+};
+
+// The rows of the center arm: its mask, and the arm's disparity per pixel for the side
+// camera's baseline (the background must have less).
+struct CenterRow {
+  const std::uint8_t* mask = nullptr;
+  const float* arm_depth_m = nullptr;
+  const std::uint16_t* measured_depth_mm = nullptr;  // may be null
+  double ArmDepthMm(int u) const {
+    if (arm_depth_m != nullptr && arm_depth_m[u] > 0) return 1e3 * arm_depth_m[u];
+    if (measured_depth_mm != nullptr && measured_depth_mm[u] != kNoDepth) return measured_depth_mm[u];
+    return 0.0;  // unknown: no limit
+  }
+};
+
+// 1 / z for every depth in millimetres: disparities are f b / z for every side pixel of
+// every searched row, and a table read is cheaper than a division.
+const std::vector<float>& InverseDepthTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(65536, 0.0f);
+    for (std::size_t z = 1; z < t.size(); ++z) t[z] = 1.0f / static_cast<float>(z);
+    return t;
+  }();
+  return table;
+}
+
+// The span of a row's arm pixels, and the largest disparity of the arm in it (for the
+// side camera's baseline): side pixels farther out cannot land on the arm.
+struct ArmSpan {
+  int first = 0;
+  int last = -1;
+  double max_disparity = 0;
+};
+
+void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
+                     const ArmSpan& span, RowMatches* out) {
+  const double far_disparity = side.fb_mm_px / (1e3 * params.max_depth_m);
+  const std::vector<float>& inverse = InverseDepthTable();
+  // Left camera: u_C = i - D, so i runs from the span's first pixel to its last plus the
+  // largest disparity; right camera: u_C = i + D, the mirror.
+  const int reach = static_cast<int>(std::ceil(span.max_disparity)) + 1;
+  const int i_first = std::max(0, side.sign > 0 ? span.first : span.first - reach);
+  const int i_end = std::min(width - 1, side.sign > 0 ? span.last + reach : span.last);
+  const float fb = static_cast<float>(side.fb_mm_px);
+  for (int i = i_first; i < i_end; ++i) {
+    if (!side.Valid(i) || !side.Valid(i + 1)) continue;
+    const double d0 = fb * inverse[side.depth_mm[i]];
+    const double d1 = fb * inverse[side.depth_mm[i + 1]];
+    if (std::abs(d1 - d0) > params.max_step_px) continue;  // a depth edge, not one surface
+    // Where the two side pixels land in the center row.
+    const double c0 = i - side.sign * d0;
+    const double c1 = i + 1 - side.sign * d1;
+    const int first = std::max(span.first, static_cast<int>(std::ceil(std::min(c0, c1))));
+    const int last = std::min(span.last, static_cast<int>(std::floor(std::max(c0, c1))));
+    for (int u = first; u <= last; ++u) {
+      if (center.mask[u] == 0) continue;
+      const double t = c1 == c0 ? 0.0 : (u - c0) / (c1 - c0);
+      const double d = d0 + t * (d1 - d0);
+      const double arm_mm = center.ArmDepthMm(u);
+      if (arm_mm > 0 && d >= side.fb_mm_px / arm_mm) continue;  // not behind the arm
+      if (d <= far_disparity) continue;
+      if (d <= out->disparity[u]) continue;  // a nearer surface already fits
+      out->disparity[u] = static_cast<float>(d);
+      out->match_u[u] = static_cast<float>(i + t);
+      const cv::Vec3b& a = side.color[i];
+      const cv::Vec3b& b = side.color[i + 1];
+      const float tf = static_cast<float>(t);
+      out->color[u] = cv::Vec3b(static_cast<std::uint8_t>(a[0] + tf * (b[0] - a[0]) + 0.5f),
+                                static_cast<std::uint8_t>(a[1] + tf * (b[1] - a[1]) + 0.5f),
+                                static_cast<std::uint8_t>(a[2] + tf * (b[2] - a[2]) + 0.5f));
+    }
+  }
+}
+
+void PaperRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
+              RowMatches* out) {
+  const double far_disparity = side.fb_mm_px / (1e3 * params.max_depth_m);
+  for (int u = 0; u < width; ++u) {
+    if (center.mask[u] == 0) continue;
+    const double arm_mm = center.ArmDepthMm(u);
+    const double arm_disparity = arm_mm > 0 ? side.fb_mm_px / arm_mm : width;
+    // Candidate disparities strictly between the far limit and the arm.
+    const int lo = static_cast<int>(std::floor(far_disparity)) + 1;
+    const int hi = static_cast<int>(std::ceil(arm_disparity)) - 1;
+    const auto J = [&](int delta) -> double {
+      const int i = u + side.sign * delta;
+      if (delta < lo || delta > hi || i < 0 || i >= width || !side.Valid(i)) return kInfinity;
+      return std::abs(side.depth_mm[i] - side.fb_mm_px / delta);  // eq. 4 / eq. 5, mm
+    };
+    // The nearest surface that fits: scanning from the arm's disparity down, the first J
+    // below the threshold, then down to the local minimum of J on that surface (its
+    // neighbours fit too, a pixel of disparity off). Failing that, the minimum of J.
+    int best = -1;
+    double best_j = kInfinity;
+    for (int delta = hi; delta >= lo; --delta) {
+      const double j = J(delta);
+      if (j < params.max_e_mm) {
+        best = delta;
+        best_j = j;
+        while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
+        break;
+      }
+      if (j < best_j) {
+        best_j = j;
+        best = delta;
+      }
+    }
+    if (best < 0 || !(best_j < params.max_e_mm)) continue;
+    // Eq. 6: how sharply J rises around the minimum, from the measured neighbours.
+    const double before = J(best - 1);
+    const double after = J(best + 1);
+    double e_prime = -kInfinity;
+    if (std::isfinite(before)) e_prime = std::max(e_prime, before - best_j);
+    if (std::isfinite(after)) e_prime = std::max(e_prime, after - best_j);
+    if (!(std::isfinite(e_prime) && e_prime < params.max_e_prime_mm)) continue;
+    const int i = u + side.sign * best;
+    out->disparity[u] = static_cast<float>(best);
+    out->match_u[u] = static_cast<float>(i);
+    out->color[u] = side.color[i];
+  }
+}
+
+void CheckSide(const SideImages& side, const char* name, const cv::Size& size, ProblemList* problems) {
+  if (!side.present()) return;
+  const std::string prefix = std::string(name) + " camera: ";
+  if (side.color_bgr.type() != CV_8UC3) problems->Add(prefix + "color image should be 8-bit BGR (CV_8UC3)");
+  if (side.depth_mm.type() != CV_16UC1) problems->Add(prefix + "depth image should be 16-bit millimetres (CV_16UC1)");
+  if (!side.arm_mask.empty() && side.arm_mask.type() != CV_8UC1) {
+    problems->Add(prefix + "arm mask should be 8-bit (CV_8UC1)");
+  }
+  for (const cv::Mat* image : {&side.color_bgr, &side.depth_mm, &side.arm_mask}) {
+    if (!image->empty() && image->size() != size) {
+      problems->Add(prefix + "image of " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
+                    " pixels; the center camera's are " + std::to_string(size.width) + "x" +
+                    std::to_string(size.height));
+    }
+  }
+  if (!(side.baseline_m > 0)) problems->Add(prefix + "baseline (" + FormatNumber(side.baseline_m) + " m) should be positive");
+}
+
+}  // namespace
+
+void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& params, HiddenArea* out) {
+  HALFDR_CHECK(out != nullptr);
+  const cv::Size size = input.center_arm_mask.size();
+  ProblemList problems;
+  if (input.center_arm_mask.type() != CV_8UC1) problems.Add("center arm mask should be 8-bit (CV_8UC1)");
+  if (!input.center_arm_depth_m.empty() &&
+      (input.center_arm_depth_m.type() != CV_32FC1 || input.center_arm_depth_m.size() != size)) {
+    problems.Add("center arm depth should be CV_32FC1 metres of the mask's size");
+  }
+  if (!input.center_depth_mm.empty() && (input.center_depth_mm.type() != CV_16UC1 || input.center_depth_mm.size() != size)) {
+    problems.Add("center depth should be CV_16UC1 millimetres of the mask's size");
+  }
+  if (!(input.focal_px > 0)) problems.Add("focal length (" + FormatNumber(input.focal_px) + " px) should be positive");
+  CheckSide(input.left, "left", size, &problems);
+  CheckSide(input.right, "right", size, &problems);
+  problems.ThrowIfAny();
+
+  const int w = size.width;
+  const int h = size.height;
+  out->cover_class.create(size, CV_8UC1);
+  out->cover_bgr.create(size, CV_8UC3);
+  out->source.create(size, CV_8UC1);
+  out->match_u.create(size, CV_32FC1);
+  out->depth_m.create(size, CV_32FC1);
+  out->cover_class.setTo(0);
+  out->cover_bgr.setTo(0);
+  out->source.setTo(0);
+  out->match_u.setTo(0);
+  out->depth_m.setTo(0);
+
+  const cv::Mat empty_mask = cv::Mat::zeros(size, CV_8UC1);
+  std::array<RowMatches, 2> matches;  // left, right
+  const std::array<const SideImages*, 2> sides = {&input.left, &input.right};
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
+    CenterRow center;
+    center.mask = mask;
+    center.arm_depth_m = input.center_arm_depth_m.empty() ? nullptr : input.center_arm_depth_m.ptr<float>(v);
+    center.measured_depth_mm = input.center_depth_mm.empty() ? nullptr : input.center_depth_mm.ptr<std::uint16_t>(v);
+    ArmSpan span{w, -1, 0.0};
+    double nearest_arm_mm = 0;
+    bool unknown_arm_depth = false;
+    for (int u = 0; u < w; ++u) {
+      if (mask[u] == 0) continue;
+      span.first = std::min(span.first, u);
+      span.last = u;
+      const double arm_mm = center.ArmDepthMm(u);
+      if (arm_mm <= 0) {
+        unknown_arm_depth = true;
+      } else if (nearest_arm_mm == 0 || arm_mm < nearest_arm_mm) {
+        nearest_arm_mm = arm_mm;
+      }
+    }
+    if (span.last < 0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const SideImages& images = *sides[k];
+      // Without the arm's depth somewhere in the row, any disparity up to the image width.
+      span.max_disparity =
+          unknown_arm_depth || nearest_arm_mm <= 0 ? w : input.focal_px * images.baseline_m * 1e3 / nearest_arm_mm;
+      matches[k].Reset(w, span.first, span.last);
+      if (!images.present()) continue;
+      SideRow side;
+      side.color = images.color_bgr.ptr<cv::Vec3b>(v);
+      side.depth_mm = images.depth_mm.ptr<std::uint16_t>(v);
+      side.arm = (images.arm_mask.empty() ? empty_mask : images.arm_mask).ptr<std::uint8_t>(v);
+      side.fb_mm_px = input.focal_px * images.baseline_m * 1e3;
+      side.sign = k == 0 ? 1 : -1;
+      if (params.mode == HiddenAreaMode::kPaper) {
+        PaperRow(center, side, w, params, &matches[k]);
+      } else {
+        ZeroCrossingRow(center, side, w, params, span, &matches[k]);
+      }
+    }
+    // Split each run of arm pixels in halves; each half prefers its own side's camera.
+    auto* cover_class = out->cover_class.ptr<std::uint8_t>(v);
+    auto* cover = out->cover_bgr.ptr<cv::Vec3b>(v);
+    auto* source = out->source.ptr<std::uint8_t>(v);
+    auto* match_u = out->match_u.ptr<float>(v);
+    auto* depth = out->depth_m.ptr<float>(v);
+    for (int a = span.first; a <= span.last;) {
+      if (mask[a] == 0) {
+        ++a;
+        continue;
+      }
+      int b = a;
+      while (b + 1 < w && mask[b + 1] != 0) ++b;
+      const int middle = (a + b) / 2;
+      for (int u = a; u <= b; ++u) {
+        const int own = u <= middle ? 0 : 1;
+        const int other = 1 - own;
+        int used = -1;
+        CoverClass cls = CoverClass::kPast;
+        if (matches[own].disparity[u] > 0) {
+          used = own;
+          cls = CoverClass::kOwnSide;
+        } else if (matches[other].disparity[u] > 0) {
+          used = other;
+          cls = own == 0 ? CoverClass::kLeftFromRight : CoverClass::kRightFromLeft;
+        }
+        cover_class[u] = static_cast<std::uint8_t>(cls);
+        if (used < 0) continue;
+        const SideImages& images = *sides[used];
+        cover[u] = matches[used].color[u];
+        source[u] = static_cast<std::uint8_t>(used + 1);
+        match_u[u] = matches[used].match_u[u];
+        depth[u] = static_cast<float>(input.focal_px * images.baseline_m / matches[used].disparity[u]);
+      }
+      a = b + 1;
+    }
+  }
+}
+
+}  // namespace halfdr

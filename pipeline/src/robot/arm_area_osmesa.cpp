@@ -1,0 +1,103 @@
+// The OSMesa (offscreen OpenGL) arm rasterizer. Built only with HALFDR_WITH_OSMESA.
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <vector>
+
+#include "halfdr/robot/arm_area.h"
+#include "halfdr/common/error.h"
+
+namespace halfdr {
+
+namespace {
+
+// Depth range of the rasterizer: arm surfaces nearer or farther are clipped away.
+constexpr double kNear_m = 0.05;
+constexpr double kFar_m = 20.0;
+
+class OsMesaRasterizer final : public ArmRasterizer {
+ public:
+  OsMesaRasterizer() {
+    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (context_ == nullptr) throw InputError("OSMesa: cannot create an offscreen OpenGL context");
+  }
+  ~OsMesaRasterizer() override { OSMesaDestroyContext(context_); }
+  OsMesaRasterizer(const OsMesaRasterizer&) = delete;
+  OsMesaRasterizer& operator=(const OsMesaRasterizer&) = delete;
+
+  void Rasterize(const PinholeCamera& camera, const TriangleMesh& mesh_W, ArmArea* area) override {
+    HALFDR_CHECK(area != nullptr);
+    const int w = camera.width();
+    const int h = camera.height();
+    color_.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    if (!OSMesaMakeCurrent(context_, color_.data(), GL_UNSIGNED_BYTE, w, h)) {
+      throw InputError("OSMesa: cannot bind a " + std::to_string(w) + "x" + std::to_string(h) + " buffer");
+    }
+    // Rows from the top, like images, so no flip is needed when reading back.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glViewport(0, 0, w, h);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+
+    // Projection from K for points in the optical frame (x right, y down, z forward),
+    // with pixel centers at integer (u, v): u + 0.5 is the window x of a pixel center.
+    // With OSMESA_Y_UP off, window y grows downward like v.
+    const CameraIntrinsics& k = camera.intrinsics();
+    const double A = (kFar_m + kNear_m) / (kFar_m - kNear_m);
+    const double B = -2.0 * kFar_m * kNear_m / (kFar_m - kNear_m);
+    // Column-major 4x4 for OpenGL.
+    const GLdouble projection[16] = {2 * k.fx / w, 0, 0, 0,
+                                     0, 2 * k.fy / h, 0, 0,
+                                     (2 * k.cx + 1) / w - 1, (2 * k.cy + 1) / h - 1, A, 1,
+                                     0, 0, B, 0};
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(projection);
+    const Eigen::Matrix4d X_CW = camera.X_CW().matrix();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(X_CW.data());
+
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * mesh_W.triangles.size()), GL_UNSIGNED_INT,
+                   mesh_W.triangles.data());
+    glDisableClientState(GL_VERTEX_ARRAY);
+
+    depth_.create(h, w, CV_32FC1);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
+    glFinish();
+    area->mask.create(h, w, CV_8UC1);
+    area->depth_m.create(h, w, CV_32FC1);
+    for (int v = 0; v < h; ++v) {
+      const float* window_z = depth_.ptr<float>(v);
+      std::uint8_t* mask = area->mask.ptr<std::uint8_t>(v);
+      float* depth = area->depth_m.ptr<float>(v);
+      for (int u = 0; u < w; ++u) {
+        if (window_z[u] >= 1.0f) {
+          mask[u] = 0;
+          depth[u] = 0.0f;
+          continue;
+        }
+        // Window depth back to z: z_ndc = 2 z_w - 1 = A + B / z.
+        const double z_ndc = 2.0 * window_z[u] - 1.0;
+        mask[u] = 255;
+        depth[u] = static_cast<float>(B / (z_ndc - A));
+      }
+    }
+  }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::vector<std::uint8_t> color_;
+  cv::Mat depth_;
+};
+
+}  // namespace
+
+std::unique_ptr<ArmRasterizer> MakeOsMesaRasterizer() { return std::make_unique<OsMesaRasterizer>(); }
+
+}  // namespace halfdr

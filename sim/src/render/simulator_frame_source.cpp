@@ -1,0 +1,32 @@
+#include "halfdr/sim/render/simulator_frame_source.h"
+
+#include "halfdr/common/error.h"
+
+namespace halfdr::sim {
+
+SimulatorFrameSource::SimulatorFrameSource(const Scene& scene, int begin, int end, int every)
+    : scene_(scene), simulator_(scene), next_(begin), end_(end < 0 ? simulator_.num_frames() : end), every_(every) {
+  HALFDR_CHECK(begin >= 0 && end_ <= simulator_.num_frames() && every_ > 0);
+}
+
+int SimulatorFrameSource::num_frames() const {
+  return end_ > next_ ? (end_ - next_ + every_ - 1) / every_ : 0;
+}
+
+bool SimulatorFrameSource::Next(Triplet* triplet) {
+  HALFDR_CHECK(triplet != nullptr);
+  if (next_ >= end_) return false;
+  simulator_.Render(next_, &last_);
+  triplet->index = last_.index;
+  triplet->timestamp_us = last_.timestamp_us;
+  triplet->q = last_.q;
+  for (int c = 0; c < 3; ++c) {
+    triplet->views[c].color_bgr = last_.views[c].color_bgr;
+    triplet->views[c].depth_mm = last_.views[c].depth_mm;
+    triplet->views[c].arm_mask = cv::Mat();
+  }
+  next_ += every_;
+  return true;
+}
+
+}  // namespace halfdr::sim

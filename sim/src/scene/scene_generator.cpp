@@ -1,0 +1,308 @@
+#include "halfdr/sim/scene/scene_generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+#include "halfdr/common/random.h"
+#include "halfdr/common/error.h"
+#include "halfdr/sim/scene/scene.h"
+
+namespace fs = std::filesystem;
+
+namespace halfdr::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Kind {
+  const char* name;
+  const char* hard;
+};
+
+const std::vector<Kind>& Kinds() {
+  static const std::vector<Kind> kinds = {
+      {"u_channel", "a U-channel open toward the sensors: its side walls hide the floor inside from one side sensor each, "
+                    "so class c grows where the arm reaches in"},
+      {"bin", "a bin open at the top: its four walls hide the bottom's edges from the side sensors, a concave "
+              "background with depth jumps all round"},
+      {"stairs", "steps rising toward the board: many depth discontinuities behind the arm, each a place where the side "
+                 "views disagree"},
+      {"pipes", "pipes across the work area, one raised: curved surfaces at grazing angles and a gap under a pipe that "
+                "only some views see into"},
+      {"debris_pile", "seven blocks dropped into one pile: clutter, self-occlusion and small gaps between blocks"},
+      {"overhang", "a shelf over the work area: a surface in front of the background that hides it from the sensors "
+                   "above, and a second depth layer"},
+      {"arm_close", "a tall block right under the gripper's lowest point: the arm works a few centimetres above a surface, "
+                    "where class c grows"},
+      {"debris_near_board", "debris a few centimetres in front of the board: two background layers close together, where "
+                            "a small depth error picks the wrong one"},
+  };
+  return kinds;
+}
+
+// A uniform number in [lo, hi) from the seed's stream, the same on every platform.
+class Draw {
+ public:
+  explicit Draw(std::uint64_t seed) : random_(seed, RandomPurpose::kSceneGenerator) {}
+  double operator()(double lo, double hi) { return random_.Uniform(lo, hi); }
+  // A value jittered by up to +-fraction of itself.
+  double Jitter(double value, double fraction) { return value * (1.0 + (*this)(-fraction, fraction)); }
+
+ private:
+  Random random_;
+};
+
+std::string Vec(const Eigen::Vector3d& v, int digits = 3) {
+  std::ostringstream text;
+  text << "[" << FormatFixed(v.x(), digits) << ", " << FormatFixed(v.y(), digits) << ", " << FormatFixed(v.z(), digits) << "]";
+  return text.str();
+}
+
+// The body lines of a scene file.
+class Bodies {
+ public:
+  // A box of `size_m` whose center is `p` in the frame of a group at `origin` turned by
+  // `yaw_deg` about z.
+  void Box(const std::string& name, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p, const Eigen::Vector3d& origin,
+           double yaw_deg, const std::string& material) {
+    const Eigen::Vector3d center = origin + Eigen::AngleAxisd(yaw_deg * kPi / 180, Eigen::Vector3d::UnitZ()) * p;
+    text_ << "    - name: " << name << "\n      box_m: " << Vec(size_m) << "\n      pose: {xyz_m: " << Vec(center)
+          << ", rpy_deg: [0, 0, " << FormatFixed(yaw_deg, 1) << "]}\n      material: " << material << "\n";
+  }
+  void Mesh(const std::string& name, const std::string& mesh, const Eigen::Vector3d& scale, const Eigen::Vector3d& center,
+            double yaw_deg, const std::string& material) {
+    text_ << "    - name: " << name << "\n      mesh: " << mesh << "\n      scale: " << Vec(scale, 4)
+          << "\n      pose: {xyz_m: " << Vec(center) << ", rpy_deg: [0, 0, " << FormatFixed(yaw_deg, 1) << "]}\n      material: "
+          << material << "\n";
+  }
+  std::string str() const { return text_.str(); }
+
+ private:
+  std::ostringstream text_;
+};
+
+struct Scatter {
+  int count = 0;
+  Eigen::Vector3d size_m = Eigen::Vector3d(0.2, 0.2, 0.1);
+  Eigen::Vector2d min_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max_m = Eigen::Vector2d::Zero();
+  double drop_height_m = 0.06;
+  std::uint64_t seed = 0;  // 0: the scene's seed
+};
+
+// Where a settled block may lie: in front of the robot's base (about 0.15 m deep) and
+// before the board, within the views. A block that tumbles out of it (off a step or a
+// shelf, toward the robot) would stand inside the robot, which the drop does not model.
+bool InWorkArea(const Cuboid& block) {
+  const Eigen::Vector3d p = block.X_WO.translation();
+  return p.x() > 0.15 && p.x() < 0.7 && std::abs(p.y()) < 0.45 && p.z() > 0;
+}
+
+// A cylinder of radius 1 and length 1 along y, centered, as OBJ text: 32 sides, capped.
+std::string UnitCylinderObj() {
+  constexpr int kSides = 32;
+  std::ostringstream obj;
+  obj << "# A cylinder of radius 1 and length 1 along y (halfdr scene generate).\n";
+  for (int end = 0; end < 2; ++end) {
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2 * kPi * i / kSides;
+      obj << "v " << FormatFixed(std::cos(a), 6) << " " << (end == 0 ? "-0.5" : "0.5") << " " << FormatFixed(std::sin(a), 6) << "\n";
+    }
+  }
+  obj << "v 0 -0.5 0\nv 0 0.5 0\n";
+  for (int i = 0; i < kSides; ++i) {
+    const int a = i + 1, b = (i + 1) % kSides + 1;  // OBJ indices start at 1
+    obj << "f " << a << " " << b << " " << b + kSides << "\n" << "f " << a << " " << b + kSides << " " << a + kSides << "\n";
+    obj << "f " << 2 * kSides + 1 << " " << b << " " << a << "\n" << "f " << 2 * kSides + 2 << " " << a + kSides << " "
+        << b + kSides << "\n";
+  }
+  return obj.str();
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream file(path, std::ios::binary);
+  if (!file) throw InputError(path.string() + ": cannot open the file for writing");
+  file << text;
+  if (!file) throw InputError(path.string() + ": cannot write the file");
+}
+
+std::string Relative(const fs::path& target, const fs::path& dir) {
+  return fs::relative(fs::absolute(target), fs::absolute(dir)).generic_string();
+}
+
+std::string SceneYaml(const std::string& kind, std::uint64_t seed, const std::string& hard, const SceneAssets& assets,
+                      const fs::path& dir, const Bodies& bodies, const Scatter& scatter) {
+  std::ostringstream yaml;
+  yaml << "# Generated by `halfdr scene generate --kind " << kind << " --seed " << seed << "`.\n"
+       << "# Hard because: " << hard << ".\n"
+       << "# The paper's rig, robot, orbit and board (scenes/paper_debris.yaml); paths are relative to this file.\n"
+       << "scene:\n"
+       << "  name: " << kind << "_" << seed << "\n"
+       << "  seed: " << seed << "\n"
+       << "  rig: " << Relative(assets.rig, dir) << "\n"
+       << "  robot:\n"
+       << "    urdf: " << Relative(assets.urdf, dir) << "\n"
+       << "    base: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}\n"
+       << "    orbit: " << Relative(assets.orbit, dir) << "\n"
+       << "    material: motoman_blue\n"
+       << "  materials:\n"
+       << "    motoman_blue: {rgb: [0.10, 0.25, 0.60]}\n"
+       << "    brick_picture: {texture: " << Relative(assets.texture, dir) << "}\n"
+       << "    concrete: {rgb: [0.45, 0.45, 0.43]}\n"
+       << "    debris: {rgb: [0.70, 0.66, 0.58]}\n"
+       << "    steel: {rgb: [0.52, 0.54, 0.56]}\n"
+       << "  floor: {material: concrete, half_size_m: 3.0}\n"
+       << "  bodies:\n"
+       << "    - name: board\n"
+       << "      box_m: [0.02, 1.0, 0.8]\n"
+       << "      pose: {xyz_m: [0.71, 0, 0.4]}\n"
+       << "      material: brick_picture\n"
+       << bodies.str();
+  if (scatter.count > 0) {
+    yaml << "  debris:\n"
+         << "    size_m: " << Vec(scatter.size_m) << "\n"
+         << "    mass_kg: 1.0\n"
+         << "    material: debris\n"
+         << "    scatter:\n"
+         << "      count: " << scatter.count << "\n"
+         << "      region_min_m: [" << FormatFixed(scatter.min_m.x(), 3) << ", " << FormatFixed(scatter.min_m.y(), 3) << "]\n"
+         << "      region_max_m: [" << FormatFixed(scatter.max_m.x(), 3) << ", " << FormatFixed(scatter.max_m.y(), 3) << "]\n"
+         << "      drop_height_m: " << FormatFixed(scatter.drop_height_m, 3) << "\n";
+    if (scatter.seed != 0) yaml << "      seed: " << scatter.seed << "\n";
+  }
+  yaml << "  lights:\n"
+       << "    - {direction: [0.4, -0.3, -1.0], intensity: 0.6}\n"
+       << "    - {direction: [-0.6, 0.5, -0.4], intensity: 0.25}\n"
+       << "  ambient: 0.3\n"
+       << "  sensor: {model: perfect}\n";
+  return yaml.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& SceneKinds() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Kind& k : Kinds()) n.emplace_back(k.name);
+    return n;
+  }();
+  return names;
+}
+
+std::string KindDescription(const std::string& kind) {
+  std::string known;
+  for (const Kind& k : Kinds()) {
+    if (kind == k.name) return k.hard;
+    known += (known.empty() ? "" : ", ") + std::string(k.name);
+  }
+  throw InputError("scene kind \"" + kind + "\": expected one of " + known);
+}
+
+std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed, const fs::path& out,
+                                    const SceneAssets& assets) {
+  const std::string hard = KindDescription(kind);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir)) throw InputError(out.string() + ": the directory " + dir.string() + " does not exist");
+  std::vector<fs::path> written;
+  Draw draw(seed);
+  Bodies bodies;
+  Scatter scatter;
+  const Eigen::Vector3d origin0 = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d small_block(0.12, 0.12, 0.08);
+
+  if (kind == "u_channel") {
+    const double length = draw.Jitter(0.34, 0.1), width = draw.Jitter(0.26, 0.1), height = draw.Jitter(0.22, 0.15);
+    const double t = 0.02;
+    const Eigen::Vector3d origin(draw.Jitter(0.42, 0.05), draw(-0.03, 0.03), 0);
+    const double yaw = draw(-8, 8);
+    bodies.Box("wall_left", {length, t, height}, {0, width / 2 + t / 2, height / 2}, origin, yaw, "steel");
+    bodies.Box("wall_right", {length, t, height}, {0, -width / 2 - t / 2, height / 2}, origin, yaw, "steel");
+    bodies.Box("wall_back", {t, width + 2 * t, height}, {length / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
+    scatter = {2, small_block, {origin.x() - 0.08, origin.y() - 0.04}, {origin.x() + 0.08, origin.y() + 0.04}, 0.05};
+  } else if (kind == "bin") {
+    const double side = draw.Jitter(0.32, 0.08), height = draw.Jitter(0.17, 0.15), t = 0.02;
+    const Eigen::Vector3d origin(draw.Jitter(0.42, 0.05), draw(-0.03, 0.03), 0);
+    const double yaw = draw(-10, 10);
+    bodies.Box("bin_left", {side + 2 * t, t, height}, {0, side / 2 + t / 2, height / 2}, origin, yaw, "steel");
+    bodies.Box("bin_right", {side + 2 * t, t, height}, {0, -side / 2 - t / 2, height / 2}, origin, yaw, "steel");
+    bodies.Box("bin_front", {t, side, height}, {-side / 2 - t / 2, 0, height / 2}, origin, yaw, "steel");
+    bodies.Box("bin_back", {t, side, height}, {side / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
+    scatter = {3, small_block, {origin.x() - 0.07, origin.y() - 0.07}, {origin.x() + 0.07, origin.y() + 0.07}, 0.05};
+  } else if (kind == "stairs") {
+    const double depth = draw.Jitter(0.08, 0.1), rise = draw.Jitter(0.07, 0.15), width = draw.Jitter(0.55, 0.1);
+    const double x0 = draw.Jitter(0.32, 0.05);
+    const double yaw = draw(-6, 6);
+    for (int k = 0; k < 4; ++k) {
+      const double h = rise * (k + 1);
+      bodies.Box("step_" + std::to_string(k), {depth, width, h}, {x0 + (k + 0.5) * depth, 0, h / 2}, origin0, yaw, "steel");
+    }
+    scatter = {2, small_block, {x0, -0.15}, {x0 + 3 * depth, 0.15}, 0.3};
+  } else if (kind == "pipes") {
+    const fs::path mesh = out.parent_path() / (out.stem().string() + "_pipe.obj");
+    WriteFile(mesh, UnitCylinderObj());
+    written.push_back(mesh);
+    const std::string mesh_name = mesh.filename().string();
+    const double length = 0.7;
+    const double yaw = draw(-10, 10);
+    const double xs[3] = {0.30, 0.43, 0.57};
+    for (int k = 0; k < 3; ++k) {
+      const double r = draw(0.035, 0.06);
+      const double raised = k == 1 ? draw(0.12, 0.18) : 0.0;
+      const Eigen::Vector3d center(draw.Jitter(xs[k], 0.03), draw(-0.03, 0.03), r + raised);
+      bodies.Mesh("pipe_" + std::to_string(k), mesh_name, {r, length, r}, center, yaw, "steel");
+      if (raised > 0) {
+        for (double y : {-0.25, 0.25}) {
+          bodies.Box("support_" + std::to_string(y > 0 ? 1 : 0), {0.06, 0.04, raised}, {center.x(), y, raised / 2}, origin0, yaw, "steel");
+        }
+      }
+    }
+    scatter = {2, small_block, {0.34, -0.2}, {0.52, 0.2}, 0.3};
+  } else if (kind == "debris_pile") {
+    const double x0 = draw.Jitter(0.37, 0.05), y0 = draw(-0.03, 0.03);
+    scatter = {7, Eigen::Vector3d(draw.Jitter(0.14, 0.1), draw.Jitter(0.11, 0.1), draw.Jitter(0.07, 0.1)),
+               {x0 - 0.04, y0 - 0.05}, {x0 + 0.04, y0 + 0.05}, 0.02};
+  } else if (kind == "overhang") {
+    const double height = draw(0.40, 0.46), depth = draw.Jitter(0.28, 0.1), x0 = draw.Jitter(0.53, 0.04);
+    const double yaw = draw(-6, 6);
+    bodies.Box("shelf", {depth, 0.70, 0.02}, {x0, 0, height + 0.01}, origin0, yaw, "steel");
+    for (double y : {-0.34, 0.34}) {
+      bodies.Box(y < 0 ? "post_right" : "post_left", {0.03, 0.03, height}, {x0, y, height / 2}, origin0, yaw, "steel");
+    }
+    scatter = {3, Eigen::Vector3d(0.2, 0.2, 0.1), {0.34, -0.2}, {0.55, 0.2}, 0.06};
+  } else if (kind == "arm_close") {
+    // The orbit's gripper comes down to about z = 0.3 m at x = 0.34 m (tool0): a block whose
+    // top is 10-14 cm below it.
+    const double top = draw(0.16, 0.20);
+    const Eigen::Vector3d size(draw.Jitter(0.16, 0.1), draw.Jitter(0.30, 0.1), top);
+    bodies.Box("pedestal", size, {draw.Jitter(0.36, 0.03), draw(-0.02, 0.02), top / 2}, origin0, draw(-8, 8), "debris");
+    scatter = {2, small_block, {0.45, -0.25}, {0.55, 0.25}, 0.06};
+  } else {  // debris_near_board
+    scatter = {5, Eigen::Vector3d(0.2, 0.2, 0.1), {0.50, -0.3}, {draw(0.54, 0.57), 0.3}, 0.06};
+  }
+
+  // Drops whose blocks all settle in the work area: another scatter stream of the same
+  // seed for each retry, so the same kind and seed still give the same file.
+  constexpr int kMaxDrops = 32;
+  for (int drop = 0;; ++drop) {
+    WriteFile(out, SceneYaml(kind, seed, hard, assets, dir, bodies, scatter));
+    if (scatter.count == 0) break;
+    const Scene scene = Scene::Load(out);
+    if (std::all_of(scene.debris.begin(), scene.debris.end(), InWorkArea)) break;
+    if (drop + 1 == kMaxDrops) {
+      throw std::logic_error("scene kind \"" + kind + "\": no drop of " + std::to_string(kMaxDrops) +
+                             " kept every block in the work area");
+    }
+    scatter.seed = StreamKey(seed, {static_cast<std::uint64_t>(drop + 1)}) & 0x7fffffff;
+  }
+  written.insert(written.begin(), out);
+  return written;
+}
+
+
+}  // namespace halfdr::sim

@@ -1,0 +1,48 @@
+#include "halfdr/common/yaml_fields.h"
+
+#include "halfdr/geometry/pose.h"
+#include "test_support.h"
+
+namespace halfdr::yaml {
+namespace {
+
+TEST(YamlFieldsTest, ReadsTypedFieldsAndReportsEveryProblem) {
+  const YAML::Node node = YAML::Load("a: 1.5\nb: seven\nc: [1, 2, x]\nd: true\nextra: 1\n");
+  ProblemList problems;
+  MapReader reader(node, "f.yaml", "thing", &problems);
+  EXPECT_DOUBLE_EQ(reader.Number("a"), 1.5);
+  EXPECT_EQ(reader.Integer("b", 3), 0);
+  EXPECT_EQ(reader.Numbers("c", 3).size(), 3u);
+  EXPECT_TRUE(reader.Boolean("d", false));
+  EXPECT_DOUBLE_EQ(reader.Number("absent", 2.5), 2.5);
+  EXPECT_EQ(reader.String("name"), "");
+  reader.RejectUnknownKeys();
+  const std::vector<std::string>& p = problems.problems();
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], "f.yaml:2: thing: b (\"seven\") should be an integer");
+  EXPECT_EQ(p[1], "f.yaml:3: thing: c[2] (\"x\") should be a finite number");
+  EXPECT_EQ(p[2], "f.yaml:1: thing: missing \"name\" (a string)");
+  EXPECT_EQ(p[3], "f.yaml:5: thing: unknown key \"extra\"; expected one of: a, absent, b, c, d, name");
+}
+
+TEST(YamlFieldsTest, PoseRoundTrip) {
+  const Eigen::Isometry3d X = PoseFromXyzRpy({0.1, -0.2, 0.3}, {0.4, -0.5, 2.9});
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  EmitPose(out, X);
+  ProblemList problems;
+  MapReader reader(YAML::Load(out.c_str()), "pose", "", &problems);
+  EXPECT_TRUE(ReadPose(reader).isApprox(X, 1e-14));
+  EXPECT_TRUE(problems.empty());
+}
+
+TEST(YamlFieldsTest, NotAMapping) {
+  ProblemList problems;
+  MapReader reader(YAML::Load("[1, 2]"), "f.yaml", "rig", &problems);
+  EXPECT_FALSE(reader.valid());
+  ASSERT_EQ(problems.problems().size(), 1u);
+  EXPECT_EQ(problems.problems()[0], "f.yaml:1: rig: expected a mapping of keys to values, found <a sequence>");
+}
+
+}  // namespace
+}  // namespace halfdr::yaml

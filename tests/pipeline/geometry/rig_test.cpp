@@ -1,0 +1,174 @@
+#include "halfdr/geometry/rig.h"
+
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+using testing::ScratchDir;
+using testing::SourcePath;
+
+constexpr char kCameraTemplate[] = R"(
+  NAME:
+    width: 640
+    height: 480
+    fx: 570.3
+    fy: 570.3
+    cx: 319.5
+    cy: 239.5
+    pose: {xyz_m: [0, Y, 1.0], rpy_deg: [0, 10, 0]}
+)";
+
+std::string Camera(const std::string& name, double y) {
+  std::string text = kCameraTemplate;
+  text.replace(text.find("NAME"), 4, name);
+  text.replace(text.find("Y,"), 1, std::to_string(y));
+  return text;
+}
+
+std::string RigText() { return "rig:" + Camera("left", 0.2) + Camera("center", 0.0) + Camera("right", -0.2); }
+
+TEST(RigTest, ThePapersRigIsParallelWith200mmBaselines) {
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  for (CameraRole role : kCameraRoles) {
+    EXPECT_EQ(rig.camera(role).width(), 640);
+    EXPECT_EQ(rig.camera(role).height(), 480);
+    EXPECT_NEAR(rig.camera(role).intrinsics().fx, 570.0, 1.0);
+  }
+  const ParallelViewReport report = rig.ParallelView();
+  EXPECT_TRUE(report.parallel()) << report.ToString();
+  // Baselines along the center image rows: left at -x, right at +x in the optical frame.
+  EXPECT_NEAR(report.left.baseline_mm, 200.0, 1e-9);
+  EXPECT_NEAR(report.right.baseline_mm, 200.0, 1e-9);
+  EXPECT_NEAR(report.left.offset_C_mm.x(), -200.0, 1e-9);
+  EXPECT_NEAR(report.right.offset_C_mm.x(), 200.0, 1e-9);
+  EXPECT_NEAR(report.left.row_error_px, 0.0, 1e-9);
+}
+
+TEST(RigTest, SaveAndLoadRoundTrip) {
+  const ScratchDir dir;
+  const Rig original = Rig::Load(dir.Write("rig.yaml", RigText()));
+  // Give the cameras awkward values so that precision loss would show.
+  std::array<CameraIntrinsics, 3> k;
+  std::array<Eigen::Isometry3d, 3> X_WB;
+  for (CameraRole role : kCameraRoles) {
+    const int i = static_cast<int>(role);
+    k[i] = original.camera(role).intrinsics();
+    k[i].fx += 0.123456789012345 * i;
+    k[i].distortion = {0.1 / 3, -0.2 / 7, 1e-4, -2e-5, 0.01 * i};
+    X_WB[i] = PoseFromXyzRpy({0.1 * i - 1.0 / 3, 0.2 - 0.2 * i, 1.0 / 7}, {0.01 * i, DegToRad(33.3), -0.2});
+  }
+  Rig rig(k, X_WB);
+  rig.set_device(CameraRole::kLeft, {"halfdr-sim://left", ""});
+  rig.set_device(CameraRole::kRight, {"", "1208120014"});
+  const auto path = dir.path() / "saved.yaml";
+  rig.Save(path);
+  const Rig back = Rig::Load(path);
+  for (CameraRole role : kCameraRoles) {
+    const CameraIntrinsics& a = rig.camera(role).intrinsics();
+    const CameraIntrinsics& b = back.camera(role).intrinsics();
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_EQ(a.fx, b.fx);
+    EXPECT_EQ(a.cy, b.cy);
+    EXPECT_EQ(a.distortion, b.distortion);
+    EXPECT_EQ(rig.device(role).uri, back.device(role).uri);
+    EXPECT_EQ(rig.device(role).serial, back.device(role).serial);
+    // Poses pass through roll-pitch-yaw in degrees: exact to rounding, not bit for bit.
+    EXPECT_TRUE(rig.camera(role).X_WC().isApprox(back.camera(role).X_WC(), 1e-13));
+  }
+}
+
+TEST(RigTest, ReportsARotatedCamera) {
+  const Rig parallel = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  std::array<CameraIntrinsics, 3> k;
+  std::array<Eigen::Isometry3d, 3> X_WB;
+  for (CameraRole role : kCameraRoles) {
+    k[static_cast<int>(role)] = parallel.camera(role).intrinsics();
+    X_WB[static_cast<int>(role)] = parallel.X_WB(role);
+  }
+  // Turn the right camera 2 degrees about its optical axis (roll about body x).
+  X_WB[2] = X_WB[2] * PoseFromXyzRpy({0, 0, 0}, {DegToRad(2.0), 0, 0});
+  const ParallelViewReport report = Rig(k, X_WB).ParallelView();
+  EXPECT_FALSE(report.parallel());
+  EXPECT_NEAR(report.right.rotation_deg, 2.0, 1e-9);
+  EXPECT_NEAR(report.left.rotation_deg, 0.0, 1e-9);
+  // A roll by 2 degrees moves the image corners (about 400 px from the center) by about
+  // 400 * sin(2 deg) = 14 px vertically.
+  EXPECT_GT(report.right.row_error_px, 10.0);
+  EXPECT_LT(report.right.row_error_px, 16.0);
+  ASSERT_EQ(report.deviations.size(), 1u);
+  EXPECT_THAT(report.deviations[0], ::testing::HasSubstr("right camera: rows are off by up to"));
+  EXPECT_THAT(report.deviations[0], ::testing::HasSubstr("rotation 2.000 deg"));
+}
+
+TEST(RigTest, ReportsAVerticalOffsetAndAFocalMismatch) {
+  std::array<CameraIntrinsics, 3> k;
+  k.fill({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
+  k[0].fx = k[0].fy = 580.0;
+  std::array<Eigen::Isometry3d, 3> X_WB = {PoseFromXyzRpy({0, 0.2, 1.01}, {0, 0, 0}),
+                                           PoseFromXyzRpy({0, 0, 1.0}, {0, 0, 0}),
+                                           PoseFromXyzRpy({0, -0.2, 1.0}, {0, 0, 0})};
+  const ParallelViewReport report = Rig(k, X_WB).ParallelView();
+  EXPECT_FALSE(report.parallel());
+  // 10 mm higher: its optical frame's y (down) is -10 mm; rows move by f * 0.01 / 1 m.
+  EXPECT_NEAR(report.left.offset_C_mm.y(), -10.0, 1e-9);
+  EXPECT_NEAR(report.left.row_error_px, 5.8, 0.05);
+  EXPECT_NEAR(report.left.focal_mismatch, 10.0 / 570.0, 1e-12);
+  EXPECT_NEAR(report.right.row_error_px, 0.0, 1e-9);
+  ASSERT_EQ(report.deviations.size(), 2u) << report.ToString();
+  EXPECT_THAT(report.deviations[0], ::testing::HasSubstr("vertical offset -10.0 mm"));
+  EXPECT_THAT(report.deviations[1], ::testing::HasSubstr("focal length differs from the center camera's by 1.75%"));
+}
+
+TEST(RigTest, ReportsSwappedSides) {
+  std::array<CameraIntrinsics, 3> k;
+  k.fill({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
+  std::array<Eigen::Isometry3d, 3> X_WB = {PoseFromXyzRpy({0, -0.2, 1}, {0, 0, 0}),
+                                           PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
+                                           PoseFromXyzRpy({0, 0.2, 1}, {0, 0, 0})};
+  const ParallelViewReport report = Rig(k, X_WB).ParallelView();
+  ASSERT_EQ(report.deviations.size(), 2u);
+  EXPECT_THAT(report.deviations[0], ::testing::HasSubstr("left camera: it is not to the left"));
+}
+
+TEST(RigTest, FileErrorsNameFileLineFieldAndValue) {
+  const ScratchDir dir;
+  EXPECT_INPUT_ERROR(Rig::Load(dir.path() / "missing.yaml"), "missing.yaml: cannot open the file");
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("syntax.yaml", "rig:\n  left: [1, 2\n")), "syntax.yaml:3:1: not valid YAML");
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("empty.yaml", "")), "empty.yaml: the file is empty");
+
+  std::string text = RigText();
+  text.replace(text.find("width: 640"), 10, "width: -13");
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("width.yaml", text)),
+                     "width.yaml:3: camera \"left\": width (-13) should be positive");
+
+  text = RigText();
+  text.replace(text.find("fx: 570.3"), 9, "fxx: 570.3");
+  try {
+    Rig::Load(dir.Write("typo.yaml", text));
+    ADD_FAILURE() << "a typo passed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("typo.yaml:5: camera \"left\": unknown key \"fxx\""));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("camera \"left\": missing \"fx\" (a number)"));
+  }
+
+  text = "rig:" + Camera("left", 0.2) + Camera("center", 0.0);
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("two.yaml", text)), "two.yaml:2: missing \"right\" (a mapping)");
+
+  text = RigText();
+  text.replace(text.find("cx: 319.5"), 9, "cx: middle");
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("type.yaml", text)),
+                     "type.yaml:7: camera \"left\": cx (\"middle\") should be a finite number");
+
+  text = RigText();
+  text.replace(text.find("rpy_deg: [0, 10, 0]"), 19, "rpy_deg: [0, 10]");
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("pose.yaml", text)), "pose.yaml:9: camera \"left\": rpy_deg has 2 values; expected 3");
+
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("norig.yaml", "cameras: {}\n")), "norig.yaml:1: missing \"rig\"");
+}
+
+}  // namespace
+}  // namespace halfdr

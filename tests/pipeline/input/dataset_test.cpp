@@ -1,0 +1,107 @@
+#include "halfdr/input/dataset.h"
+
+#include <fstream>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/common/error.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+using testing::ScratchDir;
+using testing::SourcePath;
+
+DatasetInfo Info() {
+  DatasetInfo info;
+  info.scene = "probe";
+  info.joint_names = {"joint_s", "joint_l"};
+  info.labels = {{1, "floor"}, {1000, "base_link"}};
+  info.truth_classes = {{0, "not_arm"}, {4, "c_neither"}};
+  info.images = {"center_color", "center_depth"};
+  return info;
+}
+
+struct Images {
+  cv::Mat color = cv::Mat(48, 64, CV_8UC3);
+  cv::Mat depth = cv::Mat(48, 64, CV_16UC1);
+  explicit Images(int seed) {
+    cv::theRNG().state = static_cast<std::uint64_t>(seed);
+    cv::randu(color, 0, 256);
+    cv::randu(depth, 0, 65536);
+  }
+  std::vector<std::pair<std::string, const cv::Mat*>> Named() const {
+    return {{"center_color", &color}, {"center_depth", &depth}};
+  }
+};
+
+TEST(DatasetTest, WrittenFramesReadBackLosslessly) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  {
+    DatasetWriter writer(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false);
+    for (int i = 0; i < 3; ++i) {
+      FrameRecord record{10 + i, 333333 * i, Eigen::Vector2d(0.1 * i, -1.0 / 3)};
+      writer.WriteFrame(record, Images(i).Named());
+    }
+    writer.WritePastImage(Images(7).color);
+  }
+  const DatasetReader reader(dir.path() / "ds");
+  ASSERT_EQ(reader.num_frames(), 3);
+  EXPECT_EQ(reader.info().scene, "probe");
+  EXPECT_EQ(reader.info().joint_names, Info().joint_names);
+  EXPECT_EQ(reader.info().labels.at(1000), "base_link");
+  EXPECT_EQ(reader.info().truth_classes.at(4), "c_neither");
+  EXPECT_TRUE(reader.rig().center().X_WC().isApprox(rig.center().X_WC(), 1e-14));
+  EXPECT_TRUE(std::filesystem::exists(reader.urdf_path())) << reader.urdf_path();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(reader.record(i).index, 10 + i);
+    EXPECT_EQ(reader.record(i).timestamp_us, 333333 * i);
+    EXPECT_EQ(reader.record(i).q[1], -1.0 / 3);  // 17 digits: exact
+    const Images expected(i);
+    EXPECT_EQ(cv::norm(reader.ReadImage(i, "center_color"), expected.color, cv::NORM_INF), 0);
+    const cv::Mat depth = reader.ReadImage(i, "center_depth");
+    EXPECT_EQ(depth.type(), CV_16UC1);
+    EXPECT_EQ(cv::norm(depth, expected.depth, cv::NORM_INF), 0);
+  }
+  EXPECT_TRUE(reader.has_past_image());
+  EXPECT_EQ(cv::norm(reader.ReadPastImage(), Images(7).color, cv::NORM_INF), 0);
+}
+
+TEST(DatasetTest, AnInterruptedDatasetKeepsItsCompleteFrames) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  {
+    DatasetWriter writer(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false);
+    writer.WriteFrame({0, 0, Eigen::Vector2d(0, 0)}, Images(0).Named());
+    writer.WriteFrame({1, 33333, Eigen::Vector2d(0, 0)}, Images(1).Named());
+  }
+  // What a kill in the middle of frame 2 leaves: its partial directory and a cut line.
+  std::filesystem::create_directories(dir.path() / "ds/frames/.000002.partial");
+  std::ofstream(dir.path() / "ds/frames.csv", std::ios::app) << "2,66666,0.0";
+  const DatasetReader reader(dir.path() / "ds");
+  EXPECT_EQ(reader.num_frames(), 2);
+  EXPECT_EQ(cv::norm(reader.ReadImage(1, "center_color"), Images(1).color, cv::NORM_INF), 0);
+}
+
+TEST(DatasetTest, Errors) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  EXPECT_INPUT_ERROR(DatasetReader(dir.path()), "not a halfdr dataset (no dataset.yaml");
+  {
+    DatasetWriter writer(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false);
+    writer.WriteFrame({0, 0, Eigen::Vector2d(0, 0)}, Images(0).Named());
+  }
+  EXPECT_INPUT_ERROR(DatasetWriter(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false),
+                     "ds: already holds a dataset");
+  const DatasetReader reader(dir.path() / "ds");
+  EXPECT_INPUT_ERROR(reader.ReadImage(0, "left_color"), "000000/left_color.png: cannot read the image");
+  std::ofstream(dir.path() / "ds/frames.csv", std::ios::app) << "1,2,3\n1,2,3,4\n";
+  EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv:3: 3 fields; expected 4 (frame, timestamp_us and one per joint)");
+  std::ofstream(dir.path() / "ds/frames.csv", std::ios::trunc) << "frame,timestamp_us,a,b\nx,y,z,w\n1,2,3,4\n";
+  EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv:2: \"x,y,z,w\" is not frame,timestamp_us,joint values");
+}
+
+}  // namespace
+}  // namespace halfdr

@@ -1,0 +1,125 @@
+#include "halfdr/method/half_dr.h"
+
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+// A frame source of hand-made frames: no renderer, no hardware.
+class FakeFrameSource final : public FrameSource {
+ public:
+  FakeFrameSource(Rig rig, std::vector<Triplet> frames) : rig_(std::move(rig)), frames_(std::move(frames)) {}
+  const Rig& rig() const override { return rig_; }
+  std::filesystem::path urdf_path() const override { return {}; }
+  cv::Mat PastImage() const override { return cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)); }
+  int num_frames() const override { return static_cast<int>(frames_.size()); }
+  bool Next(Triplet* triplet) override {
+    if (next_ >= frames_.size()) return false;
+    *triplet = frames_[next_++];
+    return true;
+  }
+
+ private:
+  Rig rig_;
+  std::vector<Triplet> frames_;
+  std::size_t next_ = 0;
+};
+
+Rig SmallRig(double right_yaw_deg = 0) {
+  std::array<CameraIntrinsics, 3> k;
+  k.fill({64, 48, 60, 60, 31.5, 23.5, {}});
+  return Rig(k, {PoseFromXyzRpy({0, 0.2, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
+                 PoseFromXyzRpy({0, -0.2, 1}, {0, 0, DegToRad(right_yaw_deg)})});
+}
+
+// A flat wall at 2 m in every view, and a bar (the arm) given as masks.
+Triplet WallFrame() {
+  Triplet t;
+  t.index = 7;
+  for (RgbdView& view : t.views) {
+    view.color_bgr = cv::Mat(48, 64, CV_8UC3, cv::Scalar(60, 90, 120));
+    view.depth_mm = cv::Mat(48, 64, CV_16UC1, cv::Scalar(2000));
+    view.arm_mask = cv::Mat::zeros(48, 64, CV_8UC1);
+  }
+  t.views[1].arm_mask(cv::Rect(28, 0, 8, 48)).setTo(255);
+  t.views[1].depth_mm(cv::Rect(28, 0, 8, 48)).setTo(1000);
+  return t;
+}
+
+TEST(HalfDrPipelineTest, RunsOnAFakeSourceWithGivenMasks) {
+  FakeFrameSource source(SmallRig(), {WallFrame()});
+  HalfDrPipeline pipeline(source.rig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  EXPECT_TRUE(pipeline.warnings().empty());
+  Triplet frame;
+  ASSERT_TRUE(source.Next(&frame));
+  HalfDrResult result;
+  pipeline.Process(frame, source.PastImage(), &result);
+  // The wall is seen by both side cameras behind the bar (the center's own depth stands in
+  // for the arm's): every arm pixel is found, at 2 m, with the wall's color.
+  EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kOwnSide)), 8 * 48);
+  EXPECT_NEAR(result.hidden.depth_m.at<float>(10, 30), 2.0f, 0.01f);
+  EXPECT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 30), cv::Vec3b(60, 90, 120));
+  // Blended half and half with the arm's own pixels (the same color here).
+  EXPECT_EQ(result.half_dr_bgr.at<cv::Vec3b>(10, 30), cv::Vec3b(60, 90, 120));
+  EXPECT_TRUE(result.notes.empty());
+}
+
+TEST(HalfDrPipelineTest, AMissingCameraAPastImageAndEmptyDepthAreSaid) {
+  HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  Triplet frame = WallFrame();
+  frame.views[0] = RgbdView{};
+  frame.views[2].depth_mm.setTo(0);
+  HalfDrResult result;
+  pipeline.Process(frame, cv::Mat(), &result);
+  ASSERT_EQ(result.notes.size(), 3u);
+  EXPECT_THAT(result.notes[0], ::testing::HasSubstr("left camera missing"));
+  EXPECT_THAT(result.notes[1], ::testing::HasSubstr("right camera: its depth image is all zero"));
+  EXPECT_THAT(result.notes[2], ::testing::HasSubstr("no past image"));
+  EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kPast)), 8 * 48);
+}
+
+TEST(HalfDrPipelineTest, BadFramesAreNamed) {
+  HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  HalfDrResult result;
+  Triplet frame = WallFrame();
+  frame.views[2].color_bgr = cv::Mat(40, 64, CV_8UC3);
+  frame.views[0].depth_mm = cv::Mat(48, 64, CV_32FC1);
+  try {
+    pipeline.Process(frame, cv::Mat(), &result);
+    ADD_FAILURE() << "bad images passed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("right camera: color image of 64x40 pixels; the rig says 64x48"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("left camera: depth image should be 16-bit millimetres"));
+  }
+  frame = WallFrame();
+  frame.views[1] = RgbdView{};
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: the center camera's view is missing");
+  frame = WallFrame();
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(10, 10, CV_8UC3), &result),
+                     "past image: should be 8-bit BGR of the center camera's size");
+  frame.views[1].arm_mask = cv::Mat();
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "no arm mask given and no robot model");
+  EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{{}, 1.5, 0}),
+                     "alpha (1.5) should be in [0, 1]");
+}
+
+TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
+  const RobotModel& robot = testing::Hp3j();
+  HalfDrPipeline pipeline(SmallRig(), &robot, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  Triplet frame = WallFrame();
+  for (RgbdView& view : frame.views) view.arm_mask = cv::Mat();
+  frame.q = Eigen::VectorXd::Zero(3);
+  HalfDrResult result;
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
+}
+
+TEST(HalfDrPipelineTest, ARigFarFromParallelIsWarnedAbout) {
+  HalfDrPipeline pipeline(SmallRig(3.0), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  ASSERT_FALSE(pipeline.warnings().empty());
+  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("the rig is not parallel-view, which the method assumes: right camera: rows are off by up to"));
+}
+
+}  // namespace
+}  // namespace halfdr

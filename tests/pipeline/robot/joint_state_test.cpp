@@ -1,0 +1,64 @@
+#include "halfdr/robot/joint_state.h"
+
+#include <sstream>
+
+#include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+using testing::Hp3j;
+using testing::SourcePath;
+
+TEST(TrajectoryJointSourceTest, TakesTheSampleNearestTheTimestamp) {
+  const std::filesystem::path orbit = SourcePath("robots/hp3j/debris_removal_orbit.yaml");
+  const JointTrajectory trajectory = JointTrajectory::Load(orbit);
+  TrajectoryJointSource source(trajectory, Hp3j(), orbit.string());
+  const Eigen::VectorXd sample100 = trajectory.RobotPositions(Hp3j(), trajectory.FrameTime(100));
+  // The simulator stamps frame 100 with llround(100 / 30 s); any timestamp within half a
+  // frame of it takes the same sample, bit for bit.
+  EXPECT_EQ(source.At(3333333), sample100);
+  EXPECT_EQ(source.At(3333333 + 16000), sample100);
+  EXPECT_NE(source.At(3333333 + 17000), sample100);
+  // Before the start and after the end it holds.
+  EXPECT_EQ(source.At(-1000000), trajectory.RobotPositions(Hp3j(), trajectory.start_s()));
+  EXPECT_EQ(source.At(99000000), trajectory.RobotPositions(Hp3j(), trajectory.FrameTime(trajectory.num_frames() - 1)));
+}
+
+TEST(StreamJointSourceTest, HoldsTheLatestLineAtOrBeforeTheTimestamp) {
+  std::istringstream in(
+      "# t_s and six joints in degrees\n"
+      "0.0  0 0 0 0 -45 0\n"
+      "\n"
+      "0.5  10 20 30 0 -45 0   # a comment\n"
+      "1.0  20 20 30 0 -45 0\n");
+  StreamJointSource source(in, "stdin", 6);
+  EXPECT_NEAR(source.At(-5)[0], 0, 1e-12);  // before the first line: the first
+  EXPECT_NEAR(source.At(499999)[0], 0, 1e-12);
+  EXPECT_NEAR(source.At(500000)[0], DegToRad(10), 1e-12);
+  EXPECT_NEAR(source.At(700000)[1], DegToRad(20), 1e-12);
+  EXPECT_NEAR(source.At(5000000)[0], DegToRad(20), 1e-12);  // after the last: the last
+}
+
+TEST(StreamJointSourceTest, AMalformedLineIsAnErrorNamingIt) {
+  std::istringstream in("0.0 0 0 0 0 -45 0\n0.1 1 2 three 0 -45 0\n");
+  StreamJointSource source(in, "standard input", 6);
+  EXPECT_INPUT_ERROR(source.At(200000), "standard input line 2: expected 7 numbers");
+}
+
+TEST(StreamJointSourceTest, TimesMustIncrease) {
+  std::istringstream in("0.5 0 0 0 0 -45 0\n0.2 0 0 0 0 -45 0\n");
+  StreamJointSource source(in, "stdin", 6);
+  EXPECT_INPUT_ERROR(source.At(900000), "stdin line 2: t_s 0.2 is not after the previous line's");
+}
+
+TEST(StreamJointSourceTest, NoLinesAtAll) {
+  std::istringstream in("# nothing\n");
+  StreamJointSource source(in, "stdin", 6);
+  EXPECT_INPUT_ERROR(source.At(0), "stdin: no joint states before the end of the stream");
+}
+
+}  // namespace
+}  // namespace halfdr
