@@ -10,6 +10,7 @@ add_library(halfdr_sim SHARED
   src/scene/texture.cpp
   src/sensor/sensor_noise.cpp
   src/truth/evaluation.cpp
+  src/truth/simulated_dataset.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)
 target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

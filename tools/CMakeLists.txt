@@ -1,12 +1,12 @@
 add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_command.cpp demo_command.cpp
   render_command.cpp run_command.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp
-  sweep_command.cpp report_command.cpp)
+  sweep_command.cpp report_command.cpp svg_chart.cpp)
 target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
 target_compile_definitions(halfdr PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
 
 # Regenerates robots/hp3j/meshes (see robots/hp3j/README.md).
 add_executable(hp3j_meshes hp3j_meshes.cpp)
-target_link_libraries(hp3j_meshes PRIVATE halfdr_warnings assimp::assimp)
+target_link_libraries(hp3j_meshes PRIVATE halfdr_warnings halfdr_pipeline assimp::assimp)
 
 if(HALFDR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

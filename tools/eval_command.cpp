@@ -13,6 +13,7 @@
 #include "halfdr/common/error.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/sim/truth/evaluation.h"
+#include "halfdr/sim/truth/simulated_dataset.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "progress.h"
 #include "report.h"
@@ -28,30 +29,6 @@ std::string Db(const nlohmann::json& value) {
   return text;
 }
 
-// A rendered dataset's ground truth of frame i, in the simulator's form.
-void ReadTruth(const DatasetReader& reader, int i, const Triplet& triplet, sim::SimulatedFrame* truth) {
-  truth->index = triplet.index;
-  truth->timestamp_us = triplet.timestamp_us;
-  truth->t_s = static_cast<double>(triplet.timestamp_us) * 1e-6;
-  truth->q = triplet.q;
-  for (CameraRole role : kCameraRoles) {
-    const int c = static_cast<int>(role);
-    const std::string camera = ToString(role);
-    truth->views[c].color_bgr = triplet.views[c].color_bgr;
-    truth->views[c].depth_mm = triplet.views[c].depth_mm;
-    truth->arm_mask[c] = reader.ReadImage(i, camera + "_arm_mask");
-  }
-  truth->arm_free[1].color_bgr = reader.ReadImage(i, "armfree_center_color");
-  truth->arm_free[1].depth_mm = reader.ReadImage(i, "armfree_center_depth");
-  truth->truth_class = reader.ReadImage(i, "truth_class");
-  const std::vector<std::string>& listed = reader.info().images;
-  truth->changed.release();
-  if (std::find(listed.begin(), listed.end(), "changed_center") != listed.end()) {
-    cv::Mat changed = reader.ReadImage(i, "changed_center");
-    if (cv::countNonZero(changed) > 0) truth->changed = changed;
-  }
-}
-
 // The truth classes in colors over the dimmed center view.
 cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
   const cv::Vec3b palette[6] = {{0, 0, 0}, {0, 200, 0}, {230, 60, 0}, {220, 200, 0}, {0, 0, 230}, {128, 128, 128}};
@@ -59,7 +36,7 @@ cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
   for (int v = 0; v < out.rows; ++v) {
     for (int u = 0; u < out.cols; ++u) {
       const int c = truth.truth_class.at<std::uint8_t>(v, u);
-      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : truth.views[1].color_bgr.at<cv::Vec3b>(v, u) / 3;
+      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : truth.views.center().color_bgr.at<cv::Vec3b>(v, u) / 3;
     }
   }
   return out;
@@ -198,10 +175,10 @@ nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>*
   sim::SimulatedFrame recorded_truth;
   int read = 0;
   while (source->Next(&triplet)) {
-    if (recorded) ReadTruth(recorded->reader(), read, triplet, &recorded_truth);
+    if (recorded) sim::ReadSimulatedFrame(recorded->reader(), read, triplet, &recorded_truth);
     ++read;
     const sim::SimulatedFrame& truth = recorded ? recorded_truth : simulated->last();
-    const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask[1], past);
+    const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask.center(), past);
     nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
     for (std::size_t m = 0; m < modes.size(); ++m) {
       pipelines[m]->Process(triplet, past, &result);
@@ -214,14 +191,14 @@ nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>*
         ReportFrame shown;
         shown.index = triplet.index;
         shown.t_s = truth.t_s;
-        shown.images = {{"left input", triplet.views[0].color_bgr.clone()},
-                        {"center input", triplet.views[1].color_bgr.clone()},
-                        {"right input", triplet.views[2].color_bgr.clone()},
+        shown.images = {{"left input", triplet.views.left().color_bgr.clone()},
+                        {"center input", triplet.views.center().color_bgr.clone()},
+                        {"right input", triplet.views.right().color_bgr.clone()},
                         {"half-DR (" + std::string(ToString(modes[0])) + ")", result.half_dr_bgr.clone()},
                         {"pipeline classes", result.class_bgr.clone()},
                         {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
                         {"cover error |cover - arm-free| (x4)",
-                         ErrorHeatMap(result.cover_bgr, truth.arm_free[1].color_bgr, result.class_map != 0)}};
+                         ErrorHeatMap(result.cover_bgr, truth.arm_free.center().color_bgr, result.class_map != 0)}};
         report_frames->push_back(std::move(shown));
       }
     }

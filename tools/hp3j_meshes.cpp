@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +23,8 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+
+#include "halfdr/geometry/pose.h"
 
 namespace {
 
@@ -105,7 +106,7 @@ void AddFrustum(Mesh& mesh, const Transform& pose, double r0, double r1, double 
   std::array<Vec3, kSegments> bottom;
   std::array<Vec3, kSegments> top;
   for (int i = 0; i < kSegments; ++i) {
-    const double a = 2 * std::numbers::pi * i / kSegments;
+    const double a = 2 * halfdr::kPi * i / kSegments;
     bottom[i] = pose.Apply({r0 * std::cos(a), r0 * std::sin(a), z0});
     top[i] = pose.Apply({r1 * std::cos(a), r1 * std::sin(a), z1});
   }

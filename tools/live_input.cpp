@@ -51,11 +51,11 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
     if (options.files.size() != 3) throw InputError("--driver oni: give the three recordings with --files LEFT.oni,CENTER.oni,RIGHT.oni");
     if (!options.uris.empty()) throw InputError("--uris: only with --driver openni2 (recordings are given with --files)");
     o.input = OpenNi2Options::Input::kFiles;
-    for (int i = 0; i < 3; ++i) o.files[static_cast<std::size_t>(i)] = options.files[static_cast<std::size_t>(i)];
+    for (CameraRole role : kCameraRoles) o.files[role] = options.files[static_cast<std::size_t>(role)];
   } else {
     if (!options.files.empty()) throw InputError("--files: only with --driver oni (live devices are given with --uris)");
     if (!options.uris.empty()) {
-      for (int i = 0; i < 3; ++i) o.uris[static_cast<std::size_t>(i)] = options.uris[static_cast<std::size_t>(i)];
+      for (CameraRole role : kCameraRoles) o.uris[role] = options.uris[static_cast<std::size_t>(role)];
     }
   }
   std::unique_ptr<JointStateSource> joints;

@@ -65,12 +65,12 @@ void AddRecordCommand(CLI::App& app) {
     while ((options->count == 0 || writer.frames_written() < options->count) && source->Next(&triplet)) {
       print_messages();
       for (CameraRole role : kCameraRoles) {
-        if (!triplet.views[static_cast<int>(role)].present()) lost = ToString(role);
+        if (!triplet.views[role].present()) lost = ToString(role);
       }
       if (!lost.empty()) break;
       std::vector<std::pair<std::string, const cv::Mat*>> images;
       for (CameraRole role : kCameraRoles) {
-        const RgbdView& view = triplet.views[static_cast<int>(role)];
+        const RgbdView& view = triplet.views[role];
         images.emplace_back(std::string(ToString(role)) + "_color", &view.color_bgr);
         images.emplace_back(std::string(ToString(role)) + "_depth", &view.depth_mm);
       }

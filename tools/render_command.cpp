@@ -9,6 +9,7 @@
 #include "halfdr/input/dataset.h"
 #include "halfdr/common/error.h"
 #include "halfdr/sim/render/simulator.h"
+#include "halfdr/sim/truth/simulated_dataset.h"
 #include "frame_range.h"
 #include "progress.h"
 
@@ -47,23 +48,7 @@ void AddRenderCommand(CLI::App& app) {
     const FrameRange range = ParseFrames(options->frames, scene.orbit.num_frames());
     sim::Simulator simulator(scene);
 
-    DatasetInfo info;
-    info.scene = scene.name;
-    info.rate_hz = scene.orbit.rate_hz();
-    info.joint_names = scene.robot.position_names();
-    info.X_WBase = scene.X_WBase;
-    info.labels = simulator.labels();
-    for (int c = 0; c <= static_cast<int>(sim::OcclusionClass::kNoBackground); ++c) {
-      info.truth_classes[static_cast<std::uint8_t>(c)] = sim::ToString(static_cast<sim::OcclusionClass>(c));
-    }
-    for (CameraRole role : kCameraRoles) {
-      const std::string name = ToString(role);
-      for (const char* kind : {"_color", "_depth", "_label", "_arm_mask"}) info.images.push_back(name + kind);
-      info.images.push_back("armfree_" + name + "_color");
-      info.images.push_back("armfree_" + name + "_depth");
-    }
-    info.images.push_back("truth_class");
-    info.images.push_back("changed_center");
+    const DatasetInfo info = sim::SimulatedDatasetInfo(simulator);
     DatasetWriter writer(options->out, scene.rig, scene.robot.urdf_path(), info, options->overwrite);
     writer.WritePastImage(simulator.past_view().color_bgr);
 
@@ -75,22 +60,7 @@ void AddRenderCommand(CLI::App& app) {
     int done = 0;
     for (int index = range.begin; index < range.end; index += options->every) {
       const sim::SimulatedFrame frame = simulator.Render(index);
-      std::vector<std::pair<std::string, const cv::Mat*>> images;
-      for (CameraRole role : kCameraRoles) {
-        const int c = static_cast<int>(role);
-        const std::string name = ToString(role);
-        images.emplace_back(name + "_color", &frame.views[c].color_bgr);
-        images.emplace_back(name + "_depth", &frame.views[c].depth_mm);
-        images.emplace_back(name + "_label", &frame.views[c].label);
-        images.emplace_back(name + "_arm_mask", &frame.arm_mask[c]);
-        images.emplace_back("armfree_" + name + "_color", &frame.arm_free[c].color_bgr);
-        images.emplace_back("armfree_" + name + "_depth", &frame.arm_free[c].depth_mm);
-      }
-      images.emplace_back("truth_class", &frame.truth_class);
-      // Zeros while nothing has changed since the past image.
-      const cv::Mat changed = frame.changed.empty() ? cv::Mat::zeros(frame.truth_class.size(), CV_8UC1) : frame.changed;
-      images.emplace_back("changed_center", &changed);
-      writer.WriteFrame({frame.index, frame.timestamp_us, frame.q}, images);
+      sim::WriteSimulatedFrame(frame, &writer);
       std::array<std::int64_t, 6> counts{};
       for (auto it = frame.truth_class.begin<std::uint8_t>(); it != frame.truth_class.end<std::uint8_t>(); ++it) {
         ++counts[std::min<std::size_t>(*it, counts.size() - 1)];

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
+#include "svg_chart.h"
 
 namespace halfdr::cli {
 
@@ -42,62 +43,6 @@ std::string ImageTag(const cv::Mat& bgr, const std::string& caption) {
   cv::imencode(".png", half, png);
   return "<figure><img src=\"data:image/png;base64," + Base64(png) + "\" alt=\"" + caption + "\"><figcaption>" +
          caption + "</figcaption></figure>";
-}
-
-struct Series {
-  std::string name;
-  std::string color;
-  std::vector<double> values;  // NaN for gaps
-};
-
-// A line chart of series against x, as inline SVG.
-std::string LineChart(const std::string& title, const std::string& y_label, const std::vector<double>& x,
-                      const std::vector<Series>& series, double y_min, double y_max) {
-  const double width = 640, height = 260, left = 56, right = 150, top = 28, bottom = 36;
-  const double plot_w = width - left - right, plot_h = height - top - bottom;
-  const double x_min = x.empty() ? 0 : x.front();
-  const double x_max = x.empty() || x.back() == x.front() ? x_min + 1 : x.back();
-  const auto X = [&](double v) { return left + (v - x_min) / (x_max - x_min) * plot_w; };
-  const auto Y = [&](double v) { return top + (1 - (std::clamp(v, y_min, y_max) - y_min) / (y_max - y_min)) * plot_h; };
-  std::ostringstream svg;
-  svg.setf(std::ios::fixed);
-  svg.precision(1);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" font-family=\"sans-serif\" font-size=\"11\">";
-  svg << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">" << title << "</text>";
-  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
-      << "\" fill=\"none\" stroke=\"#999\"/>";
-  const auto label = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return std::string(text);
-  };
-  for (int k = 0; k <= 4; ++k) {
-    const double v = y_min + (y_max - y_min) * k / 4.0;
-    svg << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << label(v) << "</text>";
-    svg << "<line x1=\"" << left << "\" x2=\"" << left + plot_w << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
-        << "\" stroke=\"#eee\"/>";
-  }
-  for (int k = 0; k <= 4; ++k) {
-    const double v = x_min + (x_max - x_min) * k / 4.0;
-    svg << "<text x=\"" << X(v) << "\" y=\"" << top + plot_h + 16 << "\" text-anchor=\"middle\">" << label(v) << "</text>";
-  }
-  svg << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << height - 4 << "\" text-anchor=\"middle\">t (s)</text>";
-  svg << "<text x=\"12\" y=\"" << top + plot_h / 2 << "\" transform=\"rotate(-90 12 " << top + plot_h / 2
-      << ")\" text-anchor=\"middle\">" << y_label << "</text>";
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    svg << "<polyline fill=\"none\" stroke-width=\"1.8\" stroke=\"" << series[s].color << "\" points=\"";
-    for (std::size_t i = 0; i < x.size() && i < series[s].values.size(); ++i) {
-      if (std::isfinite(series[s].values[i])) svg << X(x[i]) << "," << Y(series[s].values[i]) << " ";
-    }
-    svg << "\"/>";
-    const double ly = top + 12 + 16.0 * static_cast<double>(s);
-    svg << "<line x1=\"" << left + plot_w + 10 << "\" x2=\"" << left + plot_w + 28 << "\" y1=\"" << ly << "\" y2=\""
-        << ly << "\" stroke=\"" << series[s].color << "\" stroke-width=\"2\"/>";
-    svg << "<text x=\"" << left + plot_w + 32 << "\" y=\"" << ly + 4 << "\">" << series[s].name << "</text>";
-  }
-  svg << "</svg>";
-  return svg.str();
 }
 
 double Get(const nlohmann::json& j, std::initializer_list<const char*> path) {
@@ -203,31 +148,36 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   }
   html << "</table>";
   html << "<h2>Along the orbit</h2>";
-  html << LineChart("Pipeline classes (" + mode + ")", "fraction of arm pixels", t,
-                    {{"green: own side", "#1a9a1a", column[mode + "/class0"]},
-                     {"red: left from right", "#d62020", column[mode + "/class1"]},
-                     {"blue: right from left", "#2050d6", column[mode + "/class2"]},
-                     {"yellow: past image", "#d6b400", column[mode + "/class3"]}},
-                    0, 1);
-  std::vector<Series> quality;
+  const auto chart = [&](const std::string& title, const std::string& y_label, std::vector<ChartSeries> series,
+                         double y_min, double y_max) {
+    return ChartSvg({.title = title, .x_label = "t (s)", .y_label = y_label, .x = t, .x_text = {},
+                     .markers = false, .y_min = y_min, .y_max = y_max, .series = std::move(series)});
+  };
+  html << chart("Pipeline classes (" + mode + ")", "fraction of arm pixels",
+                {{"green: own side", column[mode + "/class0"], "#1a9a1a"},
+                 {"red: left from right", column[mode + "/class1"], "#d62020"},
+                 {"blue: right from left", column[mode + "/class2"], "#2050d6"},
+                 {"yellow: past image", column[mode + "/class3"], "#d6b400"}},
+                0, 1);
+  std::vector<ChartSeries> quality;
   const std::vector<std::string> colors = {"#1a9a1a", "#d62020", "#2050d6", "#8a2be2"};
   std::size_t c = 0;
   for (const auto& [name, m] : eval["modes"].items()) {
     (void)m;
-    quality.push_back({name + " precision", colors[c % colors.size()], column[name + "/precision"]});
-    quality.push_back({name + " recall", colors[(c + 1) % colors.size()], column[name + "/recall"]});
+    quality.push_back({name + " precision", column[name + "/precision"], colors[c % colors.size()]});
+    quality.push_back({name + " recall", column[name + "/recall"], colors[(c + 1) % colors.size()]});
     c += 2;
   }
-  html << LineChart("Precision and recall", "fraction", t, quality, 0.9, 1.0);
-  std::vector<Series> psnr;
+  html << chart("Precision and recall", "fraction", quality, 0.9, 1.0);
+  std::vector<ChartSeries> psnr;
   for (const auto& [name, m] : eval["modes"].items()) {
     (void)m;
-    psnr.push_back({name, name == mode ? "#1a9a1a" : "#8a2be2", column[name + "/psnr"]});
+    psnr.push_back({name, column[name + "/psnr"], name == mode ? "#1a9a1a" : "#8a2be2"});
   }
-  psnr.push_back({"homography", "#d62020", column["homography/psnr"]});
-  psnr.push_back({"inpaint", "#2050d6", column["inpaint/psnr"]});
-  psnr.push_back({"past only", "#777", column["past_only/psnr"]});
-  html << LineChart("Cover PSNR per method (past only: none when exact)", "dB", t, psnr, 10, 50);
+  psnr.push_back({"homography", column["homography/psnr"], "#d62020"});
+  psnr.push_back({"inpaint", column["inpaint/psnr"], "#2050d6"});
+  psnr.push_back({"past only", column["past_only/psnr"], "#777"});
+  html << chart("Cover PSNR per method (past only: none when exact)", "dB", psnr, 10, 50);
   html << "<h2>Chosen frames</h2>";
   for (const ReportFrame& f : frames) {
     html << "<h3>frame " << f.index << ", t = " << Fixed(f.t_s, 2) << " s</h3><div>";

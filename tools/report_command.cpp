@@ -22,6 +22,7 @@
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "report.h"
+#include "svg_chart.h"
 
 namespace halfdr::cli {
 
@@ -218,20 +219,6 @@ std::string CsvNumber(double v) {
   return text;
 }
 
-std::string Html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 // A figure as the tables show it: fractions to 4 digits, dB to 1.
 std::string Shown(const Figure& f, double v) {
   if (!std::isfinite(v)) return "n/a";
@@ -240,102 +227,6 @@ std::string Shown(const Figure& f, double v) {
   const bool fraction = !db && std::abs(v) <= 1;
   std::snprintf(text, sizeof text, db ? "%.1f" : (fraction ? "%.4f" : "%.4g"), v);
   return text;
-}
-
-struct Series {
-  std::string name;
-  std::vector<double> values;  // one per x value, NaN for none
-};
-
-// A round step near range / 4: 1, 2 or 5 times a power of ten.
-double NiceStep(double range) {
-  const double raw = range / 4;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * power >= raw) return m * power;
-  }
-  return 10 * power;
-}
-
-// Means against an axis as inline SVG, in the style of the eval report: with to_scale,
-// lines through points at x to scale; else points, the categories evenly spaced.
-std::string AxisChart(const std::string& title, const std::string& x_label, const std::vector<std::string>& x_text,
-                      const std::vector<double>& x_number, bool to_scale, const std::vector<Series>& series) {
-  static const char* kColors[] = {"#1a9a1a", "#d62020", "#2050d6", "#8a2be2", "#d6b400", "#777", "#e67e22", "#16a085"};
-  const double width = 640, height = 280, left = 56, right = 170, top = 28, bottom = 56;
-  const double plot_w = width - left - right, plot_h = height - top - bottom;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Series& s : series) {
-    for (double v : s.values) {
-      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-    }
-  }
-  if (!std::isfinite(lo)) lo = 0, hi = 1;
-  if (hi - lo < 1e-9 * std::max(1.0, std::abs(hi))) {
-    const double pad = std::abs(hi) > 0 ? std::abs(hi) * 0.01 : 0.01;
-    lo -= pad, hi += pad;
-  }
-  const double step = NiceStep(hi - lo);
-  const double y_min = std::floor(lo / step) * step, y_max = std::ceil(hi / step) * step;
-  const std::size_t n = x_text.size();
-  double x_lo = 0, x_hi = 1;
-  if (to_scale && n > 0) x_lo = x_number.front(), x_hi = x_number.back() > x_lo ? x_number.back() : x_lo + 1;
-  const auto X = [&](std::size_t i, std::size_t s) {
-    if (to_scale) return left + 12 + (x_number[i] - x_lo) / (x_hi - x_lo) * (plot_w - 24);
-    // Categories evenly spaced; the series side by side within one.
-    const double slot = plot_w / static_cast<double>(n);
-    const double spread = std::min(slot * 0.6, 12.0 * static_cast<double>(series.size()));
-    const double offset = series.size() > 1 ? (static_cast<double>(s) / static_cast<double>(series.size() - 1) - 0.5) * spread : 0;
-    return left + slot * (static_cast<double>(i) + 0.5) + offset;
-  };
-  const auto Y = [&](double v) { return top + (1 - (v - y_min) / (y_max - y_min)) * plot_h; };
-  std::ostringstream svg;
-  svg.setf(std::ios::fixed);
-  svg.precision(1);
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" font-family=\"sans-serif\" font-size=\"11\">";
-  svg << "<text x=\"" << left << "\" y=\"16\" font-size=\"13\" font-weight=\"bold\">" << Html(title) << "</text>";
-  svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
-      << "\" fill=\"none\" stroke=\"#999\"/>";
-  for (double v = y_min; v <= y_max + step * 1e-6; v += step) {
-    char label[32];
-    std::snprintf(label, sizeof label, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
-    svg << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << label << "</text>";
-    svg << "<line x1=\"" << left << "\" x2=\"" << left + plot_w << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
-        << "\" stroke=\"#eee\"/>";
-  }
-  const bool rotate = !to_scale && n > 3;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xc = to_scale ? X(i, 0) : left + plot_w / static_cast<double>(n) * (static_cast<double>(i) + 0.5);
-    const std::string text = x_text[i].size() > 28 ? "..." + x_text[i].substr(x_text[i].size() - 25) : x_text[i];
-    const double y = top + plot_h + 14;
-    svg << "<text x=\"" << xc << "\" y=\"" << y << "\" text-anchor=\"" << (rotate ? "end" : "middle") << "\"";
-    if (rotate) svg << " transform=\"rotate(-20 " << xc << " " << y << ")\"";
-    svg << ">" << Html(text) << "</text>";
-  }
-  svg << "<text x=\"" << left + plot_w / 2 << "\" y=\"" << height - 4 << "\" text-anchor=\"middle\">" << Html(x_label)
-      << "</text>";
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    const char* color = kColors[s % std::size(kColors)];
-    if (to_scale) {
-      svg << "<polyline fill=\"none\" stroke-width=\"1.8\" stroke=\"" << color << "\" points=\"";
-      for (std::size_t i = 0; i < n; ++i) {
-        if (std::isfinite(series[s].values[i])) svg << X(i, s) << "," << Y(series[s].values[i]) << " ";
-      }
-      svg << "\"/>";
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(series[s].values[i])) continue;
-      svg << "<circle cx=\"" << X(i, s) << "\" cy=\"" << Y(series[s].values[i]) << "\" r=\"3.5\" fill=\"" << color
-          << "\"><title>" << Html(series[s].name) << ", " << Html(x_text[i]) << ": " << FormatNumber(series[s].values[i])
-          << "</title></circle>";
-    }
-    const double ly = top + 12 + 16.0 * static_cast<double>(s);
-    svg << "<circle cx=\"" << left + plot_w + 19 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << color << "\"/>";
-    svg << "<text x=\"" << left + plot_w + 32 << "\" y=\"" << ly + 4 << "\">" << Html(series[s].name) << "</text>";
-  }
-  svg << "</svg>";
-  return svg.str();
 }
 
 void WriteFile(const fs::path& path, const std::string& text) {
@@ -464,11 +355,11 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
       x_number.push_back(it->axis_number[a]);
     }
     for (const Figure& f : figures) {
-      std::vector<Series> series;
+      std::vector<ChartSeries> series;
       const std::vector<std::string> groups = group ? values[*group] : std::vector<std::string>{"all runs"};
       bool any = false;
       for (const std::string& g : groups) {
-        Series s{group ? std::string(kAxes[*group].key) + " " + g : g, {}};
+        ChartSeries s{group ? std::string(kAxes[*group].key) + " " + g : g, {}, {}};
         for (const std::string& value : values[a]) {
           s.values.push_back(group ? MeanOf(results, f, a, value, group, g).value() : MeanOf(results, f, a, value).value());
           any = any || std::isfinite(s.values.back());
@@ -476,7 +367,9 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
         series.push_back(std::move(s));
       }
       if (!any) continue;
-      html << AxisChart(f.label + " by " + key, key, values[a], x_number, kAxes[a].line, series);
+      html << ChartSvg({.title = f.label + " by " + key, .x_label = key, .y_label = {},
+                        .x = kAxes[a].line ? x_number : std::vector<double>{}, .x_text = values[a], .markers = true,
+                        .y_min = {}, .y_max = {}, .series = std::move(series)});
     }
   }
 

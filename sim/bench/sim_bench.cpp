@@ -82,20 +82,19 @@ void BM_SensorNoise(benchmark::State& state) {
     case 6: noise.color_noise_sigma = xtion.color_noise_sigma; noise.color_gain_sigma = xtion.color_gain_sigma; break;
     default: break;
   }
-  std::array<cv::Mat, 3> depth, color;
+  PerCamera<cv::Mat> depth, color;
   int frame = 0;
   for (auto _ : state) {
     SensorImages images;
     for (CameraRole role : kCameraRoles) {
-      const auto c = static_cast<std::size_t>(role);
-      perfect.views[c].depth_mm.copyTo(depth[c]);
-      perfect.views[c].color_bgr.copyTo(color[c]);
-      images.camera[c] = &scene.rig.camera(role);
-      images.depth_mm[c] = &depth[c];
-      images.color_bgr[c] = &color[c];
+      perfect.views[role].depth_mm.copyTo(depth[role]);
+      perfect.views[role].color_bgr.copyTo(color[role]);
+      images.camera[role] = &scene.rig.camera(role);
+      images.depth_mm[role] = &depth[role];
+      images.color_bgr[role] = &color[role];
     }
     ApplySensorNoise(noise, scene.seed, frame++, images);
-    benchmark::DoNotOptimize(depth[0].data);
+    benchmark::DoNotOptimize(depth.left().data);
   }
 }
 BENCHMARK(BM_SensorNoise)->ArgName("part")->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->UseRealTime();

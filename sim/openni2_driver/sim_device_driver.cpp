@@ -82,10 +82,10 @@ struct Config {
   int begin = 0;
   int end = -1;
   double fps = kFps;
-  std::array<bool, 3> present = {true, true, true};
+  PerCamera<bool> present = {true, true, true};
   std::optional<CameraRole> unplug_role;
   int unplug_frame = -1;
-  std::array<std::int64_t, 3> clock_offset_us = {0, 0, 0};
+  PerCamera<std::int64_t> clock_offset_us = {0, 0, 0};
 
   static std::optional<Config> FromEnvironment() {
     Config c;
@@ -111,7 +111,7 @@ struct Config {
       std::stringstream list(sensors);
       for (std::string name; std::getline(list, name, ',');) {
         if (const auto role = ParseRole(name)) {
-          c.present[static_cast<int>(*role)] = true;
+          c.present[*role] = true;
         } else {
           problems.push_back("HALFDR_SIM_SENSORS=\"" + sensors + "\": \"" + name + "\" is not left, center or right");
         }
@@ -135,7 +135,7 @@ struct Config {
           problems.push_back("HALFDR_SIM_CLOCK_OFFSET_MS=\"" + offsets + "\": expected ROLE=MS[,ROLE=MS]");
           continue;
         }
-        c.clock_offset_us[static_cast<int>(*role)] = std::llround(ms * 1000);
+        c.clock_offset_us[*role] = std::llround(ms * 1000);
       }
     }
     for (const std::string& problem : problems) Complain(problem);
@@ -371,13 +371,12 @@ class Feed {
       return false;
     }
     for (CameraRole role : kCameraRoles) {
-      const int i = static_cast<int>(role);
-      OniDeviceInfo& info = infos_[i];
+      OniDeviceInfo& info = infos_[role];
       std::memset(&info, 0, sizeof info);
       std::snprintf(info.uri, sizeof info.uri, "%s%s", uri_prefix.c_str(), ToString(role));
       std::snprintf(info.vendor, sizeof info.vendor, "halfdr");
       std::snprintf(info.name, sizeof info.name, "simulated Xtion (%s)", ToString(role));
-      if (config_.present[i]) connected(&info);
+      if (config_.present[role]) connected(&info);
     }
     return true;
   }
@@ -394,8 +393,7 @@ class Feed {
 
   bool Offers(const char* uri) const {
     for (CameraRole role : kCameraRoles) {
-      const int i = static_cast<int>(role);
-      if (std::strcmp(uri, infos_[i].uri) == 0 && config_.present[i]) return true;
+      if (std::strcmp(uri, infos_[role].uri) == 0 && config_.present[role]) return true;
     }
     return false;
   }
@@ -403,9 +401,9 @@ class Feed {
   SimDevice* Open(const char* uri);
   bool Close(oni::driver::DeviceBase* device);
   void Rename(CameraRole role, const std::string& uri) {
-    std::snprintf(infos_[static_cast<int>(role)].uri, sizeof infos_[0].uri, "%s", uri.c_str());
+    std::snprintf(infos_[role].uri, sizeof infos_.left().uri, "%s", uri.c_str());
   }
-  const OniDeviceInfo* info(CameraRole role) const { return &infos_[static_cast<int>(role)]; }
+  const OniDeviceInfo* info(CameraRole role) const { return &infos_[role]; }
 
   // Streams call these as they are created and destroyed.
   void AddStream(SimStream* stream) {
@@ -452,10 +450,9 @@ class Feed {
           frame.index = record.index;
           frame.timestamp_us = record.timestamp_us;
           for (CameraRole role : kCameraRoles) {
-            const int i = static_cast<int>(role);
-            if (!config_.present[i]) continue;
-            frame.views[i].color_bgr = dataset_->ReadImage(f, std::string(ToString(role)) + "_color");
-            frame.views[i].depth_mm = dataset_->ReadImage(f, std::string(ToString(role)) + "_depth");
+            if (!config_.present[role]) continue;
+            frame.views[role].color_bgr = dataset_->ReadImage(f, std::string(ToString(role)) + "_color");
+            frame.views[role].depth_mm = dataset_->ReadImage(f, std::string(ToString(role)) + "_depth");
           }
         }
       } catch (const std::exception& e) {
@@ -464,10 +461,10 @@ class Feed {
       }
       std::lock_guard<std::mutex> lock(mutex_);
       for (SimStream* stream : streams_) {
-        const int i = static_cast<int>(stream->role());
-        if (!stream->started() || gone_[i]) continue;
-        stream->Send(frame.views[i], frame.index,
-                     static_cast<std::uint64_t>(std::max<std::int64_t>(0, frame.timestamp_us + config_.clock_offset_us[i])));
+        const CameraRole role = stream->role();
+        if (!stream->started() || gone_[role]) continue;
+        stream->Send(frame.views[role], frame.index,
+                     static_cast<std::uint64_t>(std::max<std::int64_t>(0, frame.timestamp_us + config_.clock_offset_us[role])));
       }
     }
     // The cable is pulled a moment after the last frame, center first: a reader has
@@ -480,13 +477,12 @@ class Feed {
   }
 
   void Unplug(CameraRole role) {
-    const int i = static_cast<int>(role);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (gone_[i] || !config_.present[i]) return;
-      gone_[i] = true;
+      if (gone_[role] || !config_.present[role]) return;
+      gone_[role] = true;
     }
-    disconnected_(&infos_[i]);
+    disconnected_(&infos_[role]);
   }
 
   Config config_;
@@ -495,9 +491,9 @@ class Feed {
   std::unique_ptr<Simulator> simulator_;
   std::unique_ptr<DatasetReader> dataset_;
   Rig rig_;
-  std::array<OniDeviceInfo, 3> infos_{};
-  std::array<SimDevice*, 3> devices_ = {nullptr, nullptr, nullptr};
-  std::array<bool, 3> gone_ = {false, false, false};
+  PerCamera<OniDeviceInfo> infos_{};
+  PerCamera<SimDevice*> devices_ = {nullptr, nullptr, nullptr};
+  PerCamera<bool> gone_ = {false, false, false};
   std::vector<SimStream*> streams_;
   std::mutex mutex_;
   std::condition_variable wake_;
@@ -558,7 +554,7 @@ class SimDriver final : public oni::driver::DriverBase {
     config.dataset = text.substr(at + 1);
     config.fps = 100;
     config.present = {false, false, false};
-    config.present[static_cast<int>(*role)] = true;
+    config.present[*role] = true;
     auto feed = std::make_unique<Feed>();
     // The device's URI is the one asked for: prefix "halfdr-dataset://", the role, "@DIR".
     const std::string prefix = scheme;
@@ -601,12 +597,11 @@ SimDevice::~SimDevice() = default;
 
 SimDevice* Feed::Open(const char* uri) {
   for (CameraRole role : kCameraRoles) {
-    const int i = static_cast<int>(role);
-    if (std::strcmp(uri, infos_[i].uri) != 0 || !config_.present[i]) continue;
+    if (std::strcmp(uri, infos_[role].uri) != 0 || !config_.present[role]) continue;
     std::lock_guard<std::mutex> lock(mutex_);
-    if (gone_[i]) return nullptr;
-    if (devices_[i] == nullptr) devices_[i] = new SimDevice(*this, role, rig_.camera(role));
-    return devices_[i];
+    if (gone_[role]) return nullptr;
+    if (devices_[role] == nullptr) devices_[role] = new SimDevice(*this, role, rig_.camera(role));
+    return devices_[role];
   }
   return nullptr;
 }

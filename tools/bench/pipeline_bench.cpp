@@ -48,17 +48,17 @@ const Prepared& Frame(int index) {
   Prepared p;
   p.arm_W = scene.robot.PosedMesh(scene.robot.ForwardKinematics(triplet.q, scene.X_WBase));
   auto rasterizer = MakeOsMesaRasterizer();
-  std::array<ArmArea, 3> areas;
-  for (CameraRole role : kCameraRoles) rasterizer->Rasterize(scene.rig.camera(role), p.arm_W, &areas[static_cast<int>(role)]);
-  p.input.center_arm_mask = areas[1].mask;
-  p.input.center_arm_depth_m = areas[1].depth_m;
-  p.input.center_depth_mm = triplet.views[1].depth_mm;
+  PerCamera<ArmArea> areas;
+  for (CameraRole role : kCameraRoles) rasterizer->Rasterize(scene.rig.camera(role), p.arm_W, &areas[role]);
+  p.input.center_arm_mask = areas.center().mask;
+  p.input.center_arm_depth_m = areas.center().depth_m;
+  p.input.center_depth_mm = triplet.views.center().depth_mm;
   p.input.focal_px = scene.rig.center().intrinsics().fx;
-  p.input.left = {triplet.views[0].color_bgr.clone(), triplet.views[0].depth_mm.clone(), areas[0].mask, 0.2};
-  p.input.right = {triplet.views[2].color_bgr.clone(), triplet.views[2].depth_mm.clone(), areas[2].mask, 0.2};
-  p.center_bgr = triplet.views[1].color_bgr.clone();
+  p.input.left = {triplet.views.left().color_bgr.clone(), triplet.views.left().depth_mm.clone(), areas.left().mask, 0.2};
+  p.input.right = {triplet.views.right().color_bgr.clone(), triplet.views.right().depth_mm.clone(), areas.right().mask, 0.2};
+  p.center_bgr = triplet.views.center().color_bgr.clone();
   p.past_bgr = source.PastImage().clone();
-  p.arm_pixels = cv::countNonZero(areas[1].mask);
+  p.arm_pixels = cv::countNonZero(areas.center().mask);
   return cache.emplace(index, std::move(p)).first->second;
 }
 

@@ -29,31 +29,28 @@ Eigen::Isometry3d OpticalPose(const Eigen::Isometry3d& X_WB) {
   return X_WB * X_BC;
 }
 
-Rig::Rig(std::array<CameraIntrinsics, 3> intrinsics, std::array<Eigen::Isometry3d, 3> X_WB)
+Rig::Rig(PerCamera<CameraIntrinsics> intrinsics, PerCamera<Eigen::Isometry3d> X_WB)
     : X_WB_(X_WB) {
   ProblemList problems;
   for (CameraRole role : kCameraRoles) {
-    const int i = static_cast<int>(role);
-    for (const std::string& problem : intrinsics[i].Problems()) {
+    for (const std::string& problem : intrinsics[role].Problems()) {
       problems.Add(std::string("camera \"") + ToString(role) + "\": " + problem);
     }
   }
   problems.ThrowIfAny();
   for (CameraRole role : kCameraRoles) {
-    const int i = static_cast<int>(role);
-    cameras_[i] = PinholeCamera(std::move(intrinsics[i]), OpticalPose(X_WB_[i]));
+    cameras_[role] = PinholeCamera(std::move(intrinsics[role]), OpticalPose(X_WB_[role]));
   }
 }
 
 Rig Rig::Read(yaml::MapReader& rig) {
-  std::array<CameraIntrinsics, 3> intrinsics;
-  std::array<Eigen::Isometry3d, 3> X_WB;
-  std::array<SensorDevice, 3> devices;
+  PerCamera<CameraIntrinsics> intrinsics;
+  PerCamera<Eigen::Isometry3d> X_WB;
+  PerCamera<SensorDevice> devices;
   for (CameraRole role : kCameraRoles) {
-    const int i = static_cast<int>(role);
     const std::string context = std::string("camera \"") + ToString(role) + "\"";
     yaml::MapReader camera = rig.Map(ToString(role), context);
-    CameraIntrinsics& k = intrinsics[i];
+    CameraIntrinsics& k = intrinsics[role];
     k.width = camera.Integer("width");
     k.height = camera.Integer("height");
     k.fx = camera.Number("fx");
@@ -62,9 +59,9 @@ Rig Rig::Read(yaml::MapReader& rig) {
     k.cy = camera.Number("cy");
     k.distortion = camera.OptionalNumbers("distortion").value_or(std::vector<double>{});
     yaml::MapReader pose = camera.Map("pose", context);
-    X_WB[i] = yaml::ReadPose(pose);
-    devices[i].uri = camera.String("uri", "");
-    devices[i].serial = camera.String("serial", "");
+    X_WB[role] = yaml::ReadPose(pose);
+    devices[role].uri = camera.String("uri", "");
+    devices[role].serial = camera.String("serial", "");
     if (camera.valid()) {
       for (const std::string& problem : k.Problems()) camera.Problem(problem);
     }
@@ -77,7 +74,7 @@ Rig Rig::Read(yaml::MapReader& rig) {
     if (!k.Problems().empty()) k = CameraIntrinsics{1, 1, 1, 1, 0, 0, {}};
   }
   Rig result(std::move(intrinsics), X_WB);
-  for (CameraRole role : kCameraRoles) result.set_device(role, devices[static_cast<int>(role)]);
+  for (CameraRole role : kCameraRoles) result.set_device(role, devices[role]);
   return result;
 }
 

@@ -32,6 +32,18 @@ void WriteImage(const fs::path& path, const cv::Mat& image) {
 
 }  // namespace
 
+std::string DatasetImageName(CameraRole role, CameraImage image) {
+  switch (image) {
+    case CameraImage::kColor:
+      return std::string(ToString(role)) + "_color";
+    case CameraImage::kDepth:
+      return std::string(ToString(role)) + "_depth";
+    case CameraImage::kArmMask:
+      return std::string(ToString(role)) + "_arm_mask";
+  }
+  return "?";
+}
+
 std::string FrameDirectoryName(int index) {
   char name[32];
   std::snprintf(name, sizeof name, "%06d", index);

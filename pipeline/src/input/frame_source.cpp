@@ -19,11 +19,10 @@ bool DatasetFrameSource::Next(Triplet* triplet) {
   triplet->timestamp_us = record.timestamp_us;
   triplet->q = record.q;
   for (CameraRole role : kCameraRoles) {
-    RgbdView& view = triplet->views[static_cast<int>(role)];
-    const std::string name = ToString(role);
-    view.color_bgr = reader_.ReadImage(next_, name + "_color");
-    view.depth_mm = reader_.ReadImage(next_, name + "_depth");
-    view.arm_mask = use_masks_ ? reader_.ReadImage(next_, name + "_arm_mask") : cv::Mat();
+    RgbdView& view = triplet->views[role];
+    view.color_bgr = reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kColor));
+    view.depth_mm = reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kDepth));
+    view.arm_mask = use_masks_ ? reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kArmMask)) : cv::Mat();
   }
   ++next_;
   return true;

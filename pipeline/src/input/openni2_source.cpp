@@ -200,7 +200,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     for (CameraRole role : kCameraRoles) {
       auto sensor = std::make_unique<Sensor>();
       sensor->role = role;
-      sensors_[static_cast<int>(role)] = std::move(sensor);
+      sensors_[role] = std::move(sensor);
     }
     if (options_.input == OpenNi2Options::Input::kFiles) {
       OpenFiles();
@@ -257,7 +257,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     return text;
   }
 
-  std::array<bool, 3> active() const override {
+  PerCamera<bool> active() const override {
     std::lock_guard<std::mutex> lock(mutex_);
     return {assembler_.active(CameraRole::kLeft), assembler_.active(CameraRole::kCenter),
             assembler_.active(CameraRole::kRight)};
@@ -294,7 +294,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     triplet->timestamp_us = next->timestamp_us;
     triplet->q = joints_ ? joints_->At(next->timestamp_us) : Eigen::VectorXd();
     for (CameraRole role : kCameraRoles) {
-      RgbdView& view = triplet->views[static_cast<int>(role)];
+      RgbdView& view = triplet->views[role];
       view.depth_mm = next->images[StreamId(role, StreamKind::kDepth)];
       view.color_bgr = next->images[StreamId(role, StreamKind::kColor)];
       view.arm_mask = cv::Mat();
@@ -303,8 +303,8 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   }
 
  private:
-  Sensor& center() { return *sensors_[static_cast<int>(CameraRole::kCenter)]; }
-  const Sensor& center() const { return *sensors_[static_cast<int>(CameraRole::kCenter)]; }
+  Sensor& center() { return *sensors_[CameraRole::kCenter]; }
+  const Sensor& center() const { return *sensors_[CameraRole::kCenter]; }
 
   // ---- Live devices -------------------------------------------------------------------
 
@@ -318,17 +318,16 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       for (std::size_t i = 0; i < found.size(); ++i) text += (i == 0 ? ": " : ", ") + found[i];
       return text;
     };
-    std::array<std::string, 3> uris = options_.uris;
+    PerCamera<std::string> uris = options_.uris;
     bool need_serials = false;
     for (CameraRole role : kCameraRoles) {
-      const int i = static_cast<int>(role);
-      if (uris[i].empty()) uris[i] = options_.rig.device(role).uri;
-      if (uris[i].empty()) need_serials = true;
+      if (uris[role].empty()) uris[role] = options_.rig.device(role).uri;
+      if (uris[role].empty()) need_serials = true;
     }
     if (found.empty()) {
       std::string tried;
       for (CameraRole role : kCameraRoles) {
-        const std::string& uri = uris[static_cast<int>(role)];
+        const std::string& uri = uris[role];
         const std::string& serial = options_.rig.device(role).serial;
         tried += std::string(tried.empty() ? "" : ", ") + ToString(role) + " " +
                  (!uri.empty() ? uri : serial.empty() ? "(no URI or serial given)" : "serial \"" + serial + "\"");
@@ -340,7 +339,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     int missing = 0;
     std::string missing_text;
     for (CameraRole role : kCameraRoles) {
-      const std::string& uri = uris[static_cast<int>(role)];
+      const std::string& uri = uris[role];
       if (std::find(found.begin(), found.end(), uri) == found.end()) {
         ++missing;
         missing_text += std::string(missing_text.empty() ? "" : "; ") + ToString(role) + " sensor: no device at URI \"" +
@@ -352,8 +351,8 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     }
     openni::OpenNI::addDeviceDisconnectedListener(this);
     for (CameraRole role : kCameraRoles) {
-      Sensor& sensor = *sensors_[static_cast<int>(role)];
-      sensor.name = uris[static_cast<int>(role)];
+      Sensor& sensor = *sensors_[role];
+      sensor.name = uris[role];
       if (sensor.device.open(sensor.name.c_str()) != openni::STATUS_OK) {
         throw InputError("openni2: " + std::string(ToString(role)) + " sensor: cannot open \"" + sensor.name +
                          "\": " + ExtendedError());
@@ -371,7 +370,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     threads_.emplace_back([this] { ReadDevices(); });
   }
 
-  void MatchSerials(const std::vector<std::string>& found, std::array<std::string, 3>* uris,
+  void MatchSerials(const std::vector<std::string>& found, PerCamera<std::string>* uris,
                     const std::string& found_text) {
     std::map<std::string, std::string> by_serial;
     std::string listing;
@@ -387,7 +386,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       device.close();
     }
     for (CameraRole role : kCameraRoles) {
-      std::string& uri = (*uris)[static_cast<int>(role)];
+      std::string& uri = (*uris)[role];
       if (!uri.empty()) continue;
       const std::string& serial = options_.rig.device(role).serial;
       if (serial.empty()) {
@@ -506,7 +505,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
         std::vector<int> ids;
         // The center first: once it has gone the input ends, whatever else has gone too.
         for (CameraRole role : {CameraRole::kCenter, CameraRole::kLeft, CameraRole::kRight}) {
-          const std::unique_ptr<Sensor>& sensor = sensors_[static_cast<int>(role)];
+          const std::unique_ptr<Sensor>& sensor = sensors_[role];
           if (sensor->gone.load()) {
             bool was_active;
             {
@@ -563,7 +562,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   void OpenFiles() {
     bool any_without_clock = false;
     for (auto& sensor : sensors_) {
-      const fs::path file = options_.files[static_cast<int>(sensor->role)];
+      const fs::path file = options_.files[sensor->role];
       sensor->name = file.string();
       if (!fs::is_regular_file(file)) {
         throw InputError(file.string() + ": no such recording (expected the " + ToString(sensor->role) +
@@ -607,7 +606,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   // Returns false when every recording has been read to the end.
   bool ReadNextFileFrame() {
     for (int tries = 0; tries < 3; ++tries) {
-      Sensor& sensor = *sensors_[static_cast<std::size_t>(next_file_)];
+      Sensor& sensor = *sensors_[kCameraRoles[static_cast<std::size_t>(next_file_)]];
       next_file_ = (next_file_ + 1) % 3;
       std::vector<openni::VideoStream*> streams;
       std::vector<int> kinds;
@@ -654,7 +653,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   OpenNi2Options options_;
   std::unique_ptr<JointStateSource> joints_;
   std::shared_ptr<OpenNiSession> session_;
-  std::array<std::unique_ptr<Sensor>, 3> sensors_;
+  PerCamera<std::unique_ptr<Sensor>> sensors_;
   std::vector<std::thread> threads_;
 
   mutable std::mutex mutex_;

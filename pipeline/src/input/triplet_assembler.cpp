@@ -9,7 +9,7 @@
 namespace halfdr {
 
 namespace {
-constexpr int kReference = 2 * static_cast<int>(CameraRole::kCenter) + static_cast<int>(StreamKind::kDepth);
+const int kReference = StreamId(CameraRole::kCenter, StreamKind::kDepth);
 }
 
 std::string StreamName(int stream) {
@@ -37,10 +37,9 @@ TripletAssembler::TripletAssembler(std::int64_t max_skew_us) : max_skew_us_(max_
 }
 
 void TripletAssembler::SetActive(CameraRole role, bool active) {
-  const int r = static_cast<int>(role);
-  active_[r] = active;
+  active_[role] = active;
   if (!active) {
-    for (int kind = 0; kind < 2; ++kind) queues_[2 * r + kind].clear();
+    for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) queues_[StreamId(role, kind)].clear();
   }
 }
 
@@ -54,7 +53,7 @@ void TripletAssembler::Push(StreamFrame frame) {
   HALFDR_CHECK(frame.stream >= 0 && frame.stream < kNumStreams);
   const int s = frame.stream;
   ++stats_.received[s];
-  if (!active_[s / 2]) return;
+  if (!active_[StreamRole(s)]) return;
   if (frame.timestamp_us <= last_timestamp_[s]) {
     ++stats_.out_of_order[s];
     return;
@@ -72,7 +71,7 @@ bool TripletAssembler::Pop(AssembledTriplet* triplet, bool flush) {
     bool waiting = false;
     bool impossible = false;
     for (int s = 0; s < kNumStreams && !impossible; ++s) {
-      if (s == kReference || !active_[s / 2]) continue;
+      if (s == kReference || !active_[StreamRole(s)]) continue;
       std::deque<StreamFrame>& q = queues_[s];
       // Frames too old for this reference frame are too old for every later one.
       while (!q.empty() && q.front().timestamp_us < t - max_skew_us_) {
@@ -117,7 +116,7 @@ bool TripletAssembler::Pop(AssembledTriplet* triplet, bool flush) {
     out.images[kReference] = std::move(ref_queue.front().image);
     ref_queue.pop_front();
     for (int s = 0; s < kNumStreams; ++s) {
-      if (s == kReference || !active_[s / 2]) continue;
+      if (s == kReference || !active_[StreamRole(s)]) continue;
       std::deque<StreamFrame>& q = queues_[s];
       for (int k = 0; k < pick[s]; ++k) {
         ++stats_.unmatched[s];

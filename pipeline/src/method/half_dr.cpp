@@ -52,9 +52,9 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   HALFDR_CHECK(result != nullptr);
   result->notes.clear();
   ProblemList problems;
-  const RgbdView& center = frame.views[static_cast<int>(CameraRole::kCenter)];
+  const RgbdView& center = frame.views[CameraRole::kCenter];
   if (!center.present()) problems.Add("frame " + std::to_string(frame.index) + ": the center camera's view is missing");
-  for (CameraRole role : kCameraRoles) CheckView(frame.views[static_cast<int>(role)], rig_.camera(role), ToString(role), &problems);
+  for (CameraRole role : kCameraRoles) CheckView(frame.views[role], rig_.camera(role), ToString(role), &problems);
   if (!past_bgr.empty() && (past_bgr.type() != CV_8UC3 || past_bgr.size() != center.color_bgr.size())) {
     problems.Add("past image: should be 8-bit BGR of the center camera's size");
   }
@@ -74,9 +74,8 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     arm_W = robot_->PosedMesh(robot_->ForwardKinematics(frame.q, X_WBase_));
   }
   for (CameraRole role : kCameraRoles) {
-    const int c = static_cast<int>(role);
-    const RgbdView& view = frame.views[c];
-    ArmArea& area = result->arm[c];
+    const RgbdView& view = frame.views[role];
+    ArmArea& area = result->arm[role];
     if (!view.present()) {
       area = ArmArea{};
       continue;
@@ -100,15 +99,14 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   // B. The hidden area.
   start = std::chrono::steady_clock::now();
   HiddenAreaInput input;
-  const ArmArea& center_area = result->arm[static_cast<int>(CameraRole::kCenter)];
+  const ArmArea& center_area = result->arm[CameraRole::kCenter];
   input.center_arm_mask = center_area.mask;
   input.center_arm_depth_m = center_area.depth_m;
   input.center_depth_mm = center.depth_mm;
   input.focal_px = rig_.center().intrinsics().fx;
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
-    const int c = static_cast<int>(role);
     SideImages& side = role == CameraRole::kLeft ? input.left : input.right;
-    const RgbdView& view = frame.views[c];
+    const RgbdView& view = frame.views[role];
     if (!view.present()) {
       result->notes.push_back(std::string(ToString(role)) + " camera missing: its half of the arm area was searched in the other camera");
       continue;
@@ -118,7 +116,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
     side.color_bgr = view.color_bgr;
     side.depth_mm = view.depth_mm;
-    side.arm_mask = result->arm[c].mask;
+    side.arm_mask = result->arm[role].mask;
     side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
   }
   EstimateHiddenArea(input, params_.hidden, &result->hidden);

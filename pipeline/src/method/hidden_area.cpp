@@ -293,10 +293,14 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
       side.arm = (images.arm_mask.empty() ? empty_mask : images.arm_mask).ptr<std::uint8_t>(v);
       side.fb_mm_px = input.focal_px * images.baseline_m * 1e3;
       side.sign = k == 0 ? 1 : -1;
-      if (params.mode == HiddenAreaMode::kPaper) {
-        PaperRow(center, side, w, params, &matches[k]);
-      } else {
-        ZeroCrossingRow(center, side, w, params, span, &matches[k]);
+      // No default: a new mode that is not dispatched here is a compile error (-Wswitch).
+      switch (params.mode) {
+        case HiddenAreaMode::kPaper:
+          PaperRow(center, side, w, params, &matches[k]);
+          break;
+        case HiddenAreaMode::kZeroCrossing:
+          ZeroCrossingRow(center, side, w, params, span, &matches[k]);
+          break;
       }
     }
     // Split each run of arm pixels in halves; each half prefers its own side's camera.

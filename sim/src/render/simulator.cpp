@@ -168,13 +168,13 @@ struct Simulator::Impl {
   bool flat_lighting = true;
   // The arm-free views of the last full render and the distance t of each pixel's static
   // hit (+inf for none), valid while nothing static moves.
-  std::array<View, 3> cached_views;
-  std::array<cv::Mat, 3> cached_t;
+  PerCamera<View> cached_views;
+  PerCamera<cv::Mat> cached_t;
   bool cache_valid = false;
   std::vector<Cuboid> placed_debris;  // the debris poses the static scene holds
   std::vector<TriangleMesh> static_meshes;  // per static surface, in W (lighting changes)
   float light_scale = 1.0f;
-  std::array<double, 3> frame_offsets{};  // per CameraRole, the sensor's frame time after the frame's
+  PerCamera<double> frame_offsets{};  // per CameraRole, the sensor's frame time after the frame's
 
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
 
@@ -439,7 +439,7 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options)
   // The past image: the arm-free center view before anything moves.
   SimulatedFrame frame;
   Render(0, &frame);
-  past_view_ = frame.arm_free[static_cast<int>(CameraRole::kCenter)];
+  past_view_ = frame.arm_free[CameraRole::kCenter];
   past_truth_.color_bgr = past_view_.color_bgr.clone();
   past_truth_.depth_mm = past_view_.depth_mm.clone();
   past_truth_.label = past_view_.label.clone();
@@ -451,11 +451,10 @@ Simulator::Simulator(const Scene& scene, SimulatorOptions options)
     SensorImages images;
     images.deliver = {false, true, false};
     for (CameraRole role : kCameraRoles) {
-      const auto c = static_cast<std::size_t>(role);
-      images.camera[c] = &scene_.rig.camera(role);
-      images.depth_mm[c] = role == CameraRole::kCenter ? &past_view_.depth_mm : &frame.arm_free[c].depth_mm;
+      images.camera[role] = &scene_.rig.camera(role);
+      images.depth_mm[role] = role == CameraRole::kCenter ? &past_view_.depth_mm : &frame.arm_free[role].depth_mm;
     }
-    images.color_bgr[1] = &past_view_.color_bgr;
+    images.color_bgr.center() = &past_view_.color_bgr;
     ApplySensorNoise(scene_.sensor.noise, scene_.seed, -1, images);
   }
 }
@@ -505,7 +504,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   // is the frame's time, which the joint angles and the ground truth belong to.
   std::optional<double> posed_offset;
   for (CameraRole role : kCameraRoles) {
-    const double offset = s.frame_offsets[static_cast<std::size_t>(role)];
+    const double offset = s.frame_offsets[role];
     if (posed_offset != offset) {
       s.PoseArm(offset == 0 ? X_WL
                             : scene_.robot.ForwardKinematicsUnchecked(
@@ -519,7 +518,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   // does; the past image itself is being rendered while past_truth_ is empty).
   const bool static_changed = !SamePoses(frame.debris, scene_.debris) || scene_.LightScale(frame.t_s) != 1.0f;
   if (static_changed && !past_truth_.depth_mm.empty()) {
-    ChangedRegion(past_truth_, frame.arm_free[static_cast<int>(CameraRole::kCenter)], &frame.changed);
+    ChangedRegion(past_truth_, frame.arm_free[CameraRole::kCenter], &frame.changed);
   } else {
     frame.changed.release();
   }
@@ -528,10 +527,9 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   if (scene_.sensor.noise.any()) {
     SensorImages images;
     for (CameraRole role : kCameraRoles) {
-      const auto c = static_cast<std::size_t>(role);
-      images.camera[c] = &scene_.rig.camera(role);
-      images.depth_mm[c] = &frame.views[c].depth_mm;
-      images.color_bgr[c] = &frame.views[c].color_bgr;
+      images.camera[role] = &scene_.rig.camera(role);
+      images.depth_mm[role] = &frame.views[role].depth_mm;
+      images.color_bgr[role] = &frame.views[role].color_bgr;
     }
     ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, images);
   }
@@ -557,7 +555,6 @@ void ChangedRegion(const View& then, const View& now, cv::Mat* changed) {
 }
 
 void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame) {
-  const int c = static_cast<int>(role);
   const Rig& rig = scene.rig;
   const PinholeCamera& camera = rig.camera(role);
   const CameraRays rays(camera);
@@ -572,16 +569,16 @@ void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFr
   };
 
   // create() keeps the buffers of a frame rendered before: no allocation per frame.
-  View& view = frame->views[c];
-  View& free = frame->arm_free[c];
-  View& cached = cached_views[c];
+  View& view = frame->views[role];
+  View& free = frame->arm_free[role];
+  View& cached = cached_views[role];
   for (View* v : {&view, &free, &cached}) {
     v->color_bgr.create(h, w, CV_8UC3);
     v->depth_mm.create(h, w, CV_16UC1);
     v->label.create(h, w, CV_16UC1);
   }
-  cached_t[c].create(h, w, CV_32FC1);
-  cv::Mat& mask_image = frame->arm_mask[c];
+  cached_t[role].create(h, w, CV_32FC1);
+  cv::Mat& mask_image = frame->arm_mask[role];
   mask_image.create(h, w, CV_8UC1);
   const bool center = role == CameraRole::kCenter;
   if (center) frame->truth_class.create(h, w, CV_8UC1);
@@ -600,7 +597,7 @@ void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFr
   auto* free_color = free.color_bgr.ptr<cv::Vec3b>();
   auto* free_depth = free.depth_mm.ptr<std::uint16_t>();
   auto* free_label = free.label.ptr<std::uint16_t>();
-  auto* static_t = cached_t[c].ptr<float>();
+  auto* static_t = cached_t[role].ptr<float>();
   auto* mask = mask_image.ptr<std::uint8_t>();
   auto* truth = center ? frame->truth_class.ptr<std::uint8_t>() : nullptr;
   const PinholeCamera& left = rig.left();

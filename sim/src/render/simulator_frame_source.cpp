@@ -20,10 +20,10 @@ bool SimulatorFrameSource::Next(Triplet* triplet) {
   triplet->index = last_.index;
   triplet->timestamp_us = last_.timestamp_us;
   triplet->q = last_.q;
-  for (int c = 0; c < 3; ++c) {
-    triplet->views[c].color_bgr = last_.views[c].color_bgr;
-    triplet->views[c].depth_mm = last_.views[c].depth_mm;
-    triplet->views[c].arm_mask = cv::Mat();
+  for (CameraRole role : kCameraRoles) {
+    triplet->views[role].color_bgr = last_.views[role].color_bgr;
+    triplet->views[role].depth_mm = last_.views[role].depth_mm;
+    triplet->views[role].arm_mask = cv::Mat();
   }
   next_ += every_;
   return true;

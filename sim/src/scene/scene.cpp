@@ -349,7 +349,9 @@ Scene Scene::Load(const fs::path& path) {
     noise.color_gain_sigma = sensor.Number("color_gain_sigma", noise.color_gain_sigma);
     scene.sensor.unsynchronized = sensor.Boolean("unsynchronized", scene.sensor.unsynchronized);
     if (const auto offsets = sensor.OptionalNumbers("frame_offsets_ms", 3)) {
-      for (int i = 0; i < 3; ++i) scene.sensor.frame_offset_s[static_cast<std::size_t>(i)] = (*offsets)[static_cast<std::size_t>(i)] * 1e-3;
+      for (CameraRole role : kCameraRoles) {
+        scene.sensor.frame_offset_s[role] = (*offsets)[static_cast<std::size_t>(role)] * 1e-3;
+      }
       if (scene.sensor.unsynchronized) sensor.Problem("frame_offsets_ms", "give frame_offsets_ms or unsynchronized: true, not both");
     }
     const double level = sensor.Number("noise_level", 1.0);
@@ -405,13 +407,13 @@ SensorModel SensorPreset(const std::string& name) {
   return model;
 }
 
-std::array<double, 3> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz) {
+PerCamera<double> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz) {
   if (!sensor.unsynchronized) return sensor.frame_offset_s;
   // Uniform in [-T/2, T/2) from the seed: a side sensor's nearest frame to the center's.
-  std::array<double, 3> offsets{0, 0, 0};
+  PerCamera<double> offsets{0, 0, 0};
   Random random(seed, RandomPurpose::kFrameOffsets);
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
-    offsets[static_cast<std::size_t>(role)] = (random.Uniform() - 0.5) / rate_hz;
+    offsets[role] = (random.Uniform() - 0.5) / rate_hz;
   }
   return offsets;
 }

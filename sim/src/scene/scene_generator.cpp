@@ -10,6 +10,7 @@
 
 #include "halfdr/common/random.h"
 #include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
 #include "halfdr/sim/scene/scene.h"
 
 namespace fs = std::filesystem;
@@ -18,7 +19,6 @@ namespace halfdr::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Kind {
   const char* name;
@@ -71,7 +71,7 @@ class Bodies {
   // `yaw_deg` about z.
   void Box(const std::string& name, const Eigen::Vector3d& size_m, const Eigen::Vector3d& p, const Eigen::Vector3d& origin,
            double yaw_deg, const std::string& material) {
-    const Eigen::Vector3d center = origin + Eigen::AngleAxisd(yaw_deg * kPi / 180, Eigen::Vector3d::UnitZ()) * p;
+    const Eigen::Vector3d center = origin + Eigen::AngleAxisd(DegToRad(yaw_deg), Eigen::Vector3d::UnitZ()) * p;
     text_ << "    - name: " << name << "\n      box_m: " << Vec(size_m) << "\n      pose: {xyz_m: " << Vec(center)
           << ", rpy_deg: [0, 0, " << FormatFixed(yaw_deg, 1) << "]}\n      material: " << material << "\n";
   }

@@ -4,13 +4,13 @@
 #include <array>
 #include <bit>
 #include <cmath>
-#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "halfdr/common/random.h"
 #include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
 
 namespace halfdr::sim {
 namespace {
@@ -174,7 +174,7 @@ Brick MakeBrick(Random& random, const BrickWallSpec& spec) {
   brick.bottom_px =
       spec.course_height_px - half_joint - random.Uniform(-std::min(1.0, max_out), 1.0);
   brick.corner_radius_px = random.Uniform(1.5, 3.5);
-  const double angle = random.Uniform(0, 2 * std::numbers::pi);
+  const double angle = random.Uniform(0, 2 * kPi);
   const double slope = random.Uniform(0.04, 0.16) / spec.brick_length_px;
   brick.gradient_x = slope * std::cos(angle);
   brick.gradient_y = slope * std::sin(angle);

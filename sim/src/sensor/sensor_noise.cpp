@@ -8,6 +8,7 @@
 
 #include "halfdr/common/random.h"
 #include "halfdr/common/error.h"
+#include "halfdr/geometry/pose.h"
 
 namespace halfdr::sim {
 
@@ -46,13 +47,13 @@ const std::vector<float>& NormalQuantiles() {
 // 4096 steps; theta is capped at 80 degrees, beyond which the published fits were not
 // measured (the ratio is 8 there).
 constexpr int kCosSteps = 4096;
-constexpr double kMaxIncidence_rad = 80.0 * 3.14159265358979323846 / 180.0;
+constexpr double kMaxIncidence_rad = DegToRad(80.0);
 const std::vector<float>& AngleRatio() {
   static const std::vector<float> table = [] {
     std::vector<float> r(kCosSteps + 1);
     for (int i = 0; i <= kCosSteps; ++i) {
       const double theta = std::min(std::acos(std::sqrt(static_cast<double>(i) / kCosSteps)), kMaxIncidence_rad);
-      r[static_cast<std::size_t>(i)] = static_cast<float>(theta / (1.5707963267948966 - theta));
+      r[static_cast<std::size_t>(i)] = static_cast<float>(theta / (kPi / 2 - theta));
     }
     return r;
   }();
@@ -177,10 +178,10 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
 // The windows of view `role` that another sensor's projector also lights (that sensor
 // sees the window's center point: its depth there agrees within 2 % + 10 mm), and of
 // those the ones lost, with probability `dropout`.
-void MarkInterference(double dropout, std::uint64_t key, const std::array<const PinholeCamera*, 3>& cameras,
-                      CameraRole role, const std::array<const cv::Mat*, 3>& perfect, cv::Mat* lost) {
-  const PinholeCamera& camera = *cameras[static_cast<std::size_t>(role)];
-  const cv::Mat& depth = *perfect[static_cast<std::size_t>(role)];
+void MarkInterference(double dropout, std::uint64_t key, const PerCamera<const PinholeCamera*>& cameras,
+                      CameraRole role, const PerCamera<const cv::Mat*>& perfect, cv::Mat* lost) {
+  const PinholeCamera& camera = *cameras[role];
+  const cv::Mat& depth = *perfect[role];
   lost->create((depth.rows + kWindow - 1) / kWindow, (depth.cols + kWindow - 1) / kWindow, CV_8UC1);
   lost->setTo(0);
   // Per other sensor: p_O = R p_C + t (mm) from this camera's frame, and its intrinsics.
@@ -192,10 +193,10 @@ void MarkInterference(double dropout, std::uint64_t key, const std::array<const 
   };
   std::vector<Other> others;
   for (CameraRole other : kCameraRoles) {
-    const auto o = static_cast<std::size_t>(other);
-    if (other == role || perfect[o] == nullptr || cameras[o] == nullptr) continue;
-    const Eigen::Isometry3d X_OC = cameras[o]->X_CW() * camera.X_WC();
-    others.push_back(Other{X_OC.linear().cast<float>(), (1e3 * X_OC.translation()).cast<float>(), cameras[o]->intrinsics(), perfect[o]});
+    if (other == role || perfect[other] == nullptr || cameras[other] == nullptr) continue;
+    const Eigen::Isometry3d X_OC = cameras[other]->X_CW() * camera.X_WC();
+    others.push_back(Other{X_OC.linear().cast<float>(), (1e3 * X_OC.translation()).cast<float>(),
+                           cameras[other]->intrinsics(), perfect[other]});
   }
   if (others.empty()) return;
   const CameraIntrinsics& in = camera.intrinsics();
@@ -430,34 +431,32 @@ void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, c
   if (!noise.any()) return;
   // The perfect depths, read by every view's noise (jitter reads neighbours; interference
   // reads the other sensors).
-  std::array<cv::Mat, 3> perfect;
-  std::array<const cv::Mat*, 3> perfect_of{};
+  PerCamera<cv::Mat> perfect;
+  PerCamera<const cv::Mat*> perfect_of{};
   for (CameraRole role : kCameraRoles) {
-    const auto c = static_cast<std::size_t>(role);
-    if (images.depth_mm[c] == nullptr) continue;
-    HALFDR_CHECK(images.depth_mm[c]->type() == CV_16UC1 && images.camera[c] != nullptr);
+    if (images.depth_mm[role] == nullptr) continue;
+    HALFDR_CHECK(images.depth_mm[role]->type() == CV_16UC1 && images.camera[role] != nullptr);
     if (noise.any_depth()) {
-      perfect[c] = images.depth_mm[c]->clone();
-      perfect_of[c] = &perfect[c];
+      perfect[role] = images.depth_mm[role]->clone();
+      perfect_of[role] = &perfect[role];
     }
   }
   for (CameraRole role : kCameraRoles) {
-    const auto c = static_cast<std::size_t>(role);
-    if (!images.deliver[c]) continue;
-    if (noise.any_depth() && images.depth_mm[c] != nullptr) {
-      const PinholeCamera& camera = *images.camera[c];
+    if (!images.deliver[role]) continue;
+    if (noise.any_depth() && images.depth_mm[role] != nullptr) {
+      const PinholeCamera& camera = *images.camera[role];
       DepthMaps maps;
-      if (noise.projector_shadows || noise.edge_dropout > 0) MarkShadowsAndEdges(noise, camera.intrinsics().fx, perfect[c], &maps.flags);
+      if (noise.projector_shadows || noise.edge_dropout > 0) MarkShadowsAndEdges(noise, camera.intrinsics().fx, perfect[role], &maps.flags);
       if (noise.interference_dropout > 0) {
         MarkInterference(noise.interference_dropout, Key(seed, frame, role, kInterferenceBits), images.camera, role,
                          perfect_of, &maps.lost);
       }
-      if (noise.lateral_jitter || noise.axial == AxialNoise::kNguyen) AngleRatios(camera, noise.edge_jump_m, perfect[c], &maps.ratio);
-      NoisyDepth(noise, Key(seed, frame, role, kDepthBits), camera, perfect[c], maps, images.depth_mm[c]);
+      if (noise.lateral_jitter || noise.axial == AxialNoise::kNguyen) AngleRatios(camera, noise.edge_jump_m, perfect[role], &maps.ratio);
+      NoisyDepth(noise, Key(seed, frame, role, kDepthBits), camera, perfect[role], maps, images.depth_mm[role]);
     }
-    if (noise.any_color() && images.color_bgr[c] != nullptr) {
-      HALFDR_CHECK(images.color_bgr[c]->type() == CV_8UC3);
-      NoisyColor(noise, seed, frame, role, images.color_bgr[c]);
+    if (noise.any_color() && images.color_bgr[role] != nullptr) {
+      HALFDR_CHECK(images.color_bgr[role]->type() == CV_8UC3);
+      NoisyColor(noise, seed, frame, role, images.color_bgr[role]);
     }
   }
 }
@@ -466,12 +465,11 @@ void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, C
                       const PinholeCamera& camera, cv::Mat* depth_mm, cv::Mat* color_bgr) {
   HALFDR_CHECK(depth_mm != nullptr && color_bgr != nullptr);
   SensorImages images;
-  const auto c = static_cast<std::size_t>(role);
-  images.camera[c] = &camera;
-  images.depth_mm[c] = depth_mm;
-  images.color_bgr[c] = color_bgr;
+  images.camera[role] = &camera;
+  images.depth_mm[role] = depth_mm;
+  images.color_bgr[role] = color_bgr;
   images.deliver = {false, false, false};
-  images.deliver[c] = true;
+  images.deliver[role] = true;
   ApplySensorNoise(noise, seed, frame, images);
 }
 

@@ -168,12 +168,12 @@ bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const cv
 
 Baselines ComputeBaselines(const SimulatedFrame& frame, const cv::Mat& arm_mask, const cv::Mat& past_bgr) {
   Baselines b;
-  const cv::Mat& center = frame.views[1].color_bgr;
+  const cv::Mat& center = frame.views.center().color_bgr;
   b.past_only = past_bgr.clone();
 
   cv::Mat sum = cv::Mat::zeros(center.size(), CV_32FC3);
   cv::Mat count = cv::Mat::zeros(center.size(), CV_32FC1);
-  for (int side : {0, 2}) {
+  for (CameraRole side : kSideRoles) {
     cv::Mat warped, valid;
     if (!WarpByHomography(frame.views[side].color_bgr, frame.arm_mask[side], center, arm_mask, &warped, &valid)) continue;
     cv::Mat warped_f;
@@ -203,8 +203,8 @@ Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const
   s.frames = 1;
   s.times = result.times;
   const cv::Mat& truth_class = truth.truth_class;
-  const cv::Mat& truth_depth = truth.arm_free[1].depth_mm;
-  const cv::Mat& truth_color = truth.arm_free[1].color_bgr;
+  const cv::Mat& truth_depth = truth.arm_free.center().depth_mm;
+  const cv::Mat& truth_color = truth.arm_free.center().color_bgr;
   const double fb_mm = focal_px * baseline_m * 1e3;
   const std::array<const cv::Mat*, 4> covers = {&result.cover_bgr, &baselines.past_only, &baselines.homography,
                                                 &baselines.inpaint};

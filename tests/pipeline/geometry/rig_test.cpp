@@ -51,14 +51,14 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
   const ScratchDir dir;
   const Rig original = Rig::Load(dir.Write("rig.yaml", RigText()));
   // Give the cameras awkward values so that precision loss would show.
-  std::array<CameraIntrinsics, 3> k;
-  std::array<Eigen::Isometry3d, 3> X_WB;
+  PerCamera<CameraIntrinsics> k;
+  PerCamera<Eigen::Isometry3d> X_WB;
   for (CameraRole role : kCameraRoles) {
     const int i = static_cast<int>(role);
-    k[i] = original.camera(role).intrinsics();
-    k[i].fx += 0.123456789012345 * i;
-    k[i].distortion = {0.1 / 3, -0.2 / 7, 1e-4, -2e-5, 0.01 * i};
-    X_WB[i] = PoseFromXyzRpy({0.1 * i - 1.0 / 3, 0.2 - 0.2 * i, 1.0 / 7}, {0.01 * i, DegToRad(33.3), -0.2});
+    k[role] = original.camera(role).intrinsics();
+    k[role].fx += 0.123456789012345 * i;
+    k[role].distortion = {0.1 / 3, -0.2 / 7, 1e-4, -2e-5, 0.01 * i};
+    X_WB[role] = PoseFromXyzRpy({0.1 * i - 1.0 / 3, 0.2 - 0.2 * i, 1.0 / 7}, {0.01 * i, DegToRad(33.3), -0.2});
   }
   Rig rig(k, X_WB);
   rig.set_device(CameraRole::kLeft, {"halfdr-sim://left", ""});
@@ -83,14 +83,14 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
 
 TEST(RigTest, ReportsARotatedCamera) {
   const Rig parallel = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
-  std::array<CameraIntrinsics, 3> k;
-  std::array<Eigen::Isometry3d, 3> X_WB;
+  PerCamera<CameraIntrinsics> k;
+  PerCamera<Eigen::Isometry3d> X_WB;
   for (CameraRole role : kCameraRoles) {
-    k[static_cast<int>(role)] = parallel.camera(role).intrinsics();
-    X_WB[static_cast<int>(role)] = parallel.X_WB(role);
+    k[role] = parallel.camera(role).intrinsics();
+    X_WB[role] = parallel.X_WB(role);
   }
   // Turn the right camera 2 degrees about its optical axis (roll about body x).
-  X_WB[2] = X_WB[2] * PoseFromXyzRpy({0, 0, 0}, {DegToRad(2.0), 0, 0});
+  X_WB.right() = X_WB.right() * PoseFromXyzRpy({0, 0, 0}, {DegToRad(2.0), 0, 0});
   const ParallelViewReport report = Rig(k, X_WB).ParallelView();
   EXPECT_FALSE(report.parallel());
   EXPECT_NEAR(report.right.rotation_deg, 2.0, 1e-9);
@@ -105,10 +105,10 @@ TEST(RigTest, ReportsARotatedCamera) {
 }
 
 TEST(RigTest, ReportsAVerticalOffsetAndAFocalMismatch) {
-  std::array<CameraIntrinsics, 3> k;
-  k.fill({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
-  k[0].fx = k[0].fy = 580.0;
-  std::array<Eigen::Isometry3d, 3> X_WB = {PoseFromXyzRpy({0, 0.2, 1.01}, {0, 0, 0}),
+  PerCamera<CameraIntrinsics> k;
+  k = PerCamera<CameraIntrinsics>::Filled({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
+  k.left().fx = k.left().fy = 580.0;
+  PerCamera<Eigen::Isometry3d> X_WB = {PoseFromXyzRpy({0, 0.2, 1.01}, {0, 0, 0}),
                                            PoseFromXyzRpy({0, 0, 1.0}, {0, 0, 0}),
                                            PoseFromXyzRpy({0, -0.2, 1.0}, {0, 0, 0})};
   const ParallelViewReport report = Rig(k, X_WB).ParallelView();
@@ -124,9 +124,9 @@ TEST(RigTest, ReportsAVerticalOffsetAndAFocalMismatch) {
 }
 
 TEST(RigTest, ReportsSwappedSides) {
-  std::array<CameraIntrinsics, 3> k;
-  k.fill({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
-  std::array<Eigen::Isometry3d, 3> X_WB = {PoseFromXyzRpy({0, -0.2, 1}, {0, 0, 0}),
+  PerCamera<CameraIntrinsics> k;
+  k = PerCamera<CameraIntrinsics>::Filled({640, 480, 570.0, 570.0, 319.5, 239.5, {}});
+  PerCamera<Eigen::Isometry3d> X_WB = {PoseFromXyzRpy({0, -0.2, 1}, {0, 0, 0}),
                                            PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
                                            PoseFromXyzRpy({0, 0.2, 1}, {0, 0, 0})};
   const ParallelViewReport report = Rig(k, X_WB).ParallelView();

@@ -16,10 +16,10 @@ StreamFrame Frame(CameraRole role, StreamKind kind, std::int64_t t_us, int index
   return f;
 }
 
-void PushAll(TripletAssembler* a, std::int64_t t_us, int index = 0, std::array<std::int64_t, 3> offsets_us = {}) {
+void PushAll(TripletAssembler* a, std::int64_t t_us, int index = 0, PerCamera<std::int64_t> offsets_us = {}) {
   for (CameraRole role : kCameraRoles) {
     for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
-      a->Push(Frame(role, kind, t_us + offsets_us[static_cast<int>(role)], index));
+      a->Push(Frame(role, kind, t_us + offsets_us[role], index));
     }
   }
 }

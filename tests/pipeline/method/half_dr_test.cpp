@@ -28,8 +28,8 @@ class FakeFrameSource final : public FrameSource {
 };
 
 Rig SmallRig(double right_yaw_deg = 0) {
-  std::array<CameraIntrinsics, 3> k;
-  k.fill({64, 48, 60, 60, 31.5, 23.5, {}});
+  PerCamera<CameraIntrinsics> k;
+  k = PerCamera<CameraIntrinsics>::Filled({64, 48, 60, 60, 31.5, 23.5, {}});
   return Rig(k, {PoseFromXyzRpy({0, 0.2, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
                  PoseFromXyzRpy({0, -0.2, 1}, {0, 0, DegToRad(right_yaw_deg)})});
 }
@@ -43,8 +43,8 @@ Triplet WallFrame() {
     view.depth_mm = cv::Mat(48, 64, CV_16UC1, cv::Scalar(2000));
     view.arm_mask = cv::Mat::zeros(48, 64, CV_8UC1);
   }
-  t.views[1].arm_mask(cv::Rect(28, 0, 8, 48)).setTo(255);
-  t.views[1].depth_mm(cv::Rect(28, 0, 8, 48)).setTo(1000);
+  t.views.center().arm_mask(cv::Rect(28, 0, 8, 48)).setTo(255);
+  t.views.center().depth_mm(cv::Rect(28, 0, 8, 48)).setTo(1000);
   return t;
 }
 
@@ -69,8 +69,8 @@ TEST(HalfDrPipelineTest, RunsOnAFakeSourceWithGivenMasks) {
 TEST(HalfDrPipelineTest, AMissingCameraAPastImageAndEmptyDepthAreSaid) {
   HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
   Triplet frame = WallFrame();
-  frame.views[0] = RgbdView{};
-  frame.views[2].depth_mm.setTo(0);
+  frame.views.left() = RgbdView{};
+  frame.views.right().depth_mm.setTo(0);
   HalfDrResult result;
   pipeline.Process(frame, cv::Mat(), &result);
   ASSERT_EQ(result.notes.size(), 3u);
@@ -84,8 +84,8 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
   HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
   HalfDrResult result;
   Triplet frame = WallFrame();
-  frame.views[2].color_bgr = cv::Mat(40, 64, CV_8UC3);
-  frame.views[0].depth_mm = cv::Mat(48, 64, CV_32FC1);
+  frame.views.right().color_bgr = cv::Mat(40, 64, CV_8UC3);
+  frame.views.left().depth_mm = cv::Mat(48, 64, CV_32FC1);
   try {
     pipeline.Process(frame, cv::Mat(), &result);
     ADD_FAILURE() << "bad images passed";
@@ -94,12 +94,12 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("left camera: depth image should be 16-bit millimetres"));
   }
   frame = WallFrame();
-  frame.views[1] = RgbdView{};
+  frame.views.center() = RgbdView{};
   EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: the center camera's view is missing");
   frame = WallFrame();
   EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(10, 10, CV_8UC3), &result),
                      "past image: should be 8-bit BGR of the center camera's size");
-  frame.views[1].arm_mask = cv::Mat();
+  frame.views.center().arm_mask = cv::Mat();
   EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "no arm mask given and no robot model");
   EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{{}, 1.5, 0}),
                      "alpha (1.5) should be in [0, 1]");

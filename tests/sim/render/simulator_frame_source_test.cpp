@@ -26,7 +26,7 @@ TEST(SimulatorFrameSourceTest, RasterizedArmAreaMatchesTheRenderedLabels) {
     for (CameraRole role : kCameraRoles) {
       ArmArea area;
       rasterizer->Rasterize(scene.rig.camera(role), arm_W, &area);
-      const cv::Mat& truth = source.last().arm_mask[static_cast<int>(role)];
+      const cv::Mat& truth = source.last().arm_mask[role];
       const double intersection = cv::countNonZero(area.mask & truth);
       const double united = cv::countNonZero(area.mask | truth);
       worst_iou = std::min(worst_iou, intersection / united);
@@ -88,8 +88,8 @@ TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTr
   HalfDrResult results[2];
   while (source.Next(&triplet)) {
     for (int m = 0; m < 2; ++m) pipelines[static_cast<std::size_t>(m)]->Process(triplet, source.PastImage(), &results[m]);
-    const cv::Mat& truth_depth = source.last().arm_free[1].depth_mm;
-    const cv::Mat& truth_color = source.last().arm_free[1].color_bgr;
+    const cv::Mat& truth_depth = source.last().arm_free.center().depth_mm;
+    const cv::Mat& truth_color = source.last().arm_free.center().color_bgr;
     for (int v = 0; v < truth_depth.rows; ++v) {
       for (int u = 0; u < truth_depth.cols; ++u) {
         bool found[2];

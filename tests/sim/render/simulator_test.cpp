@@ -23,8 +23,8 @@ constexpr double kBarThickness = 0.02;
 constexpr double kBarWidth = 0.2;  // along y
 
 Rig ParallelRig() {
-  std::array<CameraIntrinsics, 3> k;
-  k.fill({kWidth, kHeight, kFocal, kFocal, (kWidth - 1) / 2.0, (kHeight - 1) / 2.0, {}});
+  PerCamera<CameraIntrinsics> k;
+  k = PerCamera<CameraIntrinsics>::Filled({kWidth, kHeight, kFocal, kFocal, (kWidth - 1) / 2.0, (kHeight - 1) / 2.0, {}});
   return Rig(k, {PoseFromXyzRpy({0, kBaseline, 0}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 0}, {0, 0, 0}),
                  PoseFromXyzRpy({0, -kBaseline, 0}, {0, 0, 0})});
 }
@@ -80,14 +80,14 @@ TEST(SimulatorTest, FrontoParallelWallDepthIsExactToTheMillimetre) {
   Simulator simulator(scene);
   const SimulatedFrame frame = simulator.Render(0);
   for (CameraRole role : kCameraRoles) {
-    const cv::Mat& depth = frame.arm_free[static_cast<int>(role)].depth_mm;
+    const cv::Mat& depth = frame.arm_free[role].depth_mm;
     double lo = 0, hi = 0;
     cv::minMaxLoc(depth, &lo, &hi);
     EXPECT_EQ(lo, 2000.0) << ToString(role);
     EXPECT_EQ(hi, 2000.0) << ToString(role);
   }
   // With the arm, the bar's front face at 1.59 m replaces the wall where it is seen.
-  const cv::Mat& depth = frame.views[1].depth_mm;
+  const cv::Mat& depth = frame.views.center().depth_mm;
   EXPECT_EQ(depth.at<std::uint16_t>(120, 159), 1590);
   EXPECT_EQ(depth.at<std::uint16_t>(120, 10), 2000);
 }
@@ -99,7 +99,7 @@ TEST(SimulatorTest, BarEdgesFallOnThePredictedPixels) {
   const SimulatedFrame frame = simulator.Render(0);
   // The bar's front face (x = 1.59 m) spans y = +-0.1 m: pixel centers u with
   // |u - cx| * 1.59 / f < 0.1, that is u in [135, 184] for cx = 159.5, f = 400.
-  const cv::Mat& mask = frame.arm_mask[1];
+  const cv::Mat& mask = frame.arm_mask.center();
   for (int v : {0, 60, 120, 239}) {
     for (int u = 0; u < kWidth; ++u) {
       const bool expected = u >= 135 && u <= 184;
@@ -108,7 +108,7 @@ TEST(SimulatorTest, BarEdgesFallOnThePredictedPixels) {
   }
   // In the left camera (at y = +0.2, so the bar appears shifted right by f b / z).
   const double shift = kFocal * kBaseline / (kBarX - kBarThickness / 2);
-  const cv::Mat& left = frame.arm_mask[0];
+  const cv::Mat& left = frame.arm_mask.left();
   int first = -1, last = -1;
   for (int u = 0; u < kWidth; ++u) {
     if (left.at<std::uint8_t>(120, u) == 255) {
@@ -126,17 +126,17 @@ TEST(SimulatorTest, LabelsNameBodiesAndArmLinks) {
   Simulator simulator(scene);
   const SimulatedFrame frame = simulator.Render(0);
   const auto& labels = simulator.labels();
-  const std::uint16_t wall = frame.views[1].label.at<std::uint16_t>(120, 10);
-  const std::uint16_t bar = frame.views[1].label.at<std::uint16_t>(120, 159);
+  const std::uint16_t wall = frame.views.center().label.at<std::uint16_t>(120, 10);
+  const std::uint16_t bar = frame.views.center().label.at<std::uint16_t>(120, 159);
   EXPECT_EQ(labels.at(wall), "wall");
   EXPECT_EQ(labels.at(bar), "bar");
   EXPECT_EQ(bar, kArmLabelBase + scene.robot.LinkIndex("bar"));
   // Arm-free labels never show the arm.
-  EXPECT_EQ(frame.arm_free[1].label.at<std::uint16_t>(120, 159), wall);
+  EXPECT_EQ(frame.arm_free.center().label.at<std::uint16_t>(120, 159), wall);
   // The colors: the wall's albedo (BGR) lit head-on, the arm's elsewhere.
-  const cv::Vec3b wall_color = frame.views[1].color_bgr.at<cv::Vec3b>(120, 10);
+  const cv::Vec3b wall_color = frame.views.center().color_bgr.at<cv::Vec3b>(120, 10);
   EXPECT_GT(wall_color[2], wall_color[0]);  // reddish wall: R above B
-  const cv::Vec3b bar_color = frame.views[1].color_bgr.at<cv::Vec3b>(120, 159);
+  const cv::Vec3b bar_color = frame.views.center().color_bgr.at<cv::Vec3b>(120, 159);
   EXPECT_GT(bar_color[0], bar_color[2]);  // blue arm
 }
 
@@ -187,13 +187,13 @@ void ExpectSameImages(const SimulatedFrame& a, const SimulatedFrame& b) {
   const auto same = [](const cv::Mat& x, const cv::Mat& y) {
     return x.size() == y.size() && x.type() == y.type() && cv::norm(x, y, cv::NORM_INF) == 0;
   };
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_TRUE(same(a.views[c].color_bgr, b.views[c].color_bgr)) << a.index << " camera " << c;
-    EXPECT_TRUE(same(a.views[c].depth_mm, b.views[c].depth_mm)) << a.index << " camera " << c;
-    EXPECT_TRUE(same(a.views[c].label, b.views[c].label)) << a.index << " camera " << c;
-    EXPECT_TRUE(same(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr)) << a.index << " camera " << c;
-    EXPECT_TRUE(same(a.arm_free[c].depth_mm, b.arm_free[c].depth_mm)) << a.index << " camera " << c;
-    EXPECT_TRUE(same(a.arm_mask[c], b.arm_mask[c])) << a.index << " camera " << c;
+  for (CameraRole c : kCameraRoles) {
+    EXPECT_TRUE(same(a.views[c].color_bgr, b.views[c].color_bgr)) << a.index << " camera " << ToString(c);
+    EXPECT_TRUE(same(a.views[c].depth_mm, b.views[c].depth_mm)) << a.index << " camera " << ToString(c);
+    EXPECT_TRUE(same(a.views[c].label, b.views[c].label)) << a.index << " camera " << ToString(c);
+    EXPECT_TRUE(same(a.arm_free[c].color_bgr, b.arm_free[c].color_bgr)) << a.index << " camera " << ToString(c);
+    EXPECT_TRUE(same(a.arm_free[c].depth_mm, b.arm_free[c].depth_mm)) << a.index << " camera " << ToString(c);
+    EXPECT_TRUE(same(a.arm_mask[c], b.arm_mask[c])) << a.index << " camera " << ToString(c);
   }
   EXPECT_TRUE(same(a.truth_class, b.truth_class)) << a.index;
 }
@@ -213,8 +213,8 @@ TEST(SimulatorTest, ThePaperSceneHidesDebrisBehindTheArm) {
   // part of it in the center view.
   const int bottom = static_cast<int>(std::lround(4.5 * scene.orbit.rate_hz()));
   const SimulatedFrame frame = simulator.Render(bottom);
-  const cv::Mat& free_label = frame.arm_free[1].label;
-  const cv::Mat& mask = frame.arm_mask[1];
+  const cv::Mat& free_label = frame.arm_free.center().label;
+  const cv::Mat& mask = frame.arm_mask.center();
   int hidden_debris = 0;
   for (int v = 0; v < mask.rows; ++v) {
     for (int u = 0; u < mask.cols; ++u) {
@@ -272,11 +272,11 @@ TEST(SimulatorTest, InPushModeTheArmMovesDebrisAndTheArmFreeViewFollows) {
   // The gripper reaches 0.1 m into the block's 0.2 m height: it must have moved it.
   EXPECT_TRUE(moved_m > 0.005 || turned_deg > 2.0) << moved_m << " m, " << turned_deg << " deg";
   // The arm-free view shows the block where it is now, not where the past image has it.
-  EXPECT_GT(cv::norm(last.arm_free[1].depth_mm, simulator.past_view().depth_mm, cv::NORM_L1), 0);
+  EXPECT_GT(cv::norm(last.arm_free.center().depth_mm, simulator.past_view().depth_mm, cv::NORM_L1), 0);
   // Going back restarts the physics: frame 0 is the scene as it was.
   const SimulatedFrame first = simulator.Render(0);
   EXPECT_TRUE(first.debris[0].X_WO.isApprox(before, 1e-6));
-  EXPECT_EQ(cv::norm(first.arm_free[1].depth_mm, simulator.past_view().depth_mm, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(first.arm_free.center().depth_mm, simulator.past_view().depth_mm, cv::NORM_INF), 0);
 }
 
 TEST(SimulatorTest, ShadowsDarkenOnlyTheViewWithTheArm) {
@@ -290,9 +290,9 @@ TEST(SimulatorTest, ShadowsDarkenOnlyTheViewWithTheArm) {
   const SimulatedFrame frame = simulator.Render(0);
   // Compare the left camera's wall pixels with and without the arm: some are darker with
   // it (the shadow), none brighter, and the arm-free view has no shadow at all.
-  const cv::Mat& with_arm = frame.views[0].color_bgr;
-  const cv::Mat& free = frame.arm_free[0].color_bgr;
-  const cv::Mat& mask = frame.arm_mask[0];
+  const cv::Mat& with_arm = frame.views.left().color_bgr;
+  const cv::Mat& free = frame.arm_free.left().color_bgr;
+  const cv::Mat& mask = frame.arm_mask.left();
   int darker = 0;
   for (int u = 0; u < kWidth; ++u) {
     if (mask.at<std::uint8_t>(120, u) != 0) continue;
@@ -317,9 +317,9 @@ TEST(SimulatorTest, XtionSensorsGiveTheSameBytesForTheSameSeedAndOthersForAnothe
   scene.seed += 1;
   Simulator other(scene);
   const SimulatedFrame b = other.Render(bottom);
-  EXPECT_GT(cv::countNonZero(a.views[1].depth_mm != b.views[1].depth_mm), 10000);
+  EXPECT_GT(cv::countNonZero(a.views.center().depth_mm != b.views.center().depth_mm), 10000);
   // The truth stays exact: the arm-free views and the classes do not depend on the noise.
-  EXPECT_EQ(cv::norm(a.arm_free[1].depth_mm, b.arm_free[1].depth_mm, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(a.arm_free.center().depth_mm, b.arm_free.center().depth_mm, cv::NORM_INF), 0);
   EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0);
 }
 
@@ -331,11 +331,11 @@ TEST(SimulatorTest, UnsynchronizedSideSensorsSeeTheArmElsewhere) {
   scene.sensor.frame_offset_s = {-0.016, 0, 0.016};
   Simulator offset(scene);
   const SimulatedFrame b = offset.Render(frame);
-  EXPECT_EQ(cv::norm(a.arm_mask[1], b.arm_mask[1], cv::NORM_INF), 0);  // the center is the reference
+  EXPECT_EQ(cv::norm(a.arm_mask.center(), b.arm_mask.center(), cv::NORM_INF), 0);  // the center is the reference
   EXPECT_EQ(cv::norm(a.truth_class, b.truth_class, cv::NORM_INF), 0);
   // Half a frame period apart, the arm's outline moves by a pixel or two.
-  for (int side : {0, 2}) EXPECT_GT(cv::countNonZero(a.arm_mask[side] != b.arm_mask[side]), 50) << side;
-  EXPECT_EQ(cv::norm(a.arm_free[0].depth_mm, b.arm_free[0].depth_mm, cv::NORM_INF), 0);
+  for (CameraRole side : kSideRoles) EXPECT_GT(cv::countNonZero(a.arm_mask[side] != b.arm_mask[side]), 50) << ToString(side);
+  EXPECT_EQ(cv::norm(a.arm_free.left().depth_mm, b.arm_free.left().depth_mm, cv::NORM_INF), 0);
 }
 
 TEST(SimulatorTest, ALightingChangeMarksTheWholeViewChangedFromThenOn) {
@@ -350,7 +350,7 @@ TEST(SimulatorTest, ALightingChangeMarksTheWholeViewChangedFromThenOn) {
   // Everything lit is darker by 40 % in linear light (about 20 % in sRGB levels): more
   // than 6 levels except in the darkest places.
   EXPECT_GT(cv::countNonZero(dim.changed), 0.8 * static_cast<double>(dim.changed.total()));
-  EXPECT_LT(cv::mean(dim.arm_free[1].color_bgr)[1], 0.9 * cv::mean(simulator.past_truth().color_bgr)[1]);
+  EXPECT_LT(cv::mean(dim.arm_free.center().color_bgr)[1], 0.9 * cv::mean(simulator.past_truth().color_bgr)[1]);
   // Back before the change: the same light as the past image again.
   EXPECT_TRUE(simulator.Render(before).changed.empty());
 }

@@ -107,11 +107,11 @@ TEST(SceneTest, TheXtionPresetAndItsParts) {
   EXPECT_FALSE(quiet.sensor.noise.projector_shadows);
   EXPECT_FALSE(quiet.sensor.unsynchronized);
   const Scene timed = Scene::Load(dir.Write("timed.yaml", SceneText() + "  sensor: {frame_offsets_ms: [-10, 0, 12]}\n"));
-  EXPECT_EQ(FrameOffsets(timed.sensor, 1, 30)[2], 0.012);
+  EXPECT_EQ(FrameOffsets(timed.sensor, 1, 30).right(), 0.012);
   const auto drawn = FrameOffsets(xtion.sensor, 5, 30);
-  EXPECT_EQ(drawn[1], 0);
-  for (double offset : {drawn[0], drawn[2]}) EXPECT_LE(std::abs(offset), 0.5 / 30);
-  EXPECT_NE(drawn[0], drawn[2]);
+  EXPECT_EQ(drawn.center(), 0);
+  for (double offset : {drawn.left(), drawn.right()}) EXPECT_LE(std::abs(offset), 0.5 / 30);
+  EXPECT_NE(drawn.left(), drawn.right());
   EXPECT_EQ(drawn, FrameOffsets(xtion.sensor, 5, 30));
   EXPECT_NE(drawn, FrameOffsets(xtion.sensor, 6, 30));
   const Scene perfect = Scene::Load(dir.Write("perfect.yaml", SceneText()));

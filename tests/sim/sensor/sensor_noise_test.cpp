@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "halfdr/geometry/pose.h"
 #include "test_support.h"
 
 namespace halfdr::sim {
@@ -141,7 +142,7 @@ TEST(SensorNoiseTest, NguyenNoiseGrowsAtSteepAngles) {
     return sd[0];
   };
   const double frontal = residual_sd(0);
-  const double steep = residual_sd(1500.0 / 570.3 * std::tan(75 * M_PI / 180));
+  const double steep = residual_sd(1500.0 / 570.3 * std::tan(DegToRad(75)));
   // theta^2 / (pi/2 - theta)^2 = 25 at 75 deg: 0.0001 / sqrt(1.5) * 25 = 2.0 mm more.
   EXPECT_NEAR(frontal, 3.5, 0.2);
   EXPECT_NEAR(steep, 3.5 + 0.0001 / std::sqrt(1.5) * 25 * 1e3, 0.4);

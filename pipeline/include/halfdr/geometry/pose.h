@@ -3,11 +3,14 @@
 // Small pose helpers shared by rig, robot and scene files. Angles follow URDF: roll about
 // x, pitch about y, yaw about z, fixed axes, R = Rz(yaw) * Ry(pitch) * Rx(roll).
 
+#include <numbers>
+
 #include <Eigen/Geometry>
 
 namespace halfdr {
 
-inline constexpr double kPi = 3.14159265358979323846;
+// The one pi of the project.
+inline constexpr double kPi = std::numbers::pi;
 inline constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
 inline constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 

@@ -22,17 +22,13 @@
 #include <vector>
 
 #include "halfdr/geometry/camera.h"
+#include "halfdr/geometry/per_camera.h"
 
 namespace halfdr {
 
 namespace yaml {
 class MapReader;
 }
-
-enum class CameraRole { kLeft = 0, kCenter = 1, kRight = 2 };
-inline constexpr std::array<CameraRole, 3> kCameraRoles = {CameraRole::kLeft, CameraRole::kCenter,
-                                                           CameraRole::kRight};
-const char* ToString(CameraRole role);
 
 // How one side camera deviates from the ideal parallel placement beside the center.
 struct SideAlignment {
@@ -73,38 +69,33 @@ class Rig {
  public:
   Rig() = default;
   // X_WB poses of the sensor bodies.
-  Rig(std::array<CameraIntrinsics, 3> intrinsics, std::array<Eigen::Isometry3d, 3> X_WB);
+  Rig(PerCamera<CameraIntrinsics> intrinsics, PerCamera<Eigen::Isometry3d> X_WB);
 
   // Reads a rig file. Throws InputError listing every problem with file and line.
   static Rig Load(const std::filesystem::path& path);
   // Reads the mapping under "rig:" (also used for rigs inline in scene files). Problems go
   // to the reader's ProblemList.
   static Rig Read(yaml::MapReader& rig);
-  // Writes a rig file that Load reads back to the same cameras (17 significant digits).
+  // Writes a rig file that Load reads back to the same cameras (every number in its
+  // shortest form that reads back exactly).
   void Save(const std::filesystem::path& path) const;
   std::string ToYaml() const;
 
-  const PinholeCamera& camera(CameraRole role) const {
-    return cameras_[static_cast<int>(role)];
-  }
+  const PinholeCamera& camera(CameraRole role) const { return cameras_[role]; }
   const PinholeCamera& left() const { return camera(CameraRole::kLeft); }
   const PinholeCamera& center() const { return camera(CameraRole::kCenter); }
   const PinholeCamera& right() const { return camera(CameraRole::kRight); }
-  const Eigen::Isometry3d& X_WB(CameraRole role) const {
-    return X_WB_[static_cast<int>(role)];
-  }
+  const Eigen::Isometry3d& X_WB(CameraRole role) const { return X_WB_[role]; }
 
-  const SensorDevice& device(CameraRole role) const { return devices_[static_cast<int>(role)]; }
-  void set_device(CameraRole role, SensorDevice device) { devices_[static_cast<int>(role)] = std::move(device); }
+  const SensorDevice& device(CameraRole role) const { return devices_[role]; }
+  void set_device(CameraRole role, SensorDevice device) { devices_[role] = std::move(device); }
 
   ParallelViewReport ParallelView(const ParallelViewTolerance& tolerance = {}) const;
 
  private:
-  std::array<SensorDevice, 3> devices_;
-  std::array<PinholeCamera, 3> cameras_;
-  std::array<Eigen::Isometry3d, 3> X_WB_ = {Eigen::Isometry3d::Identity(),
-                                            Eigen::Isometry3d::Identity(),
-                                            Eigen::Isometry3d::Identity()};
+  PerCamera<SensorDevice> devices_;
+  PerCamera<PinholeCamera> cameras_;
+  PerCamera<Eigen::Isometry3d> X_WB_ = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
 };
 
 // X_WC of the optical frame for a sensor body pose X_WB.

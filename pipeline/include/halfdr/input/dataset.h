@@ -101,4 +101,9 @@ class DatasetReader {
 // frames/NNNNNN for a frame index.
 std::string FrameDirectoryName(int index);
 
+// The per-camera images every dataset has (the arm mask only when masks are given, e.g.
+// for `halfdr run --use-masks`), by name: "left_color", "center_depth", "right_arm_mask".
+enum class CameraImage { kColor, kDepth, kArmMask };
+std::string DatasetImageName(CameraRole role, CameraImage image);
+
 }  // namespace halfdr

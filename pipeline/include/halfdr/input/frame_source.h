@@ -34,7 +34,7 @@ struct Triplet {
   int index = 0;
   std::int64_t timestamp_us = 0;
   Eigen::VectorXd q;              // radians, the robot's joint order
-  std::array<RgbdView, 3> views;  // by CameraRole
+  PerCamera<RgbdView> views;
 };
 
 class FrameSource {

@@ -36,8 +36,8 @@ namespace halfdr {
 struct OpenNi2Options {
   enum class Input { kDevices, kFiles };
   Input input = Input::kDevices;
-  std::array<std::string, 3> uris;   // kDevices: by CameraRole, all given or none
-  std::array<std::string, 3> files;  // kFiles: .oni recordings by CameraRole
+  PerCamera<std::string> uris;   // kDevices: all given or none
+  PerCamera<std::string> files;  // kFiles: .oni recordings
   Rig rig;
   std::filesystem::path urdf;
   Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();
@@ -63,7 +63,7 @@ class LiveFrameSource : public FrameSource {
   // Frame statistics, for the end of a run: triplets, frames dropped per stream and why.
   virtual std::string Report() const = 0;
   // The sensors still delivering frames, by CameraRole.
-  virtual std::array<bool, 3> active() const = 0;
+  virtual PerCamera<bool> active() const = 0;
 };
 
 // Opens the sensors (or recordings). `joints` gives each triplet its joint angles; without

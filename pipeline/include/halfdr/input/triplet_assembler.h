@@ -26,6 +26,8 @@ namespace halfdr {
 enum class StreamKind { kDepth = 0, kColor = 1 };
 inline constexpr int kNumStreams = 6;
 inline int StreamId(CameraRole role, StreamKind kind) { return 2 * static_cast<int>(role) + static_cast<int>(kind); }
+// The camera a stream comes from.
+inline CameraRole StreamRole(int stream) { return static_cast<CameraRole>(stream / 2); }
 // "center depth", "left color", ...
 std::string StreamName(int stream);
 
@@ -58,7 +60,7 @@ class TripletAssembler {
 
   std::int64_t max_skew_us() const { return max_skew_us_; }
   void SetActive(CameraRole role, bool active);
-  bool active(CameraRole role) const { return active_[static_cast<int>(role)]; }
+  bool active(CameraRole role) const { return active_[role]; }
 
   void Push(StreamFrame frame);
   // Takes the next complete triplet; false when none is ready yet. With `flush` (no more
@@ -75,7 +77,7 @@ class TripletAssembler {
 
  private:
   std::int64_t max_skew_us_;
-  std::array<bool, 3> active_ = {true, true, true};
+  PerCamera<bool> active_ = PerCamera<bool>::Filled(true);
   std::array<std::deque<StreamFrame>, kNumStreams> queues_;
   std::array<std::int64_t, kNumStreams> last_timestamp_;
   AssemblerStats stats_;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The half-DR pipeline, per frame (../shared/method.md, section 2): the arm area in the
+// The half-DR pipeline, per frame (docs/method.md#per-frame-pipeline): the arm area in the
 // three cameras, the hidden area from the side cameras, the past image where neither sees
 // the background, and the translucent arm blended over it (eq. 7):
 //   I_out = alpha I_arm + (1 - alpha) I_cover inside the arm area, the center image outside.
@@ -42,7 +42,7 @@ struct HalfDrResult {
   cv::Mat class_map;    // CV_8UC1, CoverClass per pixel
   cv::Mat class_bgr;    // CV_8UC3, the class map in the paper's colors over the dimmed image
   HiddenArea hidden;    // source camera, match column and recovered depth per pixel
-  std::array<ArmArea, 3> arm;  // by CameraRole
+  PerCamera<ArmArea> arm;
   StageTimes times;
   std::vector<std::string> notes;  // what the frame lacked (a camera, the past image)
 };

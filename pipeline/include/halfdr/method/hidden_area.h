@@ -1,12 +1,11 @@
 #pragma once
 
-// Hidden-area estimation (the paper's section III-B, eqs. 2-6; ../shared/method.md,
-// section 2 B): for every center arm pixel, the background the arm hides, found in the
+// Hidden-area estimation (the paper's section III-B, eqs. 2-6; docs/method.md#hidden-area): for every center arm pixel, the background the arm hides, found in the
 // left or right camera's row, or marked dead.
 //
 // The rig must be parallel-view (rig.h): a center pixel (u_C, v) and its background point
 // at depth z appear in the left camera at (u_C + f b_L / z, v) and in the right camera at
-// (u_C - f b_R / z, v). Rules kept in both modes (method.md): only surfaces farther than
+// (u_C - f b_R / z, v). Rules kept in both modes (docs/method.md#search-rules): only surfaces farther than
 // the arm (disparity below the arm's) and nearer than the far limit; side pixels without
 // depth or inside that camera's own arm mask are skipped; when several fit, the nearest
 // surface behind the arm wins. Each row's arm run is split in halves: the left half is

@@ -2,9 +2,9 @@
 
 // The simulator: what three RGB-D sensors would see of a Scene, frame by frame along the
 // robot's orbit, ray cast with Embree, with the same instant rendered without the arm and
-// the ground truth of every center arm pixel (see ../shared/method.md, section 3).
+// the ground truth of every center arm pixel (docs/method.md#ground-truth).
 //
-// Images (conventions in halfdr/camera.h):
+// Images (conventions in halfdr/geometry/camera.h):
 //   color_bgr   CV_8UC3, BGR, Lambertian shading of the materials under the scene's lights
 //   depth_mm    CV_16UC1, z in millimetres, 0 where nothing is hit or the depth is outside
 //               the sensor's range
@@ -58,9 +58,9 @@ struct SimulatedFrame {
   double t_s = 0;
   std::int64_t timestamp_us = 0;
   Eigen::VectorXd q;                // joint positions, radians, the robot's order
-  std::array<View, 3> views;        // by CameraRole, with the arm
-  std::array<View, 3> arm_free;     // the same instant without the arm
-  std::array<cv::Mat, 3> arm_mask;  // by CameraRole
+  PerCamera<View> views;        // with the arm
+  PerCamera<View> arm_free;     // the same instant without the arm
+  PerCamera<cv::Mat> arm_mask;
   cv::Mat truth_class;              // center camera
   // Center camera, 255 where the arm-free view is no longer what the past image was taken
   // of (exactly, before the sensor's noise): another surface, depth more than 10 mm or 1 %

@@ -72,7 +72,7 @@ struct SensorModel {
   // Timing: each sensor's frame is taken this long after the frame's time (the center's
   // is the reference the joint angles belong to). Unsynchronized sensors draw the side
   // sensors' offsets from the scene seed, uniform within half a frame period either way.
-  std::array<double, 3> frame_offset_s{0, 0, 0};
+  PerCamera<double> frame_offset_s{0, 0, 0};
   bool unsynchronized = false;
 };
 
@@ -81,7 +81,7 @@ SensorModel SensorPreset(const std::string& name);
 
 // The frame offsets of a sensor model for a seed and frame rate (frame_offset_s, or drawn
 // when unsynchronized).
-std::array<double, 3> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz);
+PerCamera<double> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz);
 
 struct Scene {
   std::string name;

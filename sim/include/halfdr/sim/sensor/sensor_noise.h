@@ -1,7 +1,6 @@
 #pragma once
 
-// What an Xtion-class structured-light sensor does to a perfect rendering (method.md,
-// section 4), applied to the views the sensors deliver (never to the arm-free views and
+// What an Xtion-class structured-light sensor does to a perfect rendering (docs/method.md#sensor-noise), applied to the views the sensors deliver (never to the arm-free views and
 // the ground truth). Every part is off unless the scene's sensor model switches it on; the
 // noise is drawn from a counter-based generator keyed by (scene seed, frame, camera,
 // pixel), so the same scene and seed give the same bytes whatever the threading.
@@ -78,10 +77,10 @@ void ScaleNoise(double level, SensorNoise* noise);
 // 0), color CV_8UC3, changed in place where `deliver` says so. `frame` is the frame index
 // (-1 for the past image). Interference reads every depth image given, delivered or not.
 struct SensorImages {
-  std::array<const PinholeCamera*, 3> camera{};
-  std::array<cv::Mat*, 3> depth_mm{};
-  std::array<cv::Mat*, 3> color_bgr{};
-  std::array<bool, 3> deliver{true, true, true};
+  PerCamera<const PinholeCamera*> camera;
+  PerCamera<cv::Mat*> depth_mm;
+  PerCamera<cv::Mat*> color_bgr;
+  PerCamera<bool> deliver = PerCamera<bool>::Filled(true);
 };
 void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, const SensorImages& images);
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // Validation of the half-DR pipeline against the simulator's ground truth
-// (../shared/method.md, section 3), per frame and accumulated over a sequence.
+// (docs/method.md#metrics), per frame and accumulated over a sequence.
 //
 // A pixel the pipeline recovered from camera K is correct when the point it implies (the
 // center ray at the recovered depth) is within half a pixel of disparity of X_gt, the
