@@ -3,6 +3,8 @@
 add_library(halfdr_sim SHARED
   src/physics/physics.cpp
   src/render/embree_scene.cpp
+  src/render/ground_truth.cpp
+  src/render/shading.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp
   src/scene/scene.cpp

@@ -236,7 +236,8 @@ void WriteFile(const fs::path& path, const std::string& text) {
   if (!file) throw InputError(path.string() + ": cannot write the file (disk full?)");
 }
 
-void RunReport(const std::vector<std::string>& files, const std::string& out_dir) {
+// Every run of the results files; a file or a run given twice is a problem.
+std::vector<Result> ReadAllResults(const std::vector<std::string>& files) {
   std::vector<Result> results;
   ProblemList problems;
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -258,8 +259,11 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
     for (const std::string& file : files) names += (names.empty() ? "" : ", ") + file;
     throw InputError("report: no runs in " + names + "; nothing to report");
   }
+  return results;
+}
 
-  // The figures: the fixed ones, then every number under "changed" in any run.
+// The figures: the fixed ones, then every number under "changed" in any run.
+std::vector<Figure> ReportFigures(const std::vector<Result>& results) {
   std::vector<Figure> figures = FixedFigures();
   std::vector<std::vector<std::string>> changed;
   for (const Result& r : results) {
@@ -279,13 +283,11 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
     }
     figures.push_back({column, label, leaf});
   }
+  return figures;
+}
 
-  std::error_code error;
-  fs::create_directories(out_dir, error);
-  if (error) throw InputError(out_dir + ": cannot create the report directory: " + error.message());
-  const fs::path dir(out_dir);
-
-  // results.csv: one row per run.
+// results.csv: one row per run.
+std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Figure>& figures) {
   std::ostringstream csv;
   csv << "run";
   for (const Axis& axis : kAxes) csv << "," << axis.key;
@@ -299,7 +301,95 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
     for (const Figure& f : figures) csv << "," << CsvNumber(At(r.figures, f.path));
     csv << "\n";
   }
-  WriteFile(dir / "results.csv", csv.str());
+  return csv.str();
+}
+
+// Axis a's table (and by_<axis>.csv in dir), and its plots when it has more than one value.
+void AxisSection(const std::vector<Result>& results, const std::vector<Figure>& figures,
+                 const std::array<std::vector<std::string>, kNumAxes>& values, std::size_t a, const fs::path& dir,
+                 std::ostringstream* out) {
+  std::ostringstream& html = *out;
+  const std::string key = kAxes[a].key;
+  std::ostringstream by;
+  by << key << ",runs";
+  for (const Figure& f : figures) by << "," << f.column;
+  by << "\n";
+  html << "<h2>By " << Html(key) << "</h2><table><tr><th>" << Html(key) << "</th><th>runs</th>";
+  for (const Figure& f : figures) html << "<th>" << Html(f.label) << "</th>";
+  html << "</tr>";
+  for (const std::string& value : values[a]) {
+    by << CsvField(value) << "," << MeanOf(results, figures[0], a, value).runs;
+    html << "<tr><td>" << Html(value) << "</td><td>" << MeanOf(results, figures[0], a, value).runs << "</td>";
+    for (const Figure& f : figures) {
+      const Mean mean = MeanOf(results, f, a, value);
+      by << "," << CsvNumber(mean.value());
+      html << "<td>" << Shown(f, mean.value()) << "</td>";
+    }
+    by << "\n";
+    html << "</tr>";
+  }
+  html << "</table><p><a href=\"by_" << key << ".csv\">by_" << key << ".csv</a></p>";
+  WriteFile(dir / ("by_" + key + ".csv"), by.str());
+  if (values[a].size() < 2) return;
+
+  // One series per value of the first other axis that varies (sensor first), else one.
+  std::optional<std::size_t> group;
+  for (std::size_t b : {std::size_t{1}, std::size_t{3}, std::size_t{0}, std::size_t{2}, std::size_t{4}}) {
+    if (b != a && values[b].size() > 1) {
+      group = b;
+      break;
+    }
+  }
+  std::vector<double> x_number;
+  for (const std::string& value : values[a]) {
+    const auto it = std::find_if(results.begin(), results.end(), [&](const Result& r) { return r.axis[a] == value; });
+    x_number.push_back(it->axis_number[a]);
+  }
+  for (const Figure& f : figures) {
+    std::vector<ChartSeries> series;
+    const std::vector<std::string> groups = group ? values[*group] : std::vector<std::string>{"all runs"};
+    bool any = false;
+    for (const std::string& g : groups) {
+      ChartSeries s{group ? std::string(kAxes[*group].key) + " " + g : g, {}, {}};
+      for (const std::string& value : values[a]) {
+        s.values.push_back(group ? MeanOf(results, f, a, value, group, g).value() : MeanOf(results, f, a, value).value());
+        any = any || std::isfinite(s.values.back());
+      }
+      series.push_back(std::move(s));
+    }
+    if (!any) continue;
+    html << ChartSvg({.title = f.label + " by " + key, .x_label = key, .y_label = {},
+                      .x = kAxes[a].line ? x_number : std::vector<double>{}, .x_text = values[a], .markers = true,
+                      .y_min = {}, .y_max = {}, .series = std::move(series)});
+  }
+}
+
+// The table of every run.
+void AllRunsTable(const std::vector<Result>& results, const std::vector<Figure>& figures, std::ostringstream* out) {
+  std::ostringstream& html = *out;
+  html << "<h2>All runs</h2><table><tr><th>run</th>";
+  for (const Axis& axis : kAxes) html << "<th>" << axis.key << "</th>";
+  html << "<th>frames</th><th>every</th>";
+  for (const Figure& f : figures) html << "<th>" << Html(f.label) << "</th>";
+  html << "</tr>";
+  for (const Result& r : results) {
+    html << "<tr><td>" << Html(r.run) << "</td>";
+    for (const std::string& value : r.axis) html << "<td>" << Html(value) << "</td>";
+    html << "<td>" << Html(r.frames) << "</td><td>" << Html(r.every) << "</td>";
+    for (const Figure& f : figures) html << "<td>" << Shown(f, At(r.figures, f.path)) << "</td>";
+    html << "</tr>";
+  }
+  html << "</table>";
+}
+
+void RunReport(const std::vector<std::string>& files, const std::string& out_dir) {
+  const std::vector<Result> results = ReadAllResults(files);
+  const std::vector<Figure> figures = ReportFigures(results);
+  std::error_code error;
+  fs::create_directories(out_dir, error);
+  if (error) throw InputError(out_dir + ": cannot create the report directory: " + error.message());
+  const fs::path dir(out_dir);
+  WriteFile(dir / "results.csv", ResultsCsv(results, figures));
 
   std::ostringstream html;
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>halfdr sweep report</title>"
@@ -317,75 +407,9 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
   // by_<axis>.csv and a table per axis; plots against the axes with more than one value.
   std::array<std::vector<std::string>, kNumAxes> values;
   for (std::size_t a = 0; a < kNumAxes; ++a) values[a] = AxisValues(results, a);
-  for (std::size_t a = 0; a < kNumAxes; ++a) {
-    const std::string key = kAxes[a].key;
-    std::ostringstream by;
-    by << key << ",runs";
-    for (const Figure& f : figures) by << "," << f.column;
-    by << "\n";
-    html << "<h2>By " << Html(key) << "</h2><table><tr><th>" << Html(key) << "</th><th>runs</th>";
-    for (const Figure& f : figures) html << "<th>" << Html(f.label) << "</th>";
-    html << "</tr>";
-    for (const std::string& value : values[a]) {
-      by << CsvField(value) << "," << MeanOf(results, figures[0], a, value).runs;
-      html << "<tr><td>" << Html(value) << "</td><td>" << MeanOf(results, figures[0], a, value).runs << "</td>";
-      for (const Figure& f : figures) {
-        const Mean mean = MeanOf(results, f, a, value);
-        by << "," << CsvNumber(mean.value());
-        html << "<td>" << Shown(f, mean.value()) << "</td>";
-      }
-      by << "\n";
-      html << "</tr>";
-    }
-    html << "</table><p><a href=\"by_" << key << ".csv\">by_" << key << ".csv</a></p>";
-    WriteFile(dir / ("by_" + key + ".csv"), by.str());
-    if (values[a].size() < 2) continue;
-
-    // One series per value of the first other axis that varies (sensor first), else one.
-    std::optional<std::size_t> group;
-    for (std::size_t b : {std::size_t{1}, std::size_t{3}, std::size_t{0}, std::size_t{2}, std::size_t{4}}) {
-      if (b != a && values[b].size() > 1) {
-        group = b;
-        break;
-      }
-    }
-    std::vector<double> x_number;
-    for (const std::string& value : values[a]) {
-      const auto it = std::find_if(results.begin(), results.end(), [&](const Result& r) { return r.axis[a] == value; });
-      x_number.push_back(it->axis_number[a]);
-    }
-    for (const Figure& f : figures) {
-      std::vector<ChartSeries> series;
-      const std::vector<std::string> groups = group ? values[*group] : std::vector<std::string>{"all runs"};
-      bool any = false;
-      for (const std::string& g : groups) {
-        ChartSeries s{group ? std::string(kAxes[*group].key) + " " + g : g, {}, {}};
-        for (const std::string& value : values[a]) {
-          s.values.push_back(group ? MeanOf(results, f, a, value, group, g).value() : MeanOf(results, f, a, value).value());
-          any = any || std::isfinite(s.values.back());
-        }
-        series.push_back(std::move(s));
-      }
-      if (!any) continue;
-      html << ChartSvg({.title = f.label + " by " + key, .x_label = key, .y_label = {},
-                        .x = kAxes[a].line ? x_number : std::vector<double>{}, .x_text = values[a], .markers = true,
-                        .y_min = {}, .y_max = {}, .series = std::move(series)});
-    }
-  }
-
-  html << "<h2>All runs</h2><table><tr><th>run</th>";
-  for (const Axis& axis : kAxes) html << "<th>" << axis.key << "</th>";
-  html << "<th>frames</th><th>every</th>";
-  for (const Figure& f : figures) html << "<th>" << Html(f.label) << "</th>";
-  html << "</tr>";
-  for (const Result& r : results) {
-    html << "<tr><td>" << Html(r.run) << "</td>";
-    for (const std::string& value : r.axis) html << "<td>" << Html(value) << "</td>";
-    html << "<td>" << Html(r.frames) << "</td><td>" << Html(r.every) << "</td>";
-    for (const Figure& f : figures) html << "<td>" << Shown(f, At(r.figures, f.path)) << "</td>";
-    html << "</tr>";
-  }
-  html << "</table></body></html>\n";
+  for (std::size_t a = 0; a < kNumAxes; ++a) AxisSection(results, figures, values, a, dir, &html);
+  AllRunsTable(results, figures, &html);
+  html << "</body></html>\n";
   WriteFile(dir / "index.html", html.str());
 
   std::printf("report: %zu run%s from %zu file(s); values per axis:", results.size(), results.size() == 1 ? "" : "s",

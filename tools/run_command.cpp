@@ -42,7 +42,8 @@ void AddRunCommand(CLI::App& app) {
   run->callback([options] { RunHalfDr(*options); });
 }
 
-void RunHalfDr(const RunOptions& opts) {
+// The combinations of options `halfdr run` refuses.
+void CheckRunOptions(const RunOptions& opts) {
   const RunOptions* options = &opts;
   const bool live = options->live.live();
   if (!live && options->input.empty() == options->scene.empty()) {
@@ -58,6 +59,78 @@ void RunHalfDr(const RunOptions& opts) {
   }
   if (!options->frames.empty() && options->scene.empty()) throw InputError("--frames: only with --scene");
   if (live && options->use_masks) throw InputError("--use-masks: only with --input (live sensors bring no arm masks)");
+}
+
+// --video FILE: the half-DR images as an MJPG (.avi) or MPEG-4 (.mp4) video.
+void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWriter* video) {
+  if (path.empty()) return;
+  const std::string extension = std::filesystem::path(path).extension().string();
+  const int fourcc =
+      extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  const double rate = 30.0;
+  if (!video->open(path, fourcc, rate, cv::Size(center.width(), center.height()))) {
+    throw InputError(path + ": cannot write a video (expected a .avi or .mp4 file in a writable directory)");
+  }
+}
+
+// What summary.json and the last lines of `halfdr run` say: class shares and stage times.
+struct RunTally {
+  std::array<std::int64_t, 5> class_pixels{};
+  StageTimes total;
+  int frames = 0;
+  std::vector<std::string> notes_seen;
+  nlohmann::json per_frame = nlohmann::json::array();
+
+  void Add(const Triplet& triplet, const HalfDrResult& result) {
+    std::array<std::int64_t, 5> counts{};
+    for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
+      ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
+    }
+    for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
+    total.arm_area_ms += result.times.arm_area_ms;
+    total.hidden_area_ms += result.times.hidden_area_ms;
+    total.fill_ms += result.times.fill_ms;
+    total.blend_ms += result.times.blend_ms;
+    for (const std::string& note : result.notes) {
+      if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
+        notes_seen.push_back(note);
+        std::fprintf(stderr, "halfdr: note: frame %d: %s\n", triplet.index, note.c_str());
+      }
+    }
+    per_frame.push_back({{"frame", triplet.index},
+                         {"timestamp_us", triplet.timestamp_us},
+                         {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
+                         {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
+                         {"ms", result.times.total_ms()}});
+    ++frames;
+  }
+
+  void WriteSummary(const HalfDrParams& params, const std::string& out_dir) const {
+    const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
+    const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
+    const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };
+    nlohmann::json summary = {
+        {"frames", frames},
+        {"mode", ToString(params.hidden.mode)},
+        {"alpha", params.alpha},
+        {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
+        {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
+                          {"fill", mean(total.fill_ms)}, {"blend", mean(total.blend_ms)}, {"total", mean(total.total_ms())}}},
+        {"per_frame", per_frame}};
+    const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
+    std::ofstream(summary_path) << summary.dump(2) << "\n";
+    std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
+                ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
+    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
+                mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
+    std::printf("wrote %s\n", summary_path.c_str());
+  }
+};
+
+void RunHalfDr(const RunOptions& opts) {
+  const RunOptions* options = &opts;
+  const bool live = options->live.live();
+  CheckRunOptions(opts);
   HalfDrParams params;
   params.hidden.mode = ParseHiddenAreaMode(options->mode);
   params.alpha = options->alpha;
@@ -101,25 +174,12 @@ void RunHalfDr(const RunOptions& opts) {
 
   std::filesystem::create_directories(options->out);
   cv::VideoWriter video;
-  if (!options->video.empty()) {
-    const std::string extension = std::filesystem::path(options->video).extension().string();
-    const int fourcc = extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
-                                           : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-    const PinholeCamera& center = source->rig().center();
-    const double rate = 30.0;
-    if (!video.open(options->video, fourcc, rate, cv::Size(center.width(), center.height()))) {
-      throw InputError(options->video + ": cannot write a video (expected a .avi or .mp4 file in a writable directory)");
-    }
-  }
+  OpenVideo(options->video, source->rig().center(), &video);
 
   Progress progress("run", source->num_frames());
   Triplet triplet;
   HalfDrResult result;
-  std::array<std::int64_t, 5> class_pixels{};
-  StageTimes total;
-  int frames = 0;
-  std::vector<std::string> notes_seen;
-  nlohmann::json per_frame = nlohmann::json::array();
+  RunTally tally;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
   while (source->Next(&triplet)) {
     print_messages();
@@ -135,49 +195,13 @@ void RunHalfDr(const RunOptions& opts) {
       if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
     }
     if (video.isOpened()) video.write(result.half_dr_bgr);
-    std::array<std::int64_t, 5> counts{};
-    for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
-      ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
-    }
-    for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
-    total.arm_area_ms += result.times.arm_area_ms;
-    total.hidden_area_ms += result.times.hidden_area_ms;
-    total.fill_ms += result.times.fill_ms;
-    total.blend_ms += result.times.blend_ms;
-    for (const std::string& note : result.notes) {
-      if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
-        notes_seen.push_back(note);
-        std::fprintf(stderr, "halfdr: note: frame %d: %s\n", triplet.index, note.c_str());
-      }
-    }
-    per_frame.push_back({{"frame", triplet.index},
-                         {"timestamp_us", triplet.timestamp_us},
-                         {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
-                         {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
-                         {"ms", result.times.total_ms()}});
-    progress.Update(++frames);
+    tally.Add(triplet, result);
+    progress.Update(tally.frames);
   }
   progress.Finish();
   print_messages();
   if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());
-  const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
-  const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
-  const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };
-  nlohmann::json summary = {
-      {"frames", frames},
-      {"mode", ToString(params.hidden.mode)},
-      {"alpha", params.alpha},
-      {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
-      {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
-                        {"fill", mean(total.fill_ms)}, {"blend", mean(total.blend_ms)}, {"total", mean(total.total_ms())}}},
-      {"per_frame", per_frame}};
-  const std::string summary_path = (std::filesystem::path(options->out) / "summary.json").string();
-  std::ofstream(summary_path) << summary.dump(2) << "\n";
-  std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
-              ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
-  std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
-              mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
-  std::printf("wrote %s\n", summary_path.c_str());
+  tally.WriteSummary(params, options->out);
 }
 
 }  // namespace halfdr::cli
