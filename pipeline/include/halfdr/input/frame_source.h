@@ -2,7 +2,7 @@
 
 // Where frames come from: synchronized triplets of RGB-D views with the arm's joint angles
 // and a timestamp. The pipeline runs the same on every source: a dataset directory
-// (DatasetFrameSource), the simulator in-process (halfdr/sim/simulator_frame_source.h),
+// (DatasetFrameSource), the simulator in-process (halfdr/sim/render/simulator_frame_source.h),
 // live sensors.
 //
 // Images follow camera.h: color CV_8UC3 BGR, depth CV_16UC1 millimetres (0 = no return),
