@@ -89,8 +89,8 @@ struct RunTally {
     for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
     total.arm_area_ms += result.times.arm_area_ms;
     total.hidden_area_ms += result.times.hidden_area_ms;
-    total.fill_ms += result.times.fill_ms;
-    total.blend_ms += result.times.blend_ms;
+    total.fill_blend_ms += result.times.fill_blend_ms;
+    total.class_image_ms += result.times.class_image_ms;
     for (const std::string& note : result.notes) {
       if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
         notes_seen.push_back(note);
@@ -115,14 +115,14 @@ struct RunTally {
         {"alpha", params.alpha},
         {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
-                          {"fill", mean(total.fill_ms)}, {"blend", mean(total.blend_ms)}, {"total", mean(total.total_ms())}}},
+                          {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)}, {"total", mean(total.total_ms())}}},
         {"per_frame", per_frame}};
     const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
     std::ofstream(summary_path) << summary.dump(2) << "\n";
     std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
                 ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
-    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill %.2f, blend %.2f\n", mean(total.arm_area_ms),
-                mean(total.hidden_area_ms), mean(total.fill_ms), mean(total.blend_ms));
+    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill and blend %.2f, class image %.2f\n", mean(total.arm_area_ms),
+                mean(total.hidden_area_ms), mean(total.fill_blend_ms), mean(total.class_image_ms));
     std::printf("wrote %s\n", summary_path.c_str());
   }
 };

@@ -128,7 +128,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
   result->cover_bgr = result->hidden.cover_bgr;
   result->class_map = result->hidden.cover_class;
-  result->times.fill_ms = MillisecondsSince(start);
+  result->times.fill_blend_ms = MillisecondsSince(start);
 
   start = std::chrono::steady_clock::now();
   result->class_bgr.create(center.color_bgr.size(), CV_8UC3);
@@ -140,7 +140,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
       out[u] = cls[u] != 0 ? DisplayColor(static_cast<CoverClass>(cls[u])) : image[u] / 3;
     }
   }
-  result->times.blend_ms = MillisecondsSince(start);
+  result->times.class_image_ms = MillisecondsSince(start);
 }
 
 void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,

@@ -73,8 +73,8 @@ void Scores::Add(const Scores& o) {
   for (std::size_t m = 0; m < color_changed.size(); ++m) color_changed[m].Add(o.color_changed[m]);
   times.arm_area_ms += o.times.arm_area_ms;
   times.hidden_area_ms += o.times.hidden_area_ms;
-  times.fill_ms += o.times.fill_ms;
-  times.blend_ms += o.times.blend_ms;
+  times.fill_blend_ms += o.times.fill_blend_ms;
+  times.class_image_ms += o.times.class_image_ms;
   frames += o.frames;
 }
 
@@ -125,8 +125,8 @@ nlohmann::json Scores::ToJson() const {
   const double n = frames > 0 ? frames : 1;
   out["ms_per_frame"] = {{"arm_area", times.arm_area_ms / n},
                          {"hidden_area", times.hidden_area_ms / n},
-                         {"fill", times.fill_ms / n},
-                         {"blend", times.blend_ms / n},
+                         {"fill_blend", times.fill_blend_ms / n},
+                         {"class_image", times.class_image_ms / n},
                          {"total", times.total_ms() / n}};
   return out;
 }

@@ -10,7 +10,7 @@
 //   B  a sensor's body frame, REP-103 as well: x along the optical axis, y left, z up.
 //      Rig files give this pose, because "pitched down 30 degrees" reads naturally there.
 //   C  a camera's optical frame: x right, y down, z forward (along the optical axis).
-//      X_BC is fixed (kR_BodyOptical). The pipeline works in C.
+//      X_BC is fixed (OpticalInBody()). The pipeline works in C.
 //   Link frames come from the URDF (see robot_model.h).
 //
 // Pixels: (u, v) with u along the row (right), v down the column; (0, 0) is the center of

@@ -31,9 +31,9 @@ struct HalfDrParams {
 struct StageTimes {
   double arm_area_ms = 0;
   double hidden_area_ms = 0;
-  double fill_ms = 0;
-  double blend_ms = 0;
-  double total_ms() const { return arm_area_ms + hidden_area_ms + fill_ms + blend_ms; }
+  double fill_blend_ms = 0;
+  double class_image_ms = 0;
+  double total_ms() const { return arm_area_ms + hidden_area_ms + fill_blend_ms + class_image_ms; }
 };
 
 struct HalfDrResult {
