@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "halfdr/common/format.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/sim/scene/scene.h"
 #include "halfdr/sim/scene/scene_generator.h"
@@ -27,7 +28,8 @@ void AddSceneCommand(CLI::App& app) {
                 scene.robot.num_positions(), scene.orbit.num_frames(), scene.orbit.end_s() - scene.orbit.start_s());
     for (const sim::StaticBody& body : scene.bodies) {
       const Eigen::Vector3d p = body.X_WO.translation();
-      std::printf("body   %-12s at (%.3f, %.3f, %.3f) m, %s\n", body.name.c_str(), p.x(), p.y(), p.z(),
+      std::printf("body   %-12s at (%s, %s, %s) m, %s\n", body.name.c_str(), FormatFixed(p.x(), 3).c_str(),
+                  FormatFixed(p.y(), 3).c_str(), FormatFixed(p.z(), 3).c_str(),
                   body.box_size_m ? "box" : body.mesh_path.c_str());
     }
     const Eigen::Vector3d base = scene.X_WBase.translation();
@@ -36,9 +38,11 @@ void AddSceneCommand(CLI::App& app) {
       double nearest = INFINITY;
       for (CameraRole role : kCameraRoles) nearest = std::min(nearest, (p - scene.rig.camera(role).p_WCo()).norm());
       const Eigen::Vector3d rpy = RpyFromRotation(block.X_WO.linear());
-      std::printf("debris %-12s at (%.3f, %.3f, %.3f) m, rpy (%.1f, %.1f, %.1f) deg, %.3f m from the robot's "
+      std::printf("debris %-12s at (%s, %s, %s) m, rpy (%s, %s, %s) deg, %.3f m from the robot's "
                   "axis, %.2f m from the nearest sensor\n",
-                  block.name.c_str(), p.x(), p.y(), p.z(), RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z()),
+                  block.name.c_str(), FormatFixed(p.x(), 3).c_str(), FormatFixed(p.y(), 3).c_str(),
+                  FormatFixed(p.z(), 3).c_str(), FormatFixed(RadToDeg(rpy.x()), 1).c_str(),
+                  FormatFixed(RadToDeg(rpy.y()), 1).c_str(), FormatFixed(RadToDeg(rpy.z()), 1).c_str(),
                   std::hypot(p.x() - base.x(), p.y() - base.y()), nearest);
     }
   });
