@@ -8,6 +8,7 @@ add_library(halfdr_sim SHARED
   src/scene/scene.cpp
   src/scene/scene_generator.cpp
   src/scene/texture.cpp
+  src/sensor/sensor_model.cpp
   src/sensor/sensor_noise.cpp
   src/truth/evaluation.cpp
   src/truth/simulated_dataset.cpp

@@ -17,10 +17,10 @@
 #include <Eigen/Geometry>
 
 #include "halfdr/geometry/rig.h"
-#include "halfdr/sim/sensor/sensor_noise.h"
 #include "halfdr/robot/robot_model.h"
 #include "halfdr/sim/physics/physics.h"
 #include "halfdr/sim/scene/texture.h"
+#include "halfdr/sim/sensor/sensor_model.h"
 #include "halfdr/robot/trajectory.h"
 
 namespace halfdr::sim {
@@ -64,25 +64,6 @@ struct LightingChange {
   float scale = 1.0f;
 };
 
-struct SensorModel {
-  std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m, XtionNoise(), unsynchronized)
-  double min_depth_m = 0.0;   // nearer returns are 0 (no return)
-  double max_depth_m = 65.535;
-  SensorNoise noise;          // sensor_noise.h
-  // Timing: each sensor's frame is taken this long after the frame's time (the center's
-  // is the reference the joint angles belong to). Unsynchronized sensors draw the side
-  // sensors' offsets from the scene seed, uniform within half a frame period either way.
-  PerCamera<double> frame_offset_s{0, 0, 0};
-  bool unsynchronized = false;
-};
-
-// The named sensor models "perfect" and "xtion"; throws InputError for any other name.
-SensorModel SensorPreset(const std::string& name);
-
-// The frame offsets of a sensor model for a seed and frame rate (frame_offset_s, or drawn
-// when unsynchronized).
-PerCamera<double> FrameOffsets(const SensorModel& sensor, std::uint64_t seed, double rate_hz);
-
 struct Scene {
   std::string name;
   std::filesystem::path file;
@@ -109,7 +90,7 @@ struct Scene {
   float LightScale(double t_s) const {
     return lighting_change && t_s >= lighting_change->at_s ? lighting_change->scale : 1.0f;
   }
-  SensorModel sensor;
+  SensorModel sensor;  // sensor_model.h
 
   // Reads a scene file, loads the rig, robot, orbit, textures and meshes it names, and
   // settles scattered debris.

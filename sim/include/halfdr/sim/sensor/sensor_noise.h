@@ -26,7 +26,7 @@
 //                   the camera's own focal length f
 // Color: a gain per sensor and channel (white balance and exposure differ between
 // sensors), drawn once per camera, and Gaussian image noise per pixel and channel.
-// The timing (unsynchronized sensors) is the simulator's part: SensorModel in scene.h.
+// The timing (unsynchronized sensors) is the simulator's part: SensorModel in sensor_model.h.
 
 #include <array>
 #include <cstdint>
