@@ -5,6 +5,9 @@ add_library(halfdr_sim SHARED
   src/render/embree_scene.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp
+  src/scene/bodies.cpp
+  src/scene/lights.cpp
+  src/scene/materials.cpp
   src/scene/scene.cpp
   src/scene/scene_generator.cpp
   src/scene/texture.cpp
