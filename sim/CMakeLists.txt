@@ -1,7 +1,10 @@
 # halfdr_sim: what only the simulator needs (Embree, Bullet). Depends on the pipeline,
 # never the other way round.
 add_library(halfdr_sim SHARED
-  src/physics/physics.cpp
+  src/physics/arm_links.cpp
+  src/physics/bullet_world.cpp
+  src/physics/debris_scatter.cpp
+  src/physics/physics_world.cpp
   src/render/embree_scene.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp
