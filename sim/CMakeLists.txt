@@ -1,15 +1,22 @@
 # halfdr_sim: what only the simulator needs (Embree, Bullet). Depends on the pipeline,
 # never the other way round.
 add_library(halfdr_sim SHARED
-  src/physics/physics.cpp
+  src/physics/arm_links.cpp
+  src/physics/bullet_world.cpp
+  src/physics/debris_scatter.cpp
+  src/physics/physics_world.cpp
   src/render/embree_scene.cpp
   src/render/ground_truth.cpp
   src/render/shading.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp
+  src/scene/bodies.cpp
+  src/scene/lights.cpp
+  src/scene/materials.cpp
   src/scene/scene.cpp
   src/scene/scene_generator.cpp
   src/scene/texture.cpp
+  src/sensor/sensor_model.cpp
   src/sensor/sensor_noise.cpp
   src/truth/evaluation.cpp
   src/truth/simulated_dataset.cpp
