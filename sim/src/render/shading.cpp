@@ -152,7 +152,7 @@ void Shader::CastShadows(const RayScene& statics, const RayScene& arm, const Lan
   for (auto& l : *lit_free) l.fill(true);
   for (auto& l : *lit_arm) l.fill(true);
   if (!scene_.shadows) return;
-  const std::size_t num_lights = std::min<std::size_t>(scene_.lights.size(), 8);
+  const std::size_t num_lights = std::min(scene_.lights.size(), kMaxLights);
   alignas(64) RayPacket shadow{};
   for (std::size_t li = 0; li < num_lights; ++li) {
     const Light& light = scene_.lights[li];

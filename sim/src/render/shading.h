@@ -45,8 +45,8 @@ struct Surface {
 
 Surface MakeSurface(SurfaceKind kind, std::uint16_t label, const Material& material);
 
-// Which of up to 8 lights reach a hit.
-using LitLights = std::array<bool, 8>;
+// Which of the scene's lights (at most kMaxLights) reach a hit.
+using LitLights = std::array<bool, kMaxLights>;
 using PacketLights = std::array<LitLights, kPacketSize>;
 
 class Shader {

@@ -50,6 +50,11 @@ void ReadLighting(yaml::MapReader& s, Scene* scene) {
   }
   ReadSequence(s, "lights", "light",
                [&](yaml::MapReader& light, std::size_t) { scene->lights.push_back(ReadLight(light)); });
+  // The renderer tests shadows for up to 8 lights per hit (sim/src/render/shading.h).
+  if (scene->lights.size() > kMaxLights) {
+    s.Problem("lights", "lights: " + std::to_string(scene->lights.size()) + " lights; at most " +
+                            std::to_string(kMaxLights) + " are rendered");
+  }
   if (scene->lights.empty()) scene->lights.push_back(Light{std::nullopt, Eigen::Vector3d(0.3, -0.2, -1).normalized(), 0.7f});
 }
 

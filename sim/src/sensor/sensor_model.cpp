@@ -68,6 +68,11 @@ SensorModel SensorModel::Read(yaml::MapReader& sensor) {
       model.frame_offset_s[role] = (*offsets)[static_cast<std::size_t>(role)] * 1e-3;
     }
     if (model.unsynchronized) sensor.Problem("frame_offsets_ms", "give frame_offsets_ms or unsynchronized: true, not both");
+    // The joint angles and the ground truth belong to the center's time.
+    if ((*offsets)[1] != 0) {
+      sensor.Problem("frame_offsets_ms", "the center's offset (" + FormatNumber((*offsets)[1]) +
+                                             " ms) must be 0: the side sensors' offsets are relative to it");
+    }
   }
   const double level = sensor.Number("noise_level", 1.0);
   CheckNoiseParts(sensor, model.noise);

@@ -149,6 +149,12 @@ TEST(SceneTest, ErrorsNameFileLineAndValue) {
                      "edge_dropout (1.5) should be a probability in [0, 1]");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("both.yaml", SceneText() + "  sensor: {model: xtion, frame_offsets_ms: [1, 0, 2]}\n")),
                      "give frame_offsets_ms or unsynchronized: true, not both");
+  std::string nine;
+  for (int i = 0; i < 9; ++i) nine += "    - {direction: [0, 0, -1], intensity: 0.1}\n";
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("nine.yaml", Replace(SceneText(), "    - {direction: [0, 0, -1], intensity: 0.8}\n", nine))),
+                     "9 lights; at most 8 are rendered");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("center.yaml", SceneText() + "  sensor: {frame_offsets_ms: [1, 5, 2]}\n")),
+                     "the center's offset (5 ms) must be 0");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("step.yaml", SceneText() + "  sensor: {model: xtion, disparity_step_px: 2}\n")),
                      "disparity_step_px (2) should be in [0, 1]");
 }

@@ -8,6 +8,7 @@
 // listing every one with file and line; unknown keys are errors.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -43,6 +44,9 @@ struct StaticBody {
   TriangleMesh mesh;  // mesh bodies: the file's triangles, scaled, in the body frame
   int material = 0;   // index into Scene::materials
 };
+
+// The most lights a scene may have.
+inline constexpr std::size_t kMaxLights = 8;
 
 struct Light {
   // Directional when position is absent: `direction` points from the light into the scene.
