@@ -23,6 +23,13 @@ const char* ToString(CameraRole role) {
   return "?";
 }
 
+std::optional<CameraRole> ParseCameraRole(std::string_view text) {
+  for (CameraRole role : kCameraRoles) {
+    if (text == ToString(role)) return role;
+  }
+  return std::nullopt;
+}
+
 Eigen::Isometry3d OpticalPose(const Eigen::Isometry3d& X_WB) {
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
   X_BC.linear() = OpticalInBody();

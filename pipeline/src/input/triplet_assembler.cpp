@@ -12,9 +12,11 @@ namespace {
 const int kReference = StreamId(CameraRole::kCenter, StreamKind::kDepth);
 }
 
+const char* ToString(StreamKind kind) { return kind == StreamKind::kDepth ? "depth" : "color"; }
+
 std::string StreamName(int stream) {
   HALFDR_CHECK(stream >= 0 && stream < kNumStreams);
-  return std::string(ToString(kCameraRoles[static_cast<std::size_t>(stream / 2)])) + (stream % 2 == 0 ? " depth" : " color");
+  return std::string(ToString(StreamRole(stream))) + " " + ToString(static_cast<StreamKind>(stream % 2));
 }
 
 std::string AssemblerStats::ToString() const {

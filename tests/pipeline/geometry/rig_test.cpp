@@ -30,6 +30,13 @@ std::string Camera(const std::string& name, double y) {
 
 std::string RigText() { return "rig:" + Camera("left", 0.2) + Camera("center", 0.0) + Camera("right", -0.2); }
 
+TEST(RigTest, CameraRoleNamesParseBack) {
+  for (CameraRole role : kCameraRoles) EXPECT_EQ(ParseCameraRole(ToString(role)), role);
+  EXPECT_FALSE(ParseCameraRole("middle"));
+  EXPECT_FALSE(ParseCameraRole("Left"));
+  EXPECT_FALSE(ParseCameraRole(""));
+}
+
 TEST(RigTest, ThePapersRigIsParallelWith200mmBaselines) {
   const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
   for (CameraRole role : kCameraRoles) {

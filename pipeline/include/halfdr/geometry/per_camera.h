@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <utility>
 
 namespace halfdr {
@@ -19,6 +21,8 @@ inline constexpr std::array<CameraRole, 3> kCameraRoles = {CameraRole::kLeft, Ca
 inline constexpr std::array<CameraRole, 2> kSideRoles = {CameraRole::kLeft, CameraRole::kRight};
 // "left", "center", "right".
 const char* ToString(CameraRole role);
+// The role ToString names as `text`; none for any other text.
+std::optional<CameraRole> ParseCameraRole(std::string_view text);
 // The other side: left for right and right for left (center for center).
 constexpr CameraRole Opposite(CameraRole role) {
   return role == CameraRole::kLeft ? CameraRole::kRight : role == CameraRole::kRight ? CameraRole::kLeft : role;

@@ -24,6 +24,8 @@
 namespace halfdr {
 
 enum class StreamKind { kDepth = 0, kColor = 1 };
+// "depth", "color".
+const char* ToString(StreamKind kind);
 inline constexpr int kNumStreams = 6;
 inline int StreamId(CameraRole role, StreamKind kind) { return 2 * static_cast<int>(role) + static_cast<int>(kind); }
 // The camera a stream comes from.
