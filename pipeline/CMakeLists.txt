@@ -7,6 +7,7 @@ add_library(halfdr_pipeline SHARED
   src/geometry/pose.cpp
   src/geometry/rig.cpp
   src/input/dataset.cpp
+  src/input/device_uri.cpp
   src/input/frame_source.cpp
   src/input/triplet_assembler.cpp
   src/method/half_dr.cpp

@@ -15,6 +15,7 @@ add_executable(pipeline_tests
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rig_test.cpp
   pipeline/input/dataset_test.cpp
+  pipeline/input/device_uri_test.cpp
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/half_dr_test.cpp
   pipeline/method/hidden_area_test.cpp
