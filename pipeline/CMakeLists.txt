@@ -30,10 +30,15 @@ if(HALFDR_WITH_OSMESA)
   target_link_libraries(halfdr_pipeline PRIVATE PkgConfig::OSMESA)
 endif()
 
-# Live and recorded sensors through OpenNI2 (openni2_source.h); without it the factory
-# says how to enable it.
+# Live and recorded sensors through OpenNI2 (openni2_source.h, openni2_recorder.h); without
+# it the factories say how to enable it.
 if(HALFDR_WITH_OPENNI2)
-  target_sources(halfdr_pipeline PRIVATE src/input/openni2_source.cpp)
+  target_sources(halfdr_pipeline PRIVATE
+    src/input/oni_clock.cpp
+    src/input/openni2_recorder.cpp
+    src/input/openni2_session.cpp
+    src/input/openni2_source.cpp
+  )
   target_link_libraries(halfdr_pipeline PRIVATE PkgConfig::OPENNI2)
   halfdr_use_private_openni2(halfdr_pipeline)
 else()

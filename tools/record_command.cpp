@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "halfdr/input/dataset.h"
+#include "halfdr/input/openni2_recorder.h"
 #include "halfdr/common/error.h"
 #include "live_input.h"
 

@@ -1,6 +1,8 @@
-// OpenOpenNi2Source for a build without OpenNI2 (HALFDR_WITH_OPENNI2=OFF).
+// OpenOpenNi2Source and WriteOniRecordings for a build without OpenNI2
+// (HALFDR_WITH_OPENNI2=OFF).
 
 #include "halfdr/common/error.h"
+#include "halfdr/input/openni2_recorder.h"
 #include "halfdr/input/openni2_source.h"
 
 namespace halfdr {

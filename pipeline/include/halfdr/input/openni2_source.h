@@ -14,8 +14,8 @@
 // Playback: OpenNI2's manual speed (-1) hands out one frame per read, so every recorded
 // frame is read; the end is found by counting frames, since the player does not signal
 // it. OpenNI2's recorder starts every stream's timestamps and frame numbers afresh, so a
-// recording made by halfdr keeps the sensor's clock and frame numbers in a file beside
-// each .oni (NAME.oni.clock.yaml); playback puts them back from it.
+// recording made by halfdr (openni2_recorder.h) keeps the sensor's clock and frame numbers
+// in a file beside each .oni (NAME.oni.clock.yaml); playback puts them back from it.
 //
 // Everything OpenNI2 is behind OpenOpenNi2Source: built without OpenNI2 it throws an
 // InputError saying how to enable it.
@@ -74,18 +74,5 @@ std::unique_ptr<LiveFrameSource> OpenOpenNi2Source(const OpenNi2Options& options
 
 // Whether this build has OpenNI2.
 bool OpenNi2Available();
-
-// Writes one .oni per sensor of a dataset directory (DIR/left.oni, center.oni, right.oni,
-// each with its clock file) through OpenNI2's recorder, losslessly, one sensor after the
-// other: OpenNI2 2.2's lossless depth codec keeps its value table in one static array, so
-// recorders running at the same time corrupt each other's depth frames. The dataset is
-// served to the recorder by halfdr's simulated-sensor driver (URI
-// halfdr-dataset://ROLE@DIR). Throws InputError when a recording cannot be written.
-void WriteOniRecordings(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir);
-
-// The file beside a recording that keeps the sensor's clock ("left.oni.clock.yaml").
-inline std::filesystem::path OniClockPath(const std::filesystem::path& oni_file) {
-  return oni_file.string() + ".clock.yaml";
-}
 
 }  // namespace halfdr
