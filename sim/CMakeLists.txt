@@ -28,7 +28,12 @@ endif()
 # The simulator as an OpenNI2 driver (three simulated Xtion devices), placed in the build
 # tree's private OpenNI2 driver directory (see the top-level CMakeLists.txt).
 if(HALFDR_WITH_OPENNI2)
-  add_library(halfdr_sim_openni2_driver MODULE openni2_driver/sim_device_driver.cpp)
+  add_library(halfdr_sim_openni2_driver MODULE
+    openni2_driver/sim_config.cpp
+    openni2_driver/sim_device.cpp
+    openni2_driver/sim_device_driver.cpp
+    openni2_driver/sim_feed.cpp
+  )
   target_link_libraries(halfdr_sim_openni2_driver PRIVATE halfdr_sim halfdr_warnings PkgConfig::OPENNI2 opencv_imgproc)
   target_include_directories(halfdr_sim_openni2_driver SYSTEM PRIVATE ${OPENNI2_INCLUDE_DIRS})
   set_target_properties(halfdr_sim_openni2_driver PROPERTIES
