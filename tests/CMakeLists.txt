@@ -83,3 +83,8 @@ if(HALFDR_WITH_OPENNI2)
                          TIMEOUT 300)
   endforeach()
 endif()
+
+# The size limit on the project's sources (tests/tools/source_limits.cmake).
+add_test(NAME sources.at_most_500_lines
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=500
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/source_limits.cmake)
