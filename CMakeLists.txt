@@ -80,6 +80,18 @@ function(halfdr_use_private_openni2 target)
   endif()
 endfunction()
 
+# The benchmark programs need Google Benchmark; without it they are left out.
+set(HALFDR_BENCHMARKS OFF)
+if(HALFDR_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    set(HALFDR_BENCHMARKS ON)
+  else()
+    message(STATUS "halfdr: Google Benchmark not found, building without the benchmark programs "
+                   "(install libbenchmark-dev, or configure with -DHALFDR_BUILD_BENCHMARKS=OFF to silence this)")
+  endif()
+endif()
+
 # Warnings are errors for the project's own targets; third-party headers come in as SYSTEM
 # through their imported targets.
 add_library(halfdr_warnings INTERFACE)
@@ -105,6 +117,12 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(HALFDR_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "halfdr: GoogleTest not found, building without the test suite "
+                   "(install libgtest-dev and libgmock-dev, or configure with -DHALFDR_BUILD_TESTS=OFF to silence this)")
+  endif()
 endif()

@@ -17,8 +17,7 @@ target_link_libraries(halfdr_sim
   PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
 
-if(HALFDR_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
+if(HALFDR_BENCHMARKS)
   add_executable(sim_bench bench/sim_bench.cpp)
   target_link_libraries(sim_bench PRIVATE halfdr_sim halfdr_warnings embree TBB::tbb benchmark::benchmark)
   target_compile_definitions(sim_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")

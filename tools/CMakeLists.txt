@@ -8,8 +8,7 @@ target_compile_definitions(halfdr PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR
 add_executable(hp3j_meshes hp3j_meshes.cpp)
 target_link_libraries(hp3j_meshes PRIVATE halfdr_warnings assimp::assimp)
 
-if(HALFDR_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
+if(HALFDR_BENCHMARKS)
   add_executable(pipeline_bench bench/pipeline_bench.cpp)
   target_link_libraries(pipeline_bench PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings benchmark::benchmark)
   target_compile_definitions(pipeline_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")

@@ -58,7 +58,9 @@ void AddBenchCommand(CLI::App& app) {
     for (const std::string& name : BenchmarkPrograms()) {
       const std::filesystem::path program = self.parent_path() / name;
       if (!std::filesystem::exists(program)) {
-        throw InputError(program.string() + ": benchmark program not found; build with -DHALFDR_BUILD_BENCHMARKS=ON");
+        throw InputError(program.string() + ": benchmark program not found; the benchmarks run from a build tree "
+                         "configured with -DHALFDR_BUILD_BENCHMARKS=ON and libbenchmark-dev installed "
+                         "(they are not installed)");
       }
       std::printf("== %s\n", name.c_str());
       const int status = RunProgram(program, *arguments);
