@@ -23,6 +23,44 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# Installed layout (GNUInstallDirs): bin/halfdr, lib/libhalfdr_*.so, include/halfdr/,
+# share/halfdr/{robots,scenes}, lib/cmake/halfdr (find_package), and with OpenNI2 the private
+# driver layout lib/halfdr/openni2 (below). RUNPATHs are relative ($ORIGIN), so the prefix
+# can be moved.
+include(GNUInstallDirs)
+set(HALFDR_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/halfdr)
+set(HALFDR_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/halfdr)
+set(HALFDR_INSTALL_OPENNI2_DIR ${CMAKE_INSTALL_LIBDIR}/halfdr/openni2)
+# halfdr_relative_dir(out from to): the path from install directory <from> to <to>, each
+# relative to the prefix or absolute; "." when they are the same.
+function(halfdr_relative_dir out from to)
+  foreach(dir IN ITEMS from to)
+    if(IS_ABSOLUTE "${${dir}}")
+      set(${dir}_full "${${dir}}")
+    else()
+      set(${dir}_full "${CMAKE_INSTALL_PREFIX}/${${dir}}")
+    endif()
+  endforeach()
+  file(RELATIVE_PATH relative "${from_full}" "${to_full}")
+  string(REGEX REPLACE "/$" "" relative "${relative}")
+  if(relative STREQUAL "")
+    set(relative ".")
+  endif()
+  set(${out} "${relative}" PARENT_SCOPE)
+endfunction()
+# halfdr_install_rpath(target dir [dirs...]): the target is installed in <dir> and finds
+# its libraries in <dirs>.
+function(halfdr_install_rpath target dir)
+  foreach(to IN LISTS ARGN)
+    halfdr_relative_dir(relative ${dir} ${to})
+    if(relative STREQUAL ".")
+      set_property(TARGET ${target} APPEND PROPERTY INSTALL_RPATH "$ORIGIN")
+    else()
+      set_property(TARGET ${target} APPEND PROPERTY INSTALL_RPATH "$ORIGIN/${relative}")
+    endif()
+  endforeach()
+endfunction()
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d videoio highgui photo)
@@ -67,16 +105,24 @@ if(HALFDR_WITH_OPENNI2)
   file(MAKE_DIRECTORY ${HALFDR_OPENNI2_DRIVER_DIR})
   file(CREATE_LINK ${openni2_real} ${HALFDR_OPENNI2_DIR}/libOpenNI2.so.0 SYMBOLIC)
   file(GLOB openni2_system_drivers ${openni2_system_dir}/OpenNI2/Drivers/lib*.so.0)
+  set(openni2_driver_links "")
   foreach(driver IN LISTS openni2_system_drivers)
     get_filename_component(name ${driver} NAME)
     if(NOT name STREQUAL "libDummyDevice.so.0")
       file(CREATE_LINK ${driver} ${HALFDR_OPENNI2_DRIVER_DIR}/${name} SYMBOLIC)
+      list(APPEND openni2_driver_links ${HALFDR_OPENNI2_DRIVER_DIR}/${name})
     endif()
   endforeach()
+  # The same layout installed: the links (still to the system's files) and, from
+  # sim/CMakeLists.txt, the simulated sensors' driver.
+  install(FILES ${HALFDR_OPENNI2_DIR}/libOpenNI2.so.0 DESTINATION ${HALFDR_INSTALL_OPENNI2_DIR})
+  install(FILES ${openni2_driver_links} DESTINATION ${HALFDR_INSTALL_OPENNI2_DIR}/OpenNI2/Drivers)
 endif()
+# For a target installed in the lib directory.
 function(halfdr_use_private_openni2 target)
   if(HALFDR_WITH_OPENNI2)
     set_property(TARGET ${target} APPEND PROPERTY BUILD_RPATH ${HALFDR_OPENNI2_DIR})
+    halfdr_install_rpath(${target} ${CMAKE_INSTALL_LIBDIR} ${HALFDR_INSTALL_OPENNI2_DIR})
   endif()
 endfunction()
 
@@ -115,6 +161,22 @@ set(HALFDR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(pipeline)
 add_subdirectory(sim)
 add_subdirectory(tools)
+
+# The shipped robot and scenes (not the README's pictures); the installed halfdr finds them
+# relative to itself.
+install(DIRECTORY robots scenes DESTINATION ${HALFDR_INSTALL_DATADIR}
+        PATTERN paper_debris_frame135.png EXCLUDE PATTERN hard_scenes.png EXCLUDE PATTERN xtion_depth.png EXCLUDE)
+
+# find_package(halfdr): the targets halfdr::pipeline and halfdr::sim, and halfdr_DATA_DIR.
+include(CMakePackageConfigHelpers)
+install(EXPORT halfdrTargets NAMESPACE halfdr:: DESTINATION ${HALFDR_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/halfdrConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfig.cmake
+  INSTALL_DESTINATION ${HALFDR_INSTALL_CMAKEDIR}
+  PATH_VARS HALFDR_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/halfdrConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfigVersion.cmake
+  DESTINATION ${HALFDR_INSTALL_CMAKEDIR})
 
 if(HALFDR_BUILD_TESTS)
   find_package(GTest QUIET)

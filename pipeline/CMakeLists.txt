@@ -17,7 +17,9 @@ add_library(halfdr_pipeline SHARED
   src/robot/trajectory.cpp
 )
 add_library(halfdr::pipeline ALIAS halfdr_pipeline)
-target_include_directories(halfdr_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
+target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core
   PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d urdfdom::urdfdom_model assimp::assimp
@@ -38,3 +40,7 @@ if(HALFDR_WITH_OPENNI2)
 else()
   target_sources(halfdr_pipeline PRIVATE src/input/openni2_unavailable.cpp)
 endif()
+
+install(TARGETS halfdr_pipeline EXPORT halfdrTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/halfdr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -12,10 +12,16 @@ add_library(halfdr_sim SHARED
   src/truth/evaluation.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)
-target_include_directories(halfdr_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(halfdr_sim PROPERTIES EXPORT_NAME sim)
+target_include_directories(halfdr_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_sim
   PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
+halfdr_install_rpath(halfdr_sim ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS halfdr_sim EXPORT halfdrTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/halfdr/sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/halfdr)
 
 if(HALFDR_BENCHMARKS)
   add_executable(sim_bench bench/sim_bench.cpp)
@@ -35,4 +41,6 @@ if(HALFDR_WITH_OPENNI2)
     CXX_VISIBILITY_PRESET hidden)
   # Kept mapped after OpenNI2 unloads it at shutdown, so that leak reports can name its code.
   target_link_options(halfdr_sim_openni2_driver PRIVATE -Wl,-z,nodelete)
+  halfdr_install_rpath(halfdr_sim_openni2_driver ${HALFDR_INSTALL_OPENNI2_DIR}/OpenNI2/Drivers ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS halfdr_sim_openni2_driver LIBRARY DESTINATION ${HALFDR_INSTALL_OPENNI2_DIR}/OpenNI2/Drivers)
 endif()

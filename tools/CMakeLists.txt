@@ -2,7 +2,13 @@ add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_co
   render_command.cpp run_command.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp
   sweep_command.cpp report_command.cpp)
 target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
-target_compile_definitions(halfdr PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+# The data: HALFDR_DATA_DIR when set, else the installed share/halfdr beside the binary
+# (HALFDR_DATA_FROM_BIN, relative to its directory) when it exists, else the source tree.
+halfdr_relative_dir(halfdr_data_from_bin ${CMAKE_INSTALL_BINDIR} ${HALFDR_INSTALL_DATADIR})
+target_compile_definitions(halfdr PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                          HALFDR_DATA_FROM_BIN="${halfdr_data_from_bin}")
+halfdr_install_rpath(halfdr ${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS halfdr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Regenerates robots/hp3j/meshes (see robots/hp3j/README.md).
 add_executable(hp3j_meshes hp3j_meshes.cpp)

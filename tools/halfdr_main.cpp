@@ -2,6 +2,7 @@
 // Run `halfdr --help` or `halfdr COMMAND --help`.
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -12,11 +13,21 @@
 
 namespace halfdr::cli {
 
+// The shipped data: HALFDR_DATA_DIR when set; else, for an installed halfdr, the data
+// installed beside it (<prefix>/bin/halfdr -> <prefix>/share/halfdr, HALFDR_DATA_FROM_BIN)
+// when that directory exists; else the source tree this binary was built from.
 std::filesystem::path DataPath(const std::string& relative) {
   if (const char* dir = std::getenv("HALFDR_DATA_DIR"); dir != nullptr && *dir != '\0') {
     return std::filesystem::path(dir) / relative;
   }
-  return std::filesystem::path(HALFDR_SOURCE_DIR) / relative;
+  static const std::filesystem::path installed = [] {
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) return std::filesystem::path();
+    const std::filesystem::path data = (self.parent_path() / HALFDR_DATA_FROM_BIN).lexically_normal();
+    return std::filesystem::is_directory(data, error) ? data : std::filesystem::path();
+  }();
+  return (installed.empty() ? std::filesystem::path(HALFDR_SOURCE_DIR) : installed) / relative;
 }
 
 }  // namespace halfdr::cli
