@@ -81,3 +81,21 @@ if(HALFDR_WITH_OPENNI2)
                          TIMEOUT 300)
   endforeach()
 endif()
+
+# The installed package: cmake --install into a temporary prefix outside the source tree
+# (under HALFDR_INSTALL_TEST_TMP), a consumer project built against it with
+# find_package(halfdr), and the installed halfdr run from there.
+set(HALFDR_INSTALL_TEST_TMP /tmp CACHE PATH "Where install.package makes its temporary prefix (outside the source tree)")
+set(install_openni2_dir "")
+if(HALFDR_WITH_OPENNI2)
+  set(install_openni2_dir ${HALFDR_INSTALL_OPENNI2_DIR})
+endif()
+add_test(NAME install.package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${HALFDR_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DBUILD_EXE=$<TARGET_FILE:halfdr>
+                 -DSCENE=${HALFDR_SOURCE_DIR}/scenes/paper_debris.yaml
+                 -DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DTMP=${HALFDR_INSTALL_TEST_TMP}
+                 "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DDATADIR=${HALFDR_INSTALL_DATADIR}
+                 -DCMAKEDIR=${HALFDR_INSTALL_CMAKEDIR} -DOPENNI2_DIR=${install_openni2_dir} -DSANITIZE=${HALFDR_SANITIZE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install.package PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" LABELS install TIMEOUT 300)
