@@ -27,7 +27,8 @@ add_executable(pipeline_tests
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
                       opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                                  HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Unit tests of sim/.
@@ -44,7 +45,8 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
                       opencv_imgproc opencv_imgcodecs)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                             HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The command line as a user runs it: exit codes and the messages on stderr.
@@ -70,6 +72,25 @@ add_test(NAME robots.hp3j_meshes_reproducible
 set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.paper_scene_digests cli.render_then_run
                      accuracy.paper_scene_perfect_sensors
                      PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# Without OSMesa there is no arm rasterizer: the command-line tests that run the pipeline
+# from the robot model are not run (CTest lists them as disabled; the unit tests that need
+# it skip themselves, SKIP_WITHOUT_OSMESA), and halfdr must say what is missing.
+if(NOT HALFDR_WITH_OSMESA)
+  get_property(all_tests DIRECTORY PROPERTY TESTS)
+  list(FILTER all_tests INCLUDE REGEX "^accuracy\\.")
+  set_tests_properties(${all_tests} cli.demo cli.paper_scene_digests cli.eval_report cli.sweep_grid cli.report_sweep
+                       PROPERTIES DISABLED TRUE)
+  halfdr_cli_test(run_without_osmesa FAIL ARGS "run|--scene|${paper_scene}|--frames|130|--out|out"
+                  EXPECT "the arm area needs OSMesa, and this halfdr was built without it: install libosmesa6-dev")
+endif()
+
+# Without OpenNI2, the live drivers say how to get them.
+if(NOT HALFDR_WITH_OPENNI2)
+  halfdr_cli_test(run_without_openni2 FAIL
+                  ARGS "run|--driver|openni2|--rig|${paper_rig}|--joints|${hp3j}/debris_removal_orbit.yaml|--out|out"
+                  EXPECT "--driver openni2: this halfdr was built without OpenNI2; install libopenni2-dev")
+endif()
 
 # The live OpenNI2 path on halfdr's simulated sensors (tests/tools/openni2_sim.sh).
 if(HALFDR_WITH_OPENNI2)

@@ -43,6 +43,13 @@ class ScratchDir {
 
 }  // namespace halfdr::testing
 
+// Skips the test in a build without the OSMesa arm rasterizer (HALFDR_WITH_OSMESA=OFF).
+#if HALFDR_TEST_WITH_OSMESA
+#define SKIP_WITHOUT_OSMESA() static_cast<void>(0)
+#else
+#define SKIP_WITHOUT_OSMESA() GTEST_SKIP() << "this halfdr is built without OSMesa (HALFDR_WITH_OSMESA=OFF)"
+#endif
+
 // Expects `statement` to throw halfdr::InputError whose message contains `substring`.
 #define EXPECT_INPUT_ERROR(statement, substring)                                     \
   EXPECT_THROW(                                                                      \

@@ -53,7 +53,7 @@ add_test(NAME cli.paper_scene_digests
 # The pipeline.
 add_test(NAME cli.render_then_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_then_run
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_then_run -DOSMESA=${HALFDR_WITH_OSMESA}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_then_run.cmake)
 halfdr_cli_test(run_not_a_dataset FAIL ARGS "run|--input|.|--out|out" EXPECT "not a halfdr dataset (no dataset.yaml")
 halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--mode|magic"

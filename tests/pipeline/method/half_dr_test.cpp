@@ -106,6 +106,7 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
 }
 
 TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
+  SKIP_WITHOUT_OSMESA();
   const RobotModel& robot = testing::Hp3j();
   HalfDrPipeline pipeline(SmallRig(), &robot, Eigen::Isometry3d::Identity(), HalfDrParams{});
   Triplet frame = WallFrame();

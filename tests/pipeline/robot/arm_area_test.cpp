@@ -9,6 +9,7 @@ namespace halfdr {
 namespace {
 
 TEST(ArmAreaTest, ABoxOfKnownPoseCoversThePredictedPixels) {
+  SKIP_WITHOUT_OSMESA();
   // A camera at the origin looking along world +x; a box face 2 m ahead, 0.4 m wide
   // (world y in [-0.3, 0.1], right of center) and 0.2 m tall (z in [-0.1, 0.1]). The
   // camera's y and z are within the face's span, so no other face of the box is seen.
@@ -30,6 +31,12 @@ TEST(ArmAreaTest, ABoxOfKnownPoseCoversThePredictedPixels) {
     }
   }
 }
+
+#if !HALFDR_TEST_WITH_OSMESA
+TEST(ArmAreaTest, WithoutOsMesaTheRasterizerSaysHowToGetIt) {
+  EXPECT_INPUT_ERROR(MakeOsMesaRasterizer(), "the arm area needs OSMesa, and this halfdr was built without it");
+}
+#endif
 
 TEST(ArmAreaTest, DilationGrowsTheMaskAndKeepsTheNearestDepth) {
   ArmArea area;

@@ -15,6 +15,7 @@ namespace {
 // image (Embree) on the paper scene: both sample pixel centers, so they agree up to
 // pixels whose center lies within floating-point error of an edge.
 TEST(SimulatorFrameSourceTest, RasterizedArmAreaMatchesTheRenderedLabels) {
+  SKIP_WITHOUT_OSMESA();
   const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
   SimulatorFrameSource source(scene, 0, -1, 45);
   auto rasterizer = MakeOsMesaRasterizer();
@@ -37,6 +38,7 @@ TEST(SimulatorFrameSourceTest, RasterizedArmAreaMatchesTheRenderedLabels) {
 }
 
 TEST(SimulatorFrameSourceTest, ThePipelineRunsOnSimulatedFrames) {
+  SKIP_WITHOUT_OSMESA();
   const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
   SimulatorFrameSource source(scene, 135, 136);
   HalfDrPipeline pipeline(source.rig(), &scene.robot, source.X_WBase(), HalfDrParams{});
@@ -72,6 +74,7 @@ struct ModeScore {
 };
 
 TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTruth) {
+  SKIP_WITHOUT_OSMESA();
   const Scene scene = Scene::Load(testing::SourcePath("scenes/paper_debris.yaml"));
   constexpr HiddenAreaMode kModes[2] = {HiddenAreaMode::kPaper, HiddenAreaMode::kZeroCrossing};
   SimulatorFrameSource source(scene, 60, 211, 50);
