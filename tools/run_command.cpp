@@ -61,6 +61,16 @@ void CheckRunOptions(const RunOptions& opts) {
   if (live && options->use_masks) throw InputError("--use-masks: only with --input (live sensors bring no arm masks)");
 }
 
+// The recovered depth (metres, 0 where none) as a 16-bit millimetre image, 0 = none.
+void RecoveredDepthMm(const cv::Mat& depth_m, cv::Mat* depth_mm) {
+  depth_mm->create(depth_m.size(), CV_16UC1);
+  for (int v = 0; v < depth_m.rows; ++v) {
+    const auto* in = depth_m.ptr<float>(v);
+    auto* out = depth_mm->ptr<std::uint16_t>(v);
+    for (int u = 0; u < depth_m.cols; ++u) out[u] = in[u] > 0 ? DepthMToMm(in[u]) : kNoDepth;
+  }
+}
+
 // --video FILE: the half-DR images as an MJPG (.avi) or MPEG-4 (.mp4) video.
 void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWriter* video) {
   if (path.empty()) return;
@@ -181,6 +191,7 @@ void RunHalfDr(const RunOptions& opts) {
   HalfDrResult result;
   RunTally tally;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  cv::Mat depth_mm;
   while (source->Next(&triplet)) {
     print_messages();
     pipeline.Process(triplet, past, &result);
@@ -188,9 +199,14 @@ void RunHalfDr(const RunOptions& opts) {
     char name[32];
     std::snprintf(name, sizeof name, "%06d", triplet.index);
     const std::filesystem::path base = std::filesystem::path(options->out) / name;
+    // The raw outputs beside the display images: class codes, source camera, depth in mm.
+    RecoveredDepthMm(result.hidden.depth_m, &depth_mm);
     for (const auto& [suffix, image] : {std::pair<const char*, const cv::Mat*>{"_half_dr.png", &result.half_dr_bgr},
                                         {"_cover.png", &result.cover_bgr},
-                                        {"_class.png", &result.class_bgr}}) {
+                                        {"_class.png", &result.class_bgr},
+                                        {"_class_codes.png", &result.class_map},
+                                        {"_source.png", &result.hidden.source},
+                                        {"_depth.png", &depth_mm}}) {
       const std::string path = base.string() + suffix;
       if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
     }
