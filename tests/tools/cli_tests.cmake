@@ -49,6 +49,9 @@ add_test(NAME cli.paper_scene_digests
                  -DDIGESTS=${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_scene_digests.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/paper_scene_digests
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_scene_digests.cmake)
+# The digests were recorded with Embree's AVX2 kernels; on a machine with AVX-512 Embree
+# picks others, whose floating-point results differ in the last bits.
+set_property(TEST cli.paper_scene_digests APPEND PROPERTY ENVIRONMENT_MODIFICATION "HALFDR_EMBREE_CONFIG=set:isa=avx2")
 
 # The pipeline.
 add_test(NAME cli.render_then_run
