@@ -163,7 +163,13 @@ void RunHalfDr(const RunOptions& opts) {
     const FrameRange range = ParseFrames(options->frames, simulated->orbit.num_frames());
     source = std::make_unique<sim::SimulatorFrameSource>(*simulated, range.begin, range.end);
   }
-  if (!robot && !options->use_masks) robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
+  if (!robot && !options->use_masks) {
+    if (source->urdf_path().empty()) {
+      throw InputError(options->input + ": the dataset has no robot (no robot: section in dataset.yaml); run it with "
+                       "--use-masks, on its CAMERA_arm_mask images");
+    }
+    robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
+  }
   if (past.empty() && !live) {
     past = source->PastImage();
     if (past.empty()) {

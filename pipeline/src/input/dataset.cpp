@@ -161,14 +161,18 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
   info_.scene = d.String("scene", "");
   info_.rate_hz = d.Number("rate_hz", 30.0);
   const std::string rig_file = d.String("rig", "rig.yaml");
-  yaml::MapReader robot = d.Map("robot", "dataset robot");
-  info_.urdf = robot.String("urdf");
-  if (robot.Has("base")) {
-    yaml::MapReader base = robot.Map("base", "dataset robot base");
-    info_.X_WBase = yaml::ReadPose(base);
+  // A dataset without a robot (e.g. recorded or imported data with arm masks) has no
+  // joint angles; it runs with its masks (--use-masks).
+  if (d.Has("robot")) {
+    yaml::MapReader robot = d.Map("robot", "dataset robot");
+    info_.urdf = robot.String("urdf");
+    if (robot.Has("base")) {
+      yaml::MapReader base = robot.Map("base", "dataset robot base");
+      info_.X_WBase = yaml::ReadPose(base);
+    }
+    info_.joint_names = robot.Strings("joints");
+    robot.RejectUnknownKeys();
   }
-  info_.joint_names = robot.Strings("joints");
-  robot.RejectUnknownKeys();
   if (d.Has("images")) info_.images = d.Strings("images");
   for (const char* table : {"labels", "truth_classes"}) {
     const YAML::Node node = d.Child(table);

@@ -69,6 +69,42 @@ TEST(DatasetTest, WrittenFramesReadBackLosslessly) {
   EXPECT_EQ(cv::norm(reader.ReadPastImage(), Images(7).color, cv::NORM_INF), 0);
 }
 
+// Recorded or imported data may come without a robot: no robot section, no joints.
+TEST(DatasetTest, ADatasetWithoutARobotReads) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  DatasetInfo info = Info();
+  info.joint_names.clear();
+  {
+    DatasetWriter writer(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), info, false);
+    writer.WriteFrame({5, 1000, Eigen::VectorXd()}, Images(1).Named());
+  }
+  // dataset.yaml without its robot section (the section and the lines indented under it).
+  const std::filesystem::path yaml = dir.path() / "ds" / "dataset.yaml";
+  std::ifstream in(yaml);
+  std::string text, line;
+  int section_indent = -1;
+  while (std::getline(in, line)) {
+    const int indent = static_cast<int>(line.find_first_not_of(' '));
+    if (section_indent >= 0 && indent > section_indent) continue;
+    section_indent = -1;
+    if (line.find("robot:") != std::string::npos && line.find_first_not_of(' ') == line.find("robot:")) {
+      section_indent = indent;
+      continue;
+    }
+    text += line + "\n";
+  }
+  in.close();
+  ASSERT_EQ(text.find("urdf"), std::string::npos) << text;
+  std::ofstream(yaml) << text;
+  const DatasetReader reader(dir.path() / "ds");
+  EXPECT_TRUE(reader.urdf_path().empty());
+  EXPECT_TRUE(reader.info().joint_names.empty());
+  ASSERT_EQ(reader.num_frames(), 1);
+  EXPECT_EQ(reader.record(0).index, 5);
+  EXPECT_EQ(reader.record(0).q.size(), 0);
+}
+
 TEST(DatasetTest, AnInterruptedDatasetKeepsItsCompleteFrames) {
   const ScratchDir dir;
   const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));

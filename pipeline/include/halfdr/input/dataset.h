@@ -80,7 +80,8 @@ class DatasetReader {
   const std::filesystem::path& dir() const { return dir_; }
   const DatasetInfo& info() const { return info_; }
   const Rig& rig() const { return rig_; }
-  std::filesystem::path urdf_path() const { return dir_ / info_.urdf; }
+  // Empty when the dataset has no robot section.
+  std::filesystem::path urdf_path() const { return info_.urdf.empty() ? std::filesystem::path() : dir_ / info_.urdf; }
   int num_frames() const { return static_cast<int>(records_.size()); }
   const FrameRecord& record(int i) const { return records_.at(static_cast<std::size_t>(i)); }
 
