@@ -67,7 +67,7 @@ void RecoveredDepthMm(const cv::Mat& depth_m, cv::Mat* depth_mm) {
   for (int v = 0; v < depth_m.rows; ++v) {
     const auto* in = depth_m.ptr<float>(v);
     auto* out = depth_mm->ptr<std::uint16_t>(v);
-    for (int u = 0; u < depth_m.cols; ++u) out[u] = in[u] > 0 ? DepthMToMm(in[u]) : kNoDepth;
+    for (int u = 0; u < depth_m.cols; ++u) out[u] = DepthMToMm(in[u]);  // 0 stays kNoDepth
   }
 }
 
