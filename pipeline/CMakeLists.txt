@@ -12,6 +12,7 @@ add_library(halfdr_pipeline SHARED
   src/input/triplet_assembler.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
+  src/method/params.cpp
   src/robot/arm_area.cpp
   src/robot/joint_state.cpp
   src/robot/robot_model.cpp

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "live_input.h"
+#include "pipeline_options.h"
 
 namespace halfdr::cli {
 
@@ -26,10 +27,8 @@ struct RunOptions {
   std::string scene;  // a scene file simulated in-process
   std::string frames; // with scene: the orbit frames, as --frames takes them
   std::string out;
-  std::string mode = "zero-crossing";
-  double alpha = 0.5;
+  PipelineOptions pipeline;  // --params, --mode, --alpha, --margin-px, ...
   std::string past;
-  int margin_px = 0;
   bool use_masks = false;
   std::string video;
   LiveInputOptions live;  // --driver: sensors through OpenNI2 instead of --input or --scene
@@ -43,7 +42,7 @@ struct EvalOptions {
   std::string dataset;
   std::string frames;
   int every = 1;
-  std::string mode = "all";
+  PipelineOptions pipeline;  // --mode: paper, zero-crossing or all (the default)
   std::string json;
   std::string report;
   int report_frames = 4;

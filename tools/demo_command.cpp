@@ -19,7 +19,7 @@ void AddDemoCommand(CLI::App& app) {
       "demo", "The main job: the paper's experiment simulated and run through the half-DR pipeline");
   demo->add_option("--out", options->out, "Output directory")->capture_default_str();
   demo->add_option("--scene", options->scene, "Scene file")->capture_default_str();
-  demo->add_option("--mode", options->mode, "Hidden-area mode: paper or zero-crossing")->capture_default_str();
+  demo->add_option("--mode", options->pipeline.mode, "Hidden-area mode of the run: paper or zero-crossing (default zero-crossing)");
   demo->callback([options] {
     EvalOptions eval;
     eval.scene = options->scene;

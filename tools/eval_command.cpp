@@ -53,7 +53,7 @@ void AddEvalCommand(CLI::App& app) {
   scene->excludes(dataset);
   eval->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
   eval->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
-  eval->add_option("--mode", options->mode, "paper, zero-crossing or all")->capture_default_str();
+  AddPipelineOptions(eval, &options->pipeline, "paper, zero-crossing or all (default all, or the parameters file's mode)");
   eval->add_option("--json", options->json, "Write the figures to this JSON file")->required();
   eval->add_option("--report", options->report, "Write an HTML report with pictures and plots into this directory");
   eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
@@ -145,17 +145,18 @@ nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>*
   }
   const RobotModel& model = scene ? scene->robot : *robot;
   const Rig& rig = source->rig();
+  const ResolvedParams resolved = ResolvePipelineParams(options->pipeline);
   std::vector<HiddenAreaMode> modes;
-  if (options->mode == "all") {
-    modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
+  if (resolved.mode_given && options->pipeline.mode != "all") {
+    modes = {resolved.params.hidden.mode};
   } else {
-    modes = {ParseHiddenAreaMode(options->mode)};
+    modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
   }
   const cv::Mat past = source->PastImage();
   if (past.empty()) throw InputError(options->dataset + ": has no past image (past_center_color.png)");
   std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
   for (HiddenAreaMode mode : modes) {
-    HalfDrParams params;
+    HalfDrParams params = resolved.params;
     params.hidden.mode = mode;
     pipelines.push_back(std::make_unique<HalfDrPipeline>(rig, &model, source->X_WBase(), params));
   }

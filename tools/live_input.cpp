@@ -44,6 +44,12 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
   OpenNi2Options o;
   if (options.rig.empty()) throw InputError("--driver " + options.driver + ": give the sensors' rig file with --rig FILE");
   o.rig = Rig::Load(options.rig);
+  for (CameraRole side : kSideRoles) {
+    if (!o.rig.has(side)) {
+      throw InputError(options.rig + ": has no " + ToString(side) +
+                       " camera; live input opens three sensors (a sensor that does not answer is left out at run time)");
+    }
+  }
   o.urdf = LiveRobotPath(options);
   o.past_bgr = past_bgr;
   o.max_skew_us = static_cast<std::int64_t>(options.max_skew_ms * 1000.0);

@@ -33,6 +33,10 @@ void AddRigCommand(CLI::App& app) {
     const Rig rig = Rig::Load(options->file);
     std::printf("rig %s\n", options->file.c_str());
     for (CameraRole role : kCameraRoles) {
+      if (!rig.has(role)) {
+        std::printf("  %-6s none\n", ToString(role));
+        continue;
+      }
       const PinholeCamera& camera = rig.camera(role);
       const CameraIntrinsics& k = camera.intrinsics();
       const Eigen::Vector3d p = rig.X_WB(role).translation();

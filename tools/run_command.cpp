@@ -33,10 +33,8 @@ void AddRunCommand(CLI::App& app) {
   run->add_flag("--view", options->view, "Show the half-DR image in a window (keys: + - alpha, c class map, q quit)");
   run->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
   run->add_option("--out", options->out, "Output directory")->required();
-  run->add_option("--mode", options->mode, "Hidden-area mode: paper or zero-crossing")->capture_default_str();
-  run->add_option("--alpha", options->alpha, "Arm opacity in [0, 1] (eq. 7): 0 transparent, 1 opaque")->capture_default_str();
+  AddPipelineOptions(run, &options->pipeline, "Hidden-area mode: paper or zero-crossing (default zero-crossing)");
   run->add_option("--past", options->past, "Past image (center camera, no arm); default the dataset's");
-  run->add_option("--margin", options->margin_px, "Grow the arm masks by this many pixels")->capture_default_str();
   run->add_flag("--use-masks", options->use_masks, "Take the arm masks from the dataset instead of the robot model");
   run->add_option("--video", options->video, "Also write the half-DR images as a video (.avi or .mp4)");
   run->callback([options] { RunHalfDr(*options); });
@@ -123,6 +121,7 @@ struct RunTally {
         {"frames", frames},
         {"mode", ToString(params.hidden.mode)},
         {"alpha", params.alpha},
+        {"params", ParamsJson(params)},
         {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
                           {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)}, {"total", mean(total.total_ms())}}},
@@ -141,10 +140,8 @@ void RunHalfDr(const RunOptions& opts) {
   const RunOptions* options = &opts;
   const bool live = options->live.live();
   CheckRunOptions(opts);
-  HalfDrParams params;
-  params.hidden.mode = ParseHiddenAreaMode(options->mode);
-  params.alpha = options->alpha;
-  params.margin_px = options->margin_px;
+  if (options->pipeline.mode == "all") throw InputError("run: --mode all: expected paper or zero-crossing (all is for eval)");
+  const HalfDrParams params = ResolvePipelineParams(options->pipeline).params;
 
   cv::Mat past = ReadPastImageOption(options->past);
   std::unique_ptr<FrameSource> source;

@@ -404,7 +404,7 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
     options.scene = run->scene->path.string();
     options.frames = grid.frames;
     options.every = grid.every;
-    options.mode = run->mode;
+    options.pipeline.mode = run->mode;
     options.sensor = run->sensor;
     options.noise_level = run->noise_level;
     options.seed = run->seed;

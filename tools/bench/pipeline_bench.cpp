@@ -97,12 +97,12 @@ void LiteralPaperJ(const Prepared& p, const HiddenAreaParams& params, HiddenArea
           const int delta = sign * (i - u);
           const std::uint16_t z = s.depth_mm.at<std::uint16_t>(v, i);
           if (delta <= 0 || z == 0 || s.arm_mask.at<std::uint8_t>(v, i) != 0) continue;
-          if (delta >= fb / arm_mm || delta <= fb / (1e3 * params.max_depth_m)) continue;
-          J[static_cast<std::size_t>(i)] = std::abs(z - fb / delta);
+          if (delta >= fb / arm_mm || (params.max_depth_m > 0 && delta <= fb / (1e3 * params.max_depth_m))) continue;
+          J[static_cast<std::size_t>(i)] = std::abs(fb / z - delta);
         }
         int best = -1;
         for (int i = 0; i < w; ++i) {
-          if (J[static_cast<std::size_t>(i)] < params.max_e_mm &&
+          if (J[static_cast<std::size_t>(i)] < params.max_e_px &&
               (best < 0 || sign * (i - u) > sign * (best - u))) {
             best = i;
           }

@@ -54,7 +54,13 @@ Rig Rig::Read(yaml::MapReader& rig) {
   PerCamera<CameraIntrinsics> intrinsics;
   PerCamera<Eigen::Isometry3d> X_WB;
   PerCamera<SensorDevice> devices;
+  PerCamera<bool> present = PerCamera<bool>::Filled(true);
+  for (CameraRole role : kSideRoles) present[role] = rig.Has(ToString(role));
+  if (!present.left() && !present.right()) {
+    rig.Problem("the rig has neither a left nor a right camera; expected the center and at least one side");
+  }
   for (CameraRole role : kCameraRoles) {
+    if (!present[role]) continue;
     const std::string context = std::string("camera \"") + ToString(role) + "\"";
     yaml::MapReader camera = rig.Map(ToString(role), context);
     CameraIntrinsics& k = intrinsics[role];
@@ -80,9 +86,29 @@ Rig Rig::Read(yaml::MapReader& rig) {
   for (CameraIntrinsics& k : intrinsics) {
     if (!k.Problems().empty()) k = CameraIntrinsics{1, 1, 1, 1, 0, 0, {}};
   }
+  // A missing side gets the center's camera as a stand-in that nothing reads (has() is false).
+  for (CameraRole role : kSideRoles) {
+    if (!present[role]) {
+      intrinsics[role] = intrinsics.center();
+      X_WB[role] = X_WB.center();
+    }
+  }
   Rig result(std::move(intrinsics), X_WB);
   for (CameraRole role : kCameraRoles) result.set_device(role, devices[role]);
+  result.present_ = present;
   return result;
+}
+
+Rig Rig::WithoutSide(CameraRole side) const {
+  if (side == CameraRole::kCenter) throw InputError("rig: the center camera cannot be left out");
+  if (!has(Opposite(side))) {
+    throw InputError(std::string("rig: without the ") + ToString(side) +
+                     " camera it would have no side camera; expected the center and at least one side");
+  }
+  Rig out = *this;
+  out.present_[side] = false;
+  out.devices_[side] = SensorDevice{};
+  return out;
 }
 
 Rig Rig::Load(const std::filesystem::path& path) {
@@ -100,6 +126,7 @@ std::string Rig::ToYaml() const {
   YAML::Emitter out;
   out << YAML::BeginMap << YAML::Key << "rig" << YAML::Value << YAML::BeginMap;
   for (CameraRole role : kCameraRoles) {
+    if (!has(role)) continue;
     const CameraIntrinsics& k = camera(role).intrinsics();
     out << YAML::Key << ToString(role) << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "width" << YAML::Value << k.width;
@@ -185,16 +212,22 @@ void AddDeviations(const char* name, const SideAlignment& a, const ParallelViewT
 ParallelViewReport Rig::ParallelView(const ParallelViewTolerance& tolerance) const {
   ParallelViewReport report;
   report.tolerance = tolerance;
-  report.left = Align(center(), left(), tolerance);
-  report.right = Align(center(), right(), tolerance);
-  AddDeviations("left", report.left, tolerance, &report.deviations);
-  AddDeviations("right", report.right, tolerance, &report.deviations);
-  if (!(report.left.offset_C_mm.x() < 0)) {
+  for (CameraRole side : kSideRoles) {
+    SideAlignment& a = side == CameraRole::kLeft ? report.left : report.right;
+    if (!has(side)) {
+      a = SideAlignment{};
+      a.present = false;
+      continue;
+    }
+    a = Align(center(), camera(side), tolerance);
+    AddDeviations(ToString(side), a, tolerance, &report.deviations);
+  }
+  if (has(CameraRole::kLeft) && !(report.left.offset_C_mm.x() < 0)) {
     report.deviations.push_back("left camera: it is not to the left of the center camera (x = " +
                                 FormatFixed(report.left.offset_C_mm.x(), 1) +
                                 " mm in the center optical frame; expected negative)");
   }
-  if (!(report.right.offset_C_mm.x() > 0)) {
+  if (has(CameraRole::kRight) && !(report.right.offset_C_mm.x() > 0)) {
     report.deviations.push_back("right camera: it is not to the right of the center camera (x = " +
                                 FormatFixed(report.right.offset_C_mm.x(), 1) +
                                 " mm in the center optical frame; expected positive)");
@@ -206,6 +239,10 @@ std::string ParallelViewReport::ToString() const {
   std::ostringstream out;
   for (const auto& [name, a] : {std::pair<const char*, const SideAlignment&>{"left", left},
                                 {"right", right}}) {
+    if (!a.present) {
+      out << name << ": none (a one-sided rig)\n";
+      continue;
+    }
     out << name << ": baseline " << FormatFixed(a.baseline_mm, 1) << " mm (x " << FormatFixed(a.offset_C_mm.x(), 1)
         << ", y " << FormatFixed(a.offset_C_mm.y(), 1) << ", z " << FormatFixed(a.offset_C_mm.z(), 1)
         << " mm in the center optical frame), rotation " << FormatFixed(a.rotation_deg, 3)

@@ -20,6 +20,10 @@ bool DatasetFrameSource::Next(Triplet* triplet) {
   triplet->q = record.q;
   for (CameraRole role : kCameraRoles) {
     RgbdView& view = triplet->views[role];
+    if (!reader_.rig().has(role)) {  // a one-sided dataset
+      view = RgbdView{};
+      continue;
+    }
     view.color_bgr = reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kColor));
     view.depth_mm = reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kDepth));
     view.arm_mask = use_masks_ ? reader_.ReadImage(next_, DatasetImageName(role, CameraImage::kArmMask)) : cv::Mat();

@@ -54,7 +54,14 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   ProblemList problems;
   const RgbdView& center = frame.views[CameraRole::kCenter];
   if (!center.present()) problems.Add("frame " + std::to_string(frame.index) + ": the center camera's view is missing");
-  for (CameraRole role : kCameraRoles) CheckView(frame.views[role], rig_.camera(role), ToString(role), &problems);
+  for (CameraRole role : kCameraRoles) {
+    if (rig_.has(role)) {
+      CheckView(frame.views[role], rig_.camera(role), ToString(role), &problems);
+    } else if (frame.views[role].present()) {
+      problems.Add("frame " + std::to_string(frame.index) + ": a " + ToString(role) +
+                   " view, but the rig has no " + ToString(role) + " camera");
+    }
+  }
   if (!past_bgr.empty() && (past_bgr.type() != CV_8UC3 || past_bgr.size() != center.color_bgr.size())) {
     problems.Add("past image: should be 8-bit BGR of the center camera's size");
   }

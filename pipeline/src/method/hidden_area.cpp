@@ -118,9 +118,14 @@ struct ArmSpan {
   double max_disparity = 0;
 };
 
+// The disparity of the far limit (0 for none): matches must have more.
+double FarDisparity(const SideRow& side, const HiddenAreaParams& params) {
+  return params.max_depth_m > 0 ? side.fb_mm_px / (1e3 * params.max_depth_m) : 0.0;
+}
+
 void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
                      const ArmSpan& span, RowMatches* out) {
-  const double far_disparity = side.fb_mm_px / (1e3 * params.max_depth_m);
+  const double far_disparity = FarDisparity(side, params);
   const std::vector<float>& inverse = InverseDepthTable();
   // Left camera: u_C = i - D, so i runs from the span's first pixel to its last plus the
   // largest disparity; right camera: u_C = i + D, the mirror.
@@ -160,7 +165,12 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
 
 void PaperRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
               RowMatches* out) {
-  const double far_disparity = side.fb_mm_px / (1e3 * params.max_depth_m);
+  const double far_disparity = FarDisparity(side, params);
+  const std::vector<float>& inverse = InverseDepthTable();
+  const float fb = static_cast<float>(side.fb_mm_px);
+  const bool in_mm = params.max_e_mm > 0;
+  const double max_e = in_mm ? params.max_e_mm : max_e;
+  const double max_e_prime = in_mm ? params.max_e_prime_mm : max_e_prime;
   for (int u = 0; u < width; ++u) {
     if (center.mask[u] == 0) continue;
     const double arm_mm = center.ArmDepthMm(u);
@@ -171,7 +181,8 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     const auto J = [&](int delta) -> double {
       const int i = u + side.sign * delta;
       if (delta < lo || delta > hi || i < 0 || i >= width || !side.Valid(i)) return kInfinity;
-      return std::abs(side.depth_mm[i] - side.fb_mm_px / delta);  // eq. 4 / eq. 5, mm
+      if (in_mm) return std::abs(side.depth_mm[i] - side.fb_mm_px / delta);  // eq. 4 / eq. 5, mm
+      return std::abs(static_cast<double>(fb * inverse[side.depth_mm[i]]) - delta);  // the same in px of disparity
     };
     // The nearest surface that fits: scanning from the arm's disparity down, the first J
     // below the threshold, then down to the local minimum of J on that surface (its
@@ -180,7 +191,7 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     double best_j = kInfinity;
     for (int delta = hi; delta >= lo; --delta) {
       const double j = J(delta);
-      if (j < params.max_e_mm) {
+      if (j < max_e) {
         best = delta;
         best_j = j;
         while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
@@ -191,14 +202,14 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
         best = delta;
       }
     }
-    if (best < 0 || !(best_j < params.max_e_mm)) continue;
+    if (best < 0 || !(best_j < max_e)) continue;
     // Eq. 6: how sharply J rises around the minimum, from the measured neighbours.
     const double before = J(best - 1);
     const double after = J(best + 1);
     double e_prime = -kInfinity;
     if (std::isfinite(before)) e_prime = std::max(e_prime, before - best_j);
     if (std::isfinite(after)) e_prime = std::max(e_prime, after - best_j);
-    if (!(std::isfinite(e_prime) && e_prime < params.max_e_prime_mm)) continue;
+    if (!(std::isfinite(e_prime) && e_prime < max_e_prime)) continue;
     const int i = u + side.sign * best;
     out->disparity[u] = static_cast<float>(best);
     out->match_u[u] = static_cast<float>(i);

@@ -33,6 +33,11 @@ void ReadRig(yaml::MapReader& s, const fs::path& base, Scene* scene) {
     yaml::MapReader rig(rig_node, s.file(), "rig", s.problems());
     scene->rig = Rig::Read(rig);
   }
+  for (CameraRole side : kSideRoles) {
+    if (!scene->rig.has(side)) {
+      s.Problem("rig", std::string("the simulator renders three cameras; the rig has no ") + ToString(side) + " camera");
+    }
+  }
 }
 
 // The robot's "orbit:": a file name or an inline mapping. Whether it was read without

@@ -88,6 +88,28 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
   }
 }
 
+TEST(RigTest, AOneSidedRigReadsSavesAndReportsOnlyItsSide) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(dir.Write("left.yaml", "rig:" + Camera("left", 0.2) + Camera("center", 0.0)));
+  EXPECT_TRUE(rig.has(CameraRole::kLeft));
+  EXPECT_TRUE(rig.has(CameraRole::kCenter));
+  EXPECT_FALSE(rig.has(CameraRole::kRight));
+  const ParallelViewReport report = rig.ParallelView();
+  EXPECT_TRUE(report.parallel()) << report.ToString();  // the missing side is no deviation
+  EXPECT_TRUE(report.left.present);
+  EXPECT_FALSE(report.right.present);
+  EXPECT_NEAR(report.left.baseline_mm, 200.0, 1e-9);
+  EXPECT_THAT(report.ToString(), ::testing::HasSubstr("right: none"));
+  // Saved, it stays one-sided.
+  rig.Save(dir.path() / "saved.yaml");
+  EXPECT_FALSE(Rig::Load(dir.path() / "saved.yaml").has(CameraRole::kRight));
+  // A full rig without one side, and what cannot be left out.
+  const Rig full = Rig::Load(dir.Write("rig.yaml", RigText()));
+  EXPECT_FALSE(full.WithoutSide(CameraRole::kLeft).has(CameraRole::kLeft));
+  EXPECT_INPUT_ERROR(full.WithoutSide(CameraRole::kCenter), "the center camera cannot be left out");
+  EXPECT_INPUT_ERROR(rig.WithoutSide(CameraRole::kLeft), "it would have no side camera");
+}
+
 TEST(RigTest, ReportsARotatedCamera) {
   const Rig parallel = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
   PerCamera<CameraIntrinsics> k;
@@ -162,8 +184,9 @@ TEST(RigTest, FileErrorsNameFileLineFieldAndValue) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("camera \"left\": missing \"fx\" (a number)"));
   }
 
-  text = "rig:" + Camera("left", 0.2) + Camera("center", 0.0);
-  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("two.yaml", text)), "two.yaml:2: missing \"right\" (a mapping)");
+  text = "rig:" + Camera("center", 0.0);
+  EXPECT_INPUT_ERROR(Rig::Load(dir.Write("one.yaml", text)),
+                     "one.yaml:2: the rig has neither a left nor a right camera; expected the center and at least one side");
 
   text = RigText();
   text.replace(text.find("cx: 319.5"), 9, "cx: middle");

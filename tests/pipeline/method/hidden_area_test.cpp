@@ -202,13 +202,13 @@ TEST(HiddenAreaTest, AConcaveStepLeavesAKnownBandToThePastImage) {
 }
 
 TEST(HiddenAreaTest, TheDeadAreaThresholdsSeparateFitsFromMisfits) {
-  // Paper mode: with e below its threshold the wall is found; a threshold below the
-  // depth rounding (J of a true match is up to half a pixel of disparity in depth, about
-  // 11 mm here) leaves the pixels dead, on both sides of the bar's depth edge.
+  // Paper mode: with e below its threshold the wall is found; a threshold far below the
+  // whole-pixel rounding (J of a true match is up to half a pixel of disparity) leaves the
+  // pixels dead, on both sides of the bar's depth edge.
   const Layout layout = WallBehindBar();
   HiddenAreaParams strict;
   strict.mode = HiddenAreaMode::kPaper;
-  strict.max_e_mm = 0.5;
+  strict.max_e_px = 0.02;
   HiddenArea out;
   EstimateHiddenArea(layout.Input(), strict, &out);
   int found = 0;
@@ -216,11 +216,11 @@ TEST(HiddenAreaTest, TheDeadAreaThresholdsSeparateFitsFromMisfits) {
     const int cls = out.cover_class.at<std::uint8_t>(0, u);
     found += cls != 0 && cls != static_cast<int>(CoverClass::kPast);
   }
-  EXPECT_LT(found, 15);  // only pixels where the line meets a wall pixel within 0.5 mm
+  EXPECT_LT(found, 15);  // only pixels where the line meets a wall pixel within 0.02 px
   // e' bounds how steeply J may rise around the minimum: a tiny bound kills every match.
   HiddenAreaParams steep;
   steep.mode = HiddenAreaMode::kPaper;
-  steep.max_e_prime_mm = 1.0;
+  steep.max_e_prime_px = 0.05;
   EstimateHiddenArea(layout.Input(), steep, &out);
   found = 0;
   for (int u = 0; u < kWidth; ++u) {

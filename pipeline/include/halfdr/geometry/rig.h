@@ -15,6 +15,9 @@
 //     right:  { ... }
 // pose is X_WB, the sensor body frame (x along the optical axis, y left, z up) in the
 // world; the optical frame is X_WC = X_WB * [OpticalInBody(), 0].
+//
+// One of the two side cameras may be left out (a one-sided rig: a stereo pair, or a rig
+// whose second side sensor is not there); the center and at least one side are required.
 
 #include <array>
 #include <filesystem>
@@ -32,8 +35,9 @@ class MapReader;
 
 // How one side camera deviates from the ideal parallel placement beside the center.
 struct SideAlignment {
+  bool present = true;           // false for a side the rig does not have (all else zero)
   double baseline_mm = 0;        // distance between the optical centers
-  Eigen::Vector3d offset_C_mm;   // side optical center in the center optical frame
+  Eigen::Vector3d offset_C_mm = Eigen::Vector3d::Zero();  // side optical center in the center optical frame
   double rotation_deg = 0;       // angle of R_CS, the side orientation relative to center
   // Largest |v_actual - v_ideal| over the center image's corners and middle for points at
   // the reference depth, where "ideal" is the same camera moved onto the center's x axis
@@ -81,6 +85,12 @@ class Rig {
   void Save(const std::filesystem::path& path) const;
   std::string ToYaml() const;
 
+  // Whether the rig has this camera (the center always; a side may be missing).
+  bool has(CameraRole role) const { return present_[role]; }
+  // The rig without that side camera. Throws InputError for the center or the last side.
+  Rig WithoutSide(CameraRole side) const;
+
+  // A missing camera's intrinsics and pose are meaningless; check has() first.
   const PinholeCamera& camera(CameraRole role) const { return cameras_[role]; }
   const PinholeCamera& left() const { return camera(CameraRole::kLeft); }
   const PinholeCamera& center() const { return camera(CameraRole::kCenter); }
@@ -94,6 +104,7 @@ class Rig {
 
  private:
   PerCamera<SensorDevice> devices_;
+  PerCamera<bool> present_ = PerCamera<bool>::Filled(true);
   PerCamera<PinholeCamera> cameras_;
   PerCamera<Eigen::Isometry3d> X_WB_ = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
 };

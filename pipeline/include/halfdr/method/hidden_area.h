@@ -13,17 +13,17 @@
 // searched again in the opposite camera; what is still dead is left to the past image.
 //
 // Modes:
-//   kPaper         the equations as written: J(i) = |z_i - b f / (i - u_C)| in mm over the
-//                  row, d = the best i, dead unless e = J(d) < max_e_mm and
-//                  e' = max(J(d-1) - J(d), J(d+1) - J(d)) < max_e_prime_mm (eq. 6); the
-//                  color of the side pixel d.
-//   kZeroCrossing  the same condition in disparity units, one row pass per side camera:
-//                  each pair of neighbouring side pixels on one surface (their disparities
-//                  differ by at most max_step_px) is warped into the center row, and every
-//                  center arm pixel between them is a zero crossing of
-//                  g(i) = f b / z_i - (i - u_C), found with sub-pixel disparity and colors
-//                  interpolated between the two side pixels. One threshold fits every
-//                  depth, and the cost is one pass over the side row instead of a search
+//   kPaper         the equations as written, in pixels of disparity so that one threshold
+//                  fits every rig and depth: J(i) = |f b / z_i - (i - u_C)| over the row
+//                  (eq. 4/5 divided by the depth a pixel of disparity spans), d = the best
+//                  i, dead unless e = J(d) < max_e_px and e' = max(J(d-1) - J(d),
+//                  J(d+1) - J(d)) < max_e_prime_px (eq. 6); the color of the side pixel d.
+//   kZeroCrossing  the same condition, one row pass per side camera: each pair of
+//                  neighbouring side pixels on one surface (their disparities differ by at
+//                  most max_step_px) is warped into the center row, and every center arm
+//                  pixel between them is a zero crossing of g(i) = f b / z_i - (i - u_C),
+//                  found with sub-pixel disparity and colors interpolated between the two
+//                  side pixels. The cost is one pass over the side row instead of a search
 //                  per arm pixel.
 
 #include <array>
@@ -39,12 +39,22 @@ const char* ToString(HiddenAreaMode mode);
 // "paper" or "zero-crossing"; throws InputError naming the value otherwise.
 HiddenAreaMode ParseHiddenAreaMode(const std::string& name);
 
+// Every parameter is set from the command line and the parameters file by name
+// (params.h), which also holds their accepted ranges.
 struct HiddenAreaParams {
   HiddenAreaMode mode = HiddenAreaMode::kZeroCrossing;
-  double max_depth_m = 10.0;  // the far limit: farther surfaces are not searched
-  // kPaper: thresholds on e and e' in millimetres. At 1.3 m with f = 570 px and b = 0.2 m
-  // one pixel of disparity is z^2 / (f b) = 15 mm of depth.
-  double max_e_mm = 20.0;
+  // The far limit: surfaces farther than this are not searched; 0 = none (a sensor's
+  // range already shows as pixels without depth).
+  double max_depth_m = 0.0;
+  // kPaper: thresholds on e and e' in pixels of disparity. On the paper rig (f = 570 px,
+  // b = 0.2 m) one pixel of disparity is z^2 / (f b) = 15 mm of depth at 1.3 m.
+  double max_e_px = 1.5;
+  double max_e_prime_px = 4.0;
+  // kPaper, the paper's own form: J in millimetres of depth (eq. 4/5 as printed) against
+  // these thresholds, used instead of the pixel ones when max_e_mm > 0. The paper's values
+  // (20 mm, 60 mm) fit its rig and working depth only; one pixel of disparity is
+  // z^2 / (f b) of depth, so a millimetre threshold is strict far away and lax up close.
+  double max_e_mm = 0.0;
   double max_e_prime_mm = 60.0;
   // kZeroCrossing: neighbouring side pixels further apart in disparity are a depth edge.
   double max_step_px = 1.0;

@@ -1,0 +1,104 @@
+#include "halfdr/method/params.h"
+
+#include <cmath>
+
+#include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
+#include "halfdr/common/yaml_fields.h"
+
+namespace halfdr {
+
+std::string NumericParam::option() const {
+  std::string out = std::string("--") + name;
+  for (char& c : out) {
+    if (c == '_') c = '-';
+  }
+  return out;
+}
+
+std::string NumericParam::range() const {
+  return std::string(min_inclusive ? "[" : "(") + FormatNumber(min) + ", " + FormatNumber(max) + "]";
+}
+
+std::string NumericParam::Problem(double value) const {
+  const bool above_min = min_inclusive ? value >= min : value > min;
+  const bool whole = !integer || value == std::floor(value);
+  if (above_min && value <= max && whole) return "";
+  return std::string(name) + " (" + FormatNumber(value) + "): expected " + (integer ? "a whole number" : "a number") +
+         " in " + range();
+}
+
+const std::vector<NumericParam>& NumericParams() {
+  static const std::vector<NumericParam> table = {
+      {"alpha", "Arm opacity (eq. 7): 0 transparent, 1 opaque", 0, 1, true, false,
+       [](const HalfDrParams& p) { return p.alpha; }, [](HalfDrParams* p, double v) { p->alpha = v; }},
+      {"margin_px", "Grow the arm masks by this many pixels (calibration error)", 0, 200, true, true,
+       [](const HalfDrParams& p) { return static_cast<double>(p.margin_px); },
+       [](HalfDrParams* p, double v) { p->margin_px = static_cast<int>(v); }, "--margin"},
+      {"max_depth_m", "Far limit in metres: farther surfaces are not searched (0: none)", 0, 1e4, true, false,
+       [](const HalfDrParams& p) { return p.hidden.max_depth_m; },
+       [](HalfDrParams* p, double v) { p->hidden.max_depth_m = v; }},
+      {"max_e_px", "Paper mode: largest e = J(d), in pixels of disparity (eq. 6)", 0, 100, false, false,
+       [](const HalfDrParams& p) { return p.hidden.max_e_px; },
+       [](HalfDrParams* p, double v) { p->hidden.max_e_px = v; }},
+      {"max_e_prime_px", "Paper mode: largest e' (how sharply J rises), in pixels of disparity (eq. 6)", 0, 100,
+       false, false, [](const HalfDrParams& p) { return p.hidden.max_e_prime_px; },
+       [](HalfDrParams* p, double v) { p->hidden.max_e_prime_px = v; }},
+      {"max_e_mm", "Paper mode, the paper's own units: largest e in millimetres of depth, instead of max_e_px (0: off)",
+       0, 1e4, true, false, [](const HalfDrParams& p) { return p.hidden.max_e_mm; },
+       [](HalfDrParams* p, double v) { p->hidden.max_e_mm = v; }},
+      {"max_e_prime_mm", "Paper mode with max_e_mm: largest e' in millimetres of depth", 0, 1e4, false, false,
+       [](const HalfDrParams& p) { return p.hidden.max_e_prime_mm; },
+       [](HalfDrParams* p, double v) { p->hidden.max_e_prime_mm = v; }},
+      {"max_step_px", "Zero-crossing mode: neighbouring side pixels further apart in disparity are a depth edge", 0,
+       100, false, false, [](const HalfDrParams& p) { return p.hidden.max_step_px; },
+       [](HalfDrParams* p, double v) { p->hidden.max_step_px = v; }},
+  };
+  return table;
+}
+
+std::vector<std::string> ParamProblems(const HalfDrParams& params) {
+  std::vector<std::string> problems;
+  for (const NumericParam& p : NumericParams()) {
+    std::string problem = p.Problem(p.get(params));
+    if (!problem.empty()) problems.push_back(std::move(problem));
+  }
+  return problems;
+}
+
+HalfDrParams LoadParams(const std::filesystem::path& path, HalfDrParams defaults, bool* mode_given) {
+  if (mode_given != nullptr) *mode_given = false;
+  const YAML::Node root = yaml::LoadFile(path);
+  ProblemList problems;
+  yaml::MapReader top(root, path.string(), "", &problems);
+  yaml::MapReader params = top.Map("params", "params");
+  HalfDrParams out = defaults;
+  if (params.valid()) {
+    if (params.Has("mode")) {
+      const std::string mode = params.String("mode");
+      try {
+        out.hidden.mode = ParseHiddenAreaMode(mode);
+        if (mode_given != nullptr) *mode_given = true;
+      } catch (const InputError& e) {
+        params.Problem("mode", e.what());
+      }
+    }
+    for (const NumericParam& p : NumericParams()) {
+      if (!params.Has(p.name)) continue;
+      const double value = params.Number(p.name, std::nan(""));
+      if (std::isnan(value)) continue;  // not a finite number: reported by Number
+      const std::string problem = p.Problem(value);
+      if (problem.empty()) {
+        p.set(&out, value);
+      } else {
+        params.Problem(p.name, problem);
+      }
+    }
+    params.RejectUnknownKeys();
+  }
+  top.RejectUnknownKeys();
+  problems.ThrowIfAny();
+  return out;
+}
+
+}  // namespace halfdr
