@@ -58,7 +58,7 @@ add_test(NAME cli.render_then_run
 halfdr_cli_test(run_not_a_dataset FAIL ARGS "run|--input|.|--out|out" EXPECT "not a halfdr dataset (no dataset.yaml")
 halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--mode|magic"
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
-halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "alpha (2) should be in [0, 1]")
+halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "--alpha: alpha (2): expected a number in [0, 1]")
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.

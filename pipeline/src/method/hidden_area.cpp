@@ -169,8 +169,8 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
   const std::vector<float>& inverse = InverseDepthTable();
   const float fb = static_cast<float>(side.fb_mm_px);
   const bool in_mm = params.max_e_mm > 0;
-  const double max_e = in_mm ? params.max_e_mm : max_e;
-  const double max_e_prime = in_mm ? params.max_e_prime_mm : max_e_prime;
+  const double max_e = in_mm ? params.max_e_mm : params.max_e_px;
+  const double max_e_prime = in_mm ? params.max_e_prime_mm : params.max_e_prime_px;
   for (int u = 0; u < width; ++u) {
     if (center.mask[u] == 0) continue;
     const double arm_mm = center.ArmDepthMm(u);
