@@ -3,6 +3,12 @@ add_library(halfdr_pipeline SHARED
   src/common/error.cpp
   src/common/format.cpp
   src/common/yaml_fields.cpp
+  src/eval/baselines.cpp
+  src/eval/dataset_truth.cpp
+  src/eval/evaluation.cpp
+  src/eval/metrics.cpp
+  src/eval/reprojection.cpp
+  src/eval/truth.cpp
   src/geometry/camera.cpp
   src/geometry/pose.cpp
   src/geometry/rig.cpp
@@ -23,8 +29,8 @@ set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
 target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_pipeline
-  PUBLIC Eigen3::Eigen yaml-cpp opencv_core
-  PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d urdfdom::urdfdom_model assimp::assimp
+  PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
+  PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo urdfdom::urdfdom_model assimp::assimp
           console_bridge::console_bridge PkgConfig::TINYXML)
 
 if(HALFDR_WITH_OSMESA)

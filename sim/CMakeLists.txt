@@ -18,7 +18,7 @@ add_library(halfdr_sim SHARED
   src/scene/texture.cpp
   src/sensor/sensor_model.cpp
   src/sensor/sensor_noise.cpp
-  src/truth/evaluation.cpp
+  src/truth/simulator_truth_source.cpp
   src/truth/simulated_dataset.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)

@@ -50,6 +50,11 @@ struct EvalOptions {
   std::string sensor;
   std::optional<double> noise_level;
   std::optional<std::uint64_t> seed;
+  // With --dataset: the dataset's arm masks for the pipeline; ignore its truth classes and
+  // recompute them by reprojection, within this many pixels of disparity.
+  bool use_masks = false;
+  bool recompute_classes = false;
+  double truth_tolerance_px = 1.0;
   bool progress = true;  // the progress line on stderr
 };
 // Runs the evaluation and returns eval's JSON (README.md, "eval JSON"), without writing it.

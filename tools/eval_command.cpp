@@ -1,4 +1,6 @@
-// halfdr eval: the pipeline against the simulator's ground truth and the baselines.
+// halfdr eval: the pipeline against a truth source (the simulator in-process, or a dataset
+// that carries truth images) and the baselines; the library does the work
+// (halfdr/eval/evaluation.h), this file the options, the table and the report.
 
 #include <algorithm>
 #include <cmath>
@@ -11,10 +13,9 @@
 #include "commands.h"
 #include "frame_range.h"
 #include "halfdr/common/error.h"
-#include "halfdr/method/half_dr.h"
-#include "halfdr/sim/truth/evaluation.h"
-#include "halfdr/sim/truth/simulated_dataset.h"
-#include "halfdr/sim/render/simulator_frame_source.h"
+#include "halfdr/eval/dataset_truth.h"
+#include "halfdr/eval/evaluation.h"
+#include "halfdr/sim/truth/simulator_truth_source.h"
 #include "progress.h"
 #include "report.h"
 
@@ -29,14 +30,24 @@ std::string Db(const nlohmann::json& value) {
   return text;
 }
 
+std::string Fraction(const nlohmann::json& value, int width) {
+  char text[32];
+  if (value.is_null()) {
+    std::snprintf(text, sizeof text, "%*s", width, "absent");
+  } else {
+    std::snprintf(text, sizeof text, "%*.4f", width, value.get<double>());
+  }
+  return text;
+}
+
 // The truth classes in colors over the dimmed center view.
-cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
+cv::Mat TrueClassImage(const TruthFrame& truth, const cv::Mat& center_bgr) {
   const cv::Vec3b palette[6] = {{0, 0, 0}, {0, 200, 0}, {230, 60, 0}, {220, 200, 0}, {0, 0, 230}, {128, 128, 128}};
-  cv::Mat out(truth.truth_class.size(), CV_8UC3);
+  cv::Mat out(center_bgr.size(), CV_8UC3);
   for (int v = 0; v < out.rows; ++v) {
     for (int u = 0; u < out.cols; ++u) {
-      const int c = truth.truth_class.at<std::uint8_t>(v, u);
-      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : truth.views.center().color_bgr.at<cv::Vec3b>(v, u) / 3;
+      const int c = truth.truth_class.empty() ? 0 : truth.truth_class.at<std::uint8_t>(v, u);
+      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : center_bgr.at<cv::Vec3b>(v, u) / 3;
     }
   }
   return out;
@@ -47,12 +58,13 @@ cv::Mat TrueClassImage(const sim::SimulatedFrame& truth) {
 void AddEvalCommand(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand(
-      "eval", "Run the pipeline on a simulated scene and score it against the ground truth and the baselines");
+      "eval", "Score the pipeline against the ground truth and the baselines: a scene simulated in-process, or a dataset with truth images");
   auto* scene = eval->add_option("--scene", options->scene, "Scene file, simulated in-process");
-  auto* dataset = eval->add_option("--dataset", options->dataset, "A dataset rendered by halfdr render, instead of --scene");
+  auto* dataset = eval->add_option("--dataset", options->dataset,
+                                   "A dataset with truth images (rendered by halfdr render, imported, or your own), instead of --scene");
   scene->excludes(dataset);
-  eval->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
-  eval->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
+  eval->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
+  eval->add_option("--every", options->every, "With --scene: keep every N-th frame")->check(CLI::PositiveNumber);
   AddPipelineOptions(eval, &options->pipeline, "paper, zero-crossing or all (default all, or the parameters file's mode)");
   eval->add_option("--json", options->json, "Write the figures to this JSON file")->required();
   eval->add_option("--report", options->report, "Write an HTML report with pictures and plots into this directory");
@@ -64,13 +76,100 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
       ->check(CLI::Range(0.0, 100.0));
   eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");
+  eval->add_flag("--use-masks", options->use_masks, "With --dataset: the pipeline takes the dataset's arm masks instead of the robot model");
+  eval->add_flag("--recompute-classes", options->recompute_classes,
+                 "With --dataset: ignore truth_class images; compute the true classes by reprojection of the arm-free depth");
+  eval->add_option("--truth-tolerance-px", options->truth_tolerance_px,
+                   "With --dataset: reprojection tolerance in pixels of disparity, (0, 100]")
+      ->capture_default_str();
   eval->callback([options] { RunEval(*options); });
 }
 
 namespace {
 
+// The truth source the options name, checked.
+std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
+  if (options.scene.empty() == options.dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
+  if (options.scene.empty()) {
+    if (!options.sensor.empty() || options.noise_level || options.seed) {
+      throw InputError("eval --dataset: --sensor, --noise-level and --seed change a simulated scene; the dataset's images are fixed");
+    }
+    if (!options.frames.empty() || options.every != 1) {
+      throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
+    }
+    DatasetTruthOptions truth;
+    truth.use_masks = options.use_masks;
+    truth.recompute_classes = options.recompute_classes;
+    truth.tolerance_px = options.truth_tolerance_px;
+    return std::make_unique<DatasetTruthSource>(options.dataset, truth);
+  }
+  if (options.use_masks || options.recompute_classes) {
+    throw InputError("eval --scene: --use-masks and --recompute-classes go with --dataset (the simulator's truth is exact)");
+  }
+  sim::Scene scene = sim::Scene::Load(options.scene);
+  const FrameRange range = ParseFrames(options.frames, scene.orbit.num_frames());
+  return std::make_unique<sim::SimulatorTruthSource>(std::move(scene),
+                                                      sim::SceneVariation{options.sensor, options.noise_level, options.seed},
+                                                      range.begin, range.end, options.every);
+}
+
 // The evaluation, and the frames the report shows.
-nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>* report_frames);
+nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFrame>* report_frames) {
+  std::unique_ptr<TruthSource> source = OpenTruthSource(options);
+  std::unique_ptr<RobotModel> loaded;
+  const RobotModel* robot = nullptr;
+  if (auto* simulated = dynamic_cast<sim::SimulatorTruthSource*>(source.get())) {
+    robot = &simulated->scene().robot;
+  } else if (!options.use_masks) {
+    const auto* dataset = dynamic_cast<DatasetTruthSource*>(source.get());
+    if (dataset->urdf_path().empty()) {
+      throw InputError(options.dataset + ": the dataset has no robot (no robot: section in dataset.yaml); evaluate it "
+                       "with --use-masks, on its CAMERA_arm_mask images");
+    }
+    loaded = std::make_unique<RobotModel>(RobotModel::Load(dataset->urdf_path()));
+    robot = loaded.get();
+  }
+  const ResolvedParams resolved = ResolvePipelineParams(options.pipeline);
+  EvaluationOptions evaluation;
+  evaluation.params = resolved.params;
+  if (resolved.mode_given && options.pipeline.mode != "all") evaluation.modes = {resolved.params.hidden.mode};
+
+  std::optional<Progress> progress;
+  if (options.progress) progress.emplace("eval", source->num_frames());
+  int seen = 0;
+  const int report_every = std::max(1, source->num_frames() / options.report_frames);
+  const auto on_frame = [&](const EvaluatedFrame& f) {
+    if (f.mode != evaluation.modes[0]) return;
+    const int k = seen++;
+    if (report_frames == nullptr || k % report_every != report_every / 2 ||
+        static_cast<int>(report_frames->size()) >= options.report_frames) {
+      return;
+    }
+    ReportFrame shown;
+    shown.index = f.triplet.index;
+    shown.t_s = f.truth.t_s;
+    const cv::Mat& center = f.triplet.views.center().color_bgr;
+    for (CameraRole role : kCameraRoles) {
+      if (f.triplet.views[role].present()) {
+        shown.images.emplace_back(std::string(ToString(role)) + " input", f.triplet.views[role].color_bgr.clone());
+      }
+    }
+    shown.images.emplace_back("half-DR (" + std::string(ToString(f.mode)) + ")", f.result.half_dr_bgr.clone());
+    shown.images.emplace_back("pipeline classes", f.result.class_bgr.clone());
+    if (!f.truth.truth_class.empty()) {
+      shown.images.emplace_back("true classes: a green, b blue, both cyan, c red", TrueClassImage(f.truth, center));
+    }
+    shown.images.emplace_back("cover error |cover - arm-free| (x4)",
+                              ErrorHeatMap(f.result.cover_bgr, f.truth.arm_free_bgr, f.result.class_map != 0));
+    report_frames->push_back(std::move(shown));
+  };
+  const EvaluationResult result = Evaluate(*source, robot, evaluation, on_frame, [&](int done) {
+    if (progress) progress->Update(done);
+  });
+  if (progress) progress->Finish();
+  for (const std::string& warning : result.warnings) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+  return result.ToJson();
+}
 
 }  // namespace
 
@@ -92,11 +191,16 @@ void RunEval(const EvalOptions& options) {
   }
   for (const std::string& mode : order) {
     const nlohmann::json& j = out["modes"][mode];
-    std::printf("%-14s %9.4f %7.4f %11.4f   %s\n", mode.c_str(), j["precision"].get<double>(), j["recall"].get<double>(),
-                j["class_c_detection"].get<double>(), Db(j["psnr_db"]["pipeline"]).c_str());
+    std::printf("%-14s %s %s %s   %s\n", mode.c_str(), Fraction(j["precision"], 9).c_str(), Fraction(j["recall"], 7).c_str(),
+                Fraction(j["class_c_detection"], 11).c_str(), Db(j["psnr_db"]["pipeline"]).c_str());
   }
   std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
               Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+  if (out.contains("absent")) {
+    for (const auto& [figure, why] : out["absent"].items()) {
+      std::printf("absent: %s (%s)\n", figure.c_str(), why.get<std::string>().c_str());
+    }
+  }
   if (out.contains("changed")) {
     const nlohmann::json& c = out["changed"];
     std::printf("changed since the past image: %lld arm pixels; cover PSNR dB pipeline %s, past only %s; pipeline filled %.1f %% of them from the past image\n",
@@ -109,121 +213,5 @@ void RunEval(const EvalOptions& options) {
     std::printf("wrote %s/index.html\n", options.report.c_str());
   }
 }
-
-namespace {
-
-nlohmann::json EvaluateFrames(const EvalOptions& opts, std::vector<ReportFrame>* report_frames) {
-  const EvalOptions* options = &opts;
-  if (options->scene.empty() == options->dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
-  if (options->scene.empty() && (!options->sensor.empty() || options->noise_level || options->seed)) {
-    throw InputError("eval --dataset: --sensor, --noise-level and --seed change a simulated scene; the dataset's images are fixed");
-  }
-  // The truth comes from the simulator in-process, or from a dataset written by render.
-  std::unique_ptr<sim::Scene> scene;
-  std::unique_ptr<sim::SimulatorFrameSource> simulated;
-  std::unique_ptr<DatasetFrameSource> recorded;
-  std::unique_ptr<RobotModel> robot;
-  FrameSource* source = nullptr;
-  std::string name;
-  if (!options->scene.empty()) {
-    scene = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
-    if (!options->sensor.empty()) scene->sensor = sim::SensorPreset(options->sensor);
-    if (options->noise_level) sim::ScaleNoise(*options->noise_level, &scene->sensor.noise);
-    if (options->seed) scene->seed = *options->seed;
-    const FrameRange range = ParseFrames(options->frames, scene->orbit.num_frames());
-    simulated = std::make_unique<sim::SimulatorFrameSource>(*scene, range.begin, range.end, options->every);
-    source = simulated.get();
-    name = scene->name;
-  } else {
-    recorded = std::make_unique<DatasetFrameSource>(options->dataset);
-    if (!options->frames.empty() || options->every != 1) {
-      throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
-    }
-    robot = std::make_unique<RobotModel>(RobotModel::Load(recorded->urdf_path()));
-    source = recorded.get();
-    name = recorded->reader().info().scene;
-  }
-  const RobotModel& model = scene ? scene->robot : *robot;
-  const Rig& rig = source->rig();
-  const ResolvedParams resolved = ResolvePipelineParams(options->pipeline);
-  std::vector<HiddenAreaMode> modes;
-  if (resolved.mode_given && options->pipeline.mode != "all") {
-    modes = {resolved.params.hidden.mode};
-  } else {
-    modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
-  }
-  const cv::Mat past = source->PastImage();
-  if (past.empty()) throw InputError(options->dataset + ": has no past image (past_center_color.png)");
-  std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
-  for (HiddenAreaMode mode : modes) {
-    HalfDrParams params = resolved.params;
-    params.hidden.mode = mode;
-    pipelines.push_back(std::make_unique<HalfDrPipeline>(rig, &model, source->X_WBase(), params));
-  }
-  for (const std::string& warning : pipelines[0]->warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-  const double focal = rig.center().intrinsics().fx;
-  const ParallelViewReport alignment = rig.ParallelView();
-  const double baseline = 0.5e-3 * (std::abs(alignment.left.offset_C_mm.x()) + std::abs(alignment.right.offset_C_mm.x()));
-
-  std::vector<sim::Scores> totals(modes.size());
-  nlohmann::json per_frame = nlohmann::json::array();
-  std::optional<Progress> progress;
-  if (options->progress) progress.emplace("eval", source->num_frames());
-  Triplet triplet;
-  HalfDrResult result;
-  int done = 0;
-  const int report_every = std::max(1, source->num_frames() / options->report_frames);
-  sim::SimulatedFrame recorded_truth;
-  int read = 0;
-  while (source->Next(&triplet)) {
-    if (recorded) sim::ReadSimulatedFrame(recorded->reader(), read, triplet, &recorded_truth);
-    ++read;
-    const sim::SimulatedFrame& truth = recorded ? recorded_truth : simulated->last();
-    const sim::Baselines baselines = sim::ComputeBaselines(truth, truth.arm_mask.center(), past);
-    nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
-    for (std::size_t m = 0; m < modes.size(); ++m) {
-      pipelines[m]->Process(triplet, past, &result);
-      const sim::Scores scores = sim::ScoreFrame(truth, result, baselines, focal, baseline);
-      totals[m].Add(scores);
-      frame[ToString(modes[m])] = scores.ToJson();
-      frame[ToString(modes[m])].erase("frames");
-      if (m == 0 && report_frames != nullptr && done % report_every == report_every / 2 &&
-          static_cast<int>(report_frames->size()) < options->report_frames) {
-        ReportFrame shown;
-        shown.index = triplet.index;
-        shown.t_s = truth.t_s;
-        shown.images = {{"left input", triplet.views.left().color_bgr.clone()},
-                        {"center input", triplet.views.center().color_bgr.clone()},
-                        {"right input", triplet.views.right().color_bgr.clone()},
-                        {"half-DR (" + std::string(ToString(modes[0])) + ")", result.half_dr_bgr.clone()},
-                        {"pipeline classes", result.class_bgr.clone()},
-                        {"true classes: a green, b blue, both cyan, c red", TrueClassImage(truth)},
-                        {"cover error |cover - arm-free| (x4)",
-                         ErrorHeatMap(result.cover_bgr, truth.arm_free.center().color_bgr, result.class_map != 0)}};
-        report_frames->push_back(std::move(shown));
-      }
-    }
-    per_frame.push_back(frame);
-    ++done;
-    if (progress) progress->Update(done);
-  }
-  if (progress) progress->Finish();
-
-  // The first mode is "the pipeline"; every mode's PSNR is also listed by name.
-  nlohmann::json out = totals[0].ToJson();
-  out["scene"] = name;
-  out["mode"] = ToString(modes[0]);
-  for (std::size_t m = 0; m < modes.size(); ++m) {
-    out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = totals[m].ToJson()["psnr_db"]["pipeline"];
-    out["modes"][ToString(modes[m])] = totals[m].ToJson();
-  }
-  out["per_frame"] = per_frame;
-  out["sensor"] = scene ? nlohmann::json(scene->sensor.name) : nlohmann::json(nullptr);
-  out["seed"] = scene ? nlohmann::json(scene->seed) : nlohmann::json(nullptr);
-  out["noise_level"] = options->noise_level.value_or(1.0);
-  return out;
-}
-
-}  // namespace
 
 }  // namespace halfdr::cli

@@ -41,11 +41,4 @@ ResolvedParams ResolvePipelineParams(const PipelineOptions& options) {
   return out;
 }
 
-nlohmann::json ParamsJson(const HalfDrParams& params) {
-  nlohmann::json out;
-  out["mode"] = ToString(params.hidden.mode);
-  for (const NumericParam& p : NumericParams()) out[p.name] = p.get(params);
-  return out;
-}
-
 }  // namespace halfdr::cli

@@ -32,7 +32,4 @@ struct ResolvedParams {
 // "all") is left to the caller. Throws InputError naming the option, the value and the range.
 ResolvedParams ResolvePipelineParams(const PipelineOptions& options);
 
-// Every parameter by name, as summary.json and the eval JSON write them.
-nlohmann::json ParamsJson(const HalfDrParams& params);
-
 }  // namespace halfdr::cli

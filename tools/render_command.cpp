@@ -98,7 +98,7 @@ void AddRenderCommand(CLI::App& app) {
     if (arm_pixels > 0) {
       std::printf("behind the arm:");
       for (std::size_t k = 1; k < class_pixels.size(); ++k) {
-        std::printf(" %s %.1f%%", sim::ToString(static_cast<sim::OcclusionClass>(k)),
+        std::printf(" %s %.1f%%", ToString(static_cast<OcclusionClass>(k)),
                     100.0 * static_cast<double>(class_pixels[k]) / static_cast<double>(arm_pixels));
       }
       std::printf("\n");

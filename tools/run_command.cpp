@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/method/half_dr.h"
+#include "halfdr/method/params.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "frame_range.h"
 #include "live_view.h"
@@ -121,7 +122,7 @@ struct RunTally {
         {"frames", frames},
         {"mode", ToString(params.hidden.mode)},
         {"alpha", params.alpha},
-        {"params", ParamsJson(params)},
+        {"params", ParamsToJson(params)},
         {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
                           {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)}, {"total", mean(total.total_ms())}}},

@@ -244,6 +244,10 @@ cv::Mat DatasetReader::ReadImage(int i, const std::string& name) const {
   return image;
 }
 
+bool DatasetReader::HasImage(int i, const std::string& name) const {
+  return fs::exists(dir_ / "frames" / FrameDirectoryName(record(i).index) / (name + ".png"));
+}
+
 bool DatasetReader::has_past_image() const { return fs::exists(dir_ / "past_center_color.png"); }
 
 cv::Mat DatasetReader::ReadPastImage() const {

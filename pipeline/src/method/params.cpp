@@ -66,6 +66,13 @@ std::vector<std::string> ParamProblems(const HalfDrParams& params) {
   return problems;
 }
 
+nlohmann::json ParamsToJson(const HalfDrParams& params) {
+  nlohmann::json out;
+  out["mode"] = ToString(params.hidden.mode);
+  for (const NumericParam& p : NumericParams()) out[p.name] = p.get(params);
+  return out;
+}
+
 HalfDrParams LoadParams(const std::filesystem::path& path, HalfDrParams defaults, bool* mode_given) {
   if (mode_given != nullptr) *mode_given = false;
   const YAML::Node root = yaml::LoadFile(path);

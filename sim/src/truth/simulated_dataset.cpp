@@ -10,13 +10,6 @@ namespace halfdr::sim {
 
 namespace {
 
-constexpr const char* kTruthClass = "truth_class";
-constexpr const char* kChanged = "changed_center";
-
-std::string ArmFreeName(CameraRole role, CameraImage image) {
-  return "armfree_" + DatasetImageName(role, image);
-}
-
 std::string LabelName(CameraRole role) { return std::string(ToString(role)) + "_label"; }
 
 // Every image of a simulated frame with its name, in the order dataset.yaml lists them.
@@ -29,11 +22,11 @@ std::vector<std::pair<std::string, Image*>> Images(Frame& frame, Image* changed)
     images.emplace_back(DatasetImageName(role, CameraImage::kDepth), &frame.views[role].depth_mm);
     images.emplace_back(LabelName(role), &frame.views[role].label);
     images.emplace_back(DatasetImageName(role, CameraImage::kArmMask), &frame.arm_mask[role]);
-    images.emplace_back(ArmFreeName(role, CameraImage::kColor), &frame.arm_free[role].color_bgr);
-    images.emplace_back(ArmFreeName(role, CameraImage::kDepth), &frame.arm_free[role].depth_mm);
+    images.emplace_back(ArmFreeImageName(role, CameraImage::kColor), &frame.arm_free[role].color_bgr);
+    images.emplace_back(ArmFreeImageName(role, CameraImage::kDepth), &frame.arm_free[role].depth_mm);
   }
-  images.emplace_back(kTruthClass, &frame.truth_class);
-  images.emplace_back(kChanged, changed);
+  images.emplace_back(kTruthClassImage, &frame.truth_class);
+  images.emplace_back(kChangedImage, changed);
   return images;
 }
 
@@ -60,29 +53,6 @@ void WriteSimulatedFrame(const SimulatedFrame& frame, DatasetWriter* writer) {
   const cv::Mat changed =
       frame.changed.empty() ? cv::Mat(cv::Mat::zeros(frame.truth_class.size(), CV_8UC1)) : frame.changed;
   writer->WriteFrame({frame.index, frame.timestamp_us, frame.q}, Images(frame, &changed));
-}
-
-void ReadSimulatedFrame(const DatasetReader& reader, int i, const Triplet& triplet, SimulatedFrame* frame) {
-  frame->index = triplet.index;
-  frame->timestamp_us = triplet.timestamp_us;
-  frame->t_s = static_cast<double>(triplet.timestamp_us) * 1e-6;
-  frame->q = triplet.q;
-  for (CameraRole role : kCameraRoles) {
-    frame->views[role].color_bgr = triplet.views[role].color_bgr;
-    frame->views[role].depth_mm = triplet.views[role].depth_mm;
-    frame->arm_mask[role] = reader.ReadImage(i, DatasetImageName(role, CameraImage::kArmMask));
-  }
-  const CameraRole center = CameraRole::kCenter;
-  frame->arm_free[center].color_bgr = reader.ReadImage(i, ArmFreeName(center, CameraImage::kColor));
-  frame->arm_free[center].depth_mm = reader.ReadImage(i, ArmFreeName(center, CameraImage::kDepth));
-  frame->truth_class = reader.ReadImage(i, kTruthClass);
-  // Datasets rendered before the changed region existed have none.
-  const std::vector<std::string>& listed = reader.info().images;
-  frame->changed.release();
-  if (std::find(listed.begin(), listed.end(), kChanged) != listed.end()) {
-    cv::Mat changed = reader.ReadImage(i, kChanged);
-    if (cv::countNonZero(changed) > 0) frame->changed = changed;
-  }
 }
 
 }  // namespace halfdr::sim

@@ -89,6 +89,8 @@ class DatasetReader {
   // BGR, 16-bit depth as CV_16UC1). Throws InputError naming the file when it is missing
   // or unreadable.
   cv::Mat ReadImage(int i, const std::string& name) const;
+  // Whether frame i has that image (its file exists).
+  bool HasImage(int i, const std::string& name) const;
   bool has_past_image() const;
   cv::Mat ReadPastImage() const;
 

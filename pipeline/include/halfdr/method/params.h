@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "halfdr/method/half_dr.h"
 
 namespace halfdr {
@@ -52,5 +54,8 @@ std::vector<std::string> ParamProblems(const HalfDrParams& params);
 // Reads a parameters file over `defaults`; *mode_given (when not null) says whether it set
 // the mode. Throws InputError listing every problem with the file and line.
 HalfDrParams LoadParams(const std::filesystem::path& path, HalfDrParams defaults, bool* mode_given = nullptr);
+
+// Every parameter by name, the mode included, as summary.json and the eval JSON write them.
+nlohmann::json ParamsToJson(const HalfDrParams& params);
 
 }  // namespace halfdr

@@ -25,21 +25,13 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/eval/truth.h"
 #include "halfdr/sim/physics/physics.h"
 #include "halfdr/sim/scene/scene.h"
 
 namespace halfdr::sim {
 
-// Whether the background point X_gt behind a center arm pixel is seen by the side cameras.
-enum class OcclusionClass : std::uint8_t {
-  kNotArm = 0,        // the pixel is not an arm pixel
-  kLeftOnly = 1,      // class a
-  kRightOnly = 2,     // class b
-  kBoth = 3,
-  kNeither = 4,       // class c
-  kNoBackground = 5,  // nothing behind the arm within the sensor's range
-};
-const char* ToString(OcclusionClass c);
+// OcclusionClass, the truth class of a center arm pixel, is in halfdr/eval/truth.h.
 
 inline constexpr std::uint16_t kArmLabelBase = 1000;
 // Distance before X_gt at which a side camera's visibility ray stops, so that the surface

@@ -1,8 +1,9 @@
 #pragma once
 
 // The simulated dataset: what `halfdr render` writes into a dataset directory (dataset.h)
-// beyond the sensors' views, and what `halfdr eval --dataset` reads back as the ground
-// truth. This file owns the image names; a new render output is added here only.
+// beyond the sensors' views. `halfdr eval --dataset` reads its truth back through
+// DatasetTruthSource (halfdr/eval/dataset_truth.h), whose names (halfdr/eval/truth.h) it
+// writes; the label images are the simulator's own.
 //
 // Per frame, besides the dataset's own CAMERA_color and CAMERA_depth:
 //   CAMERA_label           16-bit label image (Simulator::labels())
@@ -28,11 +29,5 @@ DatasetInfo SimulatedDatasetInfo(const Simulator& simulator);
 
 // Writes a rendered frame's views, arm-free views, masks and truth.
 void WriteSimulatedFrame(const SimulatedFrame& frame, DatasetWriter* writer);
-
-// Frame i of a dataset written by WriteSimulatedFrame, in the simulator's form: the views
-// from `triplet` (read from the same dataset), the arm masks, the center's arm-free view,
-// the truth classes and the changed region (empty when nothing has changed). Throws
-// InputError naming the file when an image is missing.
-void ReadSimulatedFrame(const DatasetReader& reader, int i, const Triplet& triplet, SimulatedFrame* frame);
 
 }  // namespace halfdr::sim

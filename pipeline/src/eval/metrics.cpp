@@ -1,17 +1,11 @@
-#include "halfdr/sim/truth/evaluation.h"
+#include "halfdr/eval/metrics.h"
 
 #include <cmath>
 #include <limits>
-#include <vector>
-
-#include <opencv2/calib3d.hpp>
-#include <opencv2/features2d.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
 #include "halfdr/common/error.h"
 
-namespace halfdr::sim {
+namespace halfdr {
 
 void ColorError::Add(const cv::Vec3b& a, const cv::Vec3b& b) {
   for (int k = 0; k < 3; ++k) {
@@ -39,20 +33,6 @@ double ColorError::mae() const {
   return pixels > 0 ? absolute / (3.0 * static_cast<double>(pixels)) : std::numeric_limits<double>::quiet_NaN();
 }
 
-const char* ToString(CoverMethod method) {
-  switch (method) {
-    case CoverMethod::kPipeline:
-      return "pipeline";
-    case CoverMethod::kPastOnly:
-      return "past_only";
-    case CoverMethod::kHomography:
-      return "homography";
-    case CoverMethod::kInpaint:
-      return "inpaint";
-  }
-  return "?";
-}
-
 void Scores::Add(const Scores& o) {
   recovered += o.recovered;
   correct += o.correct;
@@ -76,12 +56,15 @@ void Scores::Add(const Scores& o) {
   times.fill_blend_ms += o.times.fill_blend_ms;
   times.class_image_ms += o.times.class_image_ms;
   frames += o.frames;
+  frames_with_classes += o.frames_with_classes;
+  if (classes_absent.empty()) classes_absent = o.classes_absent;
+  if (past_absent.empty()) past_absent = o.past_absent;
 }
 
 namespace {
 
-// JSON has no infinity or NaN: a perfect PSNR is written as null with a flag elsewhere,
-// no pixels as null.
+// JSON has no infinity or NaN: a perfect PSNR is written as null (its color_mae is 0), no
+// pixels as null.
 nlohmann::json Number(double value) {
   if (!std::isfinite(value)) return nullptr;
   return value;
@@ -91,10 +74,13 @@ nlohmann::json Number(double value) {
 
 nlohmann::json Scores::ToJson() const {
   nlohmann::json out;
+  const bool classes = frames_with_classes > 0;
+  // Figures over part of the frames only would mislead: the class figures need every frame's classes.
+  const bool all_classes = classes && frames_with_classes == frames;
   out["frames"] = frames;
-  out["precision"] = precision();
-  out["recall"] = recall();
-  out["class_c_detection"] = class_c_detection();
+  out["precision"] = all_classes ? nlohmann::json(precision()) : nlohmann::json(nullptr);
+  out["recall"] = all_classes ? nlohmann::json(recall()) : nlohmann::json(nullptr);
+  out["class_c_detection"] = all_classes ? nlohmann::json(class_c_detection()) : nlohmann::json(nullptr);
   out["recovered_pixels"] = recovered;
   out["correct_pixels"] = correct;
   out["recoverable_pixels"] = recoverable;
@@ -103,17 +89,28 @@ nlohmann::json Scores::ToJson() const {
     const ColorError& e = color[static_cast<int>(m)];
     out["psnr_db"][ToString(m)] = Number(e.psnr_db());
     out["color_mae"][ToString(m)] = Number(e.mae());
+    if (!all_classes) continue;
     for (OcclusionClass c : kTrueClasses) {
       const ColorError& ec = color_by_class[static_cast<int>(m)][static_cast<int>(c)];
       out["psnr_db_by_true_class"][ToString(m)][ToString(c)] = Number(ec.psnr_db());
       out["color_mae_by_true_class"][ToString(m)][ToString(c)] = Number(ec.mae());
     }
   }
-  for (CoverClass p : kPipelineClasses) {
-    for (OcclusionClass c : kTrueClasses) {
-      out["confusion"][ToString(p)][ToString(c)] = confusion[static_cast<int>(p)][static_cast<int>(c)];
+  if (all_classes) {
+    for (CoverClass p : kPipelineClasses) {
+      for (OcclusionClass c : kTrueClasses) {
+        out["confusion"][ToString(p)][ToString(c)] = confusion[static_cast<int>(p)][static_cast<int>(c)];
+      }
+    }
+  } else {
+    const std::string why = classes ? "true classes for only " + std::to_string(frames_with_classes) + " of " +
+                                          std::to_string(frames) + " frames (" + classes_absent + ")"
+                                    : classes_absent;
+    for (const char* key : {"precision", "recall", "class_c_detection", "psnr_db_by_true_class", "confusion"}) {
+      out["absent"][key] = why;
     }
   }
+  if (!past_absent.empty()) out["absent"]["psnr_db.past_only"] = past_absent;
   if (changed > 0) {
     out["changed"]["pixels"] = changed;
     out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
@@ -131,102 +128,50 @@ nlohmann::json Scores::ToJson() const {
   return out;
 }
 
-namespace {
-
-// A side view warped into the center by the homography of feature matches outside the
-// arm: the planar-background assumption of most earlier see-through systems.
-bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const cv::Mat& center_bgr,
-                      const cv::Mat& center_arm, cv::Mat* warped, cv::Mat* valid) {
-  cv::Ptr<cv::ORB> orb = cv::ORB::create(2000);
-  cv::Mat side_gray, center_gray;
-  cv::cvtColor(side_bgr, side_gray, cv::COLOR_BGR2GRAY);
-  cv::cvtColor(center_bgr, center_gray, cv::COLOR_BGR2GRAY);
-  std::vector<cv::KeyPoint> side_points, center_points;
-  cv::Mat side_descriptors, center_descriptors;
-  orb->detectAndCompute(side_gray, side_arm == 0, side_points, side_descriptors);
-  orb->detectAndCompute(center_gray, center_arm == 0, center_points, center_descriptors);
-  if (side_descriptors.empty() || center_descriptors.empty()) return false;
-  cv::BFMatcher matcher(cv::NORM_HAMMING, /*crossCheck=*/true);
-  std::vector<cv::DMatch> matches;
-  matcher.match(side_descriptors, center_descriptors, matches);
-  if (matches.size() < 8) return false;
-  std::vector<cv::Point2f> from, to;
-  for (const cv::DMatch& m : matches) {
-    from.push_back(side_points[static_cast<std::size_t>(m.queryIdx)].pt);
-    to.push_back(center_points[static_cast<std::size_t>(m.trainIdx)].pt);
-  }
-  const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, 3.0);
-  if (H.empty()) return false;
-  cv::warpPerspective(side_bgr, *warped, H, center_bgr.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
-  // Valid where the warp lands inside the side image and not on the side view's own arm.
-  cv::Mat usable = side_arm == 0;
-  cv::warpPerspective(usable, *valid, H, center_bgr.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
-  return true;
-}
-
-}  // namespace
-
-Baselines ComputeBaselines(const SimulatedFrame& frame, const cv::Mat& arm_mask, const cv::Mat& past_bgr) {
-  Baselines b;
-  const cv::Mat& center = frame.views.center().color_bgr;
-  b.past_only = past_bgr.clone();
-
-  cv::Mat sum = cv::Mat::zeros(center.size(), CV_32FC3);
-  cv::Mat count = cv::Mat::zeros(center.size(), CV_32FC1);
-  for (CameraRole side : kSideRoles) {
-    cv::Mat warped, valid;
-    if (!WarpByHomography(frame.views[side].color_bgr, frame.arm_mask[side], center, arm_mask, &warped, &valid)) continue;
-    cv::Mat warped_f;
-    warped.convertTo(warped_f, CV_32FC3);
-    cv::add(sum, warped_f, sum, valid);
-    cv::add(count, 1.0, count, valid);
-  }
-  b.homography = cv::Mat::zeros(center.size(), CV_8UC3);
-  for (int v = 0; v < center.rows; ++v) {
-    for (int u = 0; u < center.cols; ++u) {
-      const float n = count.at<float>(v, u);
-      if (n > 0) {
-        const cv::Vec3f s = sum.at<cv::Vec3f>(v, u) / n;
-        b.homography.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(s[0]),
-                                                     cv::saturate_cast<std::uint8_t>(s[1]),
-                                                     cv::saturate_cast<std::uint8_t>(s[2]));
-      }
-    }
-  }
-  cv::inpaint(center, arm_mask, b.inpaint, 5.0, cv::INPAINT_TELEA);
-  return b;
-}
-
-Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const Baselines& baselines,
-                  double focal_px, double baseline_m) {
+Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Baselines& baselines,
+                  const std::array<double, 2>& side_fb_mm_px) {
   Scores s;
   s.frames = 1;
   s.times = result.times;
-  const cv::Mat& truth_class = truth.truth_class;
-  const cv::Mat& truth_depth = truth.arm_free.center().depth_mm;
-  const cv::Mat& truth_color = truth.arm_free.center().color_bgr;
-  const double fb_mm = focal_px * baseline_m * 1e3;
+  const bool classes = !truth.truth_class.empty();
+  if (classes) {
+    s.frames_with_classes = 1;
+  } else {
+    s.classes_absent = truth.classes_absent.empty() ? "no true classes" : truth.classes_absent;
+  }
+  if (baselines.past_only.empty()) s.past_absent = "no past image";
+  const cv::Mat& truth_color = truth.arm_free_bgr;
+  const cv::Mat& arm_mask = truth.arm_mask.center();
+  HALFDR_CHECK(!truth_color.empty() && (classes || !arm_mask.empty()));
   const std::array<const cv::Mat*, 4> covers = {&result.cover_bgr, &baselines.past_only, &baselines.homography,
                                                 &baselines.inpaint};
-  for (int v = 0; v < truth_class.rows; ++v) {
+  for (int v = 0; v < truth_color.rows; ++v) {
     const std::uint8_t* changed = truth.changed.empty() ? nullptr : truth.changed.ptr<std::uint8_t>(v);
-    for (int u = 0; u < truth_class.cols; ++u) {
+    for (int u = 0; u < truth_color.cols; ++u) {
       const int pipeline_class = result.class_map.at<std::uint8_t>(v, u);
-      const auto cls = static_cast<OcclusionClass>(truth_class.at<std::uint8_t>(v, u));
-      if (pipeline_class != 0) ++s.confusion[static_cast<std::size_t>(pipeline_class)][static_cast<std::size_t>(cls)];
-      if (cls == OcclusionClass::kNotArm || cls == OcclusionClass::kNoBackground) continue;
+      OcclusionClass cls = OcclusionClass::kNoBackground;
+      if (classes) {
+        cls = static_cast<OcclusionClass>(truth.truth_class.at<std::uint8_t>(v, u));
+        if (pipeline_class != 0) ++s.confusion[static_cast<std::size_t>(pipeline_class)][static_cast<std::size_t>(cls)];
+        if (cls == OcclusionClass::kNotArm || cls == OcclusionClass::kNoBackground) continue;
+      } else if (arm_mask.at<std::uint8_t>(v, u) == 0) {
+        continue;
+      }
       // Color errors over the true arm area (where the arm hides a background).
+      const cv::Vec3b want = truth_color.at<cv::Vec3b>(v, u);
       for (CoverMethod m : kCoverMethods) {
-        const cv::Vec3b got = covers[static_cast<int>(m)]->at<cv::Vec3b>(v, u);
-        const cv::Vec3b want = truth_color.at<cv::Vec3b>(v, u);
+        const cv::Mat& cover = *covers[static_cast<int>(m)];
+        if (cover.empty()) continue;
+        const cv::Vec3b got = cover.at<cv::Vec3b>(v, u);
         s.color[static_cast<int>(m)].Add(got, want);
-        s.color_by_class[static_cast<int>(m)][static_cast<int>(cls)].Add(got, want);
+        if (classes) s.color_by_class[static_cast<int>(m)][static_cast<int>(cls)].Add(got, want);
         if (changed != nullptr && changed[u] != 0) s.color_changed[static_cast<int>(m)].Add(got, want);
       }
       if (changed != nullptr && changed[u] != 0) {
         ++s.changed;
         if (pipeline_class == static_cast<int>(CoverClass::kPast)) ++s.changed_from_past;
       }
+      if (!classes) continue;
       const bool left_sees = cls == OcclusionClass::kLeftOnly || cls == OcclusionClass::kBoth;
       const bool right_sees = cls == OcclusionClass::kRightOnly || cls == OcclusionClass::kBoth;
       if (left_sees || right_sees) ++s.recoverable;
@@ -237,10 +182,11 @@ Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const
       if (pipeline_class == 0 || pipeline_class == static_cast<int>(CoverClass::kPast)) continue;
       ++s.recovered;
       const int source = result.hidden.source.at<std::uint8_t>(v, u);
-      const double z_mm = truth_depth.at<std::uint16_t>(v, u);
+      const double z_mm = truth.arm_free_depth_mm.empty() ? 0.0 : truth.arm_free_depth_mm.at<std::uint16_t>(v, u);
       const double error_mm = std::abs(1e3 * result.hidden.depth_m.at<float>(v, u) - z_mm);
-      // Half a pixel of disparity in depth: z^2 / (2 f b).
-      const bool close = error_mm <= z_mm * z_mm / (2 * fb_mm);
+      // Half a pixel of the source camera's disparity in depth: z^2 / (2 f b_K).
+      const double fb_mm = source == 1 || source == 2 ? side_fb_mm_px[static_cast<std::size_t>(source - 1)] : 0.0;
+      const bool close = z_mm > 0 && fb_mm > 0 && error_mm <= z_mm * z_mm / (2 * fb_mm);
       const bool seen = (source == 1 && left_sees) || (source == 2 && right_sees);
       if (close && seen) {
         ++s.correct;
@@ -253,4 +199,4 @@ Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const
   return s;
 }
 
-}  // namespace halfdr::sim
+}  // namespace halfdr

@@ -1,33 +1,33 @@
 #pragma once
 
-// Validation of the half-DR pipeline against the simulator's ground truth
-// (docs/method.md#metrics), per frame and accumulated over a sequence.
+// The figures of the evaluation (docs/method.md#metrics), per frame and accumulated over a
+// sequence.
 //
-// A pixel the pipeline recovered from camera K is correct when the point it implies (the
-// center ray at the recovered depth) is within half a pixel of disparity of X_gt, the
-// first hit of the center ray in the arm-free scene, and camera K sees X_gt (the truth
-// class says so). Over the arm pixels that have a background:
+// A pixel the pipeline recovered from side camera K is correct when the point it implies
+// (the center ray at the recovered depth) is within half a pixel of K's disparity of X_gt,
+// the background the center ray truly meets, and K sees X_gt (the truth class says so).
+// Over the arm pixels that have a background:
 //   precision          correct recovered / recovered
 //   recall             correct recovered / pixels of class a, b or both
 //   class_c_detection  class c pixels sent to the past image / class c pixels
-// The color error of a cover image is measured against the arm-free center render inside
-// the arm area: PSNR (peak 255) and mean absolute error in 8-bit levels, per channel.
-// In a scene that changed after the past image was taken, the same is measured inside the
-// changed region, where the past image is stale: the pipeline's past fill and the
-// past-only baseline are scored against what is there now.
+// These need the true classes; without them they are absent, with the reason.
+// The color error of a cover image is measured against the arm-free center view inside
+// the true arm area (without true classes: every pixel of the true center arm mask):
+// PSNR (peak 255) and mean absolute error in 8-bit levels, per channel. In a scene that
+// changed after the past image was taken, the same is measured inside the changed region.
 
 #include <array>
 #include <cstdint>
-#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "halfdr/eval/baselines.h"
+#include "halfdr/eval/truth.h"
 #include "halfdr/method/half_dr.h"
-#include "halfdr/sim/render/simulator.h"
 
-namespace halfdr::sim {
+namespace halfdr {
 
 // Squared and absolute color errors, accumulated.
 struct ColorError {
@@ -37,7 +37,7 @@ struct ColorError {
   void Add(const cv::Vec3b& a, const cv::Vec3b& b);
   void Add(const ColorError& other);
   double psnr_db() const;  // +inf for no error, NaN for no pixels
-  double mae() const;
+  double mae() const;      // NaN for no pixels
 };
 
 // The true classes the evaluation counts (OcclusionClass without kNotArm).
@@ -46,12 +46,6 @@ inline constexpr std::array<OcclusionClass, 5> kTrueClasses = {OcclusionClass::k
                                                                OcclusionClass::kNoBackground};
 inline constexpr std::array<CoverClass, 4> kPipelineClasses = {CoverClass::kOwnSide, CoverClass::kLeftFromRight,
                                                                CoverClass::kRightFromLeft, CoverClass::kPast};
-
-// The methods whose cover images are compared.
-enum class CoverMethod { kPipeline, kPastOnly, kHomography, kInpaint };
-inline constexpr std::array<CoverMethod, 4> kCoverMethods = {CoverMethod::kPipeline, CoverMethod::kPastOnly,
-                                                             CoverMethod::kHomography, CoverMethod::kInpaint};
-const char* ToString(CoverMethod method);
 
 struct Scores {
   std::int64_t recovered = 0;
@@ -63,15 +57,18 @@ struct Scores {
   std::array<std::array<std::int64_t, 6>, 5> confusion{};
   double depth_error_correct_mm = 0;  // sums of |recovered - true| depth
   double depth_error_wrong_mm = 0;
-  std::array<ColorError, 4> color;                  // by CoverMethod, all arm pixels with a background
+  std::array<ColorError, 4> color;                            // by CoverMethod
   std::array<std::array<ColorError, 6>, 4> color_by_class{};  // [CoverMethod][OcclusionClass]
-  // Inside the changed region (SimulatedFrame::changed) of the true arm area: the pixels,
-  // each method's color error, and the pixels the pipeline filled from the past image.
+  // Inside the changed region of the true arm area: the pixels, each method's color
+  // error, and the pixels the pipeline filled from the past image.
   std::int64_t changed = 0;
   std::int64_t changed_from_past = 0;
   std::array<ColorError, 4> color_changed{};  // by CoverMethod
   StageTimes times;
   int frames = 0;
+  int frames_with_classes = 0;
+  std::string classes_absent;    // why some frame had no true classes (the first reason)
+  std::string past_absent;       // why the past-only baseline is missing, when it is
 
   void Add(const Scores& other);
   double precision() const { return recovered > 0 ? static_cast<double>(correct) / static_cast<double>(recovered) : 0; }
@@ -79,19 +76,13 @@ struct Scores {
   double class_c_detection() const {
     return class_c > 0 ? static_cast<double>(class_c_to_past) / static_cast<double>(class_c) : 1.0;
   }
+  // Absent figures are null, with their reason under "absent".
   nlohmann::json ToJson() const;
 };
 
-// The baselines' cover images for a frame, each inside the center arm area.
-struct Baselines {
-  cv::Mat past_only;   // the past image
-  cv::Mat homography;  // the side views warped into the center by a homography each (feature matches), averaged
-  cv::Mat inpaint;     // OpenCV's inpainting (Telea) of the arm area in the center image
-};
-Baselines ComputeBaselines(const SimulatedFrame& frame, const cv::Mat& arm_mask, const cv::Mat& past_bgr);
+// The half-pixel tolerance of a correct match uses the disparity of the camera that
+// found it: side_fb_mm_px[K] = f b_K of the left (0) and right (1) camera in mm px.
+Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Baselines& baselines,
+                  const std::array<double, 2>& side_fb_mm_px);
 
-// Scores one frame: the pipeline's result against the simulated frame's truth.
-Scores ScoreFrame(const SimulatedFrame& truth, const HalfDrResult& result, const Baselines& baselines,
-                  double focal_px, double baseline_m);
-
-}  // namespace halfdr::sim
+}  // namespace halfdr

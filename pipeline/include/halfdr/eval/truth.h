@@ -1,0 +1,76 @@
+#pragma once
+
+// What the evaluation scores against (docs/method.md#metrics): per frame, the true arm
+// area, the center view without the arm and, where known, the true class of every center
+// arm pixel. A TruthSource hands out the input triplets with their truth; the simulator
+// (in-process, sim/truth/simulator_truth_source.h) and any dataset directory that carries
+// truth images (dataset_truth.h) are truth sources.
+//
+// The truth images of a dataset frame, beside its CAMERA_color, CAMERA_depth and
+// CAMERA_arm_mask (dataset.h):
+//   armfree_center_color  the center view without the arm (required to score colors)
+//   armfree_center_depth  its depth, 16-bit mm (optional; with it the classes can be
+//                         recomputed by reprojection, reprojection.h)
+//   truth_class           an OcclusionClass per center pixel (optional)
+//   changed_center        255 where the scene is no longer what the past image shows
+//                         (optional)
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "halfdr/geometry/per_camera.h"
+#include "halfdr/geometry/rig.h"
+#include "halfdr/input/dataset.h"
+#include "halfdr/input/frame_source.h"
+
+namespace halfdr {
+
+// Whether the background point X_gt behind a center arm pixel is seen by the side cameras.
+enum class OcclusionClass : std::uint8_t {
+  kNotArm = 0,        // the pixel is not an arm pixel
+  kLeftOnly = 1,      // class a
+  kRightOnly = 2,     // class b
+  kBoth = 3,
+  kNeither = 4,       // class c
+  kNoBackground = 5,  // no true background depth: nothing within the sensor's range, or unknown
+};
+const char* ToString(OcclusionClass c);
+
+// The dataset names of the truth images above.
+std::string ArmFreeImageName(CameraRole role, CameraImage image);  // "armfree_center_color"
+inline constexpr const char* kTruthClassImage = "truth_class";
+inline constexpr const char* kChangedImage = "changed_center";
+
+struct TruthFrame {
+  int index = 0;
+  double t_s = 0;
+  PerCamera<cv::Mat> arm_mask;  // the true arm area per camera (CV_8UC1); empty: none known
+  cv::Mat arm_free_bgr;         // center, CV_8UC3
+  cv::Mat arm_free_depth_mm;    // center, CV_16UC1; may be empty
+  cv::Mat truth_class;          // center, CV_8UC1 OcclusionClass; empty when not known
+  std::string classes_absent;   // why truth_class is empty, for the figures it rules out
+  cv::Mat changed;              // center, CV_8UC1; empty while nothing has changed
+};
+
+class TruthSource {
+ public:
+  virtual ~TruthSource() = default;
+  virtual const Rig& rig() const = 0;
+  virtual Eigen::Isometry3d X_WBase() const = 0;
+  // The past image (center camera, no arm); empty when there is none.
+  virtual cv::Mat PastImage() const = 0;
+  virtual int num_frames() const = 0;
+  // A name for people: the scene or the dataset.
+  virtual std::string name() const = 0;
+  // What else made the frames (sensor model, seed, ...), written into the eval JSON.
+  virtual nlohmann::json Describe() const = 0;
+  // The next input frame and its truth; false at the end. Throws InputError naming the
+  // file or the frame when the truth does not fit the frame.
+  virtual bool Next(Triplet* triplet, TruthFrame* truth) = 0;
+};
+
+}  // namespace halfdr

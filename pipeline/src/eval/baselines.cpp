@@ -1,0 +1,97 @@
+#include "halfdr/eval/baselines.h"
+
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
+namespace halfdr {
+
+const char* ToString(CoverMethod method) {
+  switch (method) {
+    case CoverMethod::kPipeline:
+      return "pipeline";
+    case CoverMethod::kPastOnly:
+      return "past_only";
+    case CoverMethod::kHomography:
+      return "homography";
+    case CoverMethod::kInpaint:
+      return "inpaint";
+  }
+  return "?";
+}
+
+namespace {
+
+// A side view warped into the center by the homography of feature matches outside the
+// arm: the planar-background assumption of most earlier see-through systems.
+bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const cv::Mat& center_bgr,
+                      const cv::Mat& center_arm, cv::Mat* warped, cv::Mat* valid) {
+  cv::Ptr<cv::ORB> orb = cv::ORB::create(2000);
+  cv::Mat side_gray, center_gray;
+  cv::cvtColor(side_bgr, side_gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(center_bgr, center_gray, cv::COLOR_BGR2GRAY);
+  std::vector<cv::KeyPoint> side_points, center_points;
+  cv::Mat side_descriptors, center_descriptors;
+  orb->detectAndCompute(side_gray, side_arm == 0, side_points, side_descriptors);
+  orb->detectAndCompute(center_gray, center_arm == 0, center_points, center_descriptors);
+  if (side_descriptors.empty() || center_descriptors.empty()) return false;
+  cv::BFMatcher matcher(cv::NORM_HAMMING, /*crossCheck=*/true);
+  std::vector<cv::DMatch> matches;
+  matcher.match(side_descriptors, center_descriptors, matches);
+  if (matches.size() < 8) return false;
+  std::vector<cv::Point2f> from, to;
+  for (const cv::DMatch& m : matches) {
+    from.push_back(side_points[static_cast<std::size_t>(m.queryIdx)].pt);
+    to.push_back(center_points[static_cast<std::size_t>(m.trainIdx)].pt);
+  }
+  const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, 3.0);
+  if (H.empty()) return false;
+  cv::warpPerspective(side_bgr, *warped, H, center_bgr.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  // Valid where the warp lands inside the side image and not on the side view's own arm.
+  cv::Mat usable = side_arm == 0;
+  cv::warpPerspective(usable, *valid, H, center_bgr.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+  return true;
+}
+
+}  // namespace
+
+Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const cv::Mat& past_bgr) {
+  Baselines b;
+  const cv::Mat& center = frame.views.center().color_bgr;
+  const cv::Mat& arm_mask = truth.arm_mask.center();
+  if (!past_bgr.empty()) b.past_only = past_bgr.clone();
+
+  cv::Mat sum = cv::Mat::zeros(center.size(), CV_32FC3);
+  cv::Mat count = cv::Mat::zeros(center.size(), CV_32FC1);
+  for (CameraRole side : kSideRoles) {
+    const RgbdView& view = frame.views[side];
+    if (!view.present()) continue;
+    const cv::Mat side_arm =
+        truth.arm_mask[side].empty() ? cv::Mat(cv::Mat::zeros(view.color_bgr.size(), CV_8UC1)) : truth.arm_mask[side];
+    cv::Mat warped, valid;
+    if (!WarpByHomography(view.color_bgr, side_arm, center, arm_mask, &warped, &valid)) continue;
+    cv::Mat warped_f;
+    warped.convertTo(warped_f, CV_32FC3);
+    cv::add(sum, warped_f, sum, valid);
+    cv::add(count, 1.0, count, valid);
+  }
+  b.homography = cv::Mat::zeros(center.size(), CV_8UC3);
+  for (int v = 0; v < center.rows; ++v) {
+    for (int u = 0; u < center.cols; ++u) {
+      const float n = count.at<float>(v, u);
+      if (n > 0) {
+        const cv::Vec3f s = sum.at<cv::Vec3f>(v, u) / n;
+        b.homography.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(s[0]),
+                                                     cv::saturate_cast<std::uint8_t>(s[1]),
+                                                     cv::saturate_cast<std::uint8_t>(s[2]));
+      }
+    }
+  }
+  cv::inpaint(center, arm_mask, b.inpaint, 5.0, cv::INPAINT_TELEA);
+  return b;
+}
+
+}  // namespace halfdr
