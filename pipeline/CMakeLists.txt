@@ -8,6 +8,7 @@ add_library(halfdr_pipeline SHARED
   src/eval/evaluation.cpp
   src/eval/metrics.cpp
   src/eval/reprojection.cpp
+  src/eval/stereo_import.cpp
   src/eval/truth.cpp
   src/geometry/camera.cpp
   src/geometry/pose.cpp

@@ -75,5 +75,6 @@ void AddSceneCommand(CLI::App& app);
 void AddTextureCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
+void AddImportCommand(CLI::App& app);
 
 }  // namespace halfdr::cli

@@ -168,13 +168,8 @@ void RunHalfDr(const RunOptions& opts) {
     }
     robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
   }
-  if (past.empty() && !live) {
-    past = source->PastImage();
-    if (past.empty()) {
-      throw InputError((options->input.empty() ? options->scene : options->input) +
-                       ": has no past image; give one with --past FILE");
-    }
-  }
+  // Without a past image the pixels no side camera sees stay black (the pipeline notes it).
+  if (past.empty() && !live) past = source->PastImage();
   std::optional<StopOnSignals> stop_on_signals;
   if (live_source != nullptr) stop_on_signals.emplace(live_source);
   std::optional<LiveView> view;

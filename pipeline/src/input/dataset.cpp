@@ -67,15 +67,18 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   if (error) throw InputError(dir_.string() + ": cannot create the directory: " + error.message());
 
   rig.Save(dir_ / "rig.yaml");
-  const fs::path robot_dir = dir_ / "robot" / urdf_source.parent_path().filename();
-  fs::create_directories(robot_dir, error);
-  fs::copy(urdf_source.parent_path(), robot_dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing,
-           error);
-  if (error) {
-    throw InputError(robot_dir.string() + ": cannot copy the robot from " + urdf_source.parent_path().string() +
-                     ": " + error.message());
+  info_.urdf.clear();
+  if (!urdf_source.empty()) {
+    const fs::path robot_dir = dir_ / "robot" / urdf_source.parent_path().filename();
+    fs::create_directories(robot_dir, error);
+    fs::copy(urdf_source.parent_path(), robot_dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing,
+             error);
+    if (error) {
+      throw InputError(robot_dir.string() + ": cannot copy the robot from " + urdf_source.parent_path().string() +
+                       ": " + error.message());
+    }
+    info_.urdf = fs::relative(robot_dir / urdf_source.filename(), dir_);
   }
-  info_.urdf = fs::relative(robot_dir / urdf_source.filename(), dir_);
 
   YAML::Emitter out;
   out << YAML::BeginMap << YAML::Key << "dataset" << YAML::Value << YAML::BeginMap;
@@ -84,12 +87,14 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   out << YAML::Key << "scene" << YAML::Value << info_.scene;
   out << YAML::Key << "rate_hz" << YAML::Value << FormatNumber(info_.rate_hz);
   out << YAML::Key << "rig" << YAML::Value << "rig.yaml";
-  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "urdf" << YAML::Value << info_.urdf.string();
-  out << YAML::Key << "base" << YAML::Value;
-  yaml::EmitPose(out, info_.X_WBase);
-  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << info_.joint_names;
-  out << YAML::EndMap;
+  if (!info_.urdf.empty()) {  // data with arm masks and no robot model has no robot section
+    out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "urdf" << YAML::Value << info_.urdf.string();
+    out << YAML::Key << "base" << YAML::Value;
+    yaml::EmitPose(out, info_.X_WBase);
+    out << YAML::Key << "joints" << YAML::Value << YAML::Flow << info_.joint_names;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "images" << YAML::Value << YAML::Flow << info_.images;
   out << YAML::Key << "labels" << YAML::Value << YAML::BeginMap;
   for (const auto& [value, name] : info_.labels) out << YAML::Key << value << YAML::Value << name;

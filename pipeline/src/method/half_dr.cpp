@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <opencv2/photo.hpp>
+
 #include "halfdr/common/error.h"
 
 namespace halfdr {
@@ -90,6 +92,12 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     if (!view.arm_mask.empty()) {
       area.mask = view.arm_mask.clone();
       area.depth_m = cv::Mat();
+      // Grown given masks take the arm's depth from the view's own depth inside the given
+      // mask: a grown pixel shows the background, whose depth would exclude its own match.
+      if (params_.margin_px > 0 && !view.depth_mm.empty()) {
+        view.depth_mm.convertTo(area.depth_m, CV_32F, 1e-3);
+        area.depth_m.setTo(0.0f, area.mask == 0);
+      }
     } else {
       rasterizer_->Rasterize(rig_.camera(role), arm_W, &area);
     }
@@ -131,7 +139,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
 
   // C. The past image where nobody saw the background, and the blend.
   start = std::chrono::steady_clock::now();
-  if (past_bgr.empty()) result->notes.push_back("no past image: deficient pixels stay black");
+  if (past_bgr.empty()) result->notes.push_back("no past image: the pixels no side camera sees are inpainted");
   FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
   result->cover_bgr = result->hidden.cover_bgr;
   result->class_map = result->hidden.cover_class;
@@ -154,12 +162,25 @@ void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::
                   HiddenArea* hidden, cv::Mat* half_dr_bgr) {
   HALFDR_CHECK(hidden != nullptr && half_dr_bgr != nullptr);
   center_bgr.copyTo(*half_dr_bgr);
+  // Without a past image, the pixels nobody saw are inpainted (Telea) from what surrounds
+  // them: the recovered cover and the center view around the arm.
+  cv::Mat inpainted;
+  if (past_bgr.empty()) {
+    const cv::Mat deficient = hidden->cover_class == static_cast<int>(CoverClass::kPast);
+    if (cv::countNonZero(deficient) > 0) {
+      cv::Mat known = center_bgr.clone();
+      hidden->cover_bgr.copyTo(known, arm_mask);
+      cv::inpaint(known, deficient, inpainted, 5.0, cv::INPAINT_TELEA);
+    }
+  }
   const float a = static_cast<float>(alpha);
   for (int v = 0; v < center_bgr.rows; ++v) {
     const auto* mask = arm_mask.ptr<std::uint8_t>(v);
     const auto* cls = hidden->cover_class.ptr<std::uint8_t>(v);
     const auto* arm = center_bgr.ptr<cv::Vec3b>(v);
-    const auto* past = past_bgr.empty() ? nullptr : past_bgr.ptr<cv::Vec3b>(v);
+    const auto* past = !past_bgr.empty() ? past_bgr.ptr<cv::Vec3b>(v)
+                       : !inpainted.empty() ? inpainted.ptr<cv::Vec3b>(v)
+                                            : nullptr;
     auto* cover = hidden->cover_bgr.ptr<cv::Vec3b>(v);
     auto* out = half_dr_bgr->ptr<cv::Vec3b>(v);
     for (int u = 0; u < center_bgr.cols; ++u) {

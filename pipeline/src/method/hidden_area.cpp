@@ -133,32 +133,52 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
   const int i_first = std::max(0, side.sign > 0 ? span.first : span.first - reach);
   const int i_end = std::min(width - 1, side.sign > 0 ? span.last + reach : span.last);
   const float fb = static_cast<float>(side.fb_mm_px);
-  for (int i = i_first; i < i_end; ++i) {
-    if (!side.Valid(i) || !side.Valid(i + 1)) continue;
+  // A match for center pixel u at disparity d, unless the arm or a nearer fit rules it out.
+  const auto offer = [&](int u, double d, double match, const cv::Vec3b& color) {
+    if (center.mask[u] == 0) return;
+    const double arm_mm = center.ArmDepthMm(u);
+    if (arm_mm > 0 && d >= side.fb_mm_px / arm_mm) return;  // not behind the arm
+    if (d <= far_disparity) return;
+    if (d <= out->disparity[u]) return;  // a nearer surface already fits
+    out->disparity[u] = static_cast<float>(d);
+    out->match_u[u] = static_cast<float>(match);
+    out->color[u] = color;
+  };
+  // The center pixels within `reach` of where side pixel i lands, which a surface's last
+  // pixel before a depth edge or a hole takes (no pair brackets them).
+  const auto offer_end = [&](int i, double d) {
+    const double c = i - side.sign * d;
+    const int first = std::max(span.first, static_cast<int>(std::ceil(c - params.edge_reach_px)));
+    const int last = std::min(span.last, static_cast<int>(std::floor(c + params.edge_reach_px)));
+    for (int u = first; u <= last; ++u) offer(u, d, i, side.color[i]);
+  };
+  bool previous_pair = false;  // whether (i - 1, i) was one surface
+  for (int i = i_first; i <= i_end; ++i) {
+    if (!side.Valid(i)) {
+      previous_pair = false;
+      continue;
+    }
     const double d0 = fb * inverse[side.depth_mm[i]];
+    const bool pair = i < i_end && side.Valid(i + 1) &&
+                      std::abs(fb * inverse[side.depth_mm[i + 1]] - d0) <= params.max_step_px;
+    if (params.edge_reach_px > 0 && (!pair || !previous_pair)) offer_end(i, d0);
+    previous_pair = pair;
+    if (!pair) continue;  // a depth edge, not one surface
     const double d1 = fb * inverse[side.depth_mm[i + 1]];
-    if (std::abs(d1 - d0) > params.max_step_px) continue;  // a depth edge, not one surface
     // Where the two side pixels land in the center row.
     const double c0 = i - side.sign * d0;
     const double c1 = i + 1 - side.sign * d1;
     const int first = std::max(span.first, static_cast<int>(std::ceil(std::min(c0, c1))));
     const int last = std::min(span.last, static_cast<int>(std::floor(std::max(c0, c1))));
     for (int u = first; u <= last; ++u) {
-      if (center.mask[u] == 0) continue;
       const double t = c1 == c0 ? 0.0 : (u - c0) / (c1 - c0);
-      const double d = d0 + t * (d1 - d0);
-      const double arm_mm = center.ArmDepthMm(u);
-      if (arm_mm > 0 && d >= side.fb_mm_px / arm_mm) continue;  // not behind the arm
-      if (d <= far_disparity) continue;
-      if (d <= out->disparity[u]) continue;  // a nearer surface already fits
-      out->disparity[u] = static_cast<float>(d);
-      out->match_u[u] = static_cast<float>(i + t);
       const cv::Vec3b& a = side.color[i];
       const cv::Vec3b& b = side.color[i + 1];
       const float tf = static_cast<float>(t);
-      out->color[u] = cv::Vec3b(static_cast<std::uint8_t>(a[0] + tf * (b[0] - a[0]) + 0.5f),
-                                static_cast<std::uint8_t>(a[1] + tf * (b[1] - a[1]) + 0.5f),
-                                static_cast<std::uint8_t>(a[2] + tf * (b[2] - a[2]) + 0.5f));
+      offer(u, d0 + t * (d1 - d0), i + t,
+            cv::Vec3b(static_cast<std::uint8_t>(a[0] + tf * (b[0] - a[0]) + 0.5f),
+                      static_cast<std::uint8_t>(a[1] + tf * (b[1] - a[1]) + 0.5f),
+                      static_cast<std::uint8_t>(a[2] + tf * (b[2] - a[2]) + 0.5f)));
     }
   }
 }
@@ -191,7 +211,7 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     double best_j = kInfinity;
     for (int delta = hi; delta >= lo; --delta) {
       const double j = J(delta);
-      if (j < max_e) {
+      if (j <= max_e) {
         best = delta;
         best_j = j;
         while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
@@ -202,7 +222,7 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
         best = delta;
       }
     }
-    if (best < 0 || !(best_j < max_e)) continue;
+    if (best < 0 || !(best_j <= max_e)) continue;
     // Eq. 6: how sharply J rises around the minimum, from the measured neighbours.
     const double before = J(best - 1);
     const double after = J(best + 1);
@@ -211,7 +231,9 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     if (std::isfinite(after)) e_prime = std::max(e_prime, after - best_j);
     if (!(std::isfinite(e_prime) && e_prime < max_e_prime)) continue;
     const int i = u + side.sign * best;
-    out->disparity[u] = static_cast<float>(best);
+    // The background point is the side pixel's own: its measured depth, not the whole-pixel
+    // candidate's (they differ by up to e, which may be more than half a pixel).
+    out->disparity[u] = fb * inverse[side.depth_mm[i]];
     out->match_u[u] = static_cast<float>(i);
     out->color[u] = side.color[i];
   }

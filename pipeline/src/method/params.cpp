@@ -53,6 +53,9 @@ const std::vector<NumericParam>& NumericParams() {
       {"max_step_px", "Zero-crossing mode: neighbouring side pixels further apart in disparity are a depth edge", 0,
        100, false, false, [](const HalfDrParams& p) { return p.hidden.max_step_px; },
        [](HalfDrParams* p, double v) { p->hidden.max_step_px = v; }},
+      {"edge_reach_px", "Zero-crossing mode: a surface's last side pixel also covers center pixels this near where it lands",
+       0, 1, true, false, [](const HalfDrParams& p) { return p.hidden.edge_reach_px; },
+       [](HalfDrParams* p, double v) { p->hidden.edge_reach_px = v; }},
   };
   return table;
 }

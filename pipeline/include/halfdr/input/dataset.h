@@ -52,8 +52,9 @@ struct FrameRecord {
 class DatasetWriter {
  public:
   // Creates `dir` (which must not hold a dataset unless `overwrite`), writes rig.yaml and
-  // dataset.yaml and copies the URDF's directory into robot/. Throws InputError when the
-  // directory cannot be written.
+  // dataset.yaml and copies the URDF's directory into robot/ (none for an empty
+  // urdf_source: data that brings its arm masks). Throws InputError when the directory
+  // cannot be written.
   DatasetWriter(const std::filesystem::path& dir, const Rig& rig,
                 const std::filesystem::path& urdf_source, DatasetInfo info, bool overwrite);
 

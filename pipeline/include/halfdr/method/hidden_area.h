@@ -16,8 +16,9 @@
 //   kPaper         the equations as written, in pixels of disparity so that one threshold
 //                  fits every rig and depth: J(i) = |f b / z_i - (i - u_C)| over the row
 //                  (eq. 4/5 divided by the depth a pixel of disparity spans), d = the best
-//                  i, dead unless e = J(d) < max_e_px and e' = max(J(d-1) - J(d),
-//                  J(d+1) - J(d)) < max_e_prime_px (eq. 6); the color of the side pixel d.
+//                  i, dead unless e = J(d) <= max_e_px and e' = max(J(d-1) - J(d),
+//                  J(d+1) - J(d)) < max_e_prime_px (eq. 6); the color and the depth of the
+//                  side pixel d (the side camera's own point).
 //   kZeroCrossing  the same condition, one row pass per side camera: each pair of
 //                  neighbouring side pixels on one surface (their disparities differ by at
 //                  most max_step_px) is warped into the center row, and every center arm
@@ -46,10 +47,15 @@ struct HiddenAreaParams {
   // The far limit: surfaces farther than this are not searched; 0 = none (a sensor's
   // range already shows as pixels without depth).
   double max_depth_m = 0.0;
-  // kPaper: thresholds on e and e' in pixels of disparity. On the paper rig (f = 570 px,
-  // b = 0.2 m) one pixel of disparity is z^2 / (f b) = 15 mm of depth at 1.3 m.
-  double max_e_px = 1.5;
-  double max_e_prime_px = 4.0;
+  // kPaper: bounds on e and e' in pixels of disparity. J(i) is how far from u_C the side
+  // pixel i lands in the center row, so e <= 0.5 takes the side pixel that lands nearest;
+  // the default adds 0.05 for depth images in whole millimetres (a disparity from a rounded
+  // depth is off by up to f b / (2 z^2), 0.03 px at 1.3 m on the paper rig).
+  // e' bounds the rise of J beside the minimum: about 1 on a surface, the size of the
+  // disparity jump at a depth edge. On the paper rig (f = 570 px, b = 0.2 m) one pixel of
+  // disparity is z^2 / (f b) = 15 mm of depth at 1.3 m, so 3.5 px is about 52 mm there.
+  double max_e_px = 0.55;
+  double max_e_prime_px = 3.5;
   // kPaper, the paper's own form: J in millimetres of depth (eq. 4/5 as printed) against
   // these thresholds, used instead of the pixel ones when max_e_mm > 0. The paper's values
   // (20 mm, 60 mm) fit its rig and working depth only; one pixel of disparity is
@@ -58,6 +64,9 @@ struct HiddenAreaParams {
   double max_e_prime_mm = 60.0;
   // kZeroCrossing: neighbouring side pixels further apart in disparity are a depth edge.
   double max_step_px = 1.0;
+  // kZeroCrossing: a surface's last side pixel before a depth edge or a hole also covers
+  // the center pixels within this many pixels of where it lands (no pair brackets them).
+  double edge_reach_px = 0.25;
 };
 
 // Where a center arm pixel's cover comes from: the classes of the paper's Fig. 11(b).
