@@ -20,6 +20,8 @@ add_library(halfdr_sim SHARED
   src/sensor/sensor_noise.cpp
   src/truth/evaluation.cpp
   src/truth/simulated_dataset.cpp
+  src/truth/sweep.cpp
+  src/truth/sweep_results.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)
 set_target_properties(halfdr_sim PROPERTIES EXPORT_NAME sim)

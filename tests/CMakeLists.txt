@@ -42,6 +42,8 @@ add_executable(sim_tests
   sim/scene/texture_test.cpp
   sim/sensor/sensor_noise_test.cpp
   sim/truth/simulated_dataset_test.cpp
+  sim/truth/sweep_results_test.cpp
+  sim/truth/sweep_test.cpp
   test_support.cpp
 )
 target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock

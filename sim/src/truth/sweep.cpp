@@ -1,0 +1,309 @@
+#include "halfdr/sim/truth/sweep.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <set>
+
+#include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
+#include "halfdr/common/yaml_fields.h"
+#include "halfdr/method/hidden_area.h"
+#include "halfdr/sim/scene/frame_range.h"
+#include "halfdr/sim/scene/scene.h"
+#include "halfdr/sim/sensor/sensor_model.h"
+
+namespace halfdr::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Adds a problem about element i of the sequence under `key`, located at that element.
+void ElementProblem(yaml::MapReader& map, const YAML::Node& sequence, std::size_t i, const std::string& key,
+                    const std::string& message) {
+  map.problems()->Add(yaml::Where(map.file(), sequence[i]) + ": " + map.context() + ": " + key + "[" +
+                      std::to_string(i) + "] (" + yaml::Describe(sequence[i]) + "): " + message);
+}
+
+// The value of a list element as the run ids show it: numbers in one form, so that 1, 01
+// and 1.0 are the same value (integers exactly, whatever their size).
+std::string Canonical(const YAML::Node& element) {
+  const std::string text = element.Scalar();
+  if (!text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    const std::size_t first = text.find_first_not_of('0');
+    return first == std::string::npos ? "0" : text.substr(first);
+  }
+  char* end = nullptr;
+  const double number = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? FormatNumber(number) : text;
+}
+
+// The sequence under `key`, which must not be empty, nor list a value twice.
+bool CheckList(yaml::MapReader& map, const std::string& key, const std::string& what) {
+  const YAML::Node node = map.Child(key);
+  if (!node.IsDefined() || !node.IsSequence()) return false;  // the typed readers say so
+  if (node.size() == 0) {
+    map.Problem(key, key + " is empty; expected a sequence of at least one " + what);
+    return false;
+  }
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (node[i].IsScalar() && !seen.insert(Canonical(node[i])).second) {
+      ElementProblem(map, node, i, key, "listed twice; give each value once");
+    }
+  }
+  return true;
+}
+
+// Adds a problem about each element of the sequence under `key` (read as `values`) that
+// `parse` rejects, with the message of the InputError it throws.
+void CheckEach(yaml::MapReader& map, const std::string& key, const std::vector<std::string>& values,
+               const std::function<void(const std::string&)>& parse) {
+  const YAML::Node node = map.Child(key);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    try {
+      parse(values[i]);
+    } catch (const InputError& e) {
+      ElementProblem(map, node, i, key, e.what());
+    }
+  }
+}
+
+}  // namespace
+
+Grid LoadGrid(const fs::path& file) {
+  const YAML::Node root = yaml::LoadFile(file);
+  ProblemList problems;
+  yaml::MapReader top(root, file.string(), "", &problems);
+  yaml::MapReader s = top.Map("sweep", "sweep");
+  top.RejectUnknownKeys();
+  Grid grid;
+
+  const std::string frames = s.String("frames", "");
+  const std::vector<std::string> scenes = s.Strings("scenes");
+  if (CheckList(s, "scenes", "scene file (relative to the grid file)") && scenes.size() == s.Child("scenes").size()) {
+    const YAML::Node node = s.Child("scenes");
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      Grid::SceneEntry entry;
+      entry.as_written = scenes[i];
+      const fs::path path(scenes[i]);
+      entry.path = path.is_absolute() ? path : file.parent_path() / path;
+      // Loaded now, so that a bad scene or frame range stops the sweep before its first run.
+      std::optional<Scene> scene;
+      try {
+        scene.emplace(Scene::Load(entry.path));
+        entry.seed = scene->seed;
+      } catch (const InputError& e) {
+        ElementProblem(s, node, i, "scenes", e.what());
+      }
+      if (scene) {
+        try {
+          const FrameRange range = ParseFrames(frames, scene->orbit.num_frames());
+          entry.frames = std::to_string(range.begin) + ":" + std::to_string(range.end);
+        } catch (const InputError& e) {
+          s.Problem("frames", "scene \"" + scenes[i] + "\" (" + std::to_string(scene->orbit.num_frames()) +
+                                  " frames): " + e.what());
+        }
+      }
+      grid.scenes.push_back(entry);
+    }
+  }
+
+  grid.sensors = s.Strings("sensors");
+  if (CheckList(s, "sensors", "sensor preset (perfect or xtion)")) {
+    CheckEach(s, "sensors", grid.sensors, [](const std::string& sensor) { SensorPreset(sensor); });
+  }
+
+  if (const auto levels = s.OptionalNumbers("noise_levels")) {
+    grid.noise_levels = *levels;
+    if (CheckList(s, "noise_levels", "noise level (a number in [0, 100], 1: as the model says)")) {
+      const YAML::Node node = s.Child("noise_levels");
+      for (std::size_t i = 0; i < levels->size(); ++i) {
+        const double level = (*levels)[i];
+        if (!(level >= 0 && level <= 100)) {
+          ElementProblem(s, node, i, "noise_levels", "expected a noise level in [0, 100] (1: as the model says)");
+        }
+      }
+    }
+  }
+
+  if (s.Has("modes")) {
+    grid.modes = s.Strings("modes");
+    if (CheckList(s, "modes", "mode (paper or zero-crossing)")) {
+      CheckEach(s, "modes", grid.modes, [](const std::string& mode) { ParseHiddenAreaMode(mode); });
+    }
+  }
+
+  if (s.Has("seeds")) {
+    const YAML::Node node = s.Child("seeds");
+    if (!node.IsSequence()) {
+      s.Problem("seeds", "seeds (" + yaml::Describe(node) + ") should be a sequence of integers >= 0");
+    } else if (CheckList(s, "seeds", "seed (an integer >= 0)")) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const std::string text = node[i].IsScalar() ? node[i].Scalar() : "";
+        const bool digits = !text.empty() && text.size() <= 19 &&
+                            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits) {
+          ElementProblem(s, node, i, "seeds", "expected an integer seed >= 0 (at most 19 digits)");
+          continue;
+        }
+        grid.seeds.push_back(std::stoull(text));
+      }
+    }
+  }
+
+  grid.frames = frames;
+  grid.every = s.Integer("every", 1);
+  if (grid.every < 1) s.Problem("every", "every (" + std::to_string(grid.every) + ") should be >= 1 (keep every N-th frame)");
+  s.RejectUnknownKeys();
+  problems.ThrowIfAny();
+  return grid;
+}
+
+std::vector<Run> ListRuns(const Grid& grid) {
+  std::vector<Run> runs;
+  for (const Grid::SceneEntry& scene : grid.scenes) {
+    for (const std::string& sensor : grid.sensors) {
+      const SensorModel model = SensorPreset(sensor);
+      const bool by_level = model.noise.any();
+      const bool by_seed = model.noise.any() || model.unsynchronized;
+      std::vector<double> levels = grid.noise_levels;
+      if (!by_level) levels.resize(1);
+      std::vector<std::uint64_t> seeds = grid.seeds.empty() ? std::vector<std::uint64_t>{scene.seed} : grid.seeds;
+      if (!by_seed) seeds.resize(1);
+      for (double level : levels) {
+        for (const std::string& mode : grid.modes) {
+          for (std::uint64_t seed : seeds) {
+            Run run;
+            run.index = static_cast<int>(runs.size());
+            run.scene = &scene;
+            run.sensor = sensor;
+            run.noise_level = level;
+            run.mode = mode;
+            run.seed = seed;
+            run.id = scene.as_written + "|" + sensor + "|" + FormatNumber(level) + "|" + mode + "|" + std::to_string(seed);
+            runs.push_back(run);
+          }
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+Shard ParseShard(const std::string& text) {
+  const auto bad = [&] {
+    return InputError("--shard \"" + text + "\": expected K/N with 0 <= K < N (this task's share K of N, e.g. 0/8)");
+  };
+  const std::size_t slash = text.find('/');
+  const std::string k = slash == std::string::npos ? "" : text.substr(0, slash);
+  const std::string n = slash == std::string::npos ? "" : text.substr(slash + 1);
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 9 && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (!digits(k) || !digits(n)) throw bad();
+  Shard shard{std::stoi(k), std::stoi(n)};
+  if (!(shard.n >= 1 && shard.k < shard.n)) throw bad();
+  return shard;
+}
+
+nlohmann::ordered_json ResultLine(const Run& run, int every, const nlohmann::json& figures) {
+  nlohmann::ordered_json line;
+  line["run"] = run.id;
+  line["scene"] = run.scene->as_written;
+  line["sensor"] = run.sensor;
+  line["noise_level"] = run.noise_level;
+  line["mode"] = run.mode;
+  line["seed"] = run.seed;
+  line["frames"] = run.scene->frames;
+  line["every"] = every;
+  // json and ordered_json do not convert into each other: through text.
+  line["figures"] = nlohmann::ordered_json::parse(figures.dump());
+  return line;
+}
+
+std::map<std::string, DoneLine> ReadDone(const fs::path& out, const Notify& notify) {
+  std::map<std::string, DoneLine> done;
+  std::error_code error;
+  if (!fs::exists(out, error)) return done;
+  std::ifstream in(out, std::ios::binary);
+  if (!in) throw InputError(out.string() + ": cannot read the file");
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  ProblemList problems;
+  std::optional<std::size_t> cut;  // where the cut last line starts
+  std::size_t start = 0;
+  for (int number = 1; start < content.size(); ++number) {
+    const std::size_t end = content.find('\n', start);
+    const bool terminated = end != std::string::npos;
+    const std::string text = content.substr(start, terminated ? end - start : std::string::npos);
+    const bool last = !terminated || end + 1 == content.size();
+    const std::string where = out.string() + ":" + std::to_string(number);
+    nlohmann::json line = nlohmann::json::parse(text, nullptr, false);
+    const bool valid = line.is_object() && line.contains("run") && line["run"].is_string() && line.contains("figures");
+    if (last && (!terminated || line.is_discarded())) {
+      cut = start;
+      break;
+    }
+    if (!valid) {
+      problems.Add(where + ": not a sweep result line (expected a JSON object with \"run\" and \"figures\"); "
+                   "is this file a halfdr sweep output?");
+    } else {
+      const std::string id = line["run"].get<std::string>();
+      DoneLine entry;
+      entry.line = number;
+      if (line.contains("frames") && line["frames"].is_string()) entry.frames = line["frames"].get<std::string>();
+      if (line.contains("every")) entry.every = line["every"];
+      const auto [it, inserted] = done.emplace(id, entry);
+      if (!inserted) {
+        problems.Add(where + ": run \"" + id + "\" is also on line " + std::to_string(it->second.line) +
+                     "; did two sweeps write to this file?");
+      }
+    }
+    if (!terminated) break;
+    start = end + 1;
+  }
+  problems.ThrowIfAny();
+  if (cut) {
+    fs::resize_file(out, *cut, error);
+    if (error) throw InputError(out.string() + ": cannot drop its cut last line: " + error.message());
+    if (notify) {
+      notify(out.string() + ":" + std::to_string(done.size() + 1) +
+             ": dropped a cut last line (an interrupted run); that run is done again");
+    }
+  }
+  return done;
+}
+
+bool IsTimingKey(const std::string& key) {
+  const auto ends_with = [&](const std::string& suffix) {
+    return key.size() >= suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return key == "times" || key == "timing" || key == "fps" || key.rfind("ms_", 0) == 0 || ends_with("_ms") ||
+         key.find("seconds") != std::string::npos || key.find("elapsed") != std::string::npos ||
+         key.find("wall") != std::string::npos;
+}
+
+void DropTiming(nlohmann::json* j) {
+  if (!j->is_object()) return;
+  for (auto it = j->begin(); it != j->end();) {
+    if (IsTimingKey(it.key())) {
+      it = j->erase(it);
+    } else {
+      DropTiming(&it.value());
+      ++it;
+    }
+  }
+}
+
+nlohmann::json Figures(nlohmann::json eval) {
+  eval.erase("per_frame");
+  eval.erase("modes");
+  DropTiming(&eval);
+  return eval;
+}
+
+}  // namespace halfdr::sim
