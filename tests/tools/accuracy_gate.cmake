@@ -1,16 +1,33 @@
-# Runs halfdr eval on a scene and fails when a figure is below its gate.
+# Runs halfdr eval on a scene (or on a stereo pair it imports first) and fails when a
+# figure is below its gate.
 #   EXE, SCENE, WORK, EVERY    the binary, the scene, a scratch directory, the frame step
+#   IMPORT                     instead of SCENE: `halfdr import stereo` arguments, separated
+#                              by "|"; the dataset is evaluated with --dataset --use-masks
 #   ARGS                       more eval arguments, separated by "|" (optional)
 #   GATES                      "mode:key:minimum|..." with key precision, recall,
-#                              class_c_detection or psnr_db, or "mode:beats:method": the
-#                              mode's cover PSNR above a baseline's (homography, inpaint),
-#                              or "changed:beats:method": the pipeline's cover PSNR above
-#                              the method's inside the region that changed since the past
-#                              image
+#                              class_c_detection, psnr_db or a dotted path into the mode's
+#                              figures (psnr_db_by_true_class.pipeline.a_left_only), or
+#                              PATH-PATH for a difference of two; or "mode:beats:method":
+#                              the mode's cover PSNR above a baseline's (homography,
+#                              inpaint), or "changed:beats:method": the pipeline's cover
+#                              PSNR above the method's inside the region that changed since
+#                              the past image
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" extra "${ARGS}")
-execute_process(COMMAND "${EXE}" eval --scene "${SCENE}" --every ${EVERY} --json "${WORK}/eval.json" ${extra}
+if(DEFINED IMPORT)
+  string(REPLACE "|" ";" import_args "${IMPORT}")
+  execute_process(COMMAND "${EXE}" import stereo ${import_args} --out "${WORK}/ds"
+                  RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}")
+  if(NOT exit_code EQUAL 0)
+    message(FATAL_ERROR "halfdr import stereo failed (${exit_code}): ${err}")
+  endif()
+  set(input --dataset "${WORK}/ds" --use-masks)
+else()
+  set(input --scene "${SCENE}" --every ${EVERY})
+endif()
+execute_process(COMMAND "${EXE}" eval ${input} --json "${WORK}/eval.json" ${extra}
                 RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")
 if(NOT exit_code EQUAL 0)
@@ -30,6 +47,18 @@ function(expect_beats what value method other)
   else()
     message("${what} PSNR ${value} dB beats ${method} (${other} dB)")
   endif()
+endfunction()
+
+# A non-negative decimal number (JSON's form) in thousandths, truncated: CMake's math()
+# has integers only.
+function(to_milli number out)
+  if(NOT number MATCHES "^([0-9]+)(\\.([0-9]*))?([eE].*)?$" OR CMAKE_MATCH_4)
+    message(FATAL_ERROR "not a plain non-negative number: ${number}")
+  endif()
+  set(whole "${CMAKE_MATCH_1}")
+  string(SUBSTRING "${CMAKE_MATCH_3}000" 0 3 fraction)
+  math(EXPR milli "${whole} * 1000 + 1${fraction} - 1000")
+  set(${out} ${milli} PARENT_SCOPE)
 endfunction()
 
 foreach(gate ${gates})
@@ -55,8 +84,24 @@ foreach(gate ${gates})
   endif()
   if(key STREQUAL "psnr_db")
     string(JSON value GET "${json}" modes ${mode} psnr_db pipeline)
+  elseif(key MATCHES "^([^-]+)-([^-]+)$")
+    string(REPLACE "." ";" first "${CMAKE_MATCH_1}")
+    string(REPLACE "." ";" second "${CMAKE_MATCH_2}")
+    string(JSON a GET "${json}" modes ${mode} ${first})
+    string(JSON b GET "${json}" modes ${mode} ${second})
+    to_milli("${a}" a_milli)
+    to_milli("${b}" b_milli)
+    math(EXPR difference "${a_milli} - ${b_milli}")
+    to_milli("${minimum}" minimum_milli)
+    if(difference LESS minimum_milli)
+      string(APPEND failed "  ${mode} ${key} = ${difference}/1000, below the gate ${minimum}\n")
+    else()
+      message("${mode} ${key} = ${difference}/1000 (gate ${minimum})")
+    endif()
+    continue()
   else()
-    string(JSON value GET "${json}" modes ${mode} ${key})
+    string(REPLACE "." ";" path "${key}")
+    string(JSON value GET "${json}" modes ${mode} ${path})
   endif()
   if(value STREQUAL "null")
     set(value 1000)  # an infinite PSNR: no error at all

@@ -62,27 +62,55 @@ halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
-# The zero-crossing mode's gates are the goals of the validation issue; the paper mode is
-# gated at what it reached when the gate was set (0.973 precision, 0.985 recall, 0.960
-# class-c detection, 37.3 dB), rounded down.
+# The zero-crossing mode's gates are the goals of the validation issue (measured 0.9953
+# precision, 0.9940 recall, 0.9917 class-c detection, 40.0 dB); the paper mode is gated
+# just below what it reaches with its pixel thresholds (0.9935, 0.9934, 0.9884, 38.6 dB).
 add_test(NAME accuracy.paper_scene_perfect_sensors
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10
-                 "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.97|paper:recall:0.98|paper:class_c_detection:0.95|paper:psnr_db:37|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
+                 "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.99|paper:recall:0.99|paper:class_c_detection:0.985|paper:psnr_db:38.5|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
 
 # The same scene through Xtion-like sensors (the xtion preset: noise, holes, unsynchronized
-# sensors). Measured every 10th frame: zero-crossing precision 0.9661, recall 0.8606,
-# class-c detection 0.9945, 31.8 dB; paper 0.8134, 0.7433, 0.9837, 31.3 dB. The gates sit just below, rounded down: the figures are deterministic, and the
-# margin only absorbs floating-point differences between machines.
+# sensors). Measured every 10th frame: zero-crossing precision 0.9628, recall 0.8666,
+# class-c detection 0.9936, 31.7 dB; paper 0.9402, 0.7545, 0.9934, 31.0 dB. The gates sit
+# just below, rounded down: the figures are deterministic, and the margin only absorbs
+# floating-point differences between machines.
 add_test(NAME accuracy.paper_scene_xtion_sensors
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DARGS=--sensor|xtion
-                 "-DGATES=zero-crossing:precision:0.96|zero-crossing:recall:0.85|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:31.5|paper:precision:0.80|paper:recall:0.73|paper:class_c_detection:0.98|paper:psnr_db:31|zero-crossing:beats:homography|zero-crossing:beats:inpaint|zero-crossing:beats:past_only"
+                 "-DGATES=zero-crossing:precision:0.96|zero-crossing:recall:0.86|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:31.5|paper:precision:0.935|paper:recall:0.75|paper:class_c_detection:0.99|paper:psnr_db:30.9|zero-crossing:beats:homography|zero-crossing:beats:inpaint|zero-crossing:beats:past_only"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# The external-dataset path: a simulated dataset scored from its masks and arm-free images
+# alone, the true classes recomputed by reprojection, agrees with the simulator's own truth.
+add_test(NAME accuracy.external_truth_agrees_with_simulator
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DTOLERANCE=0.002
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/external_truth
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/external_truth_gate.cmake)
+set_tests_properties(accuracy.external_truth_agrees_with_simulator PROPERTIES LABELS accuracy TIMEOUT 600)
+
+# Real photographs: the Middlebury Cones pair (../shared/data, beside the repository, when
+# it is there), imported with f = 1000 px, b = 100 mm and the synthetic arm of seed 1, run
+# one-sided. Zero-crossing: 27.5 dB on the arm pixels the left view truly sees and 10 dB
+# above inpainting there, precision and recall 0.99; paper mode: recall 0.95 at precision
+# 0.99.
+set(HALFDR_CONES_DIR "${HALFDR_SOURCE_DIR}/../shared/data/middlebury-cones" CACHE PATH
+    "The Middlebury Cones pair for the real-data gates (skipped when absent)")
+if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
+  set(cones "--left|${HALFDR_CONES_DIR}/im2.png|--right|${HALFDR_CONES_DIR}/im6.png|--left-disparity|${HALFDR_CONES_DIR}/disp2.pgm|--right-disparity|${HALFDR_CONES_DIR}/disp6.pgm|--disparity-scale|4|--focal-px|1000|--baseline-mm|100|--seed|1")
+  add_test(NAME accuracy.middlebury_cones
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DIMPORT=${cones}"
+                   "-DGATES=zero-crossing:psnr_db_by_true_class.pipeline.a_left_only:27.5|zero-crossing:psnr_db_by_true_class.pipeline.a_left_only-psnr_db_by_true_class.inpaint.a_left_only:10|zero-crossing:precision:0.99|zero-crossing:recall:0.99|paper:precision:0.99|paper:recall:0.95"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_cones
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+  set_tests_properties(accuracy.middlebury_cones PROPERTIES LABELS accuracy TIMEOUT 600)
+else()
+  message(STATUS "halfdr: ${HALFDR_CONES_DIR} is absent: the Middlebury Cones gates are not run")
+endif()
 
 # Scenes that change after the past image was taken: inside the changed region the past
 # image is stale, and the pipeline (which fills from the side sensors where it can) must
