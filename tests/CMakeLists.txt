@@ -12,6 +12,7 @@ add_executable(pipeline_tests
   pipeline/common/format_test.cpp
   pipeline/common/random_test.cpp
   pipeline/common/yaml_fields_test.cpp
+  pipeline/eval/stereo_import_test.cpp
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rig_test.cpp
   pipeline/input/dataset_test.cpp

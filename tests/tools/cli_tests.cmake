@@ -59,6 +59,8 @@ halfdr_cli_test(run_not_a_dataset FAIL ARGS "run|--input|.|--out|out" EXPECT "no
 halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--mode|magic"
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
 halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "--alpha: alpha (2): expected a number in [0, 1]")
+halfdr_cli_test(eval_bad_param FAIL ARGS "eval|--scene|${paper_scene}|--max-e-px|nan|--json|e.json"
+                EXPECT "--max-e-px: max_e_px (nan): expected a number in (0, 100]")
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
@@ -91,7 +93,8 @@ add_test(NAME accuracy.external_truth_agrees_with_simulator
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DTOLERANCE=0.002
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/external_truth
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/external_truth_gate.cmake)
-set_tests_properties(accuracy.external_truth_agrees_with_simulator PROPERTIES LABELS accuracy TIMEOUT 600)
+set_tests_properties(accuracy.external_truth_agrees_with_simulator PROPERTIES LABELS accuracy TIMEOUT 600
+                     ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Real photographs: the Middlebury Cones pair (../shared/data, beside the repository, when
 # it is there), imported with f = 1000 px, b = 100 mm and the synthetic arm of seed 1, run
@@ -107,7 +110,13 @@ if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
                    "-DGATES=zero-crossing:psnr_db_by_true_class.pipeline.a_left_only:27.5|zero-crossing:psnr_db_by_true_class.pipeline.a_left_only-psnr_db_by_true_class.inpaint.a_left_only:10|zero-crossing:precision:0.99|zero-crossing:recall:0.99|paper:precision:0.99|paper:recall:0.95"
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_cones
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
-  set_tests_properties(accuracy.middlebury_cones PROPERTIES LABELS accuracy TIMEOUT 600)
+  set_tests_properties(accuracy.middlebury_cones PROPERTIES LABELS accuracy TIMEOUT 600
+                       ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+  add_test(NAME cli.your_own_data
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DCONES=${HALFDR_CONES_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/your_own_data
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/your_own_data.cmake)
+  set_tests_properties(cli.your_own_data PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 else()
   message(STATUS "halfdr: ${HALFDR_CONES_DIR} is absent: the Middlebury Cones gates are not run")
 endif()
