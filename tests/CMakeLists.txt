@@ -12,6 +12,9 @@ add_executable(pipeline_tests
   pipeline/common/format_test.cpp
   pipeline/common/random_test.cpp
   pipeline/common/yaml_fields_test.cpp
+  pipeline/eval/baselines_test.cpp
+  pipeline/eval/metrics_test.cpp
+  pipeline/eval/reprojection_test.cpp
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rig_test.cpp
   pipeline/input/dataset_test.cpp
@@ -19,6 +22,7 @@ add_executable(pipeline_tests
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/half_dr_test.cpp
   pipeline/method/hidden_area_test.cpp
+  pipeline/method/params_test.cpp
   pipeline/robot/arm_area_test.cpp
   pipeline/robot/joint_state_test.cpp
   pipeline/robot/robot_model_test.cpp
