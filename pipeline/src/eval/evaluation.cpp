@@ -12,7 +12,7 @@ std::array<double, 2> SideFocalBaselines(const Rig& rig) {
   std::array<double, 2> fb{};
   for (CameraRole side : kSideRoles) {
     const SideAlignment& a = side == CameraRole::kLeft ? alignment.left : alignment.right;
-    if (rig.has(side)) fb[side == CameraRole::kLeft ? 0 : 1] = rig.center().intrinsics().fx * std::abs(a.offset_C_mm.x());
+    if (rig.has(side)) fb[side == CameraRole::kLeft ? 0 : 1] = rig.camera(side).intrinsics().fx * a.baseline_mm;
   }
   return fb;
 }

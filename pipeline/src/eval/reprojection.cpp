@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "halfdr/common/error.h"
+#include "halfdr/eval/evaluation.h"
 
 namespace halfdr {
 
@@ -31,13 +32,12 @@ cv::Mat ClassesByReprojection(const Rig& rig, const cv::Mat& center_arm_mask, co
   HALFDR_CHECK(center_arm_mask.type() == CV_8UC1 && arm_free_depth_mm.type() == CV_16UC1 &&
                arm_free_depth_mm.size() == center_arm_mask.size());
   const PinholeCamera& center = rig.center();
-  const ParallelViewReport alignment = rig.ParallelView();
+  const std::array<double, 2> side_fb = SideFocalBaselines(rig);
   PerCamera<bool> usable = PerCamera<bool>::Filled(false);
   PerCamera<double> fb_mm_px = PerCamera<double>::Filled(0.0);
   for (CameraRole side : kSideRoles) {
     usable[side] = rig.has(side) && views[side].present() && !views[side].depth_mm.empty();
-    const SideAlignment& a = side == CameraRole::kLeft ? alignment.left : alignment.right;
-    if (usable[side]) fb_mm_px[side] = rig.camera(side).intrinsics().fx * a.baseline_mm;
+    fb_mm_px[side] = side_fb[side == CameraRole::kLeft ? 0 : 1];
   }
   cv::Mat classes = cv::Mat::zeros(center_arm_mask.size(), CV_8UC1);
   for (int v = 0; v < classes.rows; ++v) {

@@ -53,7 +53,10 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
                           const std::function<void(const EvaluatedFrame&)>& on_frame = {},
                           const std::function<void(int)>& on_progress = {});
 
-// f b of the left and right camera in mm px (0 for a missing side), as ScoreFrame takes it.
+// f b of the left and right camera in mm px (0 for a missing side): the side camera's fx
+// times its baseline, the scale of that camera's disparity. ScoreFrame's tolerance and
+// the classes by reprojection both use it (the same as the center fx times the x offset
+// on a parallel rig).
 std::array<double, 2> SideFocalBaselines(const Rig& rig);
 
 }  // namespace halfdr
