@@ -11,7 +11,7 @@
 namespace halfdr::cli {
 
 void AddRigCommand(CLI::App& app) {
-  CLI::App* rig_app = app.add_subcommand("rig", "Inspect a rig file (three RGB-D cameras)");
+  CLI::App* rig_app = app.add_subcommand("rig", "Inspect a rig file (the center RGB-D camera and one or two side cameras)");
   rig_app->require_subcommand(1);
   struct Options {
     std::string file = DataPath("scenes/rigs/paper_rig.yaml").string();
