@@ -159,12 +159,11 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
       continue;
     }
     const double d0 = fb * inverse[side.depth_mm[i]];
-    const bool pair = i < i_end && side.Valid(i + 1) &&
-                      std::abs(fb * inverse[side.depth_mm[i + 1]] - d0) <= params.max_step_px;
+    const double d1 = i < i_end ? fb * inverse[side.depth_mm[i + 1]] : 0.0;
+    const bool pair = i < i_end && side.Valid(i + 1) && std::abs(d1 - d0) <= params.max_step_px;
     if (params.edge_reach_px > 0 && (!pair || !previous_pair)) offer_end(i, d0);
     previous_pair = pair;
     if (!pair) continue;  // a depth edge, not one surface
-    const double d1 = fb * inverse[side.depth_mm[i + 1]];
     // Where the two side pixels land in the center row.
     const double c0 = i - side.sign * d0;
     const double c1 = i + 1 - side.sign * d1;
