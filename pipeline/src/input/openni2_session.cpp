@@ -6,8 +6,10 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "halfdr/common/error.h"
@@ -292,12 +294,18 @@ void StartStreams(OpenNiSensor& sensor, const std::string& who) {
   }
 }
 
-void CloseSensor(OpenNiSensor& sensor) {
-  for (openni::VideoStream& stream : sensor.streams) {
-    stream.stop();
-    stream.destroy();
+void CloseSensors(const std::vector<OpenNiSensor*>& sensors) {
+  bool any_recording = false;
+  for (OpenNiSensor* sensor : sensors) {
+    for (openni::VideoStream& stream : sensor->streams) stream.stop();
+    any_recording = any_recording || (sensor->device.isValid() && sensor->device.isFile());
   }
-  sensor.device.close();
+  // The player sleeps 10 ms between its looks at an all-stopped list.
+  if (any_recording) std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  for (OpenNiSensor* sensor : sensors) {
+    for (openni::VideoStream& stream : sensor->streams) stream.destroy();
+    sensor->device.close();
+  }
 }
 
 }  // namespace halfdr

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <OpenNI.h>
 
@@ -70,7 +71,12 @@ std::optional<std::string> OpenStreams(OpenNiSensor& sensor, const PinholeCamera
 // Starts the depth and the color stream; a failure is reported as "WHO: cannot start ...".
 void StartStreams(OpenNiSensor& sensor, const std::string& who);
 
-// Stops and destroys the streams and closes the device.
-void CloseSensor(OpenNiSensor& sensor);
+// Stops and destroys the streams and closes the devices. OpenNI2's file player walks its
+// list of streams without a lock while it idles, and spins through that list once a
+// recording has ended; destroying a stream then can crash the player thread. So every
+// stream of every sensor is stopped first (an idle player then looks at its list once per
+// 10 ms), the players are given time to reach that idle wait, and only then are the
+// streams destroyed.
+void CloseSensors(const std::vector<OpenNiSensor*>& sensors);
 
 }  // namespace halfdr

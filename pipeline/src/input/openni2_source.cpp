@@ -74,7 +74,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     if (options_.input == OpenNi2Options::Input::kDevices) {
       openni::OpenNI::removeDeviceDisconnectedListener(this);
     }
-    for (auto& sensor : sensors_) CloseSensor(*sensor);
+    std::vector<OpenNiSensor*> all;
+    for (auto& sensor : sensors_) all.push_back(sensor.get());
+    CloseSensors(all);
   }
 
   const Rig& rig() const override { return options_.rig; }
