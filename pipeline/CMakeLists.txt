@@ -12,6 +12,7 @@ add_library(halfdr_pipeline SHARED
   src/eval/truth.cpp
   src/geometry/camera.cpp
   src/geometry/pose.cpp
+  src/geometry/rectification.cpp
   src/geometry/rig.cpp
   src/input/dataset.cpp
   src/input/device_uri.cpp
@@ -19,6 +20,7 @@ add_library(halfdr_pipeline SHARED
   src/input/triplet_assembler.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
+  src/method/rectified_search.cpp
   src/method/params.cpp
   src/robot/arm_area.cpp
   src/robot/joint_state.cpp

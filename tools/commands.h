@@ -50,6 +50,10 @@ struct EvalOptions {
   std::string sensor;
   std::optional<double> noise_level;
   std::optional<std::uint64_t> seed;
+  // With --scene: simulate with this rig instead of the scene's. And for any truth: the
+  // pipeline runs with this rig (a calibration to test) while the images come from the true one.
+  std::string rig;
+  std::string pipeline_rig;
   // With --dataset: the dataset's arm masks for the pipeline; ignore its truth classes and
   // recompute them by reprojection, within this many pixels of disparity.
   bool use_masks = false;

@@ -76,6 +76,9 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
       ->check(CLI::Range(0.0, 100.0));
   eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");
+  eval->add_option("--rig", options->rig, "With --scene: simulate with this rig file instead of the scene's");
+  eval->add_option("--pipeline-rig", options->pipeline_rig,
+                   "Give the pipeline this rig file (a calibration to test) while the images and the truth come from the true rig");
   eval->add_flag("--use-masks", options->use_masks, "With --dataset: the pipeline takes the dataset's arm masks instead of the robot model");
   eval->add_flag("--recompute-classes", options->recompute_classes,
                  "With --dataset: ignore truth_class images; compute the true classes by reprojection of the arm-free depth");
@@ -91,8 +94,9 @@ namespace {
 std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
   if (options.scene.empty() == options.dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
   if (options.scene.empty()) {
-    if (!options.sensor.empty() || options.noise_level || options.seed) {
-      throw InputError("eval --dataset: --sensor, --noise-level and --seed change a simulated scene; the dataset's images are fixed");
+    if (!options.sensor.empty() || options.noise_level || options.seed || !options.rig.empty()) {
+      throw InputError("eval --dataset: --sensor, --noise-level, --seed and --rig change a simulated scene; the dataset's images "
+                       "are fixed (--pipeline-rig gives the pipeline another rig)");
     }
     if (!options.frames.empty() || options.every != 1) {
       throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
@@ -107,6 +111,7 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
     throw InputError("eval --scene: --use-masks and --recompute-classes go with --dataset (the simulator's truth is exact)");
   }
   sim::Scene scene = sim::Scene::Load(options.scene);
+  if (!options.rig.empty()) scene.rig = Rig::Load(options.rig);
   const FrameRange range = ParseFrames(options.frames, scene.orbit.num_frames());
   return std::make_unique<sim::SimulatorTruthSource>(std::move(scene),
                                                       sim::SceneVariation{options.sensor, options.noise_level, options.seed},
@@ -133,6 +138,7 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
   EvaluationOptions evaluation;
   evaluation.params = resolved.params;
   if (resolved.mode_given && options.pipeline.mode != "all") evaluation.modes = {resolved.params.hidden.mode};
+  if (!options.pipeline_rig.empty()) evaluation.pipeline_rig = Rig::Load(options.pipeline_rig);
 
   std::optional<Progress> progress;
   if (options.progress) progress.emplace("eval", source->num_frames());

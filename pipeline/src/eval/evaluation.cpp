@@ -35,7 +35,8 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
   for (HiddenAreaMode mode : options.modes) {
     HalfDrParams params = options.params;
     params.hidden.mode = mode;
-    pipelines.push_back(std::make_unique<HalfDrPipeline>(source.rig(), robot, source.X_WBase(), params));
+    pipelines.push_back(std::make_unique<HalfDrPipeline>(options.pipeline_rig ? *options.pipeline_rig : source.rig(),
+                                                         robot, source.X_WBase(), params));
   }
   out.warnings = pipelines[0]->warnings();
   const std::array<double, 2> fb = SideFocalBaselines(source.rig());

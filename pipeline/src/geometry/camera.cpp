@@ -36,6 +36,13 @@ Eigen::Matrix3d CameraIntrinsics::K() const {
   return K;
 }
 
+bool CameraIntrinsics::distorted() const {
+  for (double k : distortion) {
+    if (k != 0.0) return true;
+  }
+  return false;
+}
+
 std::vector<std::string> CameraIntrinsics::Problems() const {
   std::vector<std::string> problems;
   if (width <= 0) problems.push_back("width (" + std::to_string(width) + ") should be positive");
@@ -97,6 +104,52 @@ Eigen::Vector3d PinholeCamera::Unproject(const Eigen::Vector2d& uv, double depth
 
 Eigen::Vector3d PinholeCamera::RayDirection(const Eigen::Vector2d& uv) const {
   return (X_WC_.linear() * UnprojectToCamera(uv, 1.0)).normalized();
+}
+
+Eigen::Vector2d PinholeCamera::ImagePointFromCamera(const Eigen::Vector3d& p_CQ) const {
+  if (!intrinsics_.distorted()) return ProjectFromCamera(p_CQ);
+  // OpenCV's model (calib3d, "Detailed description"), in its coefficient order.
+  const std::vector<double>& d = intrinsics_.distortion;
+  const auto k = [&](std::size_t i) { return i < d.size() ? d[i] : 0.0; };
+  const double x = p_CQ.x() / p_CQ.z();
+  const double y = p_CQ.y() / p_CQ.z();
+  const double r2 = x * x + y * y;
+  const double radial = (1 + r2 * (k(0) + r2 * (k(1) + r2 * k(4)))) / (1 + r2 * (k(5) + r2 * (k(6) + r2 * k(7))));
+  const double xd = x * radial + 2 * k(2) * x * y + k(3) * (r2 + 2 * x * x);
+  const double yd = y * radial + k(2) * (r2 + 2 * y * y) + 2 * k(3) * x * y;
+  return {intrinsics_.fx * xd + intrinsics_.cx, intrinsics_.fy * yd + intrinsics_.cy};
+}
+
+Eigen::Vector2d PinholeCamera::ProjectToImage(const Eigen::Vector3d& p_WQ, double* depth_m) const {
+  const Eigen::Vector3d p_CQ = X_CW_ * p_WQ;
+  if (depth_m != nullptr) *depth_m = p_CQ.z();
+  return ImagePointFromCamera(p_CQ);
+}
+
+cv::Mat PinholeCamera::ImageRays() const {
+  const int w = intrinsics_.width;
+  const int h = intrinsics_.height;
+  cv::Mat pixels(h * w, 1, CV_64FC2);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) pixels.at<cv::Vec2d>(v * w + u) = cv::Vec2d(u, v);
+  }
+  cv::Mat rays;
+  if (intrinsics_.distorted()) {
+    cv::Mat K;
+    cv::eigen2cv(intrinsics_.K(), K);
+    const cv::Mat D(intrinsics_.distortion, /*copyData=*/true);
+    cv::undistortPoints(pixels, rays, K, D, cv::noArray(), cv::noArray(),
+                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  } else {
+    rays.create(h * w, 1, CV_64FC2);
+    for (int i = 0; i < h * w; ++i) {
+      const cv::Vec2d p = pixels.at<cv::Vec2d>(i);
+      rays.at<cv::Vec2d>(i) = {(p[0] - intrinsics_.cx) / intrinsics_.fx, (p[1] - intrinsics_.cy) / intrinsics_.fy};
+    }
+  }
+  cv::Mat out;
+  rays.reshape(2, h).convertTo(out, CV_32FC2);
+  return out;
 }
 
 bool PinholeCamera::Contains(const Eigen::Vector2d& uv) const {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
 #include "halfdr/common/error.h"
@@ -43,8 +44,12 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
   if (robot_ != nullptr) rasterizer_ = MakeOsMesaRasterizer();
   const ParallelViewReport report = rig_.ParallelView();
   side_baselines_m_ = {std::abs(report.left.offset_C_mm.x()) * 1e-3, std::abs(report.right.offset_C_mm.x()) * 1e-3};
-  for (const std::string& deviation : report.deviations) {
-    warnings_.push_back("the rig is not parallel-view, which the method assumes: " + deviation);
+  rectification_ = PlanRectification(rig_);
+  if (rectification_.service == RigService::kRectified) {
+    warnings_.push_back("note: the rig is served " + rectification_.Describe());
+  }
+  for (CameraRole role : kCameraRoles) {
+    if (rig_.has(role) && rig_.camera(role).intrinsics().distorted()) lens_[role] = MakeLensView(rig_.camera(role));
   }
 }
 
@@ -98,6 +103,12 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
         view.depth_mm.convertTo(area.depth_m, CV_32F, 1e-3);
         area.depth_m.setTo(0.0f, area.mask == 0);
       }
+    } else if (lens_[role]) {
+      // Drawn through a pinhole camera and resampled into the real image, lens included.
+      ArmArea pinhole;
+      rasterizer_->Rasterize(lens_[role]->pinhole, arm_W, &pinhole);
+      cv::remap(pinhole.mask, area.mask, lens_[role]->map_x, lens_[role]->map_y, cv::INTER_NEAREST);
+      cv::remap(pinhole.depth_m, area.depth_m, lens_[role]->map_x, lens_[role]->map_y, cv::INTER_NEAREST);
     } else {
       rasterizer_->Rasterize(rig_.camera(role), arm_W, &area);
     }
@@ -119,6 +130,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   input.center_arm_depth_m = center_area.depth_m;
   input.center_depth_mm = center.depth_mm;
   input.focal_px = rig_.center().intrinsics().fx;
+  input.rectification = &rectification_;
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
     SideImages& side = role == CameraRole::kLeft ? input.left : input.right;
     const RgbdView& view = frame.views[role];

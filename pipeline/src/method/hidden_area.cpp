@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <array>
 #include <vector>
 
 #include "halfdr/geometry/camera.h"
 #include "halfdr/common/error.h"
+#include "side_search.h"
 
 namespace halfdr {
 
@@ -238,7 +240,7 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
   }
 }
 
-void CheckSide(const SideImages& side, const char* name, const cv::Size& size, ProblemList* problems) {
+void CheckSide(const SideImages& side, const char* name, const cv::Size& size, bool rectified, ProblemList* problems) {
   if (!side.present()) return;
   const std::string prefix = std::string(name) + " camera: ";
   if (side.color_bgr.type() != CV_8UC3) problems->Add(prefix + "color image should be 8-bit BGR (CV_8UC3)");
@@ -247,13 +249,143 @@ void CheckSide(const SideImages& side, const char* name, const cv::Size& size, P
     problems->Add(prefix + "arm mask should be 8-bit (CV_8UC1)");
   }
   for (const cv::Mat* image : {&side.color_bgr, &side.depth_mm, &side.arm_mask}) {
-    if (!image->empty() && image->size() != size) {
+    if (!image->empty() && image->size() != (rectified ? side.color_bgr.size() : size)) {
       problems->Add(prefix + "image of " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
-                    " pixels; the center camera's are " + std::to_string(size.width) + "x" +
-                    std::to_string(size.height));
+                    " pixels; the " + (rectified ? std::string("color image's") : std::string("center camera's")) + " are " +
+                    std::to_string(rectified ? side.color_bgr.cols : size.width) + "x" +
+                    std::to_string(rectified ? side.color_bgr.rows : size.height));
     }
   }
   if (!(side.baseline_m > 0)) problems->Add(prefix + "baseline (" + FormatNumber(side.baseline_m) + " m) should be positive");
+}
+
+
+CenterRow GridRow(const CenterGrid& grid, int v) {
+  CenterRow row;
+  row.mask = grid.mask.ptr<std::uint8_t>(v);
+  row.arm_depth_m = grid.arm_depth_m.empty() ? nullptr : grid.arm_depth_m.ptr<float>(v);
+  row.measured_depth_mm = grid.measured_depth_mm.empty() ? nullptr : grid.measured_depth_mm.ptr<std::uint16_t>(v);
+  return row;
+}
+
+}  // namespace
+
+std::vector<RowArm> RowArms(const CenterGrid& grid) {
+  std::vector<RowArm> rows(static_cast<std::size_t>(grid.mask.rows));
+  const int w = grid.mask.cols;
+  for (int v = 0; v < grid.mask.rows; ++v) {
+    const CenterRow center = GridRow(grid, v);
+    RowArm& row = rows[static_cast<std::size_t>(v)];
+    row.first = w;
+    for (int u = 0; u < w; ++u) {
+      if (center.mask[u] == 0) continue;
+      row.first = std::min(row.first, u);
+      row.last = u;
+      const double arm_mm = center.ArmDepthMm(u);
+      if (arm_mm <= 0) {
+        row.unknown_arm_depth = true;
+      } else if (row.nearest_arm_mm == 0 || arm_mm < row.nearest_arm_mm) {
+        row.nearest_arm_mm = arm_mm;
+      }
+    }
+  }
+  return rows;
+}
+
+void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const SideImages& images, double focal_px,
+               int sign, const HiddenAreaParams& params, SideMatches* out) {
+  const int w = grid.mask.cols;
+  out->disparity.create(grid.mask.size(), CV_32FC1);
+  out->match_u.create(grid.mask.size(), CV_32FC1);
+  out->color.create(grid.mask.size(), CV_8UC3);
+  const cv::Mat empty_mask = images.arm_mask.empty() ? cv::Mat::zeros(grid.mask.size(), CV_8UC1) : cv::Mat();
+  RowMatches matches;
+  for (int v = 0; v < grid.mask.rows; ++v) {
+    const RowArm& row = rows[static_cast<std::size_t>(v)];
+    if (row.last < 0) continue;
+    ArmSpan span{row.first, row.last, 0.0};
+    // Without the arm's depth somewhere in the row, any disparity up to the image width.
+    span.max_disparity = row.unknown_arm_depth || row.nearest_arm_mm <= 0
+                             ? w
+                             : focal_px * images.baseline_m * 1e3 / row.nearest_arm_mm;
+    matches.Reset(w, span.first, span.last);
+    const CenterRow center = GridRow(grid, v);
+    SideRow side;
+    side.color = images.color_bgr.ptr<cv::Vec3b>(v);
+    side.depth_mm = images.depth_mm.ptr<std::uint16_t>(v);
+    side.arm = (images.arm_mask.empty() ? empty_mask : images.arm_mask).ptr<std::uint8_t>(v);
+    side.fb_mm_px = focal_px * images.baseline_m * 1e3;
+    side.sign = sign;
+    // No default: a new mode that is not dispatched here is a compile error (-Wswitch).
+    switch (params.mode) {
+      case HiddenAreaMode::kPaper:
+        PaperRow(center, side, w, params, &matches);
+        break;
+      case HiddenAreaMode::kZeroCrossing:
+        ZeroCrossingRow(center, side, w, params, span, &matches);
+        break;
+    }
+    auto* d = out->disparity.ptr<float>(v);
+    auto* m = out->match_u.ptr<float>(v);
+    auto* c = out->color.ptr<cv::Vec3b>(v);
+    for (int u = span.first; u <= span.last; ++u) {
+      const auto i = static_cast<std::size_t>(u);
+      d[u] = matches.disparity[i];
+      m[u] = matches.match_u[i];
+      c[u] = matches.color[i];
+    }
+  }
+}
+
+namespace {
+
+// Splits each run of arm pixels in halves; each half prefers its own side's camera.
+void CombineHalves(const cv::Mat& mask_image, const std::array<SideCover, 2>& sides, HiddenArea* out) {
+  const int w = mask_image.cols;
+  for (int v = 0; v < mask_image.rows; ++v) {
+    const std::uint8_t* mask = mask_image.ptr<std::uint8_t>(v);
+    auto* cover_class = out->cover_class.ptr<std::uint8_t>(v);
+    auto* cover = out->cover_bgr.ptr<cv::Vec3b>(v);
+    auto* source = out->source.ptr<std::uint8_t>(v);
+    auto* match_u = out->match_u.ptr<float>(v);
+    auto* depth = out->depth_m.ptr<float>(v);
+    std::array<const float*, 2> disparity{};
+    for (int k = 0; k < 2; ++k) {
+      if (sides[k].present) disparity[k] = sides[k].matches.disparity.ptr<float>(v);
+    }
+    const auto found = [&](int k, int u) { return disparity[k] != nullptr && disparity[k][u] > 0; };
+    for (int a = 0; a < w;) {
+      if (mask[a] == 0) {
+        ++a;
+        continue;
+      }
+      int b = a;
+      while (b + 1 < w && mask[b + 1] != 0) ++b;
+      const int middle = (a + b) / 2;
+      for (int u = a; u <= b; ++u) {
+        const int own = u <= middle ? 0 : 1;
+        const int other = 1 - own;
+        int used = -1;
+        CoverClass cls = CoverClass::kPast;
+        if (found(own, u)) {
+          used = own;
+          cls = CoverClass::kOwnSide;
+        } else if (found(other, u)) {
+          used = other;
+          cls = own == 0 ? CoverClass::kLeftFromRight : CoverClass::kRightFromLeft;
+        }
+        cover_class[u] = static_cast<std::uint8_t>(cls);
+        if (used < 0) continue;
+        const SideCover& side = sides[used];
+        cover[u] = side.matches.color.at<cv::Vec3b>(v, u);
+        source[u] = static_cast<std::uint8_t>(used + 1);
+        match_u[u] = side.matches.match_u.at<float>(v, u);
+        depth[u] = side.depth_m.empty() ? static_cast<float>(side.fb_m_px / disparity[used][u])
+                                        : side.depth_m.at<float>(v, u);
+      }
+      a = b + 1;
+    }
+  }
 }
 
 }  // namespace
@@ -271,12 +403,11 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
     problems.Add("center depth should be CV_16UC1 millimetres of the mask's size");
   }
   if (!(input.focal_px > 0)) problems.Add("focal length (" + FormatNumber(input.focal_px) + " px) should be positive");
-  CheckSide(input.left, "left", size, &problems);
-  CheckSide(input.right, "right", size, &problems);
+  const bool rectified = input.rectification != nullptr && input.rectification->service == RigService::kRectified;
+  CheckSide(input.left, "left", size, rectified, &problems);
+  CheckSide(input.right, "right", size, rectified, &problems);
   problems.ThrowIfAny();
 
-  const int w = size.width;
-  const int h = size.height;
   out->cover_class.create(size, CV_8UC1);
   out->cover_bgr.create(size, CV_8UC3);
   out->source.create(size, CV_8UC1);
@@ -288,90 +419,26 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   out->match_u.setTo(0);
   out->depth_m.setTo(0);
 
-  const cv::Mat empty_mask = cv::Mat::zeros(size, CV_8UC1);
-  std::array<RowMatches, 2> matches;  // left, right
   const std::array<const SideImages*, 2> sides = {&input.left, &input.right};
-  for (int v = 0; v < h; ++v) {
-    const std::uint8_t* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
-    CenterRow center;
-    center.mask = mask;
-    center.arm_depth_m = input.center_arm_depth_m.empty() ? nullptr : input.center_arm_depth_m.ptr<float>(v);
-    center.measured_depth_mm = input.center_depth_mm.empty() ? nullptr : input.center_depth_mm.ptr<std::uint16_t>(v);
-    ArmSpan span{w, -1, 0.0};
-    double nearest_arm_mm = 0;
-    bool unknown_arm_depth = false;
-    for (int u = 0; u < w; ++u) {
-      if (mask[u] == 0) continue;
-      span.first = std::min(span.first, u);
-      span.last = u;
-      const double arm_mm = center.ArmDepthMm(u);
-      if (arm_mm <= 0) {
-        unknown_arm_depth = true;
-      } else if (nearest_arm_mm == 0 || arm_mm < nearest_arm_mm) {
-        nearest_arm_mm = arm_mm;
-      }
-    }
-    if (span.last < 0) continue;
+  std::array<SideCover, 2> covers;
+  if (rectified) {
     for (int k = 0; k < 2; ++k) {
-      const SideImages& images = *sides[k];
-      // Without the arm's depth somewhere in the row, any disparity up to the image width.
-      span.max_disparity =
-          unknown_arm_depth || nearest_arm_mm <= 0 ? w : input.focal_px * images.baseline_m * 1e3 / nearest_arm_mm;
-      matches[k].Reset(w, span.first, span.last);
-      if (!images.present()) continue;
-      SideRow side;
-      side.color = images.color_bgr.ptr<cv::Vec3b>(v);
-      side.depth_mm = images.depth_mm.ptr<std::uint16_t>(v);
-      side.arm = (images.arm_mask.empty() ? empty_mask : images.arm_mask).ptr<std::uint8_t>(v);
-      side.fb_mm_px = input.focal_px * images.baseline_m * 1e3;
-      side.sign = k == 0 ? 1 : -1;
-      // No default: a new mode that is not dispatched here is a compile error (-Wswitch).
-      switch (params.mode) {
-        case HiddenAreaMode::kPaper:
-          PaperRow(center, side, w, params, &matches[k]);
-          break;
-        case HiddenAreaMode::kZeroCrossing:
-          ZeroCrossingRow(center, side, w, params, span, &matches[k]);
-          break;
-      }
+      if (!sides[k]->present()) continue;
+      const SideRectification& pair = k == 0 ? input.rectification->left : input.rectification->right;
+      HALFDR_CHECK(pair.present);
+      MatchRectified(input, *sides[k], pair, k == 0 ? 1 : -1, params, &covers[k]);
     }
-    // Split each run of arm pixels in halves; each half prefers its own side's camera.
-    auto* cover_class = out->cover_class.ptr<std::uint8_t>(v);
-    auto* cover = out->cover_bgr.ptr<cv::Vec3b>(v);
-    auto* source = out->source.ptr<std::uint8_t>(v);
-    auto* match_u = out->match_u.ptr<float>(v);
-    auto* depth = out->depth_m.ptr<float>(v);
-    for (int a = span.first; a <= span.last;) {
-      if (mask[a] == 0) {
-        ++a;
-        continue;
-      }
-      int b = a;
-      while (b + 1 < w && mask[b + 1] != 0) ++b;
-      const int middle = (a + b) / 2;
-      for (int u = a; u <= b; ++u) {
-        const int own = u <= middle ? 0 : 1;
-        const int other = 1 - own;
-        int used = -1;
-        CoverClass cls = CoverClass::kPast;
-        if (matches[own].disparity[u] > 0) {
-          used = own;
-          cls = CoverClass::kOwnSide;
-        } else if (matches[other].disparity[u] > 0) {
-          used = other;
-          cls = own == 0 ? CoverClass::kLeftFromRight : CoverClass::kRightFromLeft;
-        }
-        cover_class[u] = static_cast<std::uint8_t>(cls);
-        if (used < 0) continue;
-        const SideImages& images = *sides[used];
-        cover[u] = matches[used].color[u];
-        source[u] = static_cast<std::uint8_t>(used + 1);
-        match_u[u] = matches[used].match_u[u];
-        depth[u] = static_cast<float>(input.focal_px * images.baseline_m / matches[used].disparity[u]);
-      }
-      a = b + 1;
+  } else {
+    const CenterGrid grid{input.center_arm_mask, input.center_arm_depth_m, input.center_depth_mm};
+    const std::vector<RowArm> rows = RowArms(grid);
+    for (int k = 0; k < 2; ++k) {
+      if (!sides[k]->present()) continue;
+      covers[k].present = true;
+      covers[k].fb_m_px = input.focal_px * sides[k]->baseline_m;
+      MatchSide(grid, rows, *sides[k], input.focal_px, k == 0 ? 1 : -1, params, &covers[k].matches);
     }
   }
+  CombineHalves(input.center_arm_mask, covers, out);
 }
 
 }  // namespace halfdr

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include <Eigen/Geometry>
+#include <opencv2/core.hpp>
 
 #include "embree_scene.h"
 #include "halfdr/geometry/camera.h"
@@ -18,13 +19,15 @@ inline constexpr int kTile = 4;  // 4 x 4 pixels = one packet of 16 rays
 static_assert(kTile * kTile == kPacketSize);
 
 // The ray through pixel (u, v) starts at the optical center; its direction has z = 1 in the
-// camera frame, so the ray parameter of a hit is its depth z (metres), not its range.
+// camera frame, so the ray parameter of a hit is its depth z (metres), not its range. A
+// camera with lens distortion brings its rays as a table (PinholeCamera::ImageRays).
 struct CameraRays {
   Eigen::Vector3f origin;
   Eigen::Matrix3f R_WC;
   float fx, fy, cx, cy;
   int width, height;
-  explicit CameraRays(const PinholeCamera& camera)
+  const cv::Mat* lens_rays = nullptr;  // CV_32FC2 (x/z, y/z) per pixel, or null for none
+  explicit CameraRays(const PinholeCamera& camera, const cv::Mat* lens = nullptr)
       : origin(camera.p_WCo().cast<float>()),
         R_WC(camera.X_WC().linear().cast<float>()),
         fx(static_cast<float>(camera.intrinsics().fx)),
@@ -32,8 +35,13 @@ struct CameraRays {
         cx(static_cast<float>(camera.intrinsics().cx)),
         cy(static_cast<float>(camera.intrinsics().cy)),
         width(camera.width()),
-        height(camera.height()) {}
+        height(camera.height()),
+        lens_rays(lens) {}
   Eigen::Vector3f Direction(int u, int v) const {
+    if (lens_rays != nullptr) {
+      const cv::Vec2f r = lens_rays->at<cv::Vec2f>(v, u);
+      return R_WC * Eigen::Vector3f(r[0], r[1], 1.0f);
+    }
     return R_WC * Eigen::Vector3f((static_cast<float>(u) - cx) / fx, (static_cast<float>(v) - cy) / fy, 1.0f);
   }
 };
@@ -45,25 +53,27 @@ struct PixelBox {
   bool Overlaps(int u, int v) const { return u + kTile - 1 >= u0 && u <= u1 && v + kTile - 1 >= v0 && v <= v1; }
 };
 
-// The pixels a mesh can cover in a camera, with a pixel of margin: empty for no mesh, the
-// whole image when a vertex is behind the camera.
+// The pixels a mesh can cover in a camera, with a pixel of margin (eight through a lens,
+// whose curved edges may bulge past the projected vertices): empty for no mesh, the whole
+// image when a vertex is behind the camera.
 inline PixelBox ProjectedBox(const PinholeCamera& camera, const TriangleMesh& mesh) {
   PixelBox box{camera.width(), camera.height(), -1, -1};
   if (mesh.vertices.empty()) return box;
   double lo_u = std::numeric_limits<double>::infinity(), lo_v = lo_u, hi_u = -lo_u, hi_v = -lo_u;
   for (const Eigen::Vector3f& p : mesh.vertices) {
     double z = 0;
-    const Eigen::Vector2d uv = camera.Project(p.cast<double>(), &z);
+    const Eigen::Vector2d uv = camera.ProjectToImage(p.cast<double>(), &z);
     if (!(z > 1e-3)) return PixelBox{0, 0, camera.width() - 1, camera.height() - 1};
     lo_u = std::min(lo_u, uv.x());
     hi_u = std::max(hi_u, uv.x());
     lo_v = std::min(lo_v, uv.y());
     hi_v = std::max(hi_v, uv.y());
   }
-  box.u0 = std::max(0, static_cast<int>(std::floor(lo_u)) - 1);
-  box.v0 = std::max(0, static_cast<int>(std::floor(lo_v)) - 1);
-  box.u1 = std::min(camera.width() - 1, static_cast<int>(std::ceil(hi_u)) + 1);
-  box.v1 = std::min(camera.height() - 1, static_cast<int>(std::ceil(hi_v)) + 1);
+  const int margin = camera.intrinsics().distorted() ? 8 : 1;
+  box.u0 = std::max(0, static_cast<int>(std::floor(lo_u)) - margin);
+  box.v0 = std::max(0, static_cast<int>(std::floor(lo_v)) - margin);
+  box.u1 = std::min(camera.width() - 1, static_cast<int>(std::ceil(hi_u)) + margin);
+  box.v1 = std::min(camera.height() - 1, static_cast<int>(std::ceil(hi_v)) + margin);
   return box;
 }
 

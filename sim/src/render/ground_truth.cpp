@@ -24,7 +24,7 @@ void ClassifyHiddenPoints(const RayScene& statics, const RayScene& arm, const Ri
       const Eigen::Vector3f d(hits.ray.dir_x[lane], hits.ray.dir_y[lane], hits.ray.dir_z[lane]);
       const Eigen::Vector3f x_gt = origin + hits.ray.tfar[lane] * d;
       double z = 0;
-      const Eigen::Vector2d uv = side.Project(x_gt.cast<double>(), &z);
+      const Eigen::Vector2d uv = side.ProjectToImage(x_gt.cast<double>(), &z);
       if (!(z >= std::max(min_depth_m, 1e-6) && z <= max_depth_m && side.Contains(uv))) continue;
       const Eigen::Vector3f to = x_gt - o;
       vis_valid[k] = -1;

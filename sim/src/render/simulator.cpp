@@ -33,7 +33,7 @@ namespace {
 // One camera's trace: its rays, what must be traced, and where the result goes (the
 // images' first pixels, row-major).
 struct CameraTrace {
-  explicit CameraTrace(const PinholeCamera& camera) : rays(camera) {}
+  CameraTrace(const PinholeCamera& camera, const cv::Mat* lens_rays) : rays(camera, lens_rays) {}
   CameraRays rays;
   PixelBox arm_box;
   bool from_cache = false;  // the arm-free views are already there; trace the arm only
@@ -89,6 +89,7 @@ struct Simulator::Impl {
   std::vector<TriangleMesh> static_meshes;  // per static surface, in W (lighting changes)
   Shader shader;
   PerCamera<double> frame_offsets{};  // per CameraRole, the sensor's frame time after the frame's
+  PerCamera<cv::Mat> lens_rays;       // per distorted camera, its rays (camera_rays.h)
 
   // One camera's views, arm mask and (center) ground truth of the frame.
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
@@ -96,7 +97,11 @@ struct Simulator::Impl {
   void TraceTile(const CameraTrace& trace, int u0, int v0, TileScratch* scratch) const;
 
   explicit Impl(const Scene& s)
-      : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {}
+      : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
+    for (CameraRole role : kCameraRoles) {
+      if (s.rig.has(role) && s.rig.camera(role).intrinsics().distorted()) lens_rays[role] = s.rig.camera(role).ImageRays();
+    }
+  }
 
   const Material& MaterialAt(int index) const {
     return index >= 0 && index < static_cast<int>(scene.materials.size()) ? scene.materials[index] : default_material;
@@ -310,7 +315,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
 
 void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame) {
   const PinholeCamera& camera = scene.rig.camera(role);
-  CameraTrace trace(camera);
+  CameraTrace trace(camera, lens_rays[role].empty() ? nullptr : &lens_rays[role]);
   trace.arm_box = ProjectedBox(camera, arm_W);
   trace.from_cache = from_cache;
   trace.center = role == CameraRole::kCenter;

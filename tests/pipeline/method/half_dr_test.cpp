@@ -116,10 +116,19 @@ TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
   EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
 }
 
-TEST(HalfDrPipelineTest, ARigFarFromParallelIsWarnedAbout) {
+TEST(HalfDrPipelineTest, ARigFarFromParallelIsServedRectifiedAndSaysWhy) {
   HalfDrPipeline pipeline(SmallRig(3.0), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  EXPECT_EQ(pipeline.rectification().service, RigService::kRectified);
   ASSERT_FALSE(pipeline.warnings().empty());
-  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("the rig is not parallel-view, which the method assumes: right camera: rows are off by up to"));
+  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("the rig is served rectified"));
+  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("right camera: rows are off by up to"));
+  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("side turned 3 deg"));
+}
+
+TEST(HalfDrPipelineTest, AParallelRigIsServedAsItIs) {
+  HalfDrPipeline pipeline(SmallRig(0.0), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+  EXPECT_EQ(pipeline.rectification().service, RigService::kAsIs);
+  EXPECT_TRUE(pipeline.warnings().empty());
 }
 
 }  // namespace

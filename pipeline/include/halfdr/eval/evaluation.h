@@ -5,6 +5,7 @@
 // scores accumulated per mode. What `halfdr eval` and `halfdr sweep` run.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ namespace halfdr {
 struct EvaluationOptions {
   std::vector<HiddenAreaMode> modes = {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper};
   HalfDrParams params;  // its mode is replaced by each of `modes`
+  // The rig the pipeline is given (a calibration under test); the truth source's own when
+  // empty. The images and the truth always come from the truth source's rig.
+  std::optional<Rig> pipeline_rig;
 };
 
 // What a frame callback sees: the frame, its truth and baselines, and each mode's result.

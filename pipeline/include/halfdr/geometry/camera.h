@@ -23,8 +23,9 @@
 //          (CV_16UC1), 0 = no return (kNoDepth). As float metres the name says depth_m.
 //
 // Distortion coefficients are carried in OpenCV order (k1, k2, p1, p2[, k3[, k4, k5, k6]])
-// and applied only where real images need it (UndistortImage); Project and Unproject are
-// the ideal pinhole model P = K [R | t], with [R | t] = X_CW.
+// (Brown-Conrady, with OpenCV's rational extension). Project and Unproject are the ideal
+// pinhole model P = K [R | t], with [R | t] = X_CW; ProjectToImage and ImageRays are the
+// camera's real image, lens included (docs/method.md#calibrated-rigs).
 
 #include <cstdint>
 #include <string>
@@ -58,6 +59,8 @@ struct CameraIntrinsics {
   std::vector<double> distortion;
 
   Eigen::Matrix3d K() const;
+  // Whether any distortion coefficient is non-zero.
+  bool distorted() const;
   // Problems with these values ("width (-13) should be positive"), none when valid.
   std::vector<std::string> Problems() const;
 };
@@ -88,6 +91,16 @@ class PinholeCamera {
   Eigen::Vector3d Unproject(const Eigen::Vector2d& uv, double depth_m) const;
   // Unit direction in W of the ray through pixel (u, v).
   Eigen::Vector3d RayDirection(const Eigen::Vector2d& uv) const;
+
+  // The pixel of the real image (lens distortion applied) where a point given in the
+  // camera frame appears; z must be positive. The same as ProjectFromCamera without
+  // distortion.
+  Eigen::Vector2d ImagePointFromCamera(const Eigen::Vector3d& p_CQ) const;
+  // The same for a world point, with its depth z in metres.
+  Eigen::Vector2d ProjectToImage(const Eigen::Vector3d& p_WQ, double* depth_m = nullptr) const;
+  // For every pixel of the real image, the ray through its center as (x/z, y/z) in the
+  // camera frame (CV_32FC2, height x width): the lens model inverted to 1e-9 px.
+  cv::Mat ImageRays() const;
 
   // True when (u, v) lies on the image, pixel centers from 0 to width-1 / height-1 with
   // half a pixel of border.

@@ -17,6 +17,7 @@
 #include "halfdr/robot/arm_area.h"
 #include "halfdr/input/frame_source.h"
 #include "halfdr/method/hidden_area.h"
+#include "halfdr/geometry/rectification.h"
 #include "halfdr/geometry/rig.h"
 #include "halfdr/robot/robot_model.h"
 
@@ -49,13 +50,15 @@ struct HalfDrResult {
 
 class HalfDrPipeline {
  public:
-  // robot may be null when every frame brings its arm masks. The rig is checked for
-  // parallel-view; deviations land in warnings(). Throws InputError when an arm area is
-  // needed and no rasterizer can be made.
+  // robot may be null when every frame brings its arm masks. A rig that is not
+  // parallel-view, or has lens distortion, is served rectified (rectification.h); how,
+  // lands in notes(). Throws InputError when an arm area is needed and no rasterizer can
+  // be made, or when no rectification can serve the rig.
   HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Eigen::Isometry3d& X_WBase, HalfDrParams params);
   ~HalfDrPipeline();
 
   const std::vector<std::string>& warnings() const { return warnings_; }
+  const RigRectification& rectification() const { return rectification_; }
   const HalfDrParams& params() const { return params_; }
   // Changes the arm's opacity between frames (a live view's keys); clamped to [0, 1].
   void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
@@ -72,6 +75,8 @@ class HalfDrPipeline {
   std::unique_ptr<ArmRasterizer> rasterizer_;
   std::vector<std::string> warnings_;
   std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
+  RigRectification rectification_;             // how the rig is served
+  PerCamera<std::optional<LensView>> lens_;    // distorted cameras: where the arm is drawn
 };
 
 // The cover image completed from the past image and blended (eq. 7) with the center image.

@@ -3,7 +3,7 @@
 // Hidden-area estimation (the paper's section III-B, eqs. 2-6; docs/method.md#hidden-area): for every center arm pixel, the background the arm hides, found in the
 // left or right camera's row, or marked dead.
 //
-// The rig must be parallel-view (rig.h): a center pixel (u_C, v) and its background point
+// The search runs on a parallel-view pair (rig.h; other rigs through rectification.h): a center pixel (u_C, v) and its background point
 // at depth z appear in the left camera at (u_C + f b_L / z, v) and in the right camera at
 // (u_C - f b_R / z, v). Rules kept in both modes (docs/method.md#search-rules): only surfaces farther than
 // the arm (disparity below the arm's) and nearer than the far limit; side pixels without
@@ -32,6 +32,8 @@
 #include <string>
 
 #include <opencv2/core.hpp>
+
+#include "halfdr/geometry/rectification.h"
 
 namespace halfdr {
 
@@ -98,6 +100,11 @@ struct HiddenAreaInput {
   double focal_px = 570.0;     // fx of the rig (the same for all three cameras)
   SideImages left;
   SideImages right;
+  // A rig served rectified (rectification.h): each side is searched in its rectified
+  // pair and what is found is taken back to the center's pixels; focal_px and the
+  // baselines then come from the pairs, and the side images keep their cameras' sizes.
+  // Null, or a plan served as it is, searches the images as they are.
+  const RigRectification* rectification = nullptr;
 };
 
 // Per center pixel. Pixels that are not arm pixels are left zero.

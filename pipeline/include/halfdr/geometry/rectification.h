@@ -1,0 +1,94 @@
+#pragma once
+
+// How the pipeline serves a rig (docs/method.md#calibrated-rigs). The hidden-area search
+// of eqs. 2-6 runs along image rows, so it needs each side camera to be a parallel-view
+// partner of the center: the same orientation and focal length, the baseline along the
+// rows, no lens distortion. A rig like that is served as it is. Any other calibrated rig
+// (side cameras rotated or toed in, offset up or forward, other focal lengths, lens
+// distortion) is served rectified: for each side camera, the center and that side camera
+// are resampled into a pair of ideal cameras that are parallel-view partners, the search
+// runs there, and what it finds is taken back to the center's own pixels.
+//
+// The rectified pair of a side camera S (frames as in camera.h):
+//   x_R  along the baseline, from the left camera toward the right one (the center's
+//        rows run the same way);
+//   z_R  the mean of the two optical axes, made orthogonal to x_R; y_R = z_R x x_R;
+//   K_R  the center's fx and fy; its size and principal point are chosen so that the
+//        whole center image lands inside the rectified image.
+// A rig is not served when a side camera's baseline runs more along the view than across
+// it (the epipole would lie near the image), when a camera looks more than 60 degrees
+// away from the rectified axis, or when the rectified image would be more than twice the
+// center image's size in either direction.
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/geometry/rig.h"
+
+namespace halfdr {
+
+enum class RigService { kAsIs, kRectified };
+const char* ToString(RigService service);
+
+// Resampling maps from a rectified image into a camera's real image (lens included).
+struct RectifyingMap {
+  cv::Mat map_x;        // CV_32FC1, rectified size: u of the real image's pixel to sample
+  cv::Mat map_y;        // CV_32FC1, v
+  cv::Mat depth_scale;  // CV_32FC1: z in the rectified frame over z in the camera's frame, along that ray
+};
+
+// One side camera and the center as a rectified parallel-view pair.
+struct SideRectification {
+  bool present = false;
+  PinholeCamera real_center;  // the rig's cameras, as they are
+  PinholeCamera real_side;
+  PinholeCamera center;  // the rectified center camera (ideal pinhole)
+  PinholeCamera side;    // the rectified side camera: same orientation and intrinsics
+  double baseline_m = 0;
+  RectifyingMap center_map;
+  RectifyingMap side_map;
+  // For every pixel of the real center image, its position in the rectified center image
+  // (CV_32FC2, the center image's size).
+  cv::Mat center_to_rectified;
+  double center_rotation_deg = 0;  // how far each real camera is turned into the rectified one
+  double side_rotation_deg = 0;
+};
+
+struct RigRectification {
+  RigService service = RigService::kAsIs;
+  // Why the rig is served this way, one line per reason.
+  std::vector<std::string> reasons;
+  SideRectification left;
+  SideRectification right;
+  const SideRectification& side(CameraRole role) const { return role == CameraRole::kLeft ? left : right; }
+  // "as it is (a parallel-view rig without lens distortion)", or "rectified: ...".
+  std::string Describe() const;
+};
+
+// Decides how the rig is served and, when rectified, builds the pairs. Throws InputError
+// naming the camera and saying why when no rectification can serve the rig.
+RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& tolerance = {});
+
+// A camera's real image as seen through an ideal pinhole camera of the same pose and
+// focal lengths, large enough to hold the whole real image (lens distortion pushes its
+// border out): what is drawn in the pinhole camera (the arm model) is resampled into the
+// real image with the maps.
+struct LensView {
+  PinholeCamera pinhole;
+  cv::Mat map_x;  // CV_32FC1, the real image's size: u of the pinhole pixel to sample
+  cv::Mat map_y;
+};
+LensView MakeLensView(const PinholeCamera& camera);
+
+// Resamples a real image into the rectified one: colors bilinear; masks (CV_8UC1) nearest.
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified);
+// Resamples a depth image (CV_16UC1 millimetres, or CV_32FC1 metres) into the rectified
+// one with depths in the rectified frame: bilinear among the four nearest pixels when all
+// four have depth and lie on one surface (their disparities fb_mm_px / z_mm within
+// max_step_px of each other), else the nearest pixel's; max_step_px <= 0 takes the
+// nearest always. No depth stays no depth.
+void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
+                  cv::Mat* rectified);
+
+}  // namespace halfdr

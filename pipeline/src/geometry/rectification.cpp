@@ -1,0 +1,314 @@
+// Serving a rig as it is or rectified (rectification.h; docs/method.md#calibrated-rigs).
+
+#include "halfdr/geometry/rectification.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include <opencv2/imgproc.hpp>
+
+#include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
+
+namespace halfdr {
+
+namespace {
+
+constexpr double kMaxViewAngleDeg = 60.0;
+constexpr double kMaxSize = 2.0;  // rectified size over the center image's, per direction
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+// The smallest pinhole image, with the real camera's focal lengths, that holds every ray
+// added (as x/z, y/z), with a pixel to spare on each side.
+struct Footprint {
+  double lo_u = std::numeric_limits<double>::infinity();
+  double lo_v = lo_u;
+  double hi_u = -lo_u;
+  double hi_v = -lo_u;
+  void Add(const CameraIntrinsics& real, double x, double y) {
+    lo_u = std::min(lo_u, real.fx * x);
+    hi_u = std::max(hi_u, real.fx * x);
+    lo_v = std::min(lo_v, real.fy * y);
+    hi_v = std::max(hi_v, real.fy * y);
+  }
+  CameraIntrinsics Intrinsics(const CameraIntrinsics& real) const {
+    CameraIntrinsics k;
+    k.fx = real.fx;
+    k.fy = real.fy;
+    k.width = static_cast<int>(std::ceil(hi_u - lo_u)) + 3;
+    k.height = static_cast<int>(std::ceil(hi_v - lo_v)) + 3;
+    k.cx = std::ceil(-lo_u) + 1;
+    k.cy = std::ceil(-lo_v) + 1;
+    return k;
+  }
+};
+
+bool TooLarge(const CameraIntrinsics& k, const CameraIntrinsics& real) {
+  return k.width > kMaxSize * real.width || k.height > kMaxSize * real.height;
+}
+
+// The pixels on the border of an image, in order.
+template <typename F>
+void ForEachBorderPixel(const CameraIntrinsics& k, F&& f) {
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      if (v == 0 || v == k.height - 1 || u == 0 || u == k.width - 1) f(u, v);
+    }
+  }
+}
+
+double RotationAngleDeg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * kDegPerRad; }
+
+// The map from the rectified camera (intrinsics k) into the real camera K, whose frame
+// holds the rectified axes as the columns of R_KR.
+RectifyingMap MakeMap(const CameraIntrinsics& k, const Eigen::Matrix3d& R_KR, const PinholeCamera& real) {
+  RectifyingMap map;
+  map.map_x.create(k.height, k.width, CV_32FC1);
+  map.map_y.create(k.height, k.width, CV_32FC1);
+  map.depth_scale.create(k.height, k.width, CV_32FC1);
+  for (int v = 0; v < k.height; ++v) {
+    auto* mx = map.map_x.ptr<float>(v);
+    auto* my = map.map_y.ptr<float>(v);
+    auto* scale = map.depth_scale.ptr<float>(v);
+    for (int u = 0; u < k.width; ++u) {
+      const Eigen::Vector3d r_K = R_KR * Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+      if (!(r_K.z() > 1e-6)) {
+        mx[u] = my[u] = -1e6f;
+        scale[u] = 0.0f;
+        continue;
+      }
+      const Eigen::Vector2d uv = real.ImagePointFromCamera(r_K);
+      mx[u] = static_cast<float>(uv.x());
+      my[u] = static_cast<float>(uv.y());
+      scale[u] = static_cast<float>(1.0 / r_K.z());
+    }
+  }
+  return map;
+}
+
+SideRectification RectifySide(const Rig& rig, CameraRole role) {
+  const PinholeCamera& center = rig.center();
+  const PinholeCamera& side = rig.camera(role);
+  const std::string who = std::string("the ") + ToString(role) + " camera";
+  const Eigen::Isometry3d X_CS = center.X_CW() * side.X_WC();
+  const Eigen::Vector3d t = X_CS.translation();
+  const double b = t.norm();
+  if (!(b > 1e-6)) throw InputError("rig: " + who + " sits where the center camera is; a side camera needs a baseline");
+  // x_R points from the left camera toward the right one.
+  const Eigen::Vector3d x = (role == CameraRole::kLeft ? -t : t) / b;
+  const double across = std::hypot(x.x(), x.y());
+  if (std::abs(x.z()) > across) {
+    throw InputError("rig: " + who + " is " + FormatNumber(std::abs(t.z()) * 1e3) + " mm " +
+                     (t.z() > 0 ? "in front of" : "behind") + " the center camera and only " +
+                     FormatNumber(across * b * 1e3) +
+                     " mm beside it; rectification needs a baseline mostly across the view (the epipole would lie "
+                     "near the image)");
+  }
+  const Eigen::Vector3d z_mean = (Eigen::Vector3d::UnitZ() + X_CS.linear().col(2)).normalized();
+  Eigen::Vector3d z = z_mean - z_mean.dot(x) * x;
+  if (!(z.norm() > 1e-6)) throw InputError("rig: " + who + " looks along its baseline; no rectification can serve it");
+  z.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R_CR;
+  R_CR << x, y, z;
+  const Eigen::Matrix3d R_SR = X_CS.linear().transpose() * R_CR;
+
+  SideRectification out;
+  out.present = true;
+  out.baseline_m = b;
+  out.center_rotation_deg = RotationAngleDeg(R_CR);
+  out.side_rotation_deg = RotationAngleDeg(R_SR);
+  const double off_axis_deg = std::acos(std::clamp(R_SR(2, 2), -1.0, 1.0)) * kDegPerRad;
+  const double center_off_axis_deg = std::acos(std::clamp(R_CR(2, 2), -1.0, 1.0)) * kDegPerRad;
+  if (off_axis_deg > kMaxViewAngleDeg || center_off_axis_deg > kMaxViewAngleDeg) {
+    throw InputError("rig: " + who + " looks " + FormatNumber(off_axis_deg + center_off_axis_deg) +
+                     " degrees away from the center camera's view; rectification serves at most " +
+                     FormatNumber(2 * kMaxViewAngleDeg) + " degrees between them");
+  }
+
+  // The rectified image: the center's focal lengths, just large enough for the whole
+  // center image (its border, lens included).
+  const CameraIntrinsics& kc = center.intrinsics();
+  const cv::Mat rays = center.ImageRays();
+  Footprint footprint;
+  const Eigen::Matrix3d R_RC = R_CR.transpose();
+  const auto to_rectified = [&](int u, int v) {
+    const cv::Vec2f r = rays.at<cv::Vec2f>(v, u);
+    const Eigen::Vector3d r_R = R_RC * Eigen::Vector3d(r[0], r[1], 1.0);
+    return r_R;
+  };
+  ForEachBorderPixel(kc, [&](int u, int v) {
+    const Eigen::Vector3d r_R = to_rectified(u, v);
+    if (!(r_R.z() > 0.1)) throw InputError("rig: " + who + ": the center camera's view cannot be rectified with it");
+    footprint.Add(kc, r_R.x() / r_R.z(), r_R.y() / r_R.z());
+  });
+  const CameraIntrinsics k = footprint.Intrinsics(kc);
+  if (TooLarge(k, kc)) {
+    throw InputError("rig: " + who + ": the rectified center image would be " + std::to_string(k.width) + "x" +
+                     std::to_string(k.height) + " pixels for a " + std::to_string(kc.width) + "x" +
+                     std::to_string(kc.height) + " center camera (at most twice its size); the cameras are turned too far apart");
+  }
+  Eigen::Isometry3d X_WRc = center.X_WC();
+  X_WRc.linear() = center.X_WC().linear() * R_CR;
+  Eigen::Isometry3d X_WRs = X_WRc;
+  X_WRs.translation() = side.p_WCo();
+  out.real_center = center;
+  out.real_side = side;
+  out.center = PinholeCamera(k, X_WRc);
+  out.side = PinholeCamera(k, X_WRs);
+  out.center_map = MakeMap(k, R_CR, center);
+  out.side_map = MakeMap(k, R_SR, side);
+  out.center_to_rectified.create(kc.height, kc.width, CV_32FC2);
+  for (int v = 0; v < kc.height; ++v) {
+    auto* q = out.center_to_rectified.ptr<cv::Vec2f>(v);
+    for (int u = 0; u < kc.width; ++u) {
+      const Eigen::Vector3d r_R = to_rectified(u, v);
+      q[u] = cv::Vec2f(static_cast<float>(k.fx * r_R.x() / r_R.z() + k.cx),
+                       static_cast<float>(k.fy * r_R.y() / r_R.z() + k.cy));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+const char* ToString(RigService service) {
+  switch (service) {
+    case RigService::kAsIs:
+      return "as it is";
+    case RigService::kRectified:
+      return "rectified";
+  }
+  return "?";
+}
+
+std::string RigRectification::Describe() const {
+  std::string text = std::string(ToString(service));
+  if (service == RigService::kAsIs) return text + " (a parallel-view rig without lens distortion)";
+  text += ": each side camera is resampled with the center into a parallel-view pair, because";
+  for (const std::string& reason : reasons) text += "\n  - " + reason;
+  for (const SideRectification* s : {&left, &right}) {
+    if (!s->present) continue;
+    text += "\n  " + std::string(s == &left ? "left" : "right") + " pair: " + std::to_string(s->center.width()) + "x" +
+            std::to_string(s->center.height()) + " px, baseline " + FormatNumber(s->baseline_m * 1e3) +
+            " mm, center turned " + FormatNumber(s->center_rotation_deg) + " deg, side turned " +
+            FormatNumber(s->side_rotation_deg) + " deg";
+  }
+  return text;
+}
+
+RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& tolerance) {
+  RigRectification out;
+  const ParallelViewReport report = rig.ParallelView(tolerance);
+  out.reasons = report.deviations;
+  for (CameraRole role : kCameraRoles) {
+    if (rig.has(role) && rig.camera(role).intrinsics().distorted()) {
+      out.reasons.push_back(std::string(ToString(role)) + " camera: lens distortion");
+    }
+  }
+  if (out.reasons.empty()) return out;
+  out.service = RigService::kRectified;
+  for (CameraRole role : kSideRoles) {
+    if (!rig.has(role)) continue;
+    (role == CameraRole::kLeft ? out.left : out.right) = RectifySide(rig, role);
+  }
+  return out;
+}
+
+LensView MakeLensView(const PinholeCamera& camera) {
+  const CameraIntrinsics& kc = camera.intrinsics();
+  const cv::Mat rays = camera.ImageRays();
+  Footprint footprint;
+  ForEachBorderPixel(kc, [&](int u, int v) {
+    const cv::Vec2f r = rays.at<cv::Vec2f>(v, u);
+    footprint.Add(kc, r[0], r[1]);
+  });
+  const CameraIntrinsics k = footprint.Intrinsics(kc);
+  if (TooLarge(k, kc)) {
+    throw InputError("camera: its lens distortion spreads the " + std::to_string(kc.width) + "x" +
+                     std::to_string(kc.height) + " image over " + std::to_string(k.width) + "x" +
+                     std::to_string(k.height) + " pinhole pixels (at most twice its size); check the distortion coefficients");
+  }
+  LensView out;
+  out.pinhole = PinholeCamera(k, camera.X_WC());
+  out.map_x.create(kc.height, kc.width, CV_32FC1);
+  out.map_y.create(kc.height, kc.width, CV_32FC1);
+  for (int v = 0; v < kc.height; ++v) {
+    for (int u = 0; u < kc.width; ++u) {
+      const cv::Vec2f r = rays.at<cv::Vec2f>(v, u);
+      out.map_x.at<float>(v, u) = static_cast<float>(k.fx * r[0] + k.cx);
+      out.map_y.at<float>(v, u) = static_cast<float>(k.fy * r[1] + k.cy);
+    }
+  }
+  return out;
+}
+
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified) {
+  HALFDR_CHECK(rectified != nullptr);
+  cv::remap(image, *rectified, map.map_x, map.map_y, image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR,
+            cv::BORDER_CONSTANT, cv::Scalar::all(0));
+}
+
+namespace {
+
+template <typename T>
+void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
+                    double to_mm, cv::Mat* out) {
+  const int w = depth.cols;
+  const int h = depth.rows;
+  out->create(map.map_x.size(), depth.type());
+  for (int v = 0; v < out->rows; ++v) {
+    const auto* mx = map.map_x.ptr<float>(v);
+    const auto* my = map.map_y.ptr<float>(v);
+    const auto* scale = map.depth_scale.ptr<float>(v);
+    auto* o = out->ptr<T>(v);
+    for (int u = 0; u < out->cols; ++u) {
+      const double x = mx[u];
+      const double y = my[u];
+      o[u] = T(0);
+      if (!(x >= -0.5 && x < w - 0.5 && y >= -0.5 && y < h - 0.5)) continue;
+      const int un = std::clamp(static_cast<int>(std::lround(x)), 0, w - 1);
+      const int vn = std::clamp(static_cast<int>(std::lround(y)), 0, h - 1);
+      double z = depth.at<T>(vn, un);
+      const int u0 = static_cast<int>(std::floor(x));
+      const int v0 = static_cast<int>(std::floor(y));
+      if (max_step_px > 0 && u0 >= 0 && v0 >= 0 && u0 + 1 < w && v0 + 1 < h) {
+        const double z00 = depth.at<T>(v0, u0), z01 = depth.at<T>(v0, u0 + 1);
+        const double z10 = depth.at<T>(v0 + 1, u0), z11 = depth.at<T>(v0 + 1, u0 + 1);
+        if (z00 > 0 && z01 > 0 && z10 > 0 && z11 > 0) {
+          const double near = std::min({z00, z01, z10, z11}) * to_mm;
+          const double far = std::max({z00, z01, z10, z11}) * to_mm;
+          if (fb_mm_px / near - fb_mm_px / far <= max_step_px) {
+            const double a = x - u0;
+            const double c = y - v0;
+            z = (1 - c) * ((1 - a) * z00 + a * z01) + c * ((1 - a) * z10 + a * z11);
+          }
+        }
+      }
+      if (!(z > 0)) continue;
+      const double zr = z * scale[u];
+      if constexpr (std::is_same_v<T, float>) {
+        o[u] = static_cast<float>(zr);
+      } else {
+        o[u] = DepthMToMm(zr * 1e-3);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
+                  cv::Mat* rectified) {
+  HALFDR_CHECK(rectified != nullptr);
+  if (depth.type() == CV_16UC1) {
+    RectifyDepthAs<std::uint16_t>(depth, map, fb_mm_px, max_step_px, 1.0, rectified);
+  } else {
+    HALFDR_CHECK(depth.type() == CV_32FC1);
+    RectifyDepthAs<float>(depth, map, fb_mm_px, max_step_px, 1e3, rectified);
+  }
+}
+
+}  // namespace halfdr

@@ -1,0 +1,136 @@
+// The hidden-area search on a rig served rectified (rectification.h;
+// docs/method.md#calibrated-rigs).
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "halfdr/robot/arm_area.h"
+#include "side_search.h"
+
+namespace halfdr {
+
+namespace {
+
+// The side camera's real color at pixel (x, y) of its image, bilinear among the four
+// nearest pixels that show the surface at depth z_mm (not the arm, with depth, within
+// max_step_px of disparity); false when none does.
+bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_mm, double fb_mm_px,
+                        double max_step_px, cv::Vec3b* color) {
+  const int w = images.color_bgr.cols;
+  const int h = images.color_bgr.rows;
+  const int u0 = static_cast<int>(std::floor(x));
+  const int v0 = static_cast<int>(std::floor(y));
+  const double a = x - u0;
+  const double c = y - v0;
+  double sum[3] = {0, 0, 0};
+  double weight = 0;
+  for (int dv = 0; dv < 2; ++dv) {
+    for (int du = 0; du < 2; ++du) {
+      const int u = u0 + du;
+      const int v = v0 + dv;
+      if (u < 0 || v < 0 || u >= w || v >= h) continue;
+      const std::uint16_t z = images.depth_mm.at<std::uint16_t>(v, u);
+      if (z == kNoDepth || (!images.arm_mask.empty() && images.arm_mask.at<std::uint8_t>(v, u) != 0)) continue;
+      if (std::abs(fb_mm_px / z - fb_mm_px / z_mm) > max_step_px) continue;
+      const double wt = (du == 1 ? a : 1 - a) * (dv == 1 ? c : 1 - c);
+      const cv::Vec3b& p = images.color_bgr.at<cv::Vec3b>(v, u);
+      for (int ch = 0; ch < 3; ++ch) sum[ch] += wt * p[ch];
+      weight += wt;
+    }
+  }
+  if (!(weight > 1e-6)) return false;
+  for (int ch = 0; ch < 3; ++ch) (*color)[ch] = cv::saturate_cast<std::uint8_t>(sum[ch] / weight);
+  return true;
+}
+
+}  // namespace
+
+// A side camera searched in its rectified pair with the center (rectification.h), and what
+// it found taken back to the center's own pixels (docs/method.md#calibrated-rigs): each
+// center arm pixel takes the match of the rectified pixel nearest to where it lands,
+// with the disparity interpolated among the four around it when they lie on one surface;
+// its depth is that point's, and its color is read from the side camera's real image
+// where that point appears.
+void MatchRectified(const HiddenAreaInput& input, const SideImages& images, const SideRectification& pair, int sign,
+                    const HiddenAreaParams& params, SideCover* out) {
+  const CameraIntrinsics& k = pair.center.intrinsics();
+  const double fb_mm_px = k.fx * pair.baseline_m * 1e3;
+  // The center in the rectified grid, its arm grown by a pixel so that the rectified pixel
+  // nearest to every center arm pixel is searched.
+  CenterGrid grid;
+  ArmArea arm;
+  RectifyImage(input.center_arm_mask, pair.center_map, &arm.mask);
+  if (!input.center_arm_depth_m.empty()) {
+    RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m);
+    DilateArmArea(1, &arm);
+  } else {
+    cv::dilate(arm.mask, arm.mask, cv::Mat::ones(3, 3, CV_8UC1));
+  }
+  grid.mask = arm.mask;
+  grid.arm_depth_m = arm.depth_m;
+  if (!input.center_depth_mm.empty()) {
+    RectifyDepth(input.center_depth_mm, pair.center_map, fb_mm_px, 0.0, &grid.measured_depth_mm);
+  }
+  SideImages rectified;
+  RectifyImage(images.color_bgr, pair.side_map, &rectified.color_bgr);
+  RectifyDepth(images.depth_mm, pair.side_map, fb_mm_px, params.max_step_px, &rectified.depth_mm);
+  if (!images.arm_mask.empty()) RectifyImage(images.arm_mask, pair.side_map, &rectified.arm_mask);
+  rectified.baseline_m = pair.baseline_m;
+  SideMatches found;
+  MatchSide(grid, RowArms(grid), rectified, k.fx, sign, params, &found);
+
+  const cv::Size size = input.center_arm_mask.size();
+  out->present = true;
+  out->fb_m_px = fb_mm_px * 1e-3;
+  out->matches.disparity = cv::Mat::zeros(size, CV_32FC1);
+  out->matches.match_u.create(size, CV_32FC1);
+  out->matches.color.create(size, CV_8UC3);
+  out->depth_m.create(size, CV_32FC1);
+  const int rw = grid.mask.cols;
+  const int rh = grid.mask.rows;
+  const auto disparity_at = [&](int u, int v) -> float {
+    if (u < 0 || v < 0 || u >= rw || v >= rh || grid.mask.at<std::uint8_t>(v, u) == 0) return 0.0f;
+    return found.disparity.at<float>(v, u);
+  };
+  const Eigen::Isometry3d X_CcR = pair.real_center.X_CW() * pair.center.X_WC();
+  const Eigen::Isometry3d X_WR = pair.center.X_WC();
+  for (int v = 0; v < size.height; ++v) {
+    const auto* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
+    const auto* q = pair.center_to_rectified.ptr<cv::Vec2f>(v);
+    for (int u = 0; u < size.width; ++u) {
+      if (mask[u] == 0) continue;
+      const int un = static_cast<int>(std::lround(q[u][0]));
+      const int vn = static_cast<int>(std::lround(q[u][1]));
+      double d = disparity_at(un, vn);
+      if (!(d > 0)) continue;
+      const int u0 = static_cast<int>(std::floor(q[u][0]));
+      const int v0 = static_cast<int>(std::floor(q[u][1]));
+      const double d00 = disparity_at(u0, v0), d01 = disparity_at(u0 + 1, v0);
+      const double d10 = disparity_at(u0, v0 + 1), d11 = disparity_at(u0 + 1, v0 + 1);
+      if (d00 > 0 && d01 > 0 && d10 > 0 && d11 > 0 &&
+          std::max({d00, d01, d10, d11}) - std::min({d00, d01, d10, d11}) <= params.max_step_px) {
+        const double a = static_cast<double>(q[u][0]) - u0;
+        const double c = static_cast<double>(q[u][1]) - v0;
+        d = (1 - c) * ((1 - a) * d00 + a * d01) + c * ((1 - a) * d10 + a * d11);
+      }
+      const double z_R = fb_mm_px / d * 1e-3;
+      const Eigen::Vector3d p_R(z_R * (q[u][0] - k.cx) / k.fx, z_R * (q[u][1] - k.cy) / k.fy, z_R);
+      const Eigen::Vector3d p_W = X_WR * p_R;
+      double z_side = 0;
+      const Eigen::Vector2d s = pair.real_side.ProjectToImage(p_W, &z_side);
+      cv::Vec3b color = found.color.at<cv::Vec3b>(vn, un);
+      if (z_side > 0) {
+        SampleSurfaceColor(images, s.x(), s.y(), z_side * 1e3, pair.real_side.intrinsics().fx * pair.baseline_m * 1e3,
+                           params.max_step_px, &color);
+      }
+      out->matches.disparity.at<float>(v, u) = static_cast<float>(d);
+      out->matches.match_u.at<float>(v, u) = static_cast<float>(s.x());
+      out->matches.color.at<cv::Vec3b>(v, u) = color;
+      out->depth_m.at<float>(v, u) = static_cast<float>((X_CcR * p_R).z());
+    }
+  }
+}
+
+}  // namespace halfdr
