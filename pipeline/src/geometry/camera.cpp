@@ -126,6 +126,31 @@ Eigen::Vector2d PinholeCamera::ProjectToImage(const Eigen::Vector3d& p_WQ, doubl
   return ImagePointFromCamera(p_CQ);
 }
 
+namespace {
+
+// The lens model inverted for points of the real image (N x 1, CV_64FC2) to rays (x/z, y/z).
+cv::Mat UndistortToRays(const CameraIntrinsics& k, const cv::Mat& pixels) {
+  cv::Mat K;
+  cv::eigen2cv(k.K(), K);
+  const cv::Mat D(k.distortion, /*copyData=*/true);
+  cv::Mat rays;
+  cv::undistortPoints(pixels, rays, K, D, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  return rays;
+}
+
+}  // namespace
+
+Eigen::Vector2d PinholeCamera::ImageRay(const Eigen::Vector2d& uv) const {
+  if (!intrinsics_.distorted()) {
+    return {(uv.x() - intrinsics_.cx) / intrinsics_.fx, (uv.y() - intrinsics_.cy) / intrinsics_.fy};
+  }
+  cv::Mat pixel(1, 1, CV_64FC2);
+  pixel.at<cv::Vec2d>(0) = cv::Vec2d(uv.x(), uv.y());
+  const cv::Vec2d r = UndistortToRays(intrinsics_, pixel).at<cv::Vec2d>(0);
+  return {r[0], r[1]};
+}
+
 cv::Mat PinholeCamera::ImageRays() const {
   const int w = intrinsics_.width;
   const int h = intrinsics_.height;
@@ -135,11 +160,7 @@ cv::Mat PinholeCamera::ImageRays() const {
   }
   cv::Mat rays;
   if (intrinsics_.distorted()) {
-    cv::Mat K;
-    cv::eigen2cv(intrinsics_.K(), K);
-    const cv::Mat D(intrinsics_.distortion, /*copyData=*/true);
-    cv::undistortPoints(pixels, rays, K, D, cv::noArray(), cv::noArray(),
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+    rays = UndistortToRays(intrinsics_, pixels);
   } else {
     rays.create(h * w, 1, CV_64FC2);
     for (int i = 0; i < h * w; ++i) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <type_traits>
 
@@ -21,7 +22,8 @@ constexpr double kMaxSize = 2.0;  // rectified size over the center image's, per
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // The smallest pinhole image, with the real camera's focal lengths, that holds every ray
-// added (as x/z, y/z), with a pixel to spare on each side.
+// added (as x/z, y/z), with a pixel to spare on each side. Its principal point keeps the
+// real one's fraction of a pixel, so that where nothing turns, pixels fall on pixels.
 struct Footprint {
   double lo_u = std::numeric_limits<double>::infinity();
   double lo_v = lo_u;
@@ -39,8 +41,10 @@ struct Footprint {
     k.fy = real.fy;
     k.width = static_cast<int>(std::ceil(hi_u - lo_u)) + 3;
     k.height = static_cast<int>(std::ceil(hi_v - lo_v)) + 3;
-    k.cx = std::ceil(-lo_u) + 1;
-    k.cy = std::ceil(-lo_v) + 1;
+    k.cx = real.cx + std::ceil(-lo_u - real.cx) + 1;
+    k.cy = real.cy + std::ceil(-lo_v - real.cy) + 1;
+    k.width = static_cast<int>(std::ceil(k.cx + hi_u)) + 2;
+    k.height = static_cast<int>(std::ceil(k.cy + hi_v)) + 2;
     return k;
   }
 };
@@ -208,39 +212,11 @@ RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& 
       out.reasons.push_back(std::string(ToString(role)) + " camera: lens distortion");
     }
   }
-  if (out.reasons.empty()) return out;
+  if (out.reasons.empty() && std::getenv("HALFDR_FORCE_RECTIFY") == nullptr) return out;
   out.service = RigService::kRectified;
   for (CameraRole role : kSideRoles) {
     if (!rig.has(role)) continue;
     (role == CameraRole::kLeft ? out.left : out.right) = RectifySide(rig, role);
-  }
-  return out;
-}
-
-LensView MakeLensView(const PinholeCamera& camera) {
-  const CameraIntrinsics& kc = camera.intrinsics();
-  const cv::Mat rays = camera.ImageRays();
-  Footprint footprint;
-  ForEachBorderPixel(kc, [&](int u, int v) {
-    const cv::Vec2f r = rays.at<cv::Vec2f>(v, u);
-    footprint.Add(kc, r[0], r[1]);
-  });
-  const CameraIntrinsics k = footprint.Intrinsics(kc);
-  if (TooLarge(k, kc)) {
-    throw InputError("camera: its lens distortion spreads the " + std::to_string(kc.width) + "x" +
-                     std::to_string(kc.height) + " image over " + std::to_string(k.width) + "x" +
-                     std::to_string(k.height) + " pinhole pixels (at most twice its size); check the distortion coefficients");
-  }
-  LensView out;
-  out.pinhole = PinholeCamera(k, camera.X_WC());
-  out.map_x.create(kc.height, kc.width, CV_32FC1);
-  out.map_y.create(kc.height, kc.width, CV_32FC1);
-  for (int v = 0; v < kc.height; ++v) {
-    for (int u = 0; u < kc.width; ++u) {
-      const cv::Vec2f r = rays.at<cv::Vec2f>(v, u);
-      out.map_x.at<float>(v, u) = static_cast<float>(k.fx * r[0] + k.cx);
-      out.map_y.at<float>(v, u) = static_cast<float>(k.fy * r[1] + k.cy);
-    }
   }
   return out;
 }

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
 #include "halfdr/common/error.h"
@@ -48,9 +47,7 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
   if (rectification_.service == RigService::kRectified) {
     warnings_.push_back("note: the rig is served " + rectification_.Describe());
   }
-  for (CameraRole role : kCameraRoles) {
-    if (rig_.has(role) && rig_.camera(role).intrinsics().distorted()) lens_[role] = MakeLensView(rig_.camera(role));
-  }
+
 }
 
 HalfDrPipeline::~HalfDrPipeline() = default;
@@ -103,12 +100,6 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
         view.depth_mm.convertTo(area.depth_m, CV_32F, 1e-3);
         area.depth_m.setTo(0.0f, area.mask == 0);
       }
-    } else if (lens_[role]) {
-      // Drawn through a pinhole camera and resampled into the real image, lens included.
-      ArmArea pinhole;
-      rasterizer_->Rasterize(lens_[role]->pinhole, arm_W, &pinhole);
-      cv::remap(pinhole.mask, area.mask, lens_[role]->map_x, lens_[role]->map_y, cv::INTER_NEAREST);
-      cv::remap(pinhole.depth_m, area.depth_m, lens_[role]->map_x, lens_[role]->map_y, cv::INTER_NEAREST);
     } else {
       rasterizer_->Rasterize(rig_.camera(role), arm_W, &area);
     }

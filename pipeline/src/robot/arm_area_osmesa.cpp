@@ -16,6 +16,37 @@ namespace {
 constexpr double kNear_m = 0.05;
 constexpr double kFar_m = 20.0;
 
+// The mesh's vertices in the camera frame, each moved along its image plane to where the
+// camera's lens shows it: (x_d z, y_d z, z) with (x_d, y_d) the distorted image point of
+// (x / z, y / z). Vertices far outside the view (beyond 1.5 times the image corners'
+// radius, where a lens polynomial is not fitted) keep the distortion of that radius.
+void LensVertices(const PinholeCamera& camera, const TriangleMesh& mesh_W, std::vector<Eigen::Vector3f>* out) {
+  const CameraIntrinsics& k = camera.intrinsics();
+  double max_r = 0;
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(k.width - 0.5, -0.5),
+                                       Eigen::Vector2d(-0.5, k.height - 0.5), Eigen::Vector2d(k.width - 0.5, k.height - 0.5)}) {
+    const Eigen::Vector2d ray = camera.ImageRay(corner);
+    max_r = std::max(max_r, ray.norm());
+  }
+  const double limit = 1.5 * max_r;
+  out->resize(mesh_W.vertices.size());
+  const Eigen::Isometry3d& X_CW = camera.X_CW();
+  for (std::size_t i = 0; i < mesh_W.vertices.size(); ++i) {
+    const Eigen::Vector3d p = X_CW * mesh_W.vertices[i].cast<double>();
+    if (!(p.z() > 1e-6)) {
+      (*out)[i] = p.cast<float>();
+      continue;
+    }
+    Eigen::Vector2d xy(p.x() / p.z(), p.y() / p.z());
+    const double r = xy.norm();
+    const double shrink = r > limit ? limit / r : 1.0;
+    const Eigen::Vector2d uv = camera.ImagePointFromCamera(Eigen::Vector3d(xy.x() * shrink, xy.y() * shrink, 1.0));
+    const Eigen::Vector2d xy_d((uv.x() - k.cx) / k.fx / shrink, (uv.y() - k.cy) / k.fy / shrink);
+    (*out)[i] = Eigen::Vector3f(static_cast<float>(xy_d.x() * p.z()), static_cast<float>(xy_d.y() * p.z()),
+                                static_cast<float>(p.z()));
+  }
+}
+
 class OsMesaRasterizer final : public ArmRasterizer {
  public:
   OsMesaRasterizer() {
@@ -57,12 +88,20 @@ class OsMesaRasterizer final : public ArmRasterizer {
                                      0, 0, B, 0};
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(projection);
-    const Eigen::Matrix4d X_CW = camera.X_CW().matrix();
     glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixd(X_CW.data());
-
     glEnableClientState(GL_VERTEX_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
+    if (k.distorted()) {
+      // Through a lens: each vertex moved to where the lens shows it, at its own depth, so
+      // that K puts it on its pixel of the real image; the triangles between are drawn
+      // straight, which for the arm's small triangles follows the lens closely.
+      LensVertices(camera, mesh_W, &lens_vertices_);
+      glLoadIdentity();
+      glVertexPointer(3, GL_FLOAT, 0, lens_vertices_.data());
+    } else {
+      const Eigen::Matrix4d X_CW = camera.X_CW().matrix();
+      glLoadMatrixd(X_CW.data());
+      glVertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
+    }
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * mesh_W.triangles.size()), GL_UNSIGNED_INT,
                    mesh_W.triangles.data());
     glDisableClientState(GL_VERTEX_ARRAY);
@@ -93,6 +132,7 @@ class OsMesaRasterizer final : public ArmRasterizer {
  private:
   OSMesaContext context_ = nullptr;
   std::vector<std::uint8_t> color_;
+  std::vector<Eigen::Vector3f> lens_vertices_;
   cv::Mat depth_;
 };
 

@@ -98,6 +98,8 @@ class PinholeCamera {
   Eigen::Vector2d ImagePointFromCamera(const Eigen::Vector3d& p_CQ) const;
   // The same for a world point, with its depth z in metres.
   Eigen::Vector2d ProjectToImage(const Eigen::Vector3d& p_WQ, double* depth_m = nullptr) const;
+  // The ray through a point (u, v) of the real image, as (x/z, y/z) in the camera frame.
+  Eigen::Vector2d ImageRay(const Eigen::Vector2d& uv) const;
   // For every pixel of the real image, the ray through its center as (x/z, y/z) in the
   // camera frame (CV_32FC2, height x width): the lens model inverted to 1e-9 px.
   cv::Mat ImageRays() const;

@@ -70,17 +70,6 @@ struct RigRectification {
 // naming the camera and saying why when no rectification can serve the rig.
 RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& tolerance = {});
 
-// A camera's real image as seen through an ideal pinhole camera of the same pose and
-// focal lengths, large enough to hold the whole real image (lens distortion pushes its
-// border out): what is drawn in the pinhole camera (the arm model) is resampled into the
-// real image with the maps.
-struct LensView {
-  PinholeCamera pinhole;
-  cv::Mat map_x;  // CV_32FC1, the real image's size: u of the pinhole pixel to sample
-  cv::Mat map_y;
-};
-LensView MakeLensView(const PinholeCamera& camera);
-
 // Resamples a real image into the rectified one: colors bilinear; masks (CV_8UC1) nearest.
 void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified);
 // Resamples a depth image (CV_16UC1 millimetres, or CV_32FC1 metres) into the rectified

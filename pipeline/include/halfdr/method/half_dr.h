@@ -76,7 +76,6 @@ class HalfDrPipeline {
   std::vector<std::string> warnings_;
   std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
   RigRectification rectification_;             // how the rig is served
-  PerCamera<std::optional<LensView>> lens_;    // distorted cameras: where the arm is drawn
 };
 
 // The cover image completed from the past image and blended (eq. 7) with the center image.
