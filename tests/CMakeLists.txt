@@ -17,6 +17,7 @@ add_executable(pipeline_tests
   pipeline/eval/reprojection_test.cpp
   pipeline/eval/stereo_import_test.cpp
   pipeline/geometry/camera_test.cpp
+  pipeline/geometry/rectification_test.cpp
   pipeline/geometry/rig_test.cpp
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp

@@ -1,4 +1,5 @@
-// halfdr rig check: a rig file's cameras, baselines and distance from parallel-view.
+// halfdr rig check: a rig file's cameras, baselines, distance from parallel-view, and how
+// the pipeline serves it (as it is, or rectified).
 
 #include <cstdio>
 #include <memory>
@@ -6,6 +7,7 @@
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
+#include "halfdr/geometry/rectification.h"
 #include "halfdr/geometry/rig.h"
 
 namespace halfdr::cli {
@@ -20,7 +22,7 @@ void AddRigCommand(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* check = rig_app->add_subcommand(
-      "check", "Print the cameras, the baselines and how far the rig is from parallel-view");
+      "check", "Print the cameras, the baselines, how far the rig is from parallel-view and how the pipeline serves it");
   check->add_option("file", options->file, "Rig file")->capture_default_str();
   check->add_option("--max-row-error", options->tolerance.max_row_error_px,
                     "Largest row misalignment in pixels accepted as parallel")
@@ -49,6 +51,9 @@ void AddRigCommand(CLI::App& app) {
     }
     const ParallelViewReport report = rig.ParallelView(options->tolerance);
     std::printf("%s", report.ToString().c_str());
+    // How the pipeline will serve it; a rig no rectification can serve is an error here.
+    const RigRectification plan = PlanRectification(rig, options->tolerance);
+    std::printf("the pipeline serves this rig %s\n", plan.Describe().c_str());
     if (options->strict && !report.parallel()) {
       throw InputError(options->file + ": the rig is not parallel-view (see above)");
     }

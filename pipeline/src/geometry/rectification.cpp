@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <type_traits>
@@ -63,6 +64,13 @@ void ForEachBorderPixel(const CameraIntrinsics& k, F&& f) {
   }
 }
 
+// A length or an angle for messages: one decimal.
+std::string OneDecimal(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", x);
+  return text;
+}
+
 double RotationAngleDeg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * kDegPerRad; }
 
 // The map from the rectified camera (intrinsics k) into the real camera K, whose frame
@@ -104,9 +112,9 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
   const Eigen::Vector3d x = (role == CameraRole::kLeft ? -t : t) / b;
   const double across = std::hypot(x.x(), x.y());
   if (std::abs(x.z()) > across) {
-    throw InputError("rig: " + who + " is " + FormatNumber(std::abs(t.z()) * 1e3) + " mm " +
+    throw InputError("rig: " + who + " is " + OneDecimal(std::abs(t.z()) * 1e3) + " mm " +
                      (t.z() > 0 ? "in front of" : "behind") + " the center camera and only " +
-                     FormatNumber(across * b * 1e3) +
+                     OneDecimal(across * b * 1e3) +
                      " mm beside it; rectification needs a baseline mostly across the view (the epipole would lie "
                      "near the image)");
   }
@@ -127,9 +135,11 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
   const double off_axis_deg = std::acos(std::clamp(R_SR(2, 2), -1.0, 1.0)) * kDegPerRad;
   const double center_off_axis_deg = std::acos(std::clamp(R_CR(2, 2), -1.0, 1.0)) * kDegPerRad;
   if (off_axis_deg > kMaxViewAngleDeg || center_off_axis_deg > kMaxViewAngleDeg) {
-    throw InputError("rig: " + who + " looks " + FormatNumber(off_axis_deg + center_off_axis_deg) +
-                     " degrees away from the center camera's view; rectification serves at most " +
-                     FormatNumber(2 * kMaxViewAngleDeg) + " degrees between them");
+    const double between_deg = std::acos(std::clamp(X_CS.linear()(2, 2), -1.0, 1.0)) * kDegPerRad;
+    throw InputError("rig: " + who + " looks " + OneDecimal(between_deg) +
+                     " degrees away from the center camera's view: a rectified pair would turn one of them by " +
+                     OneDecimal(std::max(off_axis_deg, center_off_axis_deg)) + " degrees (at most " +
+                     OneDecimal(kMaxViewAngleDeg) + " serve)");
   }
 
   // The rectified image: the center's focal lengths, just large enough for the whole
@@ -195,10 +205,11 @@ std::string RigRectification::Describe() const {
   for (const std::string& reason : reasons) text += "\n  - " + reason;
   for (const SideRectification* s : {&left, &right}) {
     if (!s->present) continue;
-    text += "\n  " + std::string(s == &left ? "left" : "right") + " pair: " + std::to_string(s->center.width()) + "x" +
-            std::to_string(s->center.height()) + " px, baseline " + FormatNumber(s->baseline_m * 1e3) +
-            " mm, center turned " + FormatNumber(s->center_rotation_deg) + " deg, side turned " +
-            FormatNumber(s->side_rotation_deg) + " deg";
+    char line[160];
+    std::snprintf(line, sizeof line, "\n  %s pair: %dx%d px, baseline %.1f mm, center turned %.2f deg, side turned %.2f deg",
+                  s == &left ? "left" : "right", s->center.width(), s->center.height(), s->baseline_m * 1e3,
+                  s->center_rotation_deg, s->side_rotation_deg);
+    text += line;
   }
   return text;
 }

@@ -122,7 +122,7 @@ TEST(HalfDrPipelineTest, ARigFarFromParallelIsServedRectifiedAndSaysWhy) {
   ASSERT_FALSE(pipeline.warnings().empty());
   EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("the rig is served rectified"));
   EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("right camera: rows are off by up to"));
-  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("side turned 3 deg"));
+  EXPECT_THAT(pipeline.warnings()[0], ::testing::HasSubstr("side turned 3.00 deg"));
 }
 
 TEST(HalfDrPipelineTest, AParallelRigIsServedAsItIs) {
