@@ -84,14 +84,14 @@ void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWr
 
 // What summary.json and the last lines of `halfdr run` say: class shares and stage times.
 struct RunTally {
-  std::array<std::int64_t, 5> class_pixels{};
+  std::array<std::int64_t, 6> class_pixels{};  // by CoverClass
   StageTimes total;
   int frames = 0;
   std::vector<std::string> notes_seen;
   nlohmann::json per_frame = nlohmann::json::array();
 
   void Add(const Triplet& triplet, const HalfDrResult& result) {
-    std::array<std::int64_t, 5> counts{};
+    std::array<std::int64_t, 6> counts{};
     for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
       ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
     }
@@ -110,6 +110,7 @@ struct RunTally {
                          {"timestamp_us", triplet.timestamp_us},
                          {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
                          {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
+                         {"foreground_kept", counts[5]},
                          {"ms", result.times.total_ms()}});
     ++frames;
   }
@@ -124,6 +125,8 @@ struct RunTally {
         {"alpha", params.alpha},
         {"params", ParamsToJson(params)},
         {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
+        // Arm-model pixels where the center saw a surface in front of the arm: kept live.
+        {"foreground_kept_pixels", class_pixels[5]},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
                           {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)}, {"total", mean(total.total_ms())}}},
         {"per_frame", per_frame}};

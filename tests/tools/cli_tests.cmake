@@ -74,6 +74,37 @@ add_test(NAME accuracy.paper_scene_perfect_sensors
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
 
+# Calibrated rigs (docs/method.md#calibrated-rigs): the paper scene, every frame, on rigs
+# the pipeline serves rectified: side sensors misaligned (yawed 0.6 deg, rolled 0.4 deg),
+# toed in 10 deg and raised 30 mm, and lenses with k1 = -0.1, k2 = 0.05. The gates are the
+# calibrated-rigs issue's: at least 0.99 / 0.985 / 0.95, and no figure more than 0.005 below
+# the ideal rig's on the same frames (0.9956, 0.9940, 0.9920 on all 271 frames): so 0.9906,
+# 0.9890, 0.9870. Measured: misaligned 0.9914 / 0.9903 / 0.9881, toed in 0.9912 / 0.9905 /
+# 0.9872, distorted 0.9942 / 0.9900 / 0.9913.
+foreach(rig misaligned toed_in distorted)
+  add_test(NAME accuracy.${rig}_rig
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
+                   "-DARGS=--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml|--mode|zero-crossing"
+                   "-DGATES=zero-crossing:precision:0.9906|zero-crossing:recall:0.989|zero-crossing:class_c_detection:0.987|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${rig}_rig
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+  set_tests_properties(accuracy.${rig}_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+endforeach()
+
+# Something in front of the arm (scenes/hard/lamp_in_front.yaml): where the lamp hides the
+# arm from the center sensor, the pipeline keeps the live pixel. Gates: at least 99 % of
+# those pixels kept, and the arm area's IoU against the simulator's visible arm at least
+# 0.99. Measured every 5th frame: 99.9987 % of 668,539 pixels kept, IoU 0.99998 (0.596
+# with --foreground-margin-mm 0).
+add_test(NAME accuracy.foreground_in_front_of_the_arm
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/hard/lamp_in_front.yaml
+                 -DEVERY=5 -DARGS=--mode|zero-crossing
+                 "-DGATES=zero-crossing:arm_area.foreground_kept:0.99|zero-crossing:arm_area.iou:0.99"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_foreground
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS accuracy TIMEOUT 600
+                     ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
 # The same scene through Xtion-like sensors (the xtion preset: noise, holes, unsynchronized
 # sensors). Measured every 10th frame: zero-crossing precision 0.9628, recall 0.8666,
 # class-c detection 0.9936, 31.7 dB; paper 0.9402, 0.7545, 0.9934, 31.0 dB. The gates sit

@@ -42,6 +42,11 @@ void Scores::Add(const Scores& o) {
   for (std::size_t i = 0; i < confusion.size(); ++i) {
     for (std::size_t j = 0; j < confusion[i].size(); ++j) confusion[i][j] += o.confusion[i][j];
   }
+  arm_true += o.arm_true;
+  arm_pipeline += o.arm_pipeline;
+  arm_both += o.arm_both;
+  arm_hidden += o.arm_hidden;
+  arm_hidden_kept += o.arm_hidden_kept;
   depth_error_correct_mm += o.depth_error_correct_mm;
   depth_error_wrong_mm += o.depth_error_wrong_mm;
   for (std::size_t m = 0; m < color.size(); ++m) {
@@ -116,6 +121,14 @@ nlohmann::json Scores::ToJson() const {
     out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
     for (CoverMethod m : kCoverMethods) out["changed"]["psnr_db"][ToString(m)] = Number(color_changed[static_cast<int>(m)].psnr_db());
   }
+  if (arm_true + arm_pipeline > 0) {
+    out["arm_area"] = {{"iou", arm_iou()},
+                       {"true_pixels", arm_true},
+                       {"pipeline_pixels", arm_pipeline},
+                       {"hidden_by_foreground_pixels", arm_hidden},
+                       {"foreground_kept_pixels", arm_hidden_kept},
+                       {"foreground_kept", Number(arm_hidden > 0 ? static_cast<double>(arm_hidden_kept) / static_cast<double>(arm_hidden) : NAN)}};
+  }
   const std::int64_t wrong = recovered - correct;
   out["depth_error_mm"] = {{"correct", Number(correct > 0 ? depth_error_correct_mm / static_cast<double>(correct) : NAN)},
                            {"wrong", Number(wrong > 0 ? depth_error_wrong_mm / static_cast<double>(wrong) : NAN)}};
@@ -143,6 +156,26 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
   const cv::Mat& truth_color = truth.arm_free_bgr;
   const cv::Mat& arm_mask = truth.arm_mask.center();
   HALFDR_CHECK(!truth_color.empty() && (classes || !arm_mask.empty()));
+  // The center's arm area against the true one (the arm pixels the simulator saw).
+  const cv::Mat& pipeline_arm = result.arm.center().mask;
+  if (!arm_mask.empty() && !pipeline_arm.empty()) {
+    for (int v = 0; v < arm_mask.rows; ++v) {
+      const auto* t = arm_mask.ptr<std::uint8_t>(v);
+      const auto* p = pipeline_arm.ptr<std::uint8_t>(v);
+      const auto* cls = result.class_map.ptr<std::uint8_t>(v);
+      for (int u = 0; u < arm_mask.cols; ++u) {
+        const bool kept = cls[u] == static_cast<std::uint8_t>(CoverClass::kForeground);
+        s.arm_true += t[u] != 0;
+        s.arm_pipeline += p[u] != 0;
+        s.arm_both += t[u] != 0 && p[u] != 0;
+        // The model's arm, where the truth sees something else: hidden by a nearer surface.
+        if ((p[u] != 0 || kept) && t[u] == 0) {
+          ++s.arm_hidden;
+          s.arm_hidden_kept += kept;
+        }
+      }
+    }
+  }
   const std::array<const cv::Mat*, 4> covers = {&result.cover_bgr, &baselines.past_only, &baselines.homography,
                                                 &baselines.inpaint};
   for (int v = 0; v < truth_color.rows; ++v) {
@@ -179,7 +212,10 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
         ++s.class_c;
         if (pipeline_class == static_cast<int>(CoverClass::kPast)) ++s.class_c_to_past;
       }
-      if (pipeline_class == 0 || pipeline_class == static_cast<int>(CoverClass::kPast)) continue;
+      if (pipeline_class == 0 || pipeline_class == static_cast<int>(CoverClass::kPast) ||
+          pipeline_class == static_cast<int>(CoverClass::kForeground)) {
+        continue;
+      }
       ++s.recovered;
       const int source = result.hidden.source.at<std::uint8_t>(v, u);
       const double z_mm = truth.arm_free_depth_mm.empty() ? 0.0 : truth.arm_free_depth_mm.at<std::uint16_t>(v, u);

@@ -105,8 +105,9 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
     if (!area.depth_m.empty()) {
       DilateArmArea(params_.margin_px, &area);
+      if (view.arm_mask.empty()) result->foreground_px[role] = KeepForeground(view.depth_mm, params_.foreground_margin_mm, &area);
     } else if (params_.margin_px > 0) {
-      ArmArea without_depth{area.mask, cv::Mat::zeros(area.mask.size(), CV_32FC1)};
+      ArmArea without_depth{area.mask, cv::Mat::zeros(area.mask.size(), CV_32FC1), cv::Mat()};
       DilateArmArea(params_.margin_px, &without_depth);
       area.mask = without_depth.mask;
     }
@@ -146,6 +147,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
   result->cover_bgr = result->hidden.cover_bgr;
   result->class_map = result->hidden.cover_class;
+  if (result->foreground_px.center() > 0) result->class_map.setTo(static_cast<int>(CoverClass::kForeground), center_area.foreground);
   result->times.fill_blend_ms = MillisecondsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -159,6 +161,31 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
   }
   result->times.class_image_ms = MillisecondsSince(start);
+}
+
+int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
+  HALFDR_CHECK(area != nullptr);
+  area->foreground = cv::Mat();
+  if (!(margin_mm > 0) || depth_mm.empty() || area->depth_m.empty()) return 0;
+  cv::Mat foreground = cv::Mat::zeros(area->mask.size(), CV_8UC1);
+  int count = 0;
+  for (int v = 0; v < area->mask.rows; ++v) {
+    auto* mask = area->mask.ptr<std::uint8_t>(v);
+    auto* arm_m = area->depth_m.ptr<float>(v);
+    const auto* measured = depth_mm.ptr<std::uint16_t>(v);
+    auto* kept = foreground.ptr<std::uint8_t>(v);
+    for (int u = 0; u < area->mask.cols; ++u) {
+      if (mask[u] == 0 || measured[u] == kNoDepth || !(arm_m[u] > 0)) continue;
+      if (measured[u] < 1e3 * arm_m[u] - margin_mm) {
+        mask[u] = 0;
+        arm_m[u] = 0.0f;
+        kept[u] = 255;
+        ++count;
+      }
+    }
+  }
+  if (count > 0) area->foreground = foreground;
+  return count;
 }
 
 void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,

@@ -40,6 +40,8 @@ const char* ToString(CoverClass c) {
       return "blue_right_half_from_left";
     case CoverClass::kPast:
       return "yellow_past_image";
+    case CoverClass::kForeground:
+      return "magenta_foreground_kept";
   }
   return "?";
 }
@@ -56,6 +58,8 @@ cv::Vec3b DisplayColor(CoverClass c) {
       return {230, 60, 0};
     case CoverClass::kPast:
       return {0, 220, 240};
+    case CoverClass::kForeground:
+      return {230, 0, 230};
   }
   return {0, 0, 0};
 }

@@ -2,6 +2,8 @@
 // docs/method.md#calibrated-rigs).
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -46,6 +48,17 @@ bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_m
 }
 
 }  // namespace
+
+// Whether the side camera's pixel nearest to (x, y) shows the surface at depth z_mm: not
+// the arm, with depth, within max_step_px of disparity.
+bool SeenAt(const SideImages& images, double x, double y, double z_mm, double fb_mm_px, double max_step_px) {
+  const int u = static_cast<int>(std::lround(x));
+  const int v = static_cast<int>(std::lround(y));
+  if (u < 0 || v < 0 || u >= images.depth_mm.cols || v >= images.depth_mm.rows) return false;
+  const std::uint16_t z = images.depth_mm.at<std::uint16_t>(v, u);
+  if (z == kNoDepth || (!images.arm_mask.empty() && images.arm_mask.at<std::uint8_t>(v, u) != 0)) return false;
+  return std::abs(fb_mm_px / z - fb_mm_px / z_mm) <= max_step_px;
+}
 
 // A side camera searched in its rectified pair with the center (rectification.h), and what
 // it found taken back to the center's own pixels (docs/method.md#calibrated-rigs): each
@@ -96,6 +109,7 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
   };
   const Eigen::Isometry3d X_CcR = pair.real_center.X_CW() * pair.center.X_WC();
   const Eigen::Isometry3d X_WR = pair.center.X_WC();
+  const double side_fb = pair.real_side.intrinsics().fx * pair.baseline_m * 1e3;
   for (int v = 0; v < size.height; ++v) {
     const auto* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
     const auto* q = pair.center_to_rectified.ptr<cv::Vec2f>(v);
@@ -103,32 +117,57 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
       if (mask[u] == 0) continue;
       const int un = static_cast<int>(std::lround(q[u][0]));
       const int vn = static_cast<int>(std::lround(q[u][1]));
-      double d = disparity_at(un, vn);
-      if (!(d > 0)) continue;
       const int u0 = static_cast<int>(std::floor(q[u][0]));
       const int v0 = static_cast<int>(std::floor(q[u][1]));
-      const double d00 = disparity_at(u0, v0), d01 = disparity_at(u0 + 1, v0);
-      const double d10 = disparity_at(u0, v0 + 1), d11 = disparity_at(u0 + 1, v0 + 1);
-      if (d00 > 0 && d01 > 0 && d10 > 0 && d11 > 0 &&
-          std::max({d00, d01, d10, d11}) - std::min({d00, d01, d10, d11}) <= params.max_step_px) {
-        const double a = static_cast<double>(q[u][0]) - u0;
-        const double c = static_cast<double>(q[u][1]) - v0;
-        d = (1 - c) * ((1 - a) * d00 + a * d01) + c * ((1 - a) * d10 + a * d11);
+      // The match at disparity d, if the real side camera sees that point (its pixel there
+      // shows that surface); its color comes from there too.
+      const auto take = [&](double d, int ru, int rv, bool strict) {
+        const double z_R = fb_mm_px / d * 1e-3;
+        const Eigen::Vector3d p_R(z_R * (q[u][0] - k.cx) / k.fx, z_R * (q[u][1] - k.cy) / k.fy, z_R);
+        const Eigen::Vector3d p_W = X_WR * p_R;
+        double z_side = 0;
+        const Eigen::Vector2d s = pair.real_side.ProjectToImage(p_W, &z_side);
+        if (!(z_side > 0 && SeenAt(images, s.x(), s.y(), z_side * 1e3, side_fb, params.max_step_px))) return false;
+        if (strict) {
+          for (int i = 0; i < 4; ++i) {
+            if (!SeenAt(images, std::floor(s.x()) + i % 2, std::floor(s.y()) + i / 2, z_side * 1e3, side_fb, params.max_step_px)) return false;
+          }
+        }
+        cv::Vec3b color = found.color.at<cv::Vec3b>(rv, ru);
+        SampleSurfaceColor(images, s.x(), s.y(), z_side * 1e3, side_fb, params.max_step_px, &color);
+        out->matches.disparity.at<float>(v, u) = static_cast<float>(d);
+        out->matches.match_u.at<float>(v, u) = static_cast<float>(s.x());
+        out->matches.color.at<cv::Vec3b>(v, u) = color;
+        out->depth_m.at<float>(v, u) = static_cast<float>((X_CcR * p_R).z());
+        return true;
+      };
+      const double dn = disparity_at(un, vn);
+      if (dn > 0) {
+        double d = dn;
+        const double d00 = disparity_at(u0, v0), d01 = disparity_at(u0 + 1, v0);
+        const double d10 = disparity_at(u0, v0 + 1), d11 = disparity_at(u0 + 1, v0 + 1);
+        if (d00 > 0 && d01 > 0 && d10 > 0 && d11 > 0 &&
+            std::max({d00, d01, d10, d11}) - std::min({d00, d01, d10, d11}) <= params.max_step_px) {
+          const double a = static_cast<double>(q[u][0]) - u0;
+          const double c = static_cast<double>(q[u][1]) - v0;
+          d = (1 - c) * ((1 - a) * d00 + a * d01) + c * ((1 - a) * d10 + a * d11);
+        }
+        if (take(d, un, vn, false)) continue;
       }
-      const double z_R = fb_mm_px / d * 1e-3;
-      const Eigen::Vector3d p_R(z_R * (q[u][0] - k.cx) / k.fx, z_R * (q[u][1] - k.cy) / k.fy, z_R);
-      const Eigen::Vector3d p_W = X_WR * p_R;
-      double z_side = 0;
-      const Eigen::Vector2d s = pair.real_side.ProjectToImage(p_W, &z_side);
-      cv::Vec3b color = found.color.at<cv::Vec3b>(vn, un);
-      if (z_side > 0) {
-        SampleSurfaceColor(images, s.x(), s.y(), z_side * 1e3, pair.real_side.intrinsics().fx * pair.baseline_m * 1e3,
-                           params.max_step_px, &color);
+      // Failing that, the other rectified pixels around, nearest first, when the real side
+      // camera sees the point they give clearly (the four pixels around it show it).
+      std::array<std::pair<double, std::array<int, 2>>, 4> around;
+      for (int i = 0; i < 4; ++i) {
+        const int ru = u0 + i % 2;
+        const int rv = v0 + i / 2;
+        around[static_cast<std::size_t>(i)] = {std::hypot(ru - static_cast<double>(q[u][0]), rv - static_cast<double>(q[u][1])), {ru, rv}};
       }
-      out->matches.disparity.at<float>(v, u) = static_cast<float>(d);
-      out->matches.match_u.at<float>(v, u) = static_cast<float>(s.x());
-      out->matches.color.at<cv::Vec3b>(v, u) = color;
-      out->depth_m.at<float>(v, u) = static_cast<float>((X_CcR * p_R).z());
+      std::sort(around.begin(), around.end());
+      for (const auto& [distance, at] : around) {
+        if (at[0] == un && at[1] == vn) continue;
+        const double d = disparity_at(at[0], at[1]);
+        if (d > 0 && take(d, at[0], at[1], true)) break;
+      }
     }
   }
 }

@@ -44,8 +44,9 @@ struct ColorError {
 inline constexpr std::array<OcclusionClass, 5> kTrueClasses = {OcclusionClass::kLeftOnly, OcclusionClass::kRightOnly,
                                                                OcclusionClass::kBoth, OcclusionClass::kNeither,
                                                                OcclusionClass::kNoBackground};
-inline constexpr std::array<CoverClass, 4> kPipelineClasses = {CoverClass::kOwnSide, CoverClass::kLeftFromRight,
-                                                               CoverClass::kRightFromLeft, CoverClass::kPast};
+inline constexpr std::array<CoverClass, 5> kPipelineClasses = {CoverClass::kOwnSide, CoverClass::kLeftFromRight,
+                                                               CoverClass::kRightFromLeft, CoverClass::kPast,
+                                                               CoverClass::kForeground};
 
 struct Scores {
   std::int64_t recovered = 0;
@@ -54,7 +55,15 @@ struct Scores {
   std::int64_t class_c = 0;
   std::int64_t class_c_to_past = 0;
   // confusion[pipeline class][true class] pixel counts, indexed by the enums' values.
-  std::array<std::array<std::int64_t, 6>, 5> confusion{};
+  std::array<std::array<std::int64_t, 6>, 6> confusion{};
+  // The center's arm area against the true (visible) arm: pixels of each and of both; and
+  // the arm-model pixels a nearer surface hides in truth, with how many of them the
+  // pipeline kept live (CoverClass::kForeground).
+  std::int64_t arm_true = 0;
+  std::int64_t arm_pipeline = 0;
+  std::int64_t arm_both = 0;
+  std::int64_t arm_hidden = 0;
+  std::int64_t arm_hidden_kept = 0;
   double depth_error_correct_mm = 0;  // sums of |recovered - true| depth
   double depth_error_wrong_mm = 0;
   std::array<ColorError, 4> color;                            // by CoverMethod
@@ -73,6 +82,10 @@ struct Scores {
   void Add(const Scores& other);
   double precision() const { return recovered > 0 ? static_cast<double>(correct) / static_cast<double>(recovered) : 0; }
   double recall() const { return recoverable > 0 ? static_cast<double>(correct) / static_cast<double>(recoverable) : 0; }
+  double arm_iou() const {
+    const std::int64_t either = arm_true + arm_pipeline - arm_both;
+    return either > 0 ? static_cast<double>(arm_both) / static_cast<double>(either) : 1.0;
+  }
   double class_c_detection() const {
     return class_c > 0 ? static_cast<double>(class_c_to_past) / static_cast<double>(class_c) : 1.0;
   }

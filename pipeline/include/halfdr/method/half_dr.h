@@ -27,6 +27,9 @@ struct HalfDrParams {
   HiddenAreaParams hidden;
   double alpha = 0.5;
   int margin_px = 0;  // arm masks grown by this much for calibration error
+  // Where a camera's measured depth shows a surface nearer than the arm model by more than
+  // this, something stands in front of the arm: the pixel is not arm (0: off).
+  double foreground_margin_mm = 50.0;
 };
 
 struct StageTimes {
@@ -46,6 +49,9 @@ struct HalfDrResult {
   PerCamera<ArmArea> arm;
   StageTimes times;
   std::vector<std::string> notes;  // what the frame lacked (a camera, the past image)
+  // Per camera, the arm-model pixels kept as foreground in front of the arm (in the
+  // center's class map: CoverClass::kForeground).
+  PerCamera<int> foreground_px{};
 };
 
 class HalfDrPipeline {
@@ -77,6 +83,12 @@ class HalfDrPipeline {
   std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
   RigRectification rectification_;             // how the rig is served
 };
+
+// Takes out of the arm area the pixels where the camera's measured depth is nearer than
+// the arm's by more than margin_mm (something stands in front of the arm), and marks them
+// in area->foreground; returns how many. Does nothing without depth or arm depth, or with
+// a margin of 0.
+int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area);
 
 // The cover image completed from the past image and blended (eq. 7) with the center image.
 void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,

@@ -78,9 +78,12 @@ enum class CoverClass : std::uint8_t {
   kLeftFromRight = 2,  // red: a left-half pixel found by the right camera
   kRightFromLeft = 3,  // blue: a right-half pixel found by the left camera
   kPast = 4,           // yellow: deficient, filled from the past image
+  // magenta: the arm model covers the pixel, but the center's depth shows a surface in
+  // front of the arm; the live pixel is kept (half_dr.h, foreground_margin_mm).
+  kForeground = 5,
 };
 const char* ToString(CoverClass c);
-// The class map's display colors (BGR): green, red, blue, yellow.
+// The class map's display colors (BGR): green, red, blue, yellow, magenta.
 cv::Vec3b DisplayColor(CoverClass c);
 
 // One side camera's images; empty images mean the camera is missing.

@@ -22,6 +22,7 @@ namespace halfdr {
 struct ArmArea {
   cv::Mat mask;
   cv::Mat depth_m;
+  cv::Mat foreground;  // CV_8UC1, 255 where the model's arm is hidden by a nearer surface; may be empty
 };
 
 class ArmRasterizer {
