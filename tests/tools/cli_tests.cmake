@@ -173,7 +173,7 @@ halfdr_cli_test(scene_kinds ARGS "scene|kinds" EXPECT "debris_near_board")
 halfdr_cli_test(scene_generate_bad_kind FAIL ARGS "scene|generate|--kind|maze|--out|m.yaml"
                 EXPECT "scene kind \"maze\": expected one of u_channel, bin")
 halfdr_cli_test(eval_sensor_on_dataset FAIL ARGS "eval|--dataset|absent|--sensor|xtion|--json|e.json"
-                EXPECT "--sensor, --noise-level and --seed change a simulated scene")
+                EXPECT "--sensor, --noise-level, --seed and --rig change a simulated scene")
 
 # Validation.
 halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|--mode|zero-crossing|--json|e.json|--report|rep"

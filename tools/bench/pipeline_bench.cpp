@@ -8,6 +8,10 @@
 //   at every pixel of the side row for every center arm pixel, with the same rules, then
 //   the same fill and blend.
 // BM_ArmArea/frame: the arm area of the three cameras rasterized with OSMesa.
+// BM_PipelineOnRig/rig/frame: the whole pipeline (HalfDrPipeline::Process, zero-crossing)
+//   on a frame rendered with one of the rigs of scenes/rigs: 0 the paper's (served as it
+//   is), 1 misaligned, 2 toed in and raised, 3 with lenses (served rectified); the ratio of
+//   a rectified rig's time to rig 0's is the cost of rectification.
 
 #include <benchmark/benchmark.h>
 
@@ -142,6 +146,27 @@ void BM_ArmArea(benchmark::State& state) {
   state.counters["arm_pixels"] = p.arm_pixels;
 }
 
+const char* const kBenchRigs[] = {"paper_rig", "misaligned_rig", "toed_in_rig", "distorted_rig"};
+
+void BM_PipelineOnRig(benchmark::State& state) {
+  const int rig = static_cast<int>(state.range(0));
+  const int index = static_cast<int>(state.range(1));
+  sim::Scene scene = PaperScene();
+  scene.rig = Rig::Load(std::filesystem::path(HALFDR_SOURCE_DIR) / "scenes/rigs" /
+                        (std::string(kBenchRigs[rig]) + ".yaml"));
+  sim::SimulatorFrameSource source(scene, index, index + 1);
+  Triplet triplet;
+  source.Next(&triplet);
+  const cv::Mat past = source.PastImage().clone();
+  HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, HalfDrParams{});
+  HalfDrResult result;
+  for (auto _ : state) {
+    pipeline.Process(triplet, past, &result);
+    benchmark::DoNotOptimize(result.half_dr_bgr.data);
+  }
+  state.counters["rectified"] = pipeline.rectification().service == RigService::kRectified ? 1 : 0;
+}
+
 // Frames along the orbit: at rest (0), swinging (40, 75), at the debris (135), lifting (200).
 void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
   for (int frame : {0, 40, 75, 135, 200}) {
@@ -157,6 +182,10 @@ void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
 BENCHMARK(BM_HiddenAreaFillBlend)->ArgNames({"paper_mode", "frame"})->Apply([](auto* b) { Frames(b, true); })->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LiteralPaperJ)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmArea)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineOnRig)
+    ->ArgNames({"rig", "frame"})
+    ->ArgsProduct({{0, 1, 2, 3}, {135}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace halfdr

@@ -73,6 +73,7 @@ PinholeCamera::PinholeCamera(CameraIntrinsics intrinsics, const Eigen::Isometry3
   ProblemList problems;
   for (std::string& problem : intrinsics_.Problems()) problems.Add(std::move(problem));
   problems.ThrowIfAny();
+  distorted_ = intrinsics_.distorted();
 }
 
 Eigen::Matrix<double, 3, 4> PinholeCamera::ProjectionMatrix() const {
@@ -107,7 +108,7 @@ Eigen::Vector3d PinholeCamera::RayDirection(const Eigen::Vector2d& uv) const {
 }
 
 Eigen::Vector2d PinholeCamera::ImagePointFromCamera(const Eigen::Vector3d& p_CQ) const {
-  if (!intrinsics_.distorted()) return ProjectFromCamera(p_CQ);
+  if (!distorted_) return ProjectFromCamera(p_CQ);
   // OpenCV's model (calib3d, "Detailed description"), in its coefficient order.
   const std::vector<double>& d = intrinsics_.distortion;
   const auto k = [&](std::size_t i) { return i < d.size() ? d[i] : 0.0; };

@@ -232,9 +232,24 @@ RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& 
   return out;
 }
 
-void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified) {
+namespace {
+
+// The region of interest within the rectified image (all of it when empty).
+cv::Rect Within(const RectifyingMap& map, const cv::Rect& roi) {
+  const cv::Rect all(0, 0, map.map_x.cols, map.map_x.rows);
+  return roi.empty() ? all : roi & all;
+}
+
+}  // namespace
+
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi) {
   HALFDR_CHECK(rectified != nullptr);
-  cv::remap(image, *rectified, map.map_x, map.map_y, image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR,
+  const cv::Rect r = Within(map, roi);
+  rectified->create(map.map_x.size(), image.type());
+  if (r.area() < rectified->rows * rectified->cols) rectified->setTo(cv::Scalar::all(0));
+  if (r.empty()) return;
+  cv::Mat out = (*rectified)(r);
+  cv::remap(image, out, map.map_x(r), map.map_y(r), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR,
             cv::BORDER_CONSTANT, cv::Scalar::all(0));
 }
 
@@ -242,22 +257,24 @@ namespace {
 
 template <typename T>
 void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                    double to_mm, cv::Mat* out) {
+                    double to_mm, const cv::Rect& r, cv::Mat* out) {
   const int w = depth.cols;
   const int h = depth.rows;
   out->create(map.map_x.size(), depth.type());
-  for (int v = 0; v < out->rows; ++v) {
+  if (r.area() < out->rows * out->cols) out->setTo(0);
+  for (int v = r.y; v < r.y + r.height; ++v) {
     const auto* mx = map.map_x.ptr<float>(v);
     const auto* my = map.map_y.ptr<float>(v);
     const auto* scale = map.depth_scale.ptr<float>(v);
     auto* o = out->ptr<T>(v);
-    for (int u = 0; u < out->cols; ++u) {
+    for (int u = r.x; u < r.x + r.width; ++u) {
       const double x = mx[u];
       const double y = my[u];
       o[u] = T(0);
       if (!(x >= -0.5 && x < w - 0.5 && y >= -0.5 && y < h - 0.5)) continue;
-      const int un = std::clamp(static_cast<int>(std::lround(x)), 0, w - 1);
-      const int vn = std::clamp(static_cast<int>(std::lround(y)), 0, h - 1);
+      // x, y > -0.5: adding a half and truncating rounds to nearest.
+      const int un = std::min(static_cast<int>(x + 0.5), w - 1);
+      const int vn = std::min(static_cast<int>(y + 0.5), h - 1);
       double z = depth.at<T>(vn, un);
       const int u0 = static_cast<int>(std::floor(x));
       const int v0 = static_cast<int>(std::floor(y));
@@ -288,13 +305,31 @@ void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm
 }  // namespace
 
 void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                  cv::Mat* rectified) {
+                  cv::Mat* rectified, const cv::Rect& roi) {
   HALFDR_CHECK(rectified != nullptr);
+  const cv::Rect r = Within(map, roi);
+  if (!(max_step_px > 0)) {
+    // Nearest: OpenCV's remap, then the depths rescaled (no depth stays no depth).
+    rectified->create(map.map_x.size(), depth.type());
+    if (r.area() < rectified->rows * rectified->cols) rectified->setTo(0);
+    if (r.empty()) return;
+    cv::Mat out = (*rectified)(r);
+    cv::remap(depth, out, map.map_x(r), map.map_y(r), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    if (depth.type() == CV_32FC1) {
+      cv::multiply(out, map.depth_scale(r), out);
+    } else {
+      cv::Mat scaled;
+      out.convertTo(scaled, CV_32F);
+      cv::multiply(scaled, map.depth_scale(r), scaled);
+      scaled.convertTo(out, CV_16U);  // rounds to the nearest millimetre
+    }
+    return;
+  }
   if (depth.type() == CV_16UC1) {
-    RectifyDepthAs<std::uint16_t>(depth, map, fb_mm_px, max_step_px, 1.0, rectified);
+    RectifyDepthAs<std::uint16_t>(depth, map, fb_mm_px, max_step_px, 1.0, r, rectified);
   } else {
     HALFDR_CHECK(depth.type() == CV_32FC1);
-    RectifyDepthAs<float>(depth, map, fb_mm_px, max_step_px, 1e3, rectified);
+    RectifyDepthAs<float>(depth, map, fb_mm_px, max_step_px, 1e3, r, rectified);
   }
 }
 

@@ -45,7 +45,7 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
   side_baselines_m_ = {std::abs(report.left.offset_C_mm.x()) * 1e-3, std::abs(report.right.offset_C_mm.x()) * 1e-3};
   rectification_ = PlanRectification(rig_);
   if (rectification_.service == RigService::kRectified) {
-    warnings_.push_back("note: the rig is served " + rectification_.Describe());
+    warnings_.push_back("the rig is served " + rectification_.Describe());
   }
 
 }
@@ -167,16 +167,24 @@ int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
   HALFDR_CHECK(area != nullptr);
   area->foreground = cv::Mat();
   if (!(margin_mm > 0) || depth_mm.empty() || area->depth_m.empty()) return 0;
+  // The nearest arm depth within two pixels: a sensor's lateral jitter makes a pixel read
+  // its neighbour's depth, and where the arm passes in front of itself that neighbour may
+  // be a nearer part of the arm, not something in front of it.
+  cv::Mat inverse;
+  cv::divide(1.0, area->depth_m, inverse, CV_32F);
+  inverse.setTo(0.0f, area->depth_m <= 0.0f);
+  cv::dilate(inverse, inverse, cv::Mat::ones(5, 5, CV_8UC1));
   cv::Mat foreground = cv::Mat::zeros(area->mask.size(), CV_8UC1);
   int count = 0;
   for (int v = 0; v < area->mask.rows; ++v) {
     auto* mask = area->mask.ptr<std::uint8_t>(v);
     auto* arm_m = area->depth_m.ptr<float>(v);
+    const auto* nearest_inverse = inverse.ptr<float>(v);
     const auto* measured = depth_mm.ptr<std::uint16_t>(v);
     auto* kept = foreground.ptr<std::uint8_t>(v);
     for (int u = 0; u < area->mask.cols; ++u) {
       if (mask[u] == 0 || measured[u] == kNoDepth || !(arm_m[u] > 0)) continue;
-      if (measured[u] < 1e3 * arm_m[u] - margin_mm) {
+      if (measured[u] < 1e3 / nearest_inverse[u] - margin_mm) {
         mask[u] = 0;
         arm_m[u] = 0.0f;
         kept[u] = 255;

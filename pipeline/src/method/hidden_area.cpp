@@ -424,7 +424,11 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   out->depth_m.setTo(0);
 
   const std::array<const SideImages*, 2> sides = {&input.left, &input.right};
-  std::array<SideCover, 2> covers;
+  // Rectified, the covers are full images; kept from frame to frame (see rectified_search.cpp).
+  thread_local std::array<SideCover, 2> rectified_covers;
+  std::array<SideCover, 2> as_is_covers;
+  std::array<SideCover, 2>& covers = rectified ? rectified_covers : as_is_covers;
+  for (SideCover& cover : covers) cover.present = false;
   if (rectified) {
     for (int k = 0; k < 2; ++k) {
       if (!sides[k]->present()) continue;

@@ -70,37 +70,98 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
                     const HiddenAreaParams& params, SideCover* out) {
   const CameraIntrinsics& k = pair.center.intrinsics();
   const double fb_mm_px = k.fx * pair.baseline_m * 1e3;
-  // The center in the rectified grid, its arm grown by a pixel so that the rectified pixel
-  // nearest to every center arm pixel is searched.
-  CenterGrid grid;
-  ArmArea arm;
-  RectifyImage(input.center_arm_mask, pair.center_map, &arm.mask);
-  if (!input.center_arm_depth_m.empty()) {
-    RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m);
-    DilateArmArea(1, &arm);
-  } else {
-    cv::dilate(arm.mask, arm.mask, cv::Mat::ones(3, 3, CV_8UC1));
-  }
-  grid.mask = arm.mask;
-  grid.arm_depth_m = arm.depth_m;
-  if (!input.center_depth_mm.empty()) {
-    RectifyDepth(input.center_depth_mm, pair.center_map, fb_mm_px, 0.0, &grid.measured_depth_mm);
-  }
-  SideImages rectified;
-  RectifyImage(images.color_bgr, pair.side_map, &rectified.color_bgr);
-  RectifyDepth(images.depth_mm, pair.side_map, fb_mm_px, params.max_step_px, &rectified.depth_mm);
-  if (!images.arm_mask.empty()) RectifyImage(images.arm_mask, pair.side_map, &rectified.arm_mask);
-  rectified.baseline_m = pair.baseline_m;
-  SideMatches found;
-  MatchSide(grid, RowArms(grid), rectified, k.fx, sign, params, &found);
-
   const cv::Size size = input.center_arm_mask.size();
   out->present = true;
   out->fb_m_px = fb_mm_px * 1e-3;
-  out->matches.disparity = cv::Mat::zeros(size, CV_32FC1);
+  out->matches.disparity.create(size, CV_32FC1);
+  out->matches.disparity.setTo(0);
   out->matches.match_u.create(size, CV_32FC1);
   out->matches.color.create(size, CV_8UC3);
   out->depth_m.create(size, CV_32FC1);
+  // Only what the search reads is resampled: the rectified center around where the arm
+  // lands, and the side rows beside it out to the arm's disparity.
+  const cv::Rect grid_rect(0, 0, k.width, k.height);
+  float lo_u = 1e9f, lo_v = 1e9f, hi_u = -1e9f, hi_v = -1e9f;
+  for (int v = 0; v < size.height; ++v) {
+    const auto* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
+    const auto* q = pair.center_to_rectified.ptr<cv::Vec2f>(v);
+    for (int u = 0; u < size.width; ++u) {
+      if (mask[u] == 0) continue;
+      lo_u = std::min(lo_u, q[u][0]);
+      hi_u = std::max(hi_u, q[u][0]);
+      lo_v = std::min(lo_v, q[u][1]);
+      hi_v = std::max(hi_v, q[u][1]);
+    }
+  }
+  if (hi_u < lo_u) return;  // no arm
+  const cv::Rect center_roi =
+      cv::Rect(cv::Point(static_cast<int>(std::floor(lo_u)) - 3, static_cast<int>(std::floor(lo_v)) - 3),
+               cv::Point(static_cast<int>(std::ceil(hi_u)) + 4, static_cast<int>(std::ceil(hi_v)) + 4)) &
+      grid_rect;
+  // The center in the rectified grid, its arm grown by a pixel so that the rectified pixel
+  // nearest to every center arm pixel is searched.
+  // The resampled images live on from frame to frame (one set per side and thread): fresh
+  // ones each frame cost more in page faults than the resampling itself.
+  struct Scratch {
+    CenterGrid grid;
+    ArmArea arm;
+    SideImages rectified;
+    SideMatches found;
+    cv::Mat measured_depth_mm;
+    cv::Mat side_arm_mask;
+  };
+  thread_local std::array<Scratch, 2> scratches;
+  Scratch& scratch = scratches[sign > 0 ? 0 : 1];
+  CenterGrid& grid = scratch.grid;
+  ArmArea& arm = scratch.arm;
+  RectifyImage(input.center_arm_mask, pair.center_map, &arm.mask, center_roi);
+  if (input.center_arm_depth_m.empty()) arm.depth_m = cv::Mat();
+  if (!input.center_arm_depth_m.empty()) {
+    RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m, center_roi);
+    ArmArea inside{arm.mask(center_roi).clone(), arm.depth_m(center_roi).clone(), cv::Mat()};
+    DilateArmArea(1, &inside);
+    inside.mask.copyTo(arm.mask(center_roi));
+    inside.depth_m.copyTo(arm.depth_m(center_roi));
+  } else {
+    cv::Mat inside = arm.mask(center_roi);
+    cv::dilate(inside, inside, cv::Mat::ones(3, 3, CV_8UC1));
+  }
+  grid.mask = arm.mask;
+  grid.arm_depth_m = arm.depth_m;
+  grid.measured_depth_mm = cv::Mat();
+  if (!input.center_depth_mm.empty()) {
+    RectifyDepth(input.center_depth_mm, pair.center_map, fb_mm_px, 0.0, &scratch.measured_depth_mm, center_roi);
+    grid.measured_depth_mm = scratch.measured_depth_mm;
+  }
+  // The side columns the row search reads: out to the largest arm disparity beside the arm
+  // (the whole row when some arm pixel's depth is unknown).
+  double nearest_arm_m = 0;
+  if (!arm.depth_m.empty() && cv::countNonZero(arm.mask(center_roi)) == cv::countNonZero(arm.depth_m(center_roi))) {
+    double hi = 0;
+    const cv::Mat inside = arm.depth_m(center_roi);
+    cv::minMaxLoc(inside, &nearest_arm_m, &hi, nullptr, nullptr, inside > 0);
+  }
+  const int reach = nearest_arm_m > 0 ? static_cast<int>(std::ceil(fb_mm_px / (1e3 * nearest_arm_m))) + 3 : k.width;
+  cv::Rect side_roi = center_roi;
+  if (sign > 0) {
+    side_roi.width += reach;
+  } else {
+    side_roi.x -= reach;
+    side_roi.width += reach;
+  }
+  side_roi &= grid_rect;
+  SideImages& rectified = scratch.rectified;
+  RectifyImage(images.color_bgr, pair.side_map, &rectified.color_bgr, side_roi);
+  RectifyDepth(images.depth_mm, pair.side_map, fb_mm_px, params.max_step_px, &rectified.depth_mm, side_roi);
+  rectified.arm_mask = cv::Mat();
+  if (!images.arm_mask.empty()) {
+    RectifyImage(images.arm_mask, pair.side_map, &scratch.side_arm_mask, side_roi);
+    rectified.arm_mask = scratch.side_arm_mask;
+  }
+  rectified.baseline_m = pair.baseline_m;
+  SideMatches& found = scratch.found;
+  MatchSide(grid, RowArms(grid), rectified, k.fx, sign, params, &found);
+
   const int rw = grid.mask.cols;
   const int rh = grid.mask.rows;
   const auto disparity_at = [&](int u, int v) -> float {
@@ -160,7 +221,9 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
       for (int i = 0; i < 4; ++i) {
         const int ru = u0 + i % 2;
         const int rv = v0 + i / 2;
-        around[static_cast<std::size_t>(i)] = {std::hypot(ru - static_cast<double>(q[u][0]), rv - static_cast<double>(q[u][1])), {ru, rv}};
+        const double du = ru - static_cast<double>(q[u][0]);
+        const double dv = rv - static_cast<double>(q[u][1]);
+        around[static_cast<std::size_t>(i)] = {du * du + dv * dv, {ru, rv}};
       }
       std::sort(around.begin(), around.end());
       for (const auto& [distance, at] : around) {

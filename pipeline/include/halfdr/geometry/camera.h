@@ -114,6 +114,7 @@ class PinholeCamera {
 
  private:
   CameraIntrinsics intrinsics_;
+  bool distorted_ = false;  // intrinsics_.distorted(), kept: ImagePointFromCamera runs per pixel
   Eigen::Isometry3d X_WC_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_CW_ = Eigen::Isometry3d::Identity();  // kept: Project runs per pixel
 };

@@ -71,13 +71,14 @@ struct RigRectification {
 RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& tolerance = {});
 
 // Resamples a real image into the rectified one: colors bilinear; masks (CV_8UC1) nearest.
-void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified);
+// With a region of interest, only its pixels are resampled and the others are 0.
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi = {});
 // Resamples a depth image (CV_16UC1 millimetres, or CV_32FC1 metres) into the rectified
 // one with depths in the rectified frame: bilinear among the four nearest pixels when all
 // four have depth and lie on one surface (their disparities fb_mm_px / z_mm within
 // max_step_px of each other), else the nearest pixel's; max_step_px <= 0 takes the
 // nearest always. No depth stays no depth.
 void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                  cv::Mat* rectified);
+                  cv::Mat* rectified, const cv::Rect& roi = {});
 
 }  // namespace halfdr

@@ -85,7 +85,8 @@ class HalfDrPipeline {
 };
 
 // Takes out of the arm area the pixels where the camera's measured depth is nearer than
-// the arm's by more than margin_mm (something stands in front of the arm), and marks them
+// the nearest arm depth within two pixels by more than margin_mm (something stands in
+// front of the arm; the neighbourhood absorbs a sensor's lateral jitter), and marks them
 // in area->foreground; returns how many. Does nothing without depth or arm depth, or with
 // a margin of 0.
 int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area);
