@@ -10,6 +10,7 @@ add_library(halfdr_pipeline SHARED
   src/eval/reprojection.cpp
   src/eval/stereo_import.cpp
   src/eval/truth.cpp
+  src/geometry/calibration.cpp
   src/geometry/camera.cpp
   src/geometry/pose.cpp
   src/geometry/rectification.cpp

@@ -8,6 +8,7 @@ add_library(halfdr_sim SHARED
   src/render/embree_scene.cpp
   src/render/ground_truth.cpp
   src/render/shading.cpp
+  src/calibration/board_views.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp
   src/scene/bodies.cpp

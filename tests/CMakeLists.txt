@@ -49,10 +49,11 @@ add_executable(sim_tests
   sim/sensor/sensor_noise_test.cpp
   sim/truth/simulated_dataset_test.cpp
   sim/truth/sweep_results_test.cpp
+  sim/calibration/board_views_test.cpp
   sim/truth/sweep_test.cpp
   test_support.cpp
 )
-target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
+target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings opencv_calib3d GTest::gtest_main GTest::gmock
                       opencv_imgproc opencv_imgcodecs)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"

@@ -11,6 +11,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "halfdr/common/error.h"
+
 namespace halfdr {
 class RobotModel;
 }
@@ -25,6 +27,17 @@ const ::halfdr::RobotModel& Hp3j();
 
 // Joint angles in degrees as a q vector in radians.
 Eigen::VectorXd Degrees(std::initializer_list<double> values);
+
+// The message of the InputError f throws, or "" when it throws none (or another error).
+template <typename F>
+std::string InputErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const ::halfdr::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // A fresh empty directory for this test, removed when the object goes away.
 class ScratchDir {

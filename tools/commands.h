@@ -80,5 +80,6 @@ void AddTextureCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
+void AddCalibrateCommand(CLI::App& app);
 
 }  // namespace halfdr::cli

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   halfdr::cli::AddSweepCommand(app);
   halfdr::cli::AddReportCommand(app);
   halfdr::cli::AddImportCommand(app);
+  halfdr::cli::AddCalibrateCommand(app);
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);

@@ -81,7 +81,18 @@ set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accu
 # the ideal rig's on the same frames (0.9956, 0.9940, 0.9920 on all 271 frames): so 0.9906,
 # 0.9890, 0.9870. Measured: misaligned 0.9914 / 0.9903 / 0.9881, toed in 0.9912 / 0.9905 /
 # 0.9872, distorted 0.9942 / 0.9900 / 0.9913.
+# Under the sanitizers (the build that looks for memory errors, four times slower) the
+# three rigs run through the same code on frames 130 to 132 without gates; the gates run in
+# the plain build.
 foreach(rig misaligned toed_in distorted)
+  if(HALFDR_SANITIZE)
+    add_test(NAME accuracy.${rig}_rig_runs
+             COMMAND $<TARGET_FILE:halfdr> eval --scene ${paper_scene} --frames 130:133 --mode zero-crossing
+                     --rig ${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml
+                     --json ${CMAKE_CURRENT_BINARY_DIR}/${rig}_rig_runs.json)
+    set_tests_properties(accuracy.${rig}_rig_runs PROPERTIES LABELS accuracy ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+    continue()
+  endif()
   add_test(NAME accuracy.${rig}_rig
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
                    "-DARGS=--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml|--mode|zero-crossing"

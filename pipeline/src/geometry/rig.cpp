@@ -148,10 +148,25 @@ std::string Rig::ToYaml() const {
 }
 
 void Rig::Save(const std::filesystem::path& path) const {
-  std::ofstream file(path);
-  if (!file) throw InputError(path.string() + ": cannot open the file for writing");
-  file << ToYaml();
-  if (!file) throw InputError(path.string() + ": writing the rig file failed");
+  // Written beside and renamed into place: the file appears whole or not at all.
+  const std::filesystem::path temp = path.string() + ".partial";
+  {
+    std::ofstream file(temp);
+    if (!file) throw InputError(path.string() + ": cannot open the file for writing");
+    file << ToYaml();
+    file.close();
+    if (!file) {
+      std::error_code ignored;
+      std::filesystem::remove(temp, ignored);
+      throw InputError(path.string() + ": writing the rig file failed");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) {
+    std::filesystem::remove(temp, error);
+    throw InputError(path.string() + ": cannot put the rig file in place: " + error.message());
+  }
 }
 
 namespace {

@@ -19,16 +19,6 @@ CameraIntrinsics Xtion(std::vector<double> distortion = {}) {
 
 // A rig like the paper's: sensors at y = +0.2, 0, -0.2 m looking along world +x; the
 // sides yawed (toward the center for positive toe) and raised.
-// The message of the InputError f throws, or "" when it throws none.
-template <typename F>
-std::string InputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 Rig MakeRig(double toe_deg, double raise_m, std::vector<double> distortion = {}) {
   PerCamera<CameraIntrinsics> k = PerCamera<CameraIntrinsics>::Filled(Xtion(distortion));
@@ -135,13 +125,13 @@ TEST(RectificationTest, DepthIsRescaledToTheRectifiedFrame) {
 
 TEST(RectificationTest, ARigNoRectificationServesIsRefusedSayingWhy) {
   const Rig away = MakeRig(80, 0);
-  EXPECT_THAT(InputErrorOf([&] { PlanRectification(away); }),
+  EXPECT_THAT(halfdr::testing::InputErrorOf([&] { PlanRectification(away); }),
               ::testing::HasSubstr("left camera looks 80.0 degrees away from the center camera's view"));
   PerCamera<Eigen::Isometry3d> X_WB = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
   X_WB[CameraRole::kLeft] = PoseFromXyzRpy({0, 0.2, 0}, {0, 0, 0});
   X_WB[CameraRole::kRight] = PoseFromXyzRpy({0.4, -0.1, 0}, {0, 0, 0});
   const Rig forward(PerCamera<CameraIntrinsics>::Filled(Xtion()), X_WB);
-  EXPECT_THAT(InputErrorOf([&] { PlanRectification(forward); }),
+  EXPECT_THAT(halfdr::testing::InputErrorOf([&] { PlanRectification(forward); }),
               ::testing::HasSubstr("right camera is 400.0 mm in front of the center camera"));
 }
 

@@ -81,7 +81,7 @@ class Rig {
   // to the reader's ProblemList.
   static Rig Read(yaml::MapReader& rig);
   // Writes a rig file that Load reads back to the same cameras (every number in its
-  // shortest form that reads back exactly).
+  // shortest form that reads back exactly); the file appears whole or not at all.
   void Save(const std::filesystem::path& path) const;
   std::string ToYaml() const;
 

@@ -1,0 +1,65 @@
+#pragma once
+
+// Calibrating a three-sensor rig from checkerboard images (docs/method.md#calibration):
+// per camera its intrinsics (K and k1 k2 p1 p2 k3, OpenCV's calibrateCamera), the left and
+// right cameras' poses relative to the center (stereoCalibrate with the intrinsics fixed),
+// and the rig's pose in the world from a rig file whose center pose is kept, or from one
+// view of the board at a known pose in the world.
+//
+// Image sets are directories, one per view of the board, each holding left.png,
+// center.png and right.png (a camera's image may be missing from a view).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "halfdr/geometry/rig.h"
+
+namespace halfdr {
+
+// A checkerboard: its inner corners (where four squares meet) and the side of a square.
+// Its frame: origin at the first inner corner, x along a row of corners, y along a column,
+// z into the board (right-handed; the board's face looks along -z).
+struct Checkerboard {
+  int inner_cols = 9;
+  int inner_rows = 6;
+  double square_m = 0.04;
+  // Problems with these values, none when valid.
+  std::vector<std::string> Problems() const;
+};
+
+// Reads "COLSxROWS" (inner corners, e.g. 9x6); throws InputError naming the text otherwise.
+void ParseBoardSize(const std::string& text, Checkerboard* board);
+
+struct CalibrationOptions {
+  Checkerboard board;
+  // The world pose: the center camera's pose kept from this rig...
+  std::optional<Rig> keep_world_from;
+  // ... or the board's pose in the world (X_WBoard) in the view named world_view.
+  std::string world_view;
+  Eigen::Isometry3d X_WBoard = Eigen::Isometry3d::Identity();
+};
+
+struct CalibrationReport {
+  Rig rig;
+  PerCamera<double> rms_px{};       // reprojection RMS per camera (calibrateCamera)
+  PerCamera<int> views_used{};      // views in which the board was found, per camera
+  std::array<double, 2> pair_rms_px{};  // left-center and right-center (stereoCalibrate)
+  std::array<int, 2> pair_views{};
+  std::string world_from;               // how the world pose was found, for the output
+  std::vector<std::string> skipped;     // "view_003/right.png: the board was not found"
+  std::vector<std::string> warnings;
+  std::string ToString() const;         // several lines
+};
+
+// The views under a directory: its subdirectories that hold at least one of left.png,
+// center.png, right.png, in name order. Throws InputError when there are none.
+std::vector<std::filesystem::path> FindCalibrationViews(const std::filesystem::path& dir);
+
+// Calibrates the rig. Throws InputError: images of one camera of different sizes (naming
+// two), fewer views with the board than calibration needs (saying how many more), a world
+// view that is missing or where the center camera does not see the board.
+CalibrationReport CalibrateRig(const std::vector<std::filesystem::path>& views, const CalibrationOptions& options);
+
+}  // namespace halfdr
