@@ -25,12 +25,6 @@ constexpr int kMinViews = 4;            // calibrateCamera with five distortion 
 constexpr double kFrontalDeg = 10.0;    // views all nearer frontal than this: f is poorly determined
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
-std::string Fixed(double x, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, x);
-  return text;
-}
-
 std::vector<cv::Point3f> BoardPoints(const Checkerboard& board) {
   std::vector<cv::Point3f> points;
   for (int r = 0; r < board.inner_rows; ++r) {
@@ -111,14 +105,14 @@ std::string CalibrationReport::ToString() const {
     if (!rig.has(role)) continue;
     const CameraIntrinsics& k = rig.camera(role).intrinsics();
     text += std::string(halfdr::ToString(role)) + ": " + std::to_string(views_used[role]) + " views, RMS " +
-            Fixed(rms_px[role], 3) + " px; fx " + Fixed(k.fx, 2) + " fy " + Fixed(k.fy, 2) + " cx " + Fixed(k.cx, 2) +
-            " cy " + Fixed(k.cy, 2) + "; k1 " + Fixed(k.distortion.size() > 0 ? k.distortion[0] : 0, 4) + " k2 " +
-            Fixed(k.distortion.size() > 1 ? k.distortion[1] : 0, 4) + "\n";
+            FormatFixed(rms_px[role], 3) + " px; fx " + FormatFixed(k.fx, 2) + " fy " + FormatFixed(k.fy, 2) + " cx " + FormatFixed(k.cx, 2) +
+            " cy " + FormatFixed(k.cy, 2) + "; k1 " + FormatFixed(k.distortion.size() > 0 ? k.distortion[0] : 0, 4) + " k2 " +
+            FormatFixed(k.distortion.size() > 1 ? k.distortion[1] : 0, 4) + "\n";
   }
   for (int s = 0; s < 2; ++s) {
     if (pair_views[s] == 0) continue;
     text += std::string(s == 0 ? "left" : "right") + "-center pair: " + std::to_string(pair_views[s]) + " views, RMS " +
-            Fixed(pair_rms_px[s], 3) + " px\n";
+            FormatFixed(pair_rms_px[s], 3) + " px\n";
   }
   text += "world pose: " + world_from + "\n";
   for (const std::string& line : skipped) text += "skipped: " + line + "\n";
@@ -220,7 +214,7 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     }
     if (most_tilted_deg < kFrontalDeg) {
       report.warnings.push_back(std::string(ToString(role)) + " camera: every view of the board is within " +
-                                Fixed(kFrontalDeg, 0) + " degrees of facing it (at most " + Fixed(most_tilted_deg, 1) +
+                                FormatFixed(kFrontalDeg, 0) + " degrees of facing it (at most " + FormatFixed(most_tilted_deg, 1) +
                                 "); the focal length is poorly determined: tilt the board up to 45 degrees");
     }
     CameraIntrinsics& k = intrinsics[role];

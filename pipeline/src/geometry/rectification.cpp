@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <type_traits>
@@ -64,13 +63,6 @@ void ForEachBorderPixel(const CameraIntrinsics& k, F&& f) {
   }
 }
 
-// A length or an angle for messages: one decimal.
-std::string OneDecimal(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", x);
-  return text;
-}
-
 double RotationAngleDeg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * kDegPerRad; }
 
 // The map from the rectified camera (intrinsics k) into the real camera K, whose frame
@@ -112,9 +104,9 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
   const Eigen::Vector3d x = (role == CameraRole::kLeft ? -t : t) / b;
   const double across = std::hypot(x.x(), x.y());
   if (std::abs(x.z()) > across) {
-    throw InputError("rig: " + who + " is " + OneDecimal(std::abs(t.z()) * 1e3) + " mm " +
+    throw InputError("rig: " + who + " is " + FormatFixed(std::abs(t.z()) * 1e3, 1) + " mm " +
                      (t.z() > 0 ? "in front of" : "behind") + " the center camera and only " +
-                     OneDecimal(across * b * 1e3) +
+                     FormatFixed(across * b * 1e3, 1) +
                      " mm beside it; rectification needs a baseline mostly across the view (the epipole would lie "
                      "near the image)");
   }
@@ -136,10 +128,10 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
   const double center_off_axis_deg = std::acos(std::clamp(R_CR(2, 2), -1.0, 1.0)) * kDegPerRad;
   if (off_axis_deg > kMaxViewAngleDeg || center_off_axis_deg > kMaxViewAngleDeg) {
     const double between_deg = std::acos(std::clamp(X_CS.linear()(2, 2), -1.0, 1.0)) * kDegPerRad;
-    throw InputError("rig: " + who + " looks " + OneDecimal(between_deg) +
+    throw InputError("rig: " + who + " looks " + FormatFixed(between_deg, 1) +
                      " degrees away from the center camera's view: a rectified pair would turn one of them by " +
-                     OneDecimal(std::max(off_axis_deg, center_off_axis_deg)) + " degrees (at most " +
-                     OneDecimal(kMaxViewAngleDeg) + " serve)");
+                     FormatFixed(std::max(off_axis_deg, center_off_axis_deg), 1) + " degrees (at most " +
+                     FormatFixed(kMaxViewAngleDeg, 1) + " serve)");
   }
 
   // The rectified image: the center's focal lengths, just large enough for the whole
@@ -205,11 +197,10 @@ std::string RigRectification::Describe() const {
   for (const std::string& reason : reasons) text += "\n  - " + reason;
   for (const SideRectification* s : {&left, &right}) {
     if (!s->present) continue;
-    char line[160];
-    std::snprintf(line, sizeof line, "\n  %s pair: %dx%d px, baseline %.1f mm, center turned %.2f deg, side turned %.2f deg",
-                  s == &left ? "left" : "right", s->center.width(), s->center.height(), s->baseline_m * 1e3,
-                  s->center_rotation_deg, s->side_rotation_deg);
-    text += line;
+    text += "\n  " + std::string(s == &left ? "left" : "right") + " pair: " + std::to_string(s->center.width()) + "x" +
+            std::to_string(s->center.height()) + " px, baseline " + FormatFixed(s->baseline_m * 1e3, 1) +
+            " mm, center turned " + FormatFixed(s->center_rotation_deg, 2) + " deg, side turned " +
+            FormatFixed(s->side_rotation_deg, 2) + " deg";
   }
   return text;
 }
@@ -240,17 +231,23 @@ cv::Rect Within(const RectifyingMap& map, const cv::Rect& roi) {
   return roi.empty() ? all : roi & all;
 }
 
+// A rectified image of image's type, resampled by OpenCV inside r and 0 outside; returns
+// the part inside r.
+cv::Mat RemapInto(const cv::Mat& image, const RectifyingMap& map, const cv::Rect& r, int interpolation, cv::Mat* out) {
+  out->create(map.map_x.size(), image.type());
+  if (r.area() < out->rows * out->cols) out->setTo(cv::Scalar::all(0));
+  cv::Mat inside = (*out)(r);
+  if (!r.empty()) {
+    cv::remap(image, inside, map.map_x(r), map.map_y(r), interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  }
+  return inside;
+}
+
 }  // namespace
 
 void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi) {
   HALFDR_CHECK(rectified != nullptr);
-  const cv::Rect r = Within(map, roi);
-  rectified->create(map.map_x.size(), image.type());
-  if (r.area() < rectified->rows * rectified->cols) rectified->setTo(cv::Scalar::all(0));
-  if (r.empty()) return;
-  cv::Mat out = (*rectified)(r);
-  cv::remap(image, out, map.map_x(r), map.map_y(r), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR,
-            cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  RemapInto(image, map, Within(map, roi), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR, rectified);
 }
 
 namespace {
@@ -278,7 +275,7 @@ void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm
       double z = depth.at<T>(vn, un);
       const int u0 = static_cast<int>(std::floor(x));
       const int v0 = static_cast<int>(std::floor(y));
-      if (max_step_px > 0 && u0 >= 0 && v0 >= 0 && u0 + 1 < w && v0 + 1 < h) {
+      if (u0 >= 0 && v0 >= 0 && u0 + 1 < w && v0 + 1 < h) {
         const double z00 = depth.at<T>(v0, u0), z01 = depth.at<T>(v0, u0 + 1);
         const double z10 = depth.at<T>(v0 + 1, u0), z11 = depth.at<T>(v0 + 1, u0 + 1);
         if (z00 > 0 && z01 > 0 && z10 > 0 && z11 > 0) {
@@ -310,11 +307,8 @@ void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_p
   const cv::Rect r = Within(map, roi);
   if (!(max_step_px > 0)) {
     // Nearest: OpenCV's remap, then the depths rescaled (no depth stays no depth).
-    rectified->create(map.map_x.size(), depth.type());
-    if (r.area() < rectified->rows * rectified->cols) rectified->setTo(0);
+    cv::Mat out = RemapInto(depth, map, r, cv::INTER_NEAREST, rectified);
     if (r.empty()) return;
-    cv::Mat out = (*rectified)(r);
-    cv::remap(depth, out, map.map_x(r), map.map_y(r), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
     if (depth.type() == CV_32FC1) {
       cv::multiply(out, map.depth_scale(r), out);
     } else {

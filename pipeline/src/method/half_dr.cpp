@@ -170,10 +170,7 @@ int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
   // The nearest arm depth within two pixels: a sensor's lateral jitter makes a pixel read
   // its neighbour's depth, and where the arm passes in front of itself that neighbour may
   // be a nearer part of the arm, not something in front of it.
-  cv::Mat inverse;
-  cv::divide(1.0, area->depth_m, inverse, CV_32F);
-  inverse.setTo(0.0f, area->depth_m <= 0.0f);
-  cv::dilate(inverse, inverse, cv::Mat::ones(5, 5, CV_8UC1));
+  const cv::Mat inverse = NearestArmInverseDepth(area->depth_m, cv::Mat::ones(5, 5, CV_8UC1));
   cv::Mat foreground = cv::Mat::zeros(area->mask.size(), CV_8UC1);
   int count = 0;
   for (int v = 0; v < area->mask.rows; ++v) {

@@ -15,13 +15,20 @@ namespace halfdr {
 
 namespace {
 
+// Whether side pixel (u, v) shows the surface at depth z_mm: inside the image, not the
+// arm, with depth, within max_step_px of disparity of it.
+bool ShowsSurface(const SideImages& images, int u, int v, double z_mm, double fb_mm_px, double max_step_px) {
+  if (u < 0 || v < 0 || u >= images.depth_mm.cols || v >= images.depth_mm.rows) return false;
+  const std::uint16_t z = images.depth_mm.at<std::uint16_t>(v, u);
+  if (z == kNoDepth || (!images.arm_mask.empty() && images.arm_mask.at<std::uint8_t>(v, u) != 0)) return false;
+  return std::abs(fb_mm_px / z - fb_mm_px / z_mm) <= max_step_px;
+}
+
 // The side camera's real color at pixel (x, y) of its image, bilinear among the four
 // nearest pixels that show the surface at depth z_mm (not the arm, with depth, within
 // max_step_px of disparity); false when none does.
 bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_mm, double fb_mm_px,
                         double max_step_px, cv::Vec3b* color) {
-  const int w = images.color_bgr.cols;
-  const int h = images.color_bgr.rows;
   const int u0 = static_cast<int>(std::floor(x));
   const int v0 = static_cast<int>(std::floor(y));
   const double a = x - u0;
@@ -32,10 +39,7 @@ bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_m
     for (int du = 0; du < 2; ++du) {
       const int u = u0 + du;
       const int v = v0 + dv;
-      if (u < 0 || v < 0 || u >= w || v >= h) continue;
-      const std::uint16_t z = images.depth_mm.at<std::uint16_t>(v, u);
-      if (z == kNoDepth || (!images.arm_mask.empty() && images.arm_mask.at<std::uint8_t>(v, u) != 0)) continue;
-      if (std::abs(fb_mm_px / z - fb_mm_px / z_mm) > max_step_px) continue;
+      if (!ShowsSurface(images, u, v, z_mm, fb_mm_px, max_step_px)) continue;
       const double wt = (du == 1 ? a : 1 - a) * (dv == 1 ? c : 1 - c);
       const cv::Vec3b& p = images.color_bgr.at<cv::Vec3b>(v, u);
       for (int ch = 0; ch < 3; ++ch) sum[ch] += wt * p[ch];
@@ -49,15 +53,10 @@ bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_m
 
 }  // namespace
 
-// Whether the side camera's pixel nearest to (x, y) shows the surface at depth z_mm: not
-// the arm, with depth, within max_step_px of disparity.
+// Whether the side camera's pixel nearest to (x, y) shows the surface at depth z_mm.
 bool SeenAt(const SideImages& images, double x, double y, double z_mm, double fb_mm_px, double max_step_px) {
-  const int u = static_cast<int>(std::lround(x));
-  const int v = static_cast<int>(std::lround(y));
-  if (u < 0 || v < 0 || u >= images.depth_mm.cols || v >= images.depth_mm.rows) return false;
-  const std::uint16_t z = images.depth_mm.at<std::uint16_t>(v, u);
-  if (z == kNoDepth || (!images.arm_mask.empty() && images.arm_mask.at<std::uint8_t>(v, u) != 0)) return false;
-  return std::abs(fb_mm_px / z - fb_mm_px / z_mm) <= max_step_px;
+  return ShowsSurface(images, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), z_mm, fb_mm_px,
+                      max_step_px);
 }
 
 // A side camera searched in its rectified pair with the center (rectification.h), and what
@@ -190,8 +189,10 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
         const Eigen::Vector2d s = pair.real_side.ProjectToImage(p_W, &z_side);
         if (!(z_side > 0 && SeenAt(images, s.x(), s.y(), z_side * 1e3, side_fb, params.max_step_px))) return false;
         if (strict) {
+          const int su = static_cast<int>(std::floor(s.x()));
+          const int sv = static_cast<int>(std::floor(s.y()));
           for (int i = 0; i < 4; ++i) {
-            if (!SeenAt(images, std::floor(s.x()) + i % 2, std::floor(s.y()) + i / 2, z_side * 1e3, side_fb, params.max_step_px)) return false;
+            if (!ShowsSurface(images, su + i % 2, sv + i / 2, z_side * 1e3, side_fb, params.max_step_px)) return false;
           }
         }
         cv::Vec3b color = found.color.at<cv::Vec3b>(rv, ru);

@@ -14,16 +14,21 @@ std::unique_ptr<ArmRasterizer> MakeOsMesaRasterizer() {
 }
 #endif
 
+cv::Mat NearestArmInverseDepth(const cv::Mat& depth_m, const cv::Mat& kernel) {
+  // Dilate 1/z, where no arm is 0.
+  cv::Mat inverse;
+  cv::divide(1.0, depth_m, inverse, CV_32F);
+  inverse.setTo(0.0f, depth_m <= 0.0f);
+  cv::dilate(inverse, inverse, kernel);
+  return inverse;
+}
+
 void DilateArmArea(int margin_px, ArmArea* area) {
   HALFDR_CHECK(area != nullptr);
   if (margin_px <= 0) return;
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * margin_px + 1, 2 * margin_px + 1});
   cv::dilate(area->mask, area->mask, disc);
-  // The nearest arm depth around each pixel: dilate 1/z, where no arm is 0.
-  cv::Mat inverse;
-  cv::divide(1.0, area->depth_m, inverse, CV_32F);
-  inverse.setTo(0.0f, area->depth_m <= 0.0f);
-  cv::dilate(inverse, inverse, disc);
+  const cv::Mat inverse = NearestArmInverseDepth(area->depth_m, disc);
   cv::Mat depth;
   cv::divide(1.0, inverse, depth, CV_32F);
   depth.setTo(0.0f, inverse <= 0.0f);

@@ -36,6 +36,10 @@ class ArmRasterizer {
 // built without it, saying how to enable it.
 std::unique_ptr<ArmRasterizer> MakeOsMesaRasterizer();
 
+// 1 / z of the nearest arm surface under the kernel around each pixel (0 where no arm
+// pixel is under it), for an arm depth image (0 = no arm).
+cv::Mat NearestArmInverseDepth(const cv::Mat& depth_m, const cv::Mat& kernel);
+
 // Grows a mask by `margin_px` pixels (a disc), for calibration error; the depth of added
 // pixels is the nearest arm depth around them.
 void DilateArmArea(int margin_px, ArmArea* area);
