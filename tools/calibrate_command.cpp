@@ -3,7 +3,11 @@
 // simulator with the true rig beside them (halfdr/sim/calibration/board_views.h).
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -12,6 +16,7 @@
 #include "halfdr/geometry/calibration.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/sim/calibration/board_views.h"
+#include "halfdr/sim/sensor/sensor_model.h"
 
 namespace halfdr::cli {
 
@@ -27,6 +32,8 @@ struct CalibrateOptions {
   std::string keep_world;
   std::string world_view;
   std::vector<double> board_pose;  // x y z (m), roll pitch yaw (deg)
+  std::string truth;
+  std::string report;
   bool overwrite = false;
 };
 
@@ -36,6 +43,7 @@ struct RenderOptions {
   std::string board = "9x6";
   double square_mm = 40;
   sim::BoardPoseOptions poses;
+  std::string sensor = "perfect";
   bool overwrite = false;
 };
 
@@ -47,6 +55,35 @@ Checkerboard Board(const std::string& size, double square_mm) {
   for (std::string& problem : board.Problems()) problems.Add(std::move(problem));
   problems.ThrowIfAny();
   return board;
+}
+
+// The report as JSON (README.md, "Calibration report"), with the errors against a true rig
+// when one is given.
+nlohmann::json ReportJson(const CalibrationReport& report, const RigErrors* errors) {
+  nlohmann::json out;
+  for (CameraRole role : kCameraRoles) {
+    if (!report.rig.has(role)) continue;
+    const CameraIntrinsics& k = report.rig.camera(role).intrinsics();
+    out["cameras"][ToString(role)] = {{"views", report.views_used[role]}, {"rms_px", report.rms_px[role]},
+                                      {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"distortion", k.distortion}};
+    if (errors != nullptr) {
+      out["errors"]["cameras"][ToString(role)] = {{"focal_percent", errors->focal_rel[role] * 100},
+                                                  {"principal_point_px", errors->principal_px[role]}};
+    }
+  }
+  for (std::size_t s = 0; s < 2; ++s) {
+    if (!report.rig.has(kSideRoles[s])) continue;
+    const std::string name = ToString(kSideRoles[s]);
+    out["pairs"][name] = {{"views", report.pair_views[s]}, {"rms_px", report.pair_rms_px[s]}};
+    if (errors != nullptr) {
+      out["errors"]["pairs"][name] = {{"rotation_deg", errors->rotation_deg[s]}, {"translation_mm", errors->translation_mm[s]}};
+    }
+  }
+  out["world_pose"] = report.world_from;
+  out["lens"] = report.lens_notes;
+  out["skipped"] = report.skipped;
+  out["warnings"] = report.warnings;
+  return out;
 }
 
 void RunCalibrate(const CalibrateOptions& o) {
@@ -67,6 +104,17 @@ void RunCalibrate(const CalibrateOptions& o) {
   }
   const CalibrationReport report = CalibrateRig(FindCalibrationViews(o.images), options);
   std::printf("%s", report.ToString().c_str());
+  std::optional<RigErrors> errors;
+  if (!o.truth.empty()) {
+    errors = CompareRigs(report.rig, Rig::Load(o.truth));
+    std::printf("against %s:\n%s", o.truth.c_str(), errors->ToString().c_str());
+  }
+  if (!o.report.empty()) {
+    std::ofstream file(o.report);
+    if (!file) throw InputError(o.report + ": cannot open the file for writing");
+    file << ReportJson(report, errors ? &*errors : nullptr).dump(2) << "\n";
+    if (!file) throw InputError(o.report + ": cannot write the file");
+  }
   report.rig.Save(o.out);
   std::printf("wrote %s\n", o.out.c_str());
 }
@@ -77,6 +125,14 @@ void RunRender(const RenderOptions& o) {
   const Rig rig = Rig::Load(o.rig);
   const Checkerboard board = Board(o.board, o.square_mm);
   const std::vector<Eigen::Isometry3d> poses = sim::CalibrationBoardPoses(rig, board, o.poses);
+  // The sensor's color noise (gains per sensor and channel, noise per pixel); the board is
+  // found in the color images, so the depth noise has nothing to act on.
+  sim::SensorNoise noise;
+  {
+    const sim::SensorNoise preset = sim::SensorPreset(o.sensor).noise;
+    noise.color_noise_sigma = preset.color_noise_sigma;
+    noise.color_gain_sigma = preset.color_gain_sigma;
+  }
   // Written beside and renamed into place: the set appears whole or not at all.
   const std::filesystem::path temp = o.out + ".partial";
   std::filesystem::remove_all(temp);
@@ -90,10 +146,19 @@ void RunRender(const RenderOptions& o) {
     std::snprintf(name, sizeof name, "view_%03zu", i);
     const std::filesystem::path dir = temp / name;
     std::filesystem::create_directories(dir);
+    PerCamera<cv::Mat> images;
+    sim::SensorImages noisy;
+    for (CameraRole role : kCameraRoles) {
+      if (!renderers[role]) continue;
+      images[role] = renderers[role]->Render(board, poses[i]);
+      noisy.camera[role] = &rig.camera(role);
+      noisy.color_bgr[role] = &images[role];
+    }
+    sim::ApplySensorNoise(noise, o.poses.seed, static_cast<int>(i), noisy);
     for (CameraRole role : kCameraRoles) {
       if (!renderers[role]) continue;
       const std::filesystem::path file = dir / (std::string(ToString(role)) + ".png");
-      if (!cv::imwrite(file.string(), renderers[role]->Render(board, poses[i]))) {
+      if (!cv::imwrite(file.string(), images[role])) {
         throw InputError(file.string() + ": cannot write the image");
       }
     }
@@ -120,6 +185,8 @@ void AddCalibrateCommand(CLI::App& app) {
   calibrate->add_option("--board-pose", options->board_pose, "The board's pose in the world: X,Y,Z (m),ROLL,PITCH,YAW (deg)")
       ->delimiter(',')
       ->expected(6);
+  calibrate->add_option("--truth", options->truth, "A rig file to compare the calibration with (such as calibrate render's true_rig.yaml)");
+  calibrate->add_option("--report", options->report, "Write the report (and the errors against --truth) to this JSON file");
   calibrate->add_flag("--overwrite", options->overwrite, "Replace an existing rig file");
   calibrate->callback([options, calibrate] {
     if (calibrate->get_subcommands().empty()) RunCalibrate(*options);
@@ -135,6 +202,7 @@ void AddCalibrateCommand(CLI::App& app) {
   render_app->add_option("--max-tilt-deg", render->poses.max_tilt_deg, "Largest tilt of the board")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 70.0));
+  render_app->add_option("--sensor", render->sensor, "The sensors' color noise: perfect or xtion")->capture_default_str();
   render_app->add_option("--board", render->board, "The board's inner corners, COLSxROWS")->capture_default_str();
   render_app->add_option("--square-mm", render->square_mm, "The side of a square in millimetres")->capture_default_str();
   render_app->add_flag("--overwrite", render->overwrite, "Replace an existing directory");

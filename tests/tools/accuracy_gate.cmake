@@ -12,27 +12,18 @@
 #                              inpaint), or "changed:beats:method": the pipeline's cover
 #                              PSNR above the method's inside the region that changed since
 #                              the past image
+include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" extra "${ARGS}")
 if(DEFINED IMPORT)
   string(REPLACE "|" ";" import_args "${IMPORT}")
-  execute_process(COMMAND "${EXE}" import stereo ${import_args} --out "${WORK}/ds"
-                  RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}")
-  if(NOT exit_code EQUAL 0)
-    message(FATAL_ERROR "halfdr import stereo failed (${exit_code}): ${err}")
-  endif()
+  run_halfdr(import stereo ${import_args} --out "${WORK}/ds")
   set(input --dataset "${WORK}/ds" --use-masks)
 else()
   set(input --scene "${SCENE}" --every ${EVERY})
 endif()
-execute_process(COMMAND "${EXE}" eval ${input} --json "${WORK}/eval.json" ${extra}
-                RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-message("${out}")
-if(NOT exit_code EQUAL 0)
-  message(FATAL_ERROR "halfdr eval failed (${exit_code}): ${err}")
-endif()
+run_halfdr(eval ${input} --json "${WORK}/eval.json" ${extra})
 file(READ "${WORK}/eval.json" json)
 string(REPLACE "|" ";" gates "${GATES}")
 set(failed "")

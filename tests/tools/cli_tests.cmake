@@ -102,6 +102,59 @@ foreach(rig misaligned toed_in distorted)
   set_tests_properties(accuracy.${rig}_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 endforeach()
 
+# Calibration from simulated images (docs/method.md#calibration): 120 views of the board
+# on the paper rig, 60 with the xtion color noise and 60 on the distorted rig (seed 2),
+# calibrated and compared with the true rig. Gates, the calibrated-rigs issue's: focal
+# lengths within 0.3 %, principal points within 1 px, relative rotations within 0.05 deg
+# and translations within 1 mm; with the xtion color noise within twice that. Measured
+# (worst camera or pair): paper rig 0.049 %, 0.19 px, 0.014 deg, 0.23 mm; xtion color
+# 0.050 %, 0.31 px, 0.015 deg, 0.26 mm; distorted rig 0.091 %, 0.20 px, 0.018 deg,
+# 0.27 mm. Under the sanitizers one small set is calibrated without gates.
+set(calibration_gates "focal_percent:0.3|principal_point_px:1|rotation_deg:0.05|translation_mm:1")
+if(HALFDR_SANITIZE)
+  add_test(NAME accuracy.calibration_runs
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DRENDER=--views|12|--seed|2"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_runs
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/calibration_gate.cmake)
+  set_tests_properties(accuracy.calibration_runs PROPERTIES LABELS accuracy ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+else()
+  foreach(case "paper_rig|--views|120|--seed|2|${calibration_gates}"
+               "xtion_color|--views|60|--seed|2|--sensor|xtion|focal_percent:0.6|principal_point_px:2|rotation_deg:0.1|translation_mm:2"
+               "distorted_rig|--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/distorted_rig.yaml|--views|60|--seed|2|${calibration_gates}")
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(SUBLIST fields 1 -1 rest)
+    set(render "")
+    set(gates "")
+    foreach(field ${rest})
+      if(field MATCHES ":")
+        list(APPEND gates "${field}")
+      else()
+        list(APPEND render "${field}")
+      endif()
+    endforeach()
+    string(REPLACE ";" "|" render "${render}")
+    string(REPLACE ";" "|" gates "${gates}")
+    add_test(NAME accuracy.calibration_${name}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DRENDER=${render}" "-DGATES=${gates}"
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_${name}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/calibration_gate.cmake)
+    set_tests_properties(accuracy.calibration_${name} PROPERTIES LABELS accuracy TIMEOUT 600
+                         ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" FIXTURES_SETUP calibrated_${name})
+  endforeach()
+  # The pipeline on the paper rig's calibration, on images of the true rig: the paper
+  # scene, every frame, zero-crossing mode, the gates of the rigs above. Measured 0.9946
+  # precision, 0.9915 recall, 0.9924 class-c detection, 37.0 dB.
+  add_test(NAME accuracy.calibrated_rig
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
+                   "-DARGS=--pipeline-rig|${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_paper_rig/rig.yaml|--mode|zero-crossing"
+                   "-DGATES=zero-crossing:precision:0.9906|zero-crossing:recall:0.989|zero-crossing:class_c_detection:0.987|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_calibrated_rig
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+  set_tests_properties(accuracy.calibrated_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
+                       FIXTURES_REQUIRED calibrated_paper_rig)
+endif()
+
 # Something in front of the arm (scenes/hard/lamp_in_front.yaml): where the lamp hides the
 # arm from the center sensor, the pipeline keeps the live pixel. Gates: at least 99 % of
 # those pixels kept, and the arm area's IoU against the simulator's visible arm at least

@@ -4,14 +4,8 @@
 # both modes.
 #   EXE, SCENE, WORK, EVERY, TOLERANCE
 include(${CMAKE_CURRENT_LIST_DIR}/decimal.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
 file(REMOVE_RECURSE "${WORK}")
-function(run_halfdr)
-  execute_process(COMMAND "${EXE}" ${ARGN} RESULT_VARIABLE exit_code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message("${out}")
-  if(NOT exit_code EQUAL 0)
-    message(FATAL_ERROR "halfdr ${ARGN} failed (${exit_code}): ${err}")
-  endif()
-endfunction()
 run_halfdr(render --scene "${SCENE}" --every ${EVERY} --out "${WORK}/ds")
 run_halfdr(eval --dataset "${WORK}/ds" --use-masks --json "${WORK}/given.json")
 run_halfdr(eval --dataset "${WORK}/ds" --use-masks --recompute-classes --json "${WORK}/recomputed.json")

@@ -54,6 +54,95 @@ Eigen::Isometry3d PoseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
   return X;
 }
 
+// The lens model fitted to one camera's views. All five coefficients are fitted first;
+// then, highest order first (k3, p1 with p2, k2, k1), a coefficient that is not
+// significant (within twice its standard deviation of zero) is set to zero and the rest
+// fitted again. An insignificant coefficient only trades against the principal point and
+// the others, and costs the relative rotations their accuracy
+// (docs/method.md#calibration).
+struct LensFit {
+  double rms_px = 0;
+  int flags = 0;      // the calib3d flags that hold the zeroed coefficients
+  std::string fixed;  // such as "k3, p1 p2", or empty
+};
+
+LensFit FitLens(const std::vector<std::vector<cv::Point3f>>& object, const std::vector<std::vector<cv::Point2f>>& image,
+                cv::Size size, cv::Mat* K, cv::Mat* D, std::vector<cv::Mat>* rvecs, std::vector<cv::Mat>* tvecs) {
+  struct Term {
+    const char* name;
+    int flag;
+    std::array<int, 2> coefficients;  // in D (k1 k2 p1 p2 k3); the second -1 when one
+    std::array<int, 2> deviations;    // in the deviations (fx fy cx cy k1 k2 p1 p2 k3)
+  };
+  static constexpr std::array<Term, 4> kTerms = {{{"k3", cv::CALIB_FIX_K3, {4, -1}, {8, -1}},
+                                                  {"p1 p2", cv::CALIB_ZERO_TANGENT_DIST, {2, 3}, {6, 7}},
+                                                  {"k2", cv::CALIB_FIX_K2, {1, -1}, {5, -1}},
+                                                  {"k1", cv::CALIB_FIX_K1, {0, -1}, {4, -1}}}};
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-9);
+  LensFit fit;
+  int& flags = fit.flags;
+  for (std::size_t step = 0; step <= kTerms.size(); ++step) {
+    cv::Mat deviations, extrinsic_deviations, per_view;
+    *K = cv::Mat::eye(3, 3, CV_64F);
+    *D = cv::Mat::zeros(5, 1, CV_64F);
+    fit.rms_px = cv::calibrateCamera(object, image, size, *K, *D, *rvecs, *tvecs, deviations, extrinsic_deviations, per_view,
+                                     flags, criteria);
+    if (step == kTerms.size()) break;
+    const Term& term = kTerms[step];
+    bool insignificant = true;
+    for (int i = 0; i < 2; ++i) {
+      if (term.coefficients[i] < 0) continue;
+      insignificant = insignificant && std::abs(D->at<double>(term.coefficients[i])) <= 2.0 * deviations.at<double>(term.deviations[i]);
+    }
+    if (!insignificant) break;  // the lower orders stay
+    flags |= term.flag;
+    fit.fixed += (fit.fixed.empty() ? "" : ", ") + std::string(term.name);
+  }
+  return fit;
+}
+
+// One image of one view, and what was found in it.
+struct Image {
+  std::size_t view;
+  CameraRole role;
+  std::filesystem::path file;
+  cv::Size size;  // empty: the image could not be read
+};
+
+void FindCorners(cv::Size pattern, Image* image, std::vector<PerCamera<Found>>* found) {
+  const cv::Mat gray = cv::imread(image->file.string(), cv::IMREAD_GRAYSCALE);
+  image->size = gray.size();
+  if (gray.empty()) return;
+  Found& f = (*found)[image->view][image->role];
+  f.found = cv::findChessboardCornersSB(gray, pattern, f.corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
+  // A board with an even and an odd count of corners may be found from either end; the
+  // corner nearest the image's top left comes first, so that the cameras of one view
+  // agree on which corner is which.
+  if (f.found && f.corners.front().x + f.corners.front().y > f.corners.back().x + f.corners.back().y) {
+    std::reverse(f.corners.begin(), f.corners.end());
+  }
+  // Refined on the image's gradients, over a window of 0.4 of the nearest corners'
+  // spacing (most of a square, never a neighbouring corner).
+  if (f.found) {
+    double spacing = 1e9;
+    for (std::size_t c = 0; c + 1 < f.corners.size(); ++c) {
+      if ((c + 1) % static_cast<std::size_t>(pattern.width) == 0) continue;
+      spacing = std::min(spacing, static_cast<double>(cv::norm(f.corners[c + 1] - f.corners[c])));
+    }
+    const int half = std::clamp(static_cast<int>(0.4 * spacing), 2, 10);
+    cv::cornerSubPix(gray, f.corners, {half, half}, {-1, -1},
+                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-4));
+  }
+}
+
+void SetIntrinsics(const cv::Mat& K, const cv::Mat& D, CameraIntrinsics* k) {
+  k->fx = K.at<double>(0, 0);
+  k->fy = K.at<double>(1, 1);
+  k->cx = K.at<double>(0, 2);
+  k->cy = K.at<double>(1, 2);
+  k->distortion.assign(D.begin<double>(), D.end<double>());
+}
+
 }  // namespace
 
 std::vector<std::string> Checkerboard::Problems() const {
@@ -115,8 +204,48 @@ std::string CalibrationReport::ToString() const {
             FormatFixed(pair_rms_px[s], 3) + " px\n";
   }
   text += "world pose: " + world_from + "\n";
+  for (const std::string& line : lens_notes) text += "lens: " + line + "\n";
   for (const std::string& line : skipped) text += "skipped: " + line + "\n";
   for (const std::string& line : warnings) text += "warning: " + line + "\n";
+  return text;
+}
+
+RigErrors CompareRigs(const Rig& estimate, const Rig& truth) {
+  RigErrors errors;
+  for (CameraRole role : kCameraRoles) {
+    if (estimate.has(role) != truth.has(role)) {
+      throw InputError(std::string("comparing rigs: the ") + ToString(role) + " camera is in one rig but not the other");
+    }
+    errors.present[role] = truth.has(role);
+    if (!truth.has(role)) continue;
+    const CameraIntrinsics& e = estimate.camera(role).intrinsics();
+    const CameraIntrinsics& t = truth.camera(role).intrinsics();
+    errors.focal_rel[role] = std::max(std::abs(e.fx - t.fx) / t.fx, std::abs(e.fy - t.fy) / t.fy);
+    errors.principal_px[role] = std::hypot(e.cx - t.cx, e.cy - t.cy);
+  }
+  for (CameraRole role : kSideRoles) {
+    if (!truth.has(role)) continue;
+    const int s = role == CameraRole::kLeft ? 0 : 1;
+    const Eigen::Isometry3d X_CS_e = estimate.center().X_WC().inverse() * estimate.camera(role).X_WC();
+    const Eigen::Isometry3d X_CS_t = truth.center().X_WC().inverse() * truth.camera(role).X_WC();
+    errors.rotation_deg[s] = Eigen::AngleAxisd(X_CS_e.linear() * X_CS_t.linear().transpose()).angle() * kDegPerRad;
+    errors.translation_mm[s] = (X_CS_e.translation() - X_CS_t.translation()).norm() * 1e3;
+  }
+  return errors;
+}
+
+std::string RigErrors::ToString() const {
+  std::string text;
+  for (CameraRole role : kCameraRoles) {
+    if (!present[role]) continue;
+    text += std::string(halfdr::ToString(role)) + ": focal length off by " + FormatFixed(focal_rel[role] * 100, 3) +
+            " %, principal point by " + FormatFixed(principal_px[role], 2) + " px\n";
+  }
+  for (int s = 0; s < 2; ++s) {
+    if (!present[kSideRoles[static_cast<std::size_t>(s)]]) continue;
+    text += std::string(s == 0 ? "left" : "right") + " against the center: rotation off by " + FormatFixed(rotation_deg[s], 3) +
+            " deg, translation by " + FormatFixed(translation_mm[s], 2) + " mm\n";
+  }
   return text;
 }
 
@@ -131,48 +260,34 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
   const cv::Size pattern(options.board.inner_cols, options.board.inner_rows);
   const std::vector<cv::Point3f> board_points = BoardPoints(options.board);
 
-  // Corners per view and camera; the image size per camera (all of one size).
-  std::vector<PerCamera<Found>> found(views.size());
-  PerCamera<cv::Size> size;
-  PerCamera<fs::path> size_from;
+  // Corners per view and camera, the images in parallel; then, in view order, the image
+  // size per camera (all of one size) and the images skipped.
+  std::vector<Image> images;
   for (std::size_t i = 0; i < views.size(); ++i) {
     for (CameraRole role : kCameraRoles) {
       const fs::path file = views[i] / (std::string(ToString(role)) + ".png");
-      if (!fs::is_regular_file(file)) continue;
-      const cv::Mat gray = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-      if (gray.empty()) throw InputError(file.string() + ": cannot read the image (expected a PNG)");
-      if (size[role].empty()) {
-        size[role] = gray.size();
-        size_from[role] = file;
-      } else if (gray.size() != size[role]) {
-        throw InputError(file.string() + ": " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) + " pixels, but " +
-                         size_from[role].string() + " is " + std::to_string(size[role].width) + "x" +
-                         std::to_string(size[role].height) + "; one camera's images must have one size");
-      }
-      Found& f = found[i][role];
-      f.found = cv::findChessboardCornersSB(gray, pattern, f.corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
-      // A board with an even and an odd count of corners may be found from either end; the
-      // corner nearest the image's top left comes first, so that the cameras of one view
-      // agree on which corner is which.
-      if (f.found && f.corners.front().x + f.corners.front().y > f.corners.back().x + f.corners.back().y) {
-        std::reverse(f.corners.begin(), f.corners.end());
-      }
-      // Refined on the image's gradients, over a window of 0.4 of the nearest corners'
-      // spacing (most of a square, never a neighbouring corner).
-      if (f.found) {
-        double spacing = 1e9;
-        for (std::size_t c = 0; c + 1 < f.corners.size(); ++c) {
-          if ((c + 1) % static_cast<std::size_t>(pattern.width) == 0) continue;
-          spacing = std::min(spacing, static_cast<double>(cv::norm(f.corners[c + 1] - f.corners[c])));
-        }
-        const int half = std::clamp(static_cast<int>(0.4 * spacing), 2, 10);
-        cv::cornerSubPix(gray, f.corners, {half, half}, {-1, -1},
-                         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-4));
-      }
-      if (!f.found) {
-        report.skipped.push_back(file.string() + ": the " + std::to_string(pattern.width) + "x" +
-                                 std::to_string(pattern.height) + " board was not found");
-      }
+      if (fs::is_regular_file(file)) images.push_back({i, role, file, {}});
+    }
+  }
+  std::vector<PerCamera<Found>> found(views.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(images.size())), [&](const cv::Range& range) {
+    for (int n = range.start; n < range.end; ++n) FindCorners(pattern, &images[static_cast<std::size_t>(n)], &found);
+  });
+  PerCamera<cv::Size> size;
+  PerCamera<fs::path> size_from;
+  for (const Image& image : images) {
+    if (image.size.empty()) throw InputError(image.file.string() + ": cannot read the image (expected a PNG)");
+    if (size[image.role].empty()) {
+      size[image.role] = image.size;
+      size_from[image.role] = image.file;
+    } else if (image.size != size[image.role]) {
+      throw InputError(image.file.string() + ": " + std::to_string(image.size.width) + "x" + std::to_string(image.size.height) +
+                       " pixels, but " + size_from[image.role].string() + " is " + std::to_string(size[image.role].width) + "x" +
+                       std::to_string(size[image.role].height) + "; one camera's images must have one size");
+    }
+    if (!found[image.view][image.role].found) {
+      report.skipped.push_back(image.file.string() + ": the " + std::to_string(pattern.width) + "x" +
+                               std::to_string(pattern.height) + " board was not found");
     }
   }
   if (size.center().empty()) throw InputError("calibrate: no center.png in any view; the center camera is needed");
@@ -183,32 +298,49 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
   PerCamera<bool> present = PerCamera<bool>::Filled(false);
   PerCamera<std::vector<Eigen::Isometry3d>> X_CBoard;  // per used view
   PerCamera<std::vector<std::size_t>> used;
+  PerCamera<int> lens_flags{};
+  PerCamera<std::vector<std::vector<cv::Point3f>>> object;
+  PerCamera<std::vector<std::vector<cv::Point2f>>> image;
+  std::vector<CameraRole> roles;  // the cameras with images
   for (CameraRole role : kCameraRoles) {
     if (size[role].empty()) continue;
-    std::vector<std::vector<cv::Point3f>> object;
-    std::vector<std::vector<cv::Point2f>> image;
     for (std::size_t i = 0; i < views.size(); ++i) {
       if (!found[i][role].found) continue;
-      object.push_back(board_points);
-      image.push_back(found[i][role].corners);
+      object[role].push_back(board_points);
+      image[role].push_back(found[i][role].corners);
       used[role].push_back(i);
     }
-    const int n = static_cast<int>(image.size());
+    const int n = static_cast<int>(image[role].size());
     if (n < kMinViews) {
       throw InputError("calibrate: the " + std::string(ToString(role)) + " camera found the board in " + std::to_string(n) +
                        " views; calibration needs at least " + std::to_string(kMinViews) + " (" +
                        std::to_string(kMinViews - n) + " more)");
     }
-    std::vector<cv::Mat> rvecs, tvecs;
-    K[role] = cv::Mat::eye(3, 3, CV_64F);
-    D[role] = cv::Mat::zeros(5, 1, CV_64F);
-    report.rms_px[role] = cv::calibrateCamera(object, image, size[role], K[role], D[role], rvecs, tvecs, 0,
-                                              cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+    roles.push_back(role);
+  }
+  // The cameras' fits are independent: in parallel.
+  PerCamera<LensFit> fits;
+  PerCamera<std::vector<cv::Mat>> rvecs, tvecs;
+  cv::parallel_for_(cv::Range(0, static_cast<int>(roles.size())), [&](const cv::Range& range) {
+    for (int r = range.start; r < range.end; ++r) {
+      const CameraRole role = roles[static_cast<std::size_t>(r)];
+      fits[role] = FitLens(object[role], image[role], size[role], &K[role], &D[role], &rvecs[role], &tvecs[role]);
+    }
+  });
+  for (CameraRole role : roles) {
+    const int n = static_cast<int>(image[role].size());
+    const LensFit& fit = fits[role];
+    report.rms_px[role] = fit.rms_px;
+    lens_flags[role] = fit.flags;
+    if (!fit.fixed.empty()) {
+      report.lens_notes.push_back(std::string(ToString(role)) + " camera: " + fit.fixed +
+                                  " set to zero (within twice their standard deviation of it)");
+    }
     report.views_used[role] = n;
     present[role] = true;
     double most_tilted_deg = 0;
     for (int v = 0; v < n; ++v) {
-      X_CBoard[role].push_back(PoseFromRvecTvec(rvecs[static_cast<std::size_t>(v)], tvecs[static_cast<std::size_t>(v)]));
+      X_CBoard[role].push_back(PoseFromRvecTvec(rvecs[role][static_cast<std::size_t>(v)], tvecs[role][static_cast<std::size_t>(v)]));
       const double tilt = std::acos(std::clamp(std::abs(X_CBoard[role].back().linear()(2, 2)), 0.0, 1.0)) * kDegPerRad;
       most_tilted_deg = std::max(most_tilted_deg, tilt);
     }
@@ -217,42 +349,71 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
                                 FormatFixed(kFrontalDeg, 0) + " degrees of facing it (at most " + FormatFixed(most_tilted_deg, 1) +
                                 "); the focal length is poorly determined: tilt the board up to 45 degrees");
     }
-    CameraIntrinsics& k = intrinsics[role];
-    k.width = size[role].width;
-    k.height = size[role].height;
-    k.fx = K[role].at<double>(0, 0);
-    k.fy = K[role].at<double>(1, 1);
-    k.cx = K[role].at<double>(0, 2);
-    k.cy = K[role].at<double>(1, 2);
-    k.distortion.assign(D[role].begin<double>(), D[role].end<double>());
+    intrinsics[role].width = size[role].width;
+    intrinsics[role].height = size[role].height;
   }
 
-  // The side cameras relative to the center: x_S = R x_C + T.
-  PerCamera<Eigen::Isometry3d> X_CcK = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
-  for (CameraRole role : kSideRoles) {
-    if (!present[role]) continue;
+  // The side cameras relative to the center: x_S = R x_C + T. Each pair is first fitted
+  // with both cameras' intrinsics free (from their own fits): a principal point that one
+  // camera's fit leaves a fraction of a pixel off trades against the relative rotation,
+  // and only the pair's common views tell them apart. The center's intrinsics are then
+  // the mean of its pairs' (the whole center image serves both), and each pair's pose is
+  // fitted again with all intrinsics held (docs/method.md#calibration).
+  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-9);
+  struct Pair {
     std::vector<std::vector<cv::Point3f>> object;
     std::vector<std::vector<cv::Point2f>> center_points, side_points;
+  };
+  PerCamera<Pair> pairs;
+  PerCamera<cv::Mat> center_K, center_D;  // the center's intrinsics as each pair fits them
+  for (CameraRole role : kSideRoles) {
+    if (!present[role]) continue;
+    Pair& pair = pairs[role];
     for (std::size_t i = 0; i < views.size(); ++i) {
       if (!found[i].center().found || !found[i][role].found) continue;
-      object.push_back(board_points);
-      center_points.push_back(found[i].center().corners);
-      side_points.push_back(found[i][role].corners);
+      pair.object.push_back(board_points);
+      pair.center_points.push_back(found[i].center().corners);
+      pair.side_points.push_back(found[i][role].corners);
     }
-    const int n = static_cast<int>(object.size());
-    const int s = role == CameraRole::kLeft ? 0 : 1;
-    if (n < 1) {
+    if (pair.object.empty()) {
       throw InputError("calibrate: no view shows the board to both the center and the " + std::string(ToString(role)) +
                        " camera; at least 1 is needed");
     }
+    center_K[role] = K.center().clone();
+    center_D[role] = D.center().clone();
     cv::Mat R, T, E, F;
-    report.pair_rms_px[s] = cv::stereoCalibrate(object, center_points, side_points, K.center(), D.center(), K[role], D[role],
-                                                size.center(), R, T, E, F, cv::CALIB_FIX_INTRINSIC,
-                                                cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
-    report.pair_views[s] = n;
+    // A coefficient stays zero where both cameras' own fits set it so.
+    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | (lens_flags.center() & lens_flags[role]);
+    cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, center_K[role], center_D[role], K[role], D[role],
+                        size.center(), R, T, E, F, flags, criteria);
+  }
+  int pair_count = 0;
+  cv::Mat mean_K = cv::Mat::zeros(3, 3, CV_64F), mean_D = cv::Mat::zeros(5, 1, CV_64F);
+  for (CameraRole role : kSideRoles) {
+    if (center_K[role].empty()) continue;
+    mean_K += center_K[role];
+    mean_D += center_D[role];
+    ++pair_count;
+  }
+  if (pair_count > 0) {
+    K.center() = mean_K / pair_count;
+    D.center() = mean_D / pair_count;
+  }
+  PerCamera<Eigen::Isometry3d> X_CcK = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
+  for (CameraRole role : kSideRoles) {
+    if (!present[role]) continue;
+    const Pair& pair = pairs[role];
+    const int s = role == CameraRole::kLeft ? 0 : 1;
+    cv::Mat R, T, E, F;
+    report.pair_rms_px[s] = cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, K.center(), D.center(),
+                                                K[role], D[role], size.center(), R, T, E, F, cv::CALIB_FIX_INTRINSIC, criteria);
+    report.pair_views[s] = static_cast<int>(pair.object.size());
     cv::Mat rvec;
     cv::Rodrigues(R, rvec);
     X_CcK[role] = PoseFromRvecTvec(rvec, T).inverse();  // [R | T] is X_SC
+  }
+  for (CameraRole role : kCameraRoles) {
+    if (present[role]) SetIntrinsics(K[role], D[role], &intrinsics[role]);
   }
 
   // The world pose of the center camera.

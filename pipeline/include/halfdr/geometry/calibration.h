@@ -48,6 +48,7 @@ struct CalibrationReport {
   std::array<double, 2> pair_rms_px{};  // left-center and right-center (stereoCalibrate)
   std::array<int, 2> pair_views{};
   std::string world_from;               // how the world pose was found, for the output
+  std::vector<std::string> lens_notes;  // lens coefficients set to zero, per camera
   std::vector<std::string> skipped;     // "view_003/right.png: the board was not found"
   std::vector<std::string> warnings;
   std::string ToString() const;         // several lines
@@ -56,6 +57,20 @@ struct CalibrationReport {
 // The views under a directory: its subdirectories that hold at least one of left.png,
 // center.png, right.png, in name order. Throws InputError when there are none.
 std::vector<std::filesystem::path> FindCalibrationViews(const std::filesystem::path& dir);
+
+// How far a calibrated rig is from the true one: per camera the focal lengths' relative
+// error and the principal point's distance, per side camera the rotation and translation
+// relative to the center against the true ones (the gates of docs/method.md#calibration).
+struct RigErrors {
+  PerCamera<bool> present = PerCamera<bool>::Filled(false);
+  PerCamera<double> focal_rel{};     // max(|fx - fx*|/fx*, |fy - fy*|/fy*)
+  PerCamera<double> principal_px{};  // |(cx, cy) - (cx*, cy*)|
+  std::array<double, 2> rotation_deg{};   // angle of R_CS * R_CS*^T, left and right
+  std::array<double, 2> translation_mm{};  // |p_CS - p_CS*| in the center's optical frame
+  std::string ToString() const;
+};
+// Throws InputError when the two rigs do not have the same cameras.
+RigErrors CompareRigs(const Rig& estimate, const Rig& truth);
 
 // Calibrates the rig. Throws InputError: images of one camera of different sizes (naming
 // two), fewer views with the board than calibration needs (saying how many more), a world

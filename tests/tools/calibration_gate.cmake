@@ -1,0 +1,42 @@
+# Renders a calibration image set with `halfdr calibrate render`, calibrates the rig from it
+# with `halfdr calibrate`, and fails when the calibration is further from the true rig
+# than a gate.
+#   EXE, WORK         the binary, a scratch directory (the calibrated rig is WORK/rig.yaml)
+#   RENDER            `halfdr calibrate render` arguments, separated by "|"
+#   GATES             "what:maximum|..." with what one of focal_percent and
+#                     principal_point_px (every camera), rotation_deg and translation_mm
+#                     (both pairs)
+include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+string(REPLACE "|" ";" render_args "${RENDER}")
+run_halfdr(calibrate render ${render_args} --out "${WORK}/views")
+run_halfdr(calibrate --images "${WORK}/views" --out "${WORK}/rig.yaml" --keep-world "${WORK}/views/true_rig.yaml"
+           --truth "${WORK}/views/true_rig.yaml" --report "${WORK}/report.json")
+file(READ "${WORK}/report.json" json)
+string(REPLACE "|" ";" gates "${GATES}")
+set(failed "")
+foreach(gate ${gates})
+  string(REPLACE ":" ";" parts "${gate}")
+  list(GET parts 0 what)
+  list(GET parts 1 maximum)
+  if(what STREQUAL "focal_percent" OR what STREQUAL "principal_point_px")
+    set(group cameras)
+  else()
+    set(group pairs)
+  endif()
+  string(JSON count LENGTH "${json}" errors ${group})
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON name MEMBER "${json}" errors ${group} ${i})
+    string(JSON value GET "${json}" errors ${group} ${name} ${what})
+    if(value GREATER maximum)
+      string(APPEND failed "  ${name} ${what} = ${value}, above the gate ${maximum}\n")
+    else()
+      message("${name} ${what} = ${value} (gate ${maximum})")
+    endif()
+  endforeach()
+endforeach()
+if(failed)
+  message(FATAL_ERROR "calibration gates failed:\n${failed}")
+endif()
