@@ -80,6 +80,9 @@ nlohmann::json ReportJson(const CalibrationReport& report, const RigErrors* erro
     }
   }
   out["world_pose"] = report.world_from;
+  if (errors != nullptr) {
+    out["errors"]["world"] = {{"rotation_deg", errors->world_rotation_deg}, {"translation_mm", errors->world_translation_mm}};
+  }
   out["lens"] = report.lens_notes;
   out["skipped"] = report.skipped;
   out["warnings"] = report.warnings;

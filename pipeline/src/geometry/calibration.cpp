@@ -231,6 +231,10 @@ RigErrors CompareRigs(const Rig& estimate, const Rig& truth) {
     errors.rotation_deg[s] = Eigen::AngleAxisd(X_CS_e.linear() * X_CS_t.linear().transpose()).angle() * kDegPerRad;
     errors.translation_mm[s] = (X_CS_e.translation() - X_CS_t.translation()).norm() * 1e3;
   }
+  const Eigen::Isometry3d& X_WC_e = estimate.center().X_WC();
+  const Eigen::Isometry3d& X_WC_t = truth.center().X_WC();
+  errors.world_rotation_deg = Eigen::AngleAxisd(X_WC_e.linear() * X_WC_t.linear().transpose()).angle() * kDegPerRad;
+  errors.world_translation_mm = (X_WC_e.translation() - X_WC_t.translation()).norm() * 1e3;
   return errors;
 }
 
@@ -246,6 +250,8 @@ std::string RigErrors::ToString() const {
     text += std::string(s == 0 ? "left" : "right") + " against the center: rotation off by " + FormatFixed(rotation_deg[s], 3) +
             " deg, translation by " + FormatFixed(translation_mm[s], 2) + " mm\n";
   }
+  text += "center in the world: rotation off by " + FormatFixed(world_rotation_deg, 3) + " deg, translation by " +
+          FormatFixed(world_translation_mm, 2) + " mm\n";
   return text;
 }
 

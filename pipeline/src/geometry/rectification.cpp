@@ -89,6 +89,36 @@ RectifyingMap MakeMap(const CameraIntrinsics& k, const Eigen::Matrix3d& R_KR, co
       scale[u] = static_cast<float>(1.0 / r_K.z());
     }
   }
+  map.source_width = real.width();
+  map.source_height = real.height();
+  map.depth_taps.resize(static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height));
+  for (int v = 0; v < k.height; ++v) {
+    const auto* mx = map.map_x.ptr<float>(v);
+    const auto* my = map.map_y.ptr<float>(v);
+    for (int u = 0; u < k.width; ++u) {
+      RectifyingMap::DepthTap& tap = map.depth_taps[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u)];
+      const double x = mx[u];
+      const double y = my[u];
+      const int w = real.width();
+      const int h = real.height();
+      if (!(x >= -0.5 && x < w - 0.5 && y >= -0.5 && y < h - 0.5)) continue;
+      // x, y > -0.5: adding a half and truncating rounds to nearest; adding one and
+      // truncating, less one, is the floor.
+      const int un = std::min(static_cast<int>(x + 0.5), w - 1);
+      const int vn = std::min(static_cast<int>(y + 0.5), h - 1);
+      tap.nearest = vn * w + un;
+      const int u0 = static_cast<int>(x + 1.0) - 1;
+      const int v0 = static_cast<int>(y + 1.0) - 1;
+      if (u0 >= 0 && v0 >= 0 && u0 + 1 < w && v0 + 1 < h) {
+        tap.block = v0 * w + u0;
+        tap.a = static_cast<float>(x - u0);
+        tap.c = static_cast<float>(y - v0);
+      }
+    }
+  }
+  cv::convertMaps(map.map_x, map.map_y, map.fixed_xy, map.fixed_fraction, CV_16SC2, false);
+  cv::Mat unused;
+  cv::convertMaps(map.map_x, map.map_y, map.nearest_xy, unused, CV_16SC2, true);
   return map;
 }
 
@@ -233,57 +263,74 @@ cv::Rect Within(const RectifyingMap& map, const cv::Rect& roi) {
 
 // A rectified image of image's type, resampled by OpenCV inside r and 0 outside; returns
 // the part inside r.
-cv::Mat RemapInto(const cv::Mat& image, const RectifyingMap& map, const cv::Rect& r, int interpolation, cv::Mat* out) {
-  out->create(map.map_x.size(), image.type());
-  if (r.area() < out->rows * out->cols) out->setTo(cv::Scalar::all(0));
+// Allocates the rectified image; zeroes it all, or with keep_outside only when it is new.
+void Prepare(const RectifyingMap& map, int type, const cv::Rect& r, bool keep_outside, cv::Mat* out) {
+  const bool fresh = out->size() != map.map_x.size() || out->type() != type;
+  out->create(map.map_x.size(), type);
+  if ((fresh || !keep_outside) && r.area() < out->rows * out->cols) out->setTo(cv::Scalar::all(0));
+}
+
+cv::Mat RemapInto(const cv::Mat& image, const RectifyingMap& map, const cv::Rect& r, int interpolation, bool keep_outside,
+                  cv::Mat* out) {
+  Prepare(map, image.type(), r, keep_outside, out);
   cv::Mat inside = (*out)(r);
   if (!r.empty()) {
-    cv::remap(image, inside, map.map_x(r), map.map_y(r), interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    if (interpolation == cv::INTER_NEAREST) {
+      cv::remap(image, inside, map.nearest_xy(r), cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    } else {
+      cv::remap(image, inside, map.fixed_xy(r), map.fixed_fraction(r), interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    }
   }
   return inside;
 }
 
 }  // namespace
 
-void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi) {
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi, bool keep_outside) {
   HALFDR_CHECK(rectified != nullptr);
-  RemapInto(image, map, Within(map, roi), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR, rectified);
+  RemapInto(image, map, Within(map, roi), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR, keep_outside,
+            rectified);
 }
 
 namespace {
 
 template <typename T>
 void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                    double to_mm, const cv::Rect& r, cv::Mat* out) {
-  const int w = depth.cols;
-  const int h = depth.rows;
-  out->create(map.map_x.size(), depth.type());
-  if (r.area() < out->rows * out->cols) out->setTo(0);
-  for (int v = r.y; v < r.y + r.height; ++v) {
-    const auto* mx = map.map_x.ptr<float>(v);
-    const auto* my = map.map_y.ptr<float>(v);
+                    double to_mm, const std::vector<RowBand>& bands, const cv::Mat& no_depth_mask, cv::Mat* out) {
+  // Two depths lie on one surface when their disparities differ by at most max_step_px:
+  // fb / near - fb / far <= max_step, that is fb (far - near) <= max_step near far.
+  const double fb = fb_mm_px / to_mm;
+  HALFDR_CHECK(depth.cols == map.source_width && depth.rows == map.source_height);
+  const cv::Mat source = depth.isContinuous() ? depth : depth.clone();
+  const T* z_at = source.ptr<T>(0);
+  const int w = source.cols;
+  cv::Mat mask_source;
+  if (!no_depth_mask.empty()) {
+    HALFDR_CHECK(no_depth_mask.type() == CV_8UC1 && no_depth_mask.size() == depth.size());
+    mask_source = no_depth_mask.isContinuous() ? no_depth_mask : no_depth_mask.clone();
+  }
+  const std::uint8_t* no_depth = mask_source.empty() ? nullptr : mask_source.ptr<std::uint8_t>(0);
+  for (const RowBand& band : bands) {
+    const int v = band.v;
+    const RectifyingMap::DepthTap* taps = map.depth_taps.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(map.map_x.cols);
     const auto* scale = map.depth_scale.ptr<float>(v);
     auto* o = out->ptr<T>(v);
-    for (int u = r.x; u < r.x + r.width; ++u) {
-      const double x = mx[u];
-      const double y = my[u];
+    for (int u = band.first; u <= band.last; ++u) {
+      const RectifyingMap::DepthTap& tap = taps[u];
       o[u] = T(0);
-      if (!(x >= -0.5 && x < w - 0.5 && y >= -0.5 && y < h - 0.5)) continue;
-      // x, y > -0.5: adding a half and truncating rounds to nearest.
-      const int un = std::min(static_cast<int>(x + 0.5), w - 1);
-      const int vn = std::min(static_cast<int>(y + 0.5), h - 1);
-      double z = depth.at<T>(vn, un);
-      const int u0 = static_cast<int>(std::floor(x));
-      const int v0 = static_cast<int>(std::floor(y));
-      if (u0 >= 0 && v0 >= 0 && u0 + 1 < w && v0 + 1 < h) {
-        const double z00 = depth.at<T>(v0, u0), z01 = depth.at<T>(v0, u0 + 1);
-        const double z10 = depth.at<T>(v0 + 1, u0), z11 = depth.at<T>(v0 + 1, u0 + 1);
+      if (tap.nearest < 0 || (no_depth != nullptr && no_depth[tap.nearest] != 0)) continue;
+      double z = z_at[tap.nearest];
+      if (tap.block >= 0) {
+        const T* row0 = z_at + tap.block;
+        const T* row1 = row0 + w;
+        const double z00 = row0[0], z01 = row0[1];
+        const double z10 = row1[0], z11 = row1[1];
         if (z00 > 0 && z01 > 0 && z10 > 0 && z11 > 0) {
-          const double near = std::min({z00, z01, z10, z11}) * to_mm;
-          const double far = std::max({z00, z01, z10, z11}) * to_mm;
-          if (fb_mm_px / near - fb_mm_px / far <= max_step_px) {
-            const double a = x - u0;
-            const double c = y - v0;
+          const double near = std::min(std::min(z00, z01), std::min(z10, z11));
+          const double far = std::max(std::max(z00, z01), std::max(z10, z11));
+          if (fb * (far - near) <= max_step_px * near * far) {
+            const double a = tap.a;
+            const double c = tap.c;
             z = (1 - c) * ((1 - a) * z00 + a * z01) + c * ((1 - a) * z10 + a * z11);
           }
         }
@@ -293,7 +340,8 @@ void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm
       if constexpr (std::is_same_v<T, float>) {
         o[u] = static_cast<float>(zr);
       } else {
-        o[u] = DepthMToMm(zr * 1e-3);
+        // Rounded half up, no depth beyond 16 bits.
+        o[u] = zr + 0.5 < 65536.0 ? static_cast<T>(zr + 0.5) : T(0);
       }
     }
   }
@@ -302,12 +350,12 @@ void RectifyDepthAs(const cv::Mat& depth, const RectifyingMap& map, double fb_mm
 }  // namespace
 
 void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                  cv::Mat* rectified, const cv::Rect& roi) {
+                  cv::Mat* rectified, const cv::Rect& roi, bool keep_outside) {
   HALFDR_CHECK(rectified != nullptr);
   const cv::Rect r = Within(map, roi);
   if (!(max_step_px > 0)) {
     // Nearest: OpenCV's remap, then the depths rescaled (no depth stays no depth).
-    cv::Mat out = RemapInto(depth, map, r, cv::INTER_NEAREST, rectified);
+    cv::Mat out = RemapInto(depth, map, r, cv::INTER_NEAREST, keep_outside, rectified);
     if (r.empty()) return;
     if (depth.type() == CV_32FC1) {
       cv::multiply(out, map.depth_scale(r), out);
@@ -319,11 +367,54 @@ void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_p
     }
     return;
   }
+  Prepare(map, depth.type(), r, keep_outside, rectified);
+  std::vector<RowBand> bands;
+  for (int v = r.y; v < r.y + r.height; ++v) bands.push_back({v, r.x, r.x + r.width - 1});
+  RectifyDepthBands(depth, map, fb_mm_px, max_step_px, bands, rectified);
+}
+
+namespace {
+
+// The bands clipped to the map's image, empty ones dropped.
+std::vector<RowBand> Clipped(const RectifyingMap& map, const std::vector<RowBand>& bands) {
+  std::vector<RowBand> out;
+  out.reserve(bands.size());
+  for (RowBand band : bands) {
+    if (band.v < 0 || band.v >= map.map_x.rows) continue;
+    band.first = std::max(band.first, 0);
+    band.last = std::min(band.last, map.map_x.cols - 1);
+    if (band.first <= band.last) out.push_back(band);
+  }
+  return out;
+}
+
+}  // namespace
+
+void RectifyDepthBands(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
+                       const std::vector<RowBand>& bands, cv::Mat* rectified, const cv::Mat& no_depth_mask) {
+  HALFDR_CHECK(rectified != nullptr && max_step_px > 0);
+  rectified->create(map.map_x.size(), depth.type());
+  const std::vector<RowBand> clipped = Clipped(map, bands);
   if (depth.type() == CV_16UC1) {
-    RectifyDepthAs<std::uint16_t>(depth, map, fb_mm_px, max_step_px, 1.0, r, rectified);
+    RectifyDepthAs<std::uint16_t>(depth, map, fb_mm_px, max_step_px, 1.0, clipped, no_depth_mask, rectified);
   } else {
     HALFDR_CHECK(depth.type() == CV_32FC1);
-    RectifyDepthAs<float>(depth, map, fb_mm_px, max_step_px, 1e3, r, rectified);
+    RectifyDepthAs<float>(depth, map, fb_mm_px, max_step_px, 1e3, clipped, no_depth_mask, rectified);
+  }
+}
+
+void RectifyImageBands(const cv::Mat& image, const RectifyingMap& map, const std::vector<RowBand>& bands, cv::Mat* rectified) {
+  HALFDR_CHECK(rectified != nullptr);
+  rectified->create(map.map_x.size(), image.type());
+  const bool nearest = image.type() == CV_8UC1;
+  for (const RowBand& band : Clipped(map, bands)) {
+    const cv::Rect r(band.first, band.v, band.last - band.first + 1, 1);
+    cv::Mat inside = (*rectified)(r);
+    if (nearest) {
+      cv::remap(image, inside, map.nearest_xy(r), cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    } else {
+      cv::remap(image, inside, map.fixed_xy(r), map.fixed_fraction(r), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    }
   }
 }
 

@@ -274,14 +274,15 @@ CenterRow GridRow(const CenterGrid& grid, int v) {
 
 }  // namespace
 
-std::vector<RowArm> RowArms(const CenterGrid& grid) {
+std::vector<RowArm> RowArms(const CenterGrid& grid, const cv::Rect& region) {
   std::vector<RowArm> rows(static_cast<std::size_t>(grid.mask.rows));
   const int w = grid.mask.cols;
-  for (int v = 0; v < grid.mask.rows; ++v) {
+  const cv::Rect r = region.empty() ? cv::Rect(0, 0, w, grid.mask.rows) : region & cv::Rect(0, 0, w, grid.mask.rows);
+  for (int v = r.y; v < r.y + r.height; ++v) {
     const CenterRow center = GridRow(grid, v);
     RowArm& row = rows[static_cast<std::size_t>(v)];
     row.first = w;
-    for (int u = 0; u < w; ++u) {
+    for (int u = r.x; u < r.x + r.width; ++u) {
       if (center.mask[u] == 0) continue;
       row.first = std::min(row.first, u);
       row.last = u;

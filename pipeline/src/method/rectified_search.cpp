@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "halfdr/common/error.h"
+#include "halfdr/common/rounding.h"
 #include "halfdr/robot/arm_area.h"
 #include "side_search.h"
 
@@ -24,27 +26,45 @@ bool ShowsSurface(const SideImages& images, int u, int v, double z_mm, double fb
   return std::abs(fb_mm_px / z - fb_mm_px / z_mm) <= max_step_px;
 }
 
-// The side camera's real color at pixel (x, y) of its image, bilinear among the four
-// nearest pixels that show the surface at depth z_mm (not the arm, with depth, within
-// max_step_px of disparity); false when none does.
-bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_mm, double fb_mm_px,
-                        double max_step_px, cv::Vec3b* color) {
-  const int u0 = static_cast<int>(std::floor(x));
-  const int v0 = static_cast<int>(std::floor(y));
-  const double a = x - u0;
-  const double c = y - v0;
+// The four side pixels around the point (x, y) of the side image, and which of them show
+// the surface at depth z_mm.
+struct SidePixels {
+  int u0 = 0;
+  int v0 = 0;
+  double a = 0;  // x - u0
+  double c = 0;  // y - v0
+  std::array<bool, 4> shows{};  // pixel (u0 + i % 2, v0 + i / 2)
+  int nearest = 0;              // which of the four is nearest to (x, y)
+  bool all() const { return shows[0] && shows[1] && shows[2] && shows[3]; }
+};
+
+SidePixels Around(const SideImages& images, double x, double y, double z_mm, double fb_mm_px, double max_step_px) {
+  SidePixels p;
+  p.u0 = FloorToInt(x);
+  p.v0 = FloorToInt(y);
+  p.a = x - p.u0;
+  p.c = y - p.v0;
+  for (int i = 0; i < 4; ++i) {
+    p.shows[static_cast<std::size_t>(i)] = ShowsSurface(images, p.u0 + i % 2, p.v0 + i / 2, z_mm, fb_mm_px, max_step_px);
+  }
+  // The nearest pixel rounds halves up.
+  p.nearest = (p.a >= 0.5 ? 1 : 0) + (p.c >= 0.5 ? 2 : 0);
+  return p;
+}
+
+// The side camera's real color at the point, bilinear among those of the four pixels
+// around it that show the surface; false when none does.
+bool SampleSurfaceColor(const SideImages& images, const SidePixels& p, cv::Vec3b* color) {
   double sum[3] = {0, 0, 0};
   double weight = 0;
-  for (int dv = 0; dv < 2; ++dv) {
-    for (int du = 0; du < 2; ++du) {
-      const int u = u0 + du;
-      const int v = v0 + dv;
-      if (!ShowsSurface(images, u, v, z_mm, fb_mm_px, max_step_px)) continue;
-      const double wt = (du == 1 ? a : 1 - a) * (dv == 1 ? c : 1 - c);
-      const cv::Vec3b& p = images.color_bgr.at<cv::Vec3b>(v, u);
-      for (int ch = 0; ch < 3; ++ch) sum[ch] += wt * p[ch];
-      weight += wt;
-    }
+  for (int i = 0; i < 4; ++i) {
+    if (!p.shows[static_cast<std::size_t>(i)]) continue;
+    const int du = i % 2;
+    const int dv = i / 2;
+    const double wt = (du == 1 ? p.a : 1 - p.a) * (dv == 1 ? p.c : 1 - p.c);
+    const cv::Vec3b& pixel = images.color_bgr.at<cv::Vec3b>(p.v0 + dv, p.u0 + du);
+    for (int ch = 0; ch < 3; ++ch) sum[ch] += wt * pixel[ch];
+    weight += wt;
   }
   if (!(weight > 1e-6)) return false;
   for (int ch = 0; ch < 3; ++ch) (*color)[ch] = cv::saturate_cast<std::uint8_t>(sum[ch] / weight);
@@ -52,12 +72,6 @@ bool SampleSurfaceColor(const SideImages& images, double x, double y, double z_m
 }
 
 }  // namespace
-
-// Whether the side camera's pixel nearest to (x, y) shows the surface at depth z_mm.
-bool SeenAt(const SideImages& images, double x, double y, double z_mm, double fb_mm_px, double max_step_px) {
-  return ShowsSurface(images, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)), z_mm, fb_mm_px,
-                      max_step_px);
-}
 
 // A side camera searched in its rectified pair with the center (rectification.h), and what
 // it found taken back to the center's own pixels (docs/method.md#calibrated-rigs): each
@@ -80,22 +94,31 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
   // Only what the search reads is resampled: the rectified center around where the arm
   // lands, and the side rows beside it out to the arm's disparity.
   const cv::Rect grid_rect(0, 0, k.width, k.height);
+  // The center's arm pixels all lie in this rectangle of its image.
+  const cv::Rect arm_box = cv::boundingRect(input.center_arm_mask);
+  // Where they land in the rectified grid: within the bounds of where the rectangle's
+  // border lands (the map is continuous and one to one).
   float lo_u = 1e9f, lo_v = 1e9f, hi_u = -1e9f, hi_v = -1e9f;
-  for (int v = 0; v < size.height; ++v) {
-    const auto* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
-    const auto* q = pair.center_to_rectified.ptr<cv::Vec2f>(v);
-    for (int u = 0; u < size.width; ++u) {
-      if (mask[u] == 0) continue;
-      lo_u = std::min(lo_u, q[u][0]);
-      hi_u = std::max(hi_u, q[u][0]);
-      lo_v = std::min(lo_v, q[u][1]);
-      hi_v = std::max(hi_v, q[u][1]);
+  const auto extend = [&](int u, int v) {
+    const cv::Vec2f q = pair.center_to_rectified.at<cv::Vec2f>(v, u);
+    lo_u = std::min(lo_u, q[0]);
+    hi_u = std::max(hi_u, q[0]);
+    lo_v = std::min(lo_v, q[1]);
+    hi_v = std::max(hi_v, q[1]);
+  };
+  if (!arm_box.empty()) {
+    for (int u = arm_box.x; u < arm_box.x + arm_box.width; ++u) {
+      extend(u, arm_box.y);
+      extend(u, arm_box.y + arm_box.height - 1);
+    }
+    for (int v = arm_box.y; v < arm_box.y + arm_box.height; ++v) {
+      extend(arm_box.x, v);
+      extend(arm_box.x + arm_box.width - 1, v);
     }
   }
   if (hi_u < lo_u) return;  // no arm
   const cv::Rect center_roi =
-      cv::Rect(cv::Point(static_cast<int>(std::floor(lo_u)) - 3, static_cast<int>(std::floor(lo_v)) - 3),
-               cv::Point(static_cast<int>(std::ceil(hi_u)) + 4, static_cast<int>(std::ceil(hi_v)) + 4)) &
+      cv::Rect(cv::Point(FloorToInt(lo_u) - 3, FloorToInt(lo_v) - 3), cv::Point(CeilToInt(hi_u) + 4, CeilToInt(hi_v) + 4)) &
       grid_rect;
   // The center in the rectified grid, its arm grown by a pixel so that the rectified pixel
   // nearest to every center arm pixel is searched.
@@ -107,16 +130,22 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
     SideImages rectified;
     SideMatches found;
     cv::Mat measured_depth_mm;
-    cv::Mat side_arm_mask;
+    cv::Mat side_arm_mask;  // all 0: the side's arm is in its rectified depth
+    cv::Rect written;  // the center images are 0 outside this region
   };
   thread_local std::array<Scratch, 2> scratches;
   Scratch& scratch = scratches[sign > 0 ? 0 : 1];
   CenterGrid& grid = scratch.grid;
   ArmArea& arm = scratch.arm;
-  RectifyImage(input.center_arm_mask, pair.center_map, &arm.mask, center_roi);
+  // Only the last frame's region is cleared: the rest is 0 already.
+  for (cv::Mat* image : {&arm.mask, &arm.depth_m, &scratch.measured_depth_mm}) {
+    if (image->size() == grid_rect.size()) (*image)(scratch.written & grid_rect).setTo(0);
+  }
+  scratch.written = center_roi;
+  RectifyImage(input.center_arm_mask, pair.center_map, &arm.mask, center_roi, true);
   if (input.center_arm_depth_m.empty()) arm.depth_m = cv::Mat();
   if (!input.center_arm_depth_m.empty()) {
-    RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m, center_roi);
+    RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m, center_roi, true);
     ArmArea inside{arm.mask(center_roi).clone(), arm.depth_m(center_roi).clone(), cv::Mat()};
     DilateArmArea(1, &inside);
     inside.mask.copyTo(arm.mask(center_roi));
@@ -129,37 +158,36 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
   grid.arm_depth_m = arm.depth_m;
   grid.measured_depth_mm = cv::Mat();
   if (!input.center_depth_mm.empty()) {
-    RectifyDepth(input.center_depth_mm, pair.center_map, fb_mm_px, 0.0, &scratch.measured_depth_mm, center_roi);
+    RectifyDepth(input.center_depth_mm, pair.center_map, fb_mm_px, 0.0, &scratch.measured_depth_mm, center_roi, true);
     grid.measured_depth_mm = scratch.measured_depth_mm;
   }
-  // The side columns the row search reads: out to the largest arm disparity beside the arm
-  // (the whole row when some arm pixel's depth is unknown).
-  double nearest_arm_m = 0;
-  if (!arm.depth_m.empty() && cv::countNonZero(arm.mask(center_roi)) == cv::countNonZero(arm.depth_m(center_roi))) {
-    double hi = 0;
-    const cv::Mat inside = arm.depth_m(center_roi);
-    cv::minMaxLoc(inside, &nearest_arm_m, &hi, nullptr, nullptr, inside > 0);
+  // The side pixels the row search reads (MatchSide): in each row with arm, from the arm's
+  // first pixel to its last and on out to the row's largest arm disparity (the whole row
+  // when some arm pixel's depth is unknown).
+  const std::vector<RowArm> rows = RowArms(grid, center_roi);
+  std::vector<RowBand> bands;
+  const int rw_all = grid.mask.cols;
+  for (int v = 0; v < static_cast<int>(rows.size()); ++v) {
+    const RowArm& row = rows[static_cast<std::size_t>(v)];
+    if (row.last < 0) continue;
+    const double max_disparity =
+        row.unknown_arm_depth || row.nearest_arm_mm <= 0 ? rw_all : fb_mm_px / row.nearest_arm_mm;
+    const int reach = static_cast<int>(std::ceil(max_disparity)) + 1;
+    bands.push_back(sign > 0 ? RowBand{v, row.first, row.last + reach} : RowBand{v, row.first - reach, row.last});
   }
-  const int reach = nearest_arm_m > 0 ? static_cast<int>(std::ceil(fb_mm_px / (1e3 * nearest_arm_m))) + 3 : k.width;
-  cv::Rect side_roi = center_roi;
-  if (sign > 0) {
-    side_roi.width += reach;
-  } else {
-    side_roi.x -= reach;
-    side_roi.width += reach;
-  }
-  side_roi &= grid_rect;
   SideImages& rectified = scratch.rectified;
-  RectifyImage(images.color_bgr, pair.side_map, &rectified.color_bgr, side_roi);
-  RectifyDepth(images.depth_mm, pair.side_map, fb_mm_px, params.max_step_px, &rectified.depth_mm, side_roi);
-  rectified.arm_mask = cv::Mat();
-  if (!images.arm_mask.empty()) {
-    RectifyImage(images.arm_mask, pair.side_map, &scratch.side_arm_mask, side_roi);
-    rectified.arm_mask = scratch.side_arm_mask;
-  }
+  // The search's colors are not kept: every match taken back reads its color from the
+  // real side image (below), so the rectified side's colors stay black.
+  if (rectified.color_bgr.size() != grid_rect.size()) rectified.color_bgr = cv::Mat::zeros(grid_rect.size(), CV_8UC3);
+  // The side camera's arm goes into its depth (no depth there), which the row search
+  // treats alike, so that no mask needs resampling.
+  RectifyDepthBands(images.depth_mm, pair.side_map, fb_mm_px, params.max_step_px, bands, &rectified.depth_mm,
+                    images.arm_mask);
+  if (scratch.side_arm_mask.size() != grid_rect.size()) scratch.side_arm_mask = cv::Mat::zeros(grid_rect.size(), CV_8UC1);
+  rectified.arm_mask = scratch.side_arm_mask;
   rectified.baseline_m = pair.baseline_m;
   SideMatches& found = scratch.found;
-  MatchSide(grid, RowArms(grid), rectified, k.fx, sign, params, &found);
+  MatchSide(grid, rows, rectified, k.fx, sign, params, &found);
 
   const int rw = grid.mask.cols;
   const int rh = grid.mask.rows;
@@ -168,35 +196,31 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
     return found.disparity.at<float>(v, u);
   };
   const Eigen::Isometry3d X_CcR = pair.real_center.X_CW() * pair.center.X_WC();
-  const Eigen::Isometry3d X_WR = pair.center.X_WC();
+  const Eigen::Isometry3d X_SR = pair.real_side.X_CW() * pair.center.X_WC();
   const double side_fb = pair.real_side.intrinsics().fx * pair.baseline_m * 1e3;
-  for (int v = 0; v < size.height; ++v) {
+  for (int v = arm_box.y; v < arm_box.y + arm_box.height; ++v) {
     const auto* mask = input.center_arm_mask.ptr<std::uint8_t>(v);
     const auto* q = pair.center_to_rectified.ptr<cv::Vec2f>(v);
-    for (int u = 0; u < size.width; ++u) {
+    for (int u = arm_box.x; u < arm_box.x + arm_box.width; ++u) {
       if (mask[u] == 0) continue;
-      const int un = static_cast<int>(std::lround(q[u][0]));
-      const int vn = static_cast<int>(std::lround(q[u][1]));
-      const int u0 = static_cast<int>(std::floor(q[u][0]));
-      const int v0 = static_cast<int>(std::floor(q[u][1]));
+      const int un = RoundToInt(q[u][0]);
+      const int vn = RoundToInt(q[u][1]);
+      const int u0 = FloorToInt(q[u][0]);
+      const int v0 = FloorToInt(q[u][1]);
       // The match at disparity d, if the real side camera sees that point (its pixel there
       // shows that surface); its color comes from there too.
-      const auto take = [&](double d, int ru, int rv, bool strict) {
+      const auto take = [&](double d, bool strict) {
         const double z_R = fb_mm_px / d * 1e-3;
         const Eigen::Vector3d p_R(z_R * (q[u][0] - k.cx) / k.fx, z_R * (q[u][1] - k.cy) / k.fy, z_R);
-        const Eigen::Vector3d p_W = X_WR * p_R;
-        double z_side = 0;
-        const Eigen::Vector2d s = pair.real_side.ProjectToImage(p_W, &z_side);
-        if (!(z_side > 0 && SeenAt(images, s.x(), s.y(), z_side * 1e3, side_fb, params.max_step_px))) return false;
-        if (strict) {
-          const int su = static_cast<int>(std::floor(s.x()));
-          const int sv = static_cast<int>(std::floor(s.y()));
-          for (int i = 0; i < 4; ++i) {
-            if (!ShowsSurface(images, su + i % 2, sv + i / 2, z_side * 1e3, side_fb, params.max_step_px)) return false;
-          }
-        }
-        cv::Vec3b color = found.color.at<cv::Vec3b>(rv, ru);
-        SampleSurfaceColor(images, s.x(), s.y(), z_side * 1e3, side_fb, params.max_step_px, &color);
+        const Eigen::Vector3d p_S = X_SR * p_R;
+        if (!(p_S.z() > 0)) return false;
+        const Eigen::Vector2d s = pair.real_side.ImagePointFromCamera(p_S);
+        const SidePixels around = Around(images, s.x(), s.y(), p_S.z() * 1e3, side_fb, params.max_step_px);
+        if (!around.shows[static_cast<std::size_t>(around.nearest)]) return false;
+        if (strict && !around.all()) return false;
+        // The nearest pixel shows the surface: the color is found.
+        cv::Vec3b color;
+        HALFDR_CHECK(SampleSurfaceColor(images, around, &color));
         out->matches.disparity.at<float>(v, u) = static_cast<float>(d);
         out->matches.match_u.at<float>(v, u) = static_cast<float>(s.x());
         out->matches.color.at<cv::Vec3b>(v, u) = color;
@@ -214,7 +238,7 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
           const double c = static_cast<double>(q[u][1]) - v0;
           d = (1 - c) * ((1 - a) * d00 + a * d01) + c * ((1 - a) * d10 + a * d11);
         }
-        if (take(d, un, vn, false)) continue;
+        if (take(d, false)) continue;
       }
       // Failing that, the other rectified pixels around, nearest first, when the real side
       // camera sees the point they give clearly (the four pixels around it show it).
@@ -230,7 +254,7 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
       for (const auto& [distance, at] : around) {
         if (at[0] == un && at[1] == vn) continue;
         const double d = disparity_at(at[0], at[1]);
-        if (d > 0 && take(d, at[0], at[1], true)) break;
+        if (d > 0 && take(d, true)) break;
       }
     }
   }

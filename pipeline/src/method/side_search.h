@@ -28,7 +28,8 @@ struct RowArm {
   bool unknown_arm_depth = false;
 };
 
-std::vector<RowArm> RowArms(const CenterGrid& grid);
+// The arm's span per row of the grid; all its arm pixels lie in `region` (empty: anywhere).
+std::vector<RowArm> RowArms(const CenterGrid& grid, const cv::Rect& region = {});
 
 // One side camera's matches for every arm pixel of a grid (rows are written over the
 // row's arm span only).

@@ -15,6 +15,7 @@ namespace halfdr::sim {
 namespace {
 
 constexpr int kSamples = 4;  // per pixel and direction
+constexpr double kDark = 0.12, kLight = 0.86;  // the squares' linear reflectances
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // sRGB encoding of a linear reflectance.
@@ -42,6 +43,24 @@ BoardShape Shape(const Checkerboard& board) {
 
 }  // namespace
 
+cv::Mat CheckerboardPicture(const Checkerboard& board, int texels_per_square) {
+  HALFDR_CHECK(texels_per_square > 0);
+  const int cols = board.inner_cols + 3;  // squares across, the border included
+  const int rows = board.inner_rows + 3;
+  cv::Mat picture(rows * texels_per_square, cols * texels_per_square, CV_8UC3, cv::Scalar::all(Srgb(kLight)));
+  const cv::Scalar dark = cv::Scalar::all(Srgb(kDark));
+  // The checkered area is squares 1 to cols - 2; its first square (the outer corner of
+  // the top-left inner corner) is dark, as BoardRenderer draws it.
+  for (int r = 1; r < rows - 1; ++r) {
+    for (int c = 1; c < cols - 1; ++c) {
+      if ((r + c) % 2 == 0) {
+        picture(cv::Rect(c * texels_per_square, r * texels_per_square, texels_per_square, texels_per_square)).setTo(dark);
+      }
+    }
+  }
+  return picture;
+}
+
 BoardRenderer::BoardRenderer(const PinholeCamera& camera) : camera_(camera) {
   CameraIntrinsics fine = camera.intrinsics();
   fine.width *= kSamples;
@@ -59,7 +78,7 @@ cv::Mat BoardRenderer::Render(const Checkerboard& board, const Eigen::Isometry3d
   const Eigen::Isometry3d X_BoardC = X_WBoard.inverse() * camera_.X_WC();
   const Eigen::Vector3d o = X_BoardC.translation();
   const Eigen::Matrix3d R = X_BoardC.linear();
-  const double dark = 0.12, light = 0.86, backdrop = 0.25;
+  const double dark = kDark, light = kLight, backdrop = 0.25;
   cv::Mat out(camera_.height(), camera_.width(), CV_8UC3);
   tbb::parallel_for(0, camera_.height(), [&](int v) {
     for (int u = 0; u < camera_.width(); ++u) {

@@ -2,17 +2,48 @@
 
 #include <optional>
 
+#include <cmath>
+#include <utility>
+
 #include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
+#include "halfdr/sim/calibration/board_views.h"
 
 namespace halfdr::sim {
+
+namespace {
+
+// "checkerboard: {corners: 9x6, square_mm: 40, thickness_mm: 5}": the board and the
+// plate's thickness.
+std::optional<std::pair<Checkerboard, double>> ReadCheckerboard(yaml::MapReader& b, const std::string& body) {
+  if (!b.Has("checkerboard")) return std::nullopt;
+  yaml::MapReader c = b.Map("checkerboard", "body \"" + body + "\" checkerboard");
+  Checkerboard board;
+  try {
+    ParseBoardSize(c.String("corners"), &board);
+  } catch (const InputError& e) {
+    c.Problem("corners", e.what());
+  }
+  board.square_m = c.Number("square_mm", 40) * 1e-3;
+  const double thickness_m = c.Number("thickness_mm", 5) * 1e-3;
+  for (const std::string& problem : board.Problems()) c.Problem(problem);
+  if (!(thickness_m > 0 && std::isfinite(thickness_m))) {
+    c.Problem("thickness_mm", "thickness_mm (" + FormatNumber(thickness_m * 1e3) + ") should be positive");
+  }
+  c.RejectUnknownKeys();
+  return std::make_pair(board, thickness_m);
+}
+
+}  // namespace
 
 StaticBody ReadStaticBody(yaml::MapReader& b, const std::filesystem::path& base, MaterialTable& materials) {
   StaticBody body;
   body.name = b.String("name");
   const std::optional<std::vector<double>> box = b.OptionalNumbers("box_m", 3);
   body.mesh_path = RelativePath(b, "mesh", base, false);
-  if (box.has_value() == !body.mesh_path.empty()) {
-    b.Problem("a body needs exactly one shape: box_m: [x, y, z] or mesh: FILE");
+  const std::optional<std::pair<Checkerboard, double>> board = ReadCheckerboard(b, body.name);
+  if (int{box.has_value()} + int{!body.mesh_path.empty()} + int{board.has_value()} != 1) {
+    b.Problem("a body needs exactly one shape: box_m: [x, y, z], mesh: FILE or checkerboard: {corners: COLSxROWS, ...}");
   }
   if (box) {
     body.box_size_m = Vector3(*box);
@@ -30,7 +61,36 @@ StaticBody ReadStaticBody(yaml::MapReader& b, const std::filesystem::path& base,
     yaml::MapReader pose = b.Map("pose", "body \"" + body.name + "\" pose");
     body.X_WO = yaml::ReadPose(pose);
   }
-  body.material = materials.Find(b);
+  if (board) {
+    // A plate with the board's picture. The body's pose is the board's frame (its first
+    // inner corner, x along a row of corners, y along a column, z into the plate), the
+    // pose `halfdr calibrate --board-pose` takes. The plate's own frame O: x_O along the
+    // board's z, so that its face at -x_O carries the picture upright (x_B = -y_O,
+    // y_B = -z_O).
+    const auto& [checkerboard, thickness_m] = *board;
+    const double s = checkerboard.square_m;
+    body.box_size_m = Eigen::Vector3d(thickness_m, (checkerboard.inner_cols + 3) * s, (checkerboard.inner_rows + 3) * s);
+    Eigen::Matrix3d R_BO;
+    R_BO << 0, -1, 0,  //
+        0, 0, -1,      //
+        1, 0, 0;
+    Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();
+    X_BO.linear() = R_BO;
+    X_BO.translation() = Eigen::Vector3d((checkerboard.inner_cols - 1) * s / 2, (checkerboard.inner_rows - 1) * s / 2, thickness_m / 2);
+    body.X_WO = body.X_WO * X_BO;
+    if (b.Has("material")) {
+      b.Child("material");  // read: the problem below says what is wrong with it
+      b.Problem("material", "a checkerboard body has its own material (the board's picture)");
+    }
+    if (checkerboard.Problems().empty()) {
+      Material material;
+      material.name = "checkerboard of " + body.name;
+      material.texture = Texture(CheckerboardPicture(checkerboard));
+      body.material = materials.Add(std::move(material));
+    }
+  } else {
+    body.material = materials.Find(b);
+  }
   b.RejectUnknownKeys();
   return body;
 }

@@ -63,6 +63,11 @@ int MaterialTable::Find(yaml::MapReader& map, const std::string& key) {
   return DefaultMaterial();
 }
 
+int MaterialTable::Add(Material material) {
+  materials_->push_back(std::move(material));
+  return static_cast<int>(materials_->size()) - 1;
+}
+
 int MaterialTable::DefaultMaterial() {
   const auto found = index_.find("");
   if (found != index_.end()) return found->second;

@@ -53,6 +53,9 @@ class MaterialTable {
   // The index of the material named by `key`; a default grey when the key is absent.
   int Find(yaml::MapReader& map, const std::string& key = "material");
 
+  // Adds a material no entry of "materials:" names (a body's own); returns its index.
+  int Add(Material material);
+
  private:
   int DefaultMaterial();
 

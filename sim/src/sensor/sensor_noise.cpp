@@ -6,8 +6,9 @@
 
 #include <tbb/parallel_for.h>
 
-#include "halfdr/common/random.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/random.h"
+#include "halfdr/common/rounding.h"
 #include "halfdr/geometry/pose.h"
 
 namespace halfdr::sim {
@@ -76,13 +77,6 @@ const std::vector<float>& CoarseNormalQuantiles() {
     return q;
   }();
   return table;
-}
-
-// Each image row is its own stream of its frame's key (halfdr/common/random.h), so the
-// draws do not depend on how rows are shared among threads.
-int FloorToInt(float x) {
-  const int i = static_cast<int>(x);
-  return i - (x < static_cast<float>(i) ? 1 : 0);
 }
 
 // Axial sigma in mm per whole millimetre of depth to 16 m: Khoshelham's, Nguyen's without

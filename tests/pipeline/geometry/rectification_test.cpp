@@ -123,6 +123,68 @@ TEST(RectificationTest, DepthIsRescaledToTheRectifiedFrame) {
   EXPECT_NEAR(z_rect, 1500.0 / ray_S.z(), 1.0);
 }
 
+// Resampling row bands gives, inside the bands, what resampling the whole image gives,
+// leaves the rest alone, and a mask takes its pixels' depth away.
+TEST(RectificationTest, BandsResampleOnlyTheirPixels) {
+  const Rig rig = MakeRig(10, 0.03, {-0.1, 0.05, 0, 0, 0});
+  const SideRectification& pair = PlanRectification(rig).right;
+  const double fb = pair.center.intrinsics().fx * pair.baseline_m * 1e3;
+  cv::Mat depth(480, 640, CV_16UC1), color(480, 640, CV_8UC3);
+  cv::randu(depth, 1000, 1100);  // one surface, rough within a step of 1 px of disparity
+  cv::randu(color, 0, 255);
+  depth(cv::Rect(300, 200, 40, 30)).setTo(0);  // a hole
+  cv::Mat whole_depth, whole_color;
+  RectifyDepth(depth, pair.side_map, fb, 1.0, &whole_depth);
+  RectifyImage(color, pair.side_map, &whole_color);
+  const std::vector<RowBand> bands = {{100, 50, 400}, {240, 0, 10000}, {241, -20, 300}, {-3, 0, 5}, {5000, 0, 5}};
+  cv::Mat band_depth(whole_depth.size(), CV_16UC1, cv::Scalar(7)), band_color(whole_color.size(), CV_8UC3, cv::Scalar::all(7));
+  RectifyDepthBands(depth, pair.side_map, fb, 1.0, bands, &band_depth);
+  RectifyImageBands(color, pair.side_map, bands, &band_color);
+  const auto in_band = [&](int u, int v) {
+    for (const RowBand& b : bands) {
+      if (b.v == v && u >= b.first && u <= b.last) return true;
+    }
+    return false;
+  };
+  int inside = 0;
+  for (int v = 0; v < whole_depth.rows; ++v) {
+    for (int u = 0; u < whole_depth.cols; ++u) {
+      if (in_band(u, v)) {
+        ++inside;
+        ASSERT_EQ(band_depth.at<std::uint16_t>(v, u), whole_depth.at<std::uint16_t>(v, u)) << u << ", " << v;
+        ASSERT_EQ(band_color.at<cv::Vec3b>(v, u), whole_color.at<cv::Vec3b>(v, u)) << u << ", " << v;
+      } else {
+        ASSERT_EQ(band_depth.at<std::uint16_t>(v, u), 7) << u << ", " << v;
+        ASSERT_EQ(band_color.at<cv::Vec3b>(v, u), cv::Vec3b(7, 7, 7)) << u << ", " << v;
+      }
+    }
+  }
+  EXPECT_GT(inside, 600);
+  // Masked: no depth where the nearest real pixel is masked, the rest unchanged.
+  const cv::Mat mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  mask(cv::Rect(0, 0, 640, 160)).setTo(255);
+  cv::Mat masked = band_depth.clone();
+  RectifyDepthBands(depth, pair.side_map, fb, 1.0, bands, &masked, mask);
+  int zeroed = 0, kept = 0;
+  for (const RowBand& b : bands) {
+    if (b.v < 0 || b.v >= masked.rows) continue;
+    for (int u = std::max(b.first, 0); u <= std::min(b.last, masked.cols - 1); ++u) {
+      const float y = pair.side_map.map_y.at<float>(b.v, u);
+      const float x = pair.side_map.map_x.at<float>(b.v, u);
+      if (!(x >= -0.5f && x < 639.5f && y >= -0.5f && y < 479.5f)) continue;
+      if (static_cast<int>(y + 0.5f) < 160) {
+        EXPECT_EQ(masked.at<std::uint16_t>(b.v, u), 0);
+        ++zeroed;
+      } else {
+        EXPECT_EQ(masked.at<std::uint16_t>(b.v, u), whole_depth.at<std::uint16_t>(b.v, u));
+        ++kept;
+      }
+    }
+  }
+  EXPECT_GT(zeroed, 100);
+  EXPECT_GT(kept, 100);
+}
+
 TEST(RectificationTest, ARigNoRectificationServesIsRefusedSayingWhy) {
   const Rig away = MakeRig(80, 0);
   EXPECT_THAT(halfdr::testing::InputErrorOf([&] { PlanRectification(away); }),

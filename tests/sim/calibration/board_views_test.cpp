@@ -1,11 +1,16 @@
 #include "halfdr/sim/calibration/board_views.h"
 
+#include <fstream>
+#include <iterator>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
+#include "halfdr/sim/render/simulator.h"
+#include "halfdr/sim/scene/scene.h"
 #include "test_support.h"
 
 namespace halfdr::sim {
@@ -124,6 +129,116 @@ TEST(CalibrateRigTest, BadBoardSizesAreRefused) {
   board.inner_rows = 6;
   ASSERT_FALSE(board.Problems().empty());
   EXPECT_THAT(board.Problems()[0], ::testing::HasSubstr("a square board's orientation is ambiguous"));
+}
+
+}  // namespace
+}  // namespace halfdr::sim
+
+namespace halfdr {
+namespace {
+
+// A rig with the right camera turned by `angle_deg` about its optical axis, moved by
+// `offset_m` along x, and the center's fx scaled.
+Rig Perturbed(const Rig& rig, double angle_deg, double offset_m, double fx_scale) {
+  PerCamera<CameraIntrinsics> intrinsics;
+  PerCamera<Eigen::Isometry3d> X_WB;
+  for (CameraRole role : kCameraRoles) {
+    intrinsics[role] = rig.camera(role).intrinsics();
+    X_WB[role] = rig.camera(role).X_WC();
+    X_WB[role].linear() = X_WB[role].linear() * OpticalInBody().transpose();
+  }
+  intrinsics.center().fx *= fx_scale;
+  Eigen::Isometry3d X_WC = rig.right().X_WC();
+  X_WC.linear() = X_WC.linear() * Eigen::AngleAxisd(angle_deg * 3.14159265358979323846 / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WC.translation() += X_WC.linear() * Eigen::Vector3d(offset_m, 0, 0);
+  X_WB.right() = X_WC;
+  X_WB.right().linear() = X_WC.linear() * OpticalInBody().transpose();
+  return Rig(intrinsics, X_WB);
+}
+
+TEST(CompareRigsTest, MeasuresWhatDiffers) {
+  const Rig truth = Rig::Load(halfdr::testing::SourcePath("scenes/rigs/paper_rig.yaml"));
+  const RigErrors same = CompareRigs(truth, truth);
+  EXPECT_NEAR(same.rotation_deg[1], 0, 1e-9);
+  EXPECT_NEAR(same.focal_rel.center(), 0, 1e-12);
+  const RigErrors errors = CompareRigs(Perturbed(truth, 0.1, 0.002, 1.003), truth);
+  EXPECT_NEAR(errors.rotation_deg[1], 0.1, 1e-6);
+  EXPECT_NEAR(errors.translation_mm[1], 2.0, 1e-6);
+  EXPECT_NEAR(errors.rotation_deg[0], 0, 1e-9);
+  EXPECT_NEAR(errors.focal_rel.center(), 0.003, 1e-9);
+  EXPECT_NEAR(errors.principal_px.right(), 0, 1e-12);
+  EXPECT_NEAR(errors.world_translation_mm, 0, 1e-9);
+  EXPECT_THAT(halfdr::testing::InputErrorOf([&] { CompareRigs(truth.WithoutSide(CameraRole::kLeft), truth); }),
+              ::testing::HasSubstr("the left camera is in one rig but not the other"));
+}
+
+}  // namespace
+}  // namespace halfdr
+
+namespace halfdr::sim {
+namespace {
+
+constexpr double kHalfPi = 3.14159265358979323846 / 2;
+
+// scenes/board_in_view.yaml: the checkerboard body lies where its pose says; the center
+// sensor sees its corners where the camera projects them, and the board's pose from them
+// (what `halfdr calibrate --world-view` does) is the scene's.
+TEST(CheckerboardBodyTest, TheCenterSensorSeesTheBoardAtItsPose) {
+  const Scene scene = Scene::Load(halfdr::testing::SourcePath("scenes/board_in_view.yaml"));
+  Simulator simulator(scene);
+  const SimulatedFrame frame = simulator.Render(0);
+  cv::Mat gray;
+  cv::cvtColor(frame.arm_free.center().color_bgr, gray, cv::COLOR_BGR2GRAY);
+  const Checkerboard board;  // 9x6, 40 mm, as in the scene file
+  std::vector<cv::Point2f> found;
+  ASSERT_TRUE(cv::findChessboardCornersSB(gray, {board.inner_cols, board.inner_rows}, found,
+                                          cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY));
+  if (found.front().x + found.front().y > found.back().x + found.back().y) std::reverse(found.begin(), found.end());
+  const Eigen::Isometry3d X_WBoard = PoseFromXyzRpy({0.60, 0.16, 0.65}, {-kHalfPi, 0, -kHalfPi});
+  const PinholeCamera& center = scene.rig.center();
+  const std::vector<cv::Point2f> truth = TrueCorners(center, board, X_WBoard);
+  double worst = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) worst = std::max(worst, static_cast<double>(cv::norm(found[i] - truth[i])));
+  EXPECT_LT(worst, 0.5);
+  RecordProperty("worst_corner_error_px", std::to_string(worst));
+  // The board's pose from its corners.
+  std::vector<cv::Point3f> object;
+  for (int r = 0; r < board.inner_rows; ++r) {
+    for (int c = 0; c < board.inner_cols; ++c) {
+      object.emplace_back(static_cast<float>(c * board.square_m), static_cast<float>(r * board.square_m), 0.0f);
+    }
+  }
+  const CameraIntrinsics& k = center.intrinsics();
+  const cv::Mat K = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::Mat rvec, tvec;
+  ASSERT_TRUE(cv::solvePnP(object, found, K, cv::Mat(), rvec, tvec));
+  const Eigen::Vector3d p_CBoard(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
+  EXPECT_LT((center.X_WC() * p_CBoard - X_WBoard.translation()).norm(), 0.002);
+}
+
+TEST(CheckerboardBodyTest, BadBoardsAreNamed) {
+  const halfdr::testing::ScratchDir scratch;
+  std::ifstream in(halfdr::testing::SourcePath("scenes/board_in_view.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string good = "checkerboard: {corners: 9x6, square_mm: 40, thickness_mm: 5}";
+  ASSERT_NE(text.find(good), std::string::npos);
+  const std::string dir = halfdr::testing::SourcePath("scenes").string() + "/";
+  for (const std::string relative : {"rigs/", "../robots/", "textures/"}) {
+    for (std::size_t at = text.find(": " + relative); at != std::string::npos; at = text.find(": " + relative, at + 2)) {
+      text.insert(at + 2, dir);
+    }
+  }
+  const auto error_of = [&](const std::string& board) {
+    std::string bad = text;
+    bad.replace(bad.find(good), good.size(), board);
+    const std::filesystem::path file = scratch.Write("bad.yaml", bad);
+    return halfdr::testing::InputErrorOf([&] { Scene::Load(file); });
+  };
+  EXPECT_THAT(error_of("checkerboard: {corners: 6x6}"), ::testing::HasSubstr("a square board's orientation is ambiguous"));
+  EXPECT_THAT(error_of("checkerboard: {corners: nine}"), ::testing::HasSubstr("expected the inner corners as COLSxROWS"));
+  EXPECT_THAT(error_of("checkerboard: {corners: 9x6, thickness_mm: 0}"), ::testing::HasSubstr("thickness_mm (0) should be positive"));
+  EXPECT_THAT(error_of("checkerboard: {corners: 9x6}\n      box_m: [1, 1, 1]"), ::testing::HasSubstr("a body needs exactly one shape"));
+  EXPECT_THAT(error_of("checkerboard: {corners: 9x6}\n      material: debris"), ::testing::HasSubstr("a checkerboard body has its own material"));
 }
 
 }  // namespace

@@ -60,13 +60,16 @@ std::vector<std::filesystem::path> FindCalibrationViews(const std::filesystem::p
 
 // How far a calibrated rig is from the true one: per camera the focal lengths' relative
 // error and the principal point's distance, per side camera the rotation and translation
-// relative to the center against the true ones (the gates of docs/method.md#calibration).
+// relative to the center against the true ones (the gates of docs/method.md#calibration),
+// and the center's pose in the world.
 struct RigErrors {
   PerCamera<bool> present = PerCamera<bool>::Filled(false);
   PerCamera<double> focal_rel{};     // max(|fx - fx*|/fx*, |fy - fy*|/fy*)
   PerCamera<double> principal_px{};  // |(cx, cy) - (cx*, cy*)|
   std::array<double, 2> rotation_deg{};   // angle of R_CS * R_CS*^T, left and right
   std::array<double, 2> translation_mm{};  // |p_CS - p_CS*| in the center's optical frame
+  double world_rotation_deg = 0;    // the center's pose in the world: angle of R_WC R_WC*^T
+  double world_translation_mm = 0;  // |p_WC - p_WC*|
   std::string ToString() const;
 };
 // Throws InputError when the two rigs do not have the same cameras.

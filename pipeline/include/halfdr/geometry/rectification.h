@@ -20,6 +20,7 @@
 // away from the rectified axis, or when the rectified image would be more than twice the
 // center image's size in either direction.
 
+#include <cstdint>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -36,6 +37,23 @@ struct RectifyingMap {
   cv::Mat map_x;        // CV_32FC1, rectified size: u of the real image's pixel to sample
   cv::Mat map_y;        // CV_32FC1, v
   cv::Mat depth_scale;  // CV_32FC1: z in the rectified frame over z in the camera's frame, along that ray
+  // The same map in OpenCV's fixed-point form (cv::convertMaps), made once: for bilinear
+  // resampling (whole pixels CV_16SC2 and the fraction's table index CV_16UC1) and for
+  // nearest (CV_16SC2, rounded).
+  cv::Mat fixed_xy, fixed_fraction, nearest_xy;
+  // Per rectified pixel, where RectifyDepth reads the real image (width source_width,
+  // continuous): the nearest pixel's index (-1: outside the image), the index of the top
+  // left of the four around the point (-1: not all four inside) and the point's offsets
+  // from it.
+  struct DepthTap {
+    std::int32_t nearest = -1;
+    std::int32_t block = -1;
+    float a = 0;  // along u
+    float c = 0;  // along v
+  };
+  std::vector<DepthTap> depth_taps;
+  int source_width = 0;
+  int source_height = 0;
 };
 
 // One side camera and the center as a rectified parallel-view pair.
@@ -71,14 +89,30 @@ struct RigRectification {
 RigRectification PlanRectification(const Rig& rig, const ParallelViewTolerance& tolerance = {});
 
 // Resamples a real image into the rectified one: colors bilinear; masks (CV_8UC1) nearest.
-// With a region of interest, only its pixels are resampled and the others are 0.
-void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi = {});
+// With a region of interest, only its pixels are resampled and the others are 0, or with
+// keep_outside left as they were (0 in an image allocated here).
+void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi = {},
+                  bool keep_outside = false);
 // Resamples a depth image (CV_16UC1 millimetres, or CV_32FC1 metres) into the rectified
 // one with depths in the rectified frame: bilinear among the four nearest pixels when all
 // four have depth and lie on one surface (their disparities fb_mm_px / z_mm within
 // max_step_px of each other), else the nearest pixel's; max_step_px <= 0 takes the
 // nearest always. No depth stays no depth.
 void RectifyDepth(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
-                  cv::Mat* rectified, const cv::Rect& roi = {});
+                  cv::Mat* rectified, const cv::Rect& roi = {}, bool keep_outside = false);
+
+// A run of pixels of one rectified row, first to last inclusive.
+struct RowBand {
+  int v = 0;
+  int first = 0;
+  int last = -1;
+};
+// The same, resampling only the pixels of the bands (clipped to the image); the other
+// pixels are left as they were (the image is allocated when it has not the map's size).
+void RectifyImageBands(const cv::Mat& image, const RectifyingMap& map, const std::vector<RowBand>& bands, cv::Mat* rectified);
+// With a mask (CV_8UC1 of the real image's size), a pixel whose nearest real pixel is set
+// in it gets no depth (a side camera's arm).
+void RectifyDepthBands(const cv::Mat& depth, const RectifyingMap& map, double fb_mm_px, double max_step_px,
+                       const std::vector<RowBand>& bands, cv::Mat* rectified, const cv::Mat& no_depth_mask = cv::Mat());
 
 }  // namespace halfdr

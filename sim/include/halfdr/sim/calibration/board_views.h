@@ -28,6 +28,13 @@ class BoardRenderer {
   cv::Mat rays_;  // CV_32FC2 at 4x the resolution: (x/z, y/z) of each sample's ray
 };
 
+// The board as a picture, for a textured scene body (README.md, "Scene file"): its
+// squares (reflectance 0.12 and 0.86, as BoardRenderer draws them) and the white border,
+// texels_per_square to a square's side, 8-bit sRGB BGR. The picture spans the board's
+// outline: x from -2 to inner_cols + 1 squares and y from -2 to inner_rows + 1 squares
+// in the board's frame (halfdr/geometry/calibration.h).
+cv::Mat CheckerboardPicture(const Checkerboard& board, int texels_per_square = 32);
+
 struct BoardPoseOptions {
   int views = 20;
   std::uint64_t seed = 1;
