@@ -92,6 +92,8 @@ RectifyingMap MakeMap(const CameraIntrinsics& k, const Eigen::Matrix3d& R_KR, co
   map.source_width = real.width();
   map.source_height = real.height();
   map.depth_taps.resize(static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height));
+  const int w = real.width();
+  const int h = real.height();
   for (int v = 0; v < k.height; ++v) {
     const auto* mx = map.map_x.ptr<float>(v);
     const auto* my = map.map_y.ptr<float>(v);
@@ -99,8 +101,6 @@ RectifyingMap MakeMap(const CameraIntrinsics& k, const Eigen::Matrix3d& R_KR, co
       RectifyingMap::DepthTap& tap = map.depth_taps[static_cast<std::size_t>(v) * static_cast<std::size_t>(k.width) + static_cast<std::size_t>(u)];
       const double x = mx[u];
       const double y = my[u];
-      const int w = real.width();
-      const int h = real.height();
       if (!(x >= -0.5 && x < w - 0.5 && y >= -0.5 && y < h - 0.5)) continue;
       // x, y > -0.5: adding a half and truncating rounds to nearest; adding one and
       // truncating, less one, is the floor.
@@ -261,8 +261,6 @@ cv::Rect Within(const RectifyingMap& map, const cv::Rect& roi) {
   return roi.empty() ? all : roi & all;
 }
 
-// A rectified image of image's type, resampled by OpenCV inside r and 0 outside; returns
-// the part inside r.
 // Allocates the rectified image; zeroes it all, or with keep_outside only when it is new.
 void Prepare(const RectifyingMap& map, int type, const cv::Rect& r, bool keep_outside, cv::Mat* out) {
   const bool fresh = out->size() != map.map_x.size() || out->type() != type;
@@ -270,17 +268,26 @@ void Prepare(const RectifyingMap& map, int type, const cv::Rect& r, bool keep_ou
   if ((fresh || !keep_outside) && r.area() < out->rows * out->cols) out->setTo(cv::Scalar::all(0));
 }
 
+// Images are resampled bilinearly, masks (CV_8UC1) nearest.
+int ImageInterpolation(const cv::Mat& image) { return image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR; }
+
+// Resamples the rectified pixels of r into `inside` (r's part of the rectified image) with
+// OpenCV's remap on the map's fixed-point form.
+void RemapRegion(const cv::Mat& image, const RectifyingMap& map, const cv::Rect& r, int interpolation, cv::Mat inside) {
+  if (interpolation == cv::INTER_NEAREST) {
+    cv::remap(image, inside, map.nearest_xy(r), cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  } else {
+    cv::remap(image, inside, map.fixed_xy(r), map.fixed_fraction(r), interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  }
+}
+
+// A rectified image of image's type, resampled inside r (0 outside, or kept); returns the
+// part inside r.
 cv::Mat RemapInto(const cv::Mat& image, const RectifyingMap& map, const cv::Rect& r, int interpolation, bool keep_outside,
                   cv::Mat* out) {
   Prepare(map, image.type(), r, keep_outside, out);
   cv::Mat inside = (*out)(r);
-  if (!r.empty()) {
-    if (interpolation == cv::INTER_NEAREST) {
-      cv::remap(image, inside, map.nearest_xy(r), cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-    } else {
-      cv::remap(image, inside, map.fixed_xy(r), map.fixed_fraction(r), interpolation, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-    }
-  }
+  if (!r.empty()) RemapRegion(image, map, r, interpolation, inside);
   return inside;
 }
 
@@ -288,8 +295,7 @@ cv::Mat RemapInto(const cv::Mat& image, const RectifyingMap& map, const cv::Rect
 
 void RectifyImage(const cv::Mat& image, const RectifyingMap& map, cv::Mat* rectified, const cv::Rect& roi, bool keep_outside) {
   HALFDR_CHECK(rectified != nullptr);
-  RemapInto(image, map, Within(map, roi), image.type() == CV_8UC1 ? cv::INTER_NEAREST : cv::INTER_LINEAR, keep_outside,
-            rectified);
+  RemapInto(image, map, Within(map, roi), ImageInterpolation(image), keep_outside, rectified);
 }
 
 namespace {
@@ -406,15 +412,9 @@ void RectifyDepthBands(const cv::Mat& depth, const RectifyingMap& map, double fb
 void RectifyImageBands(const cv::Mat& image, const RectifyingMap& map, const std::vector<RowBand>& bands, cv::Mat* rectified) {
   HALFDR_CHECK(rectified != nullptr);
   rectified->create(map.map_x.size(), image.type());
-  const bool nearest = image.type() == CV_8UC1;
   for (const RowBand& band : Clipped(map, bands)) {
     const cv::Rect r(band.first, band.v, band.last - band.first + 1, 1);
-    cv::Mat inside = (*rectified)(r);
-    if (nearest) {
-      cv::remap(image, inside, map.nearest_xy(r), cv::noArray(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-    } else {
-      cv::remap(image, inside, map.fixed_xy(r), map.fixed_fraction(r), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-    }
+    RemapRegion(image, map, r, ImageInterpolation(image), (*rectified)(r));
   }
 }
 
