@@ -1,6 +1,7 @@
 # halfdr_pipeline: what runs with real sensors. No Embree, no Bullet.
 add_library(halfdr_pipeline SHARED
   src/common/error.cpp
+  src/common/files.cpp
   src/common/format.cpp
   src/common/yaml_fields.cpp
   src/eval/baselines.cpp
@@ -26,6 +27,7 @@ add_library(halfdr_pipeline SHARED
   src/robot/arm_area.cpp
   src/robot/joint_state.cpp
   src/robot/robot_model.cpp
+  src/robot/triangle_mesh.cpp
   src/robot/trajectory.cpp
 )
 add_library(halfdr::pipeline ALIAS halfdr_pipeline)

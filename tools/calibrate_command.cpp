@@ -11,6 +11,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/calibration.h"
@@ -200,11 +201,11 @@ void AddCalibrateCommand(CLI::App& app) {
       "render", "Render calibration image sets from the simulator: the board at varied poses, the true rig beside");
   render_app->add_option("--rig", render->rig, "Rig file")->capture_default_str();
   render_app->add_option("--out", render->out, "The directory to write")->required();
-  render_app->add_option("--views", render->poses.views, "How many views")->capture_default_str()->check(CLI::Range(1, 1000));
+  render_app->add_option("--views", render->poses.views, "How many views")->capture_default_str()->check(InRange(1, 1000, true));
   render_app->add_option("--seed", render->poses.seed, "Seed of the board poses")->capture_default_str();
   render_app->add_option("--max-tilt-deg", render->poses.max_tilt_deg, "Largest tilt of the board")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 70.0));
+      ->check(InRange(0, 70));
   render_app->add_option("--sensor", render->sensor, "The sensors' color noise: perfect or xtion")->capture_default_str();
   render_app->add_option("--board", render->board, "The board's inner corners, COLSxROWS")->capture_default_str();
   render_app->add_option("--square-mm", render->square_mm, "The side of a square in millimetres")->capture_default_str();

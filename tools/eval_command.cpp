@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "frame_range.h"
 #include "halfdr/common/error.h"
@@ -64,17 +65,17 @@ void AddEvalCommand(CLI::App& app) {
                                    "A dataset with truth images (rendered by halfdr render, imported, or your own), instead of --scene");
   scene->excludes(dataset);
   eval->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
-  eval->add_option("--every", options->every, "With --scene: keep every N-th frame")->check(CLI::PositiveNumber);
+  eval->add_option("--every", options->every, "With --scene: keep every N-th frame")->check(AtLeast(1, true));
   AddPipelineOptions(eval, &options->pipeline, "paper, zero-crossing or all (default all, or the parameters file's mode)");
   eval->add_option("--json", options->json, "Write the figures to this JSON file")->required();
   eval->add_option("--report", options->report, "Write an HTML report with pictures and plots into this directory");
   eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
       ->capture_default_str()
-      ->check(CLI::Range(1, 50));
+      ->check(InRange(1, 50, true));
   eval->add_option("--sensor", options->sensor, "With --scene: use this sensor model instead of the scene's (perfect or xtion)")
       ->check(CLI::IsMember({"perfect", "xtion"}));
   eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(InRange(0, 100));
   eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");
   eval->add_option("--rig", options->rig, "With --scene: simulate with this rig file instead of the scene's");
   eval->add_option("--pipeline-rig", options->pipeline_rig,
@@ -105,7 +106,9 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
     truth.use_masks = options.use_masks;
     truth.recompute_classes = options.recompute_classes;
     truth.tolerance_px = options.truth_tolerance_px;
-    return std::make_unique<DatasetTruthSource>(options.dataset, truth);
+    auto source = std::make_unique<DatasetTruthSource>(options.dataset, truth);
+    for (const std::string& warning : source->reader().warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+    return source;
   }
   if (options.use_masks || options.recompute_classes) {
     throw InputError("eval --scene: --use-masks and --recompute-classes go with --dataset (the simulator's truth is exact)");

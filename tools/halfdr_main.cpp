@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   halfdr::cli::AddSceneCommand(app);
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);
+  halfdr::cli::RejectNonFiniteNumbers(app);
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;
@@ -69,8 +71,27 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line in halfdr's own form, and the exit status of a usage error.
+    std::string command = "halfdr";
+    const CLI::App* at = &app;
+    for (int i = 1; i < argc; ++i) {
+      const CLI::App* sub = nullptr;
+      for (const CLI::App* candidate : at->get_subcommands({})) {
+        if (candidate->get_name() == argv[i]) sub = candidate;
+      }
+      if (sub == nullptr) break;
+      command += " " + sub->get_name();
+      at = sub;
+    }
+    std::cerr << "halfdr: error: " << e.what() << " (see " << command << " --help)\n";
+    return 2;
   } catch (const halfdr::InputError& e) {
     std::istringstream lines(e.what());
     for (std::string line; std::getline(lines, line);) std::cerr << "halfdr: error: " << line << "\n";

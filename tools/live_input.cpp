@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/robot/joint_state.h"
@@ -25,7 +26,7 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
   command->add_option("--joints", options->joints,
                       "Joint states (with --driver): an orbit file, or - for lines \"t_s q1_deg ... qN_deg\" on standard input");
   command->add_option("--max-skew-ms", options->max_skew_ms, "Largest time between the frames of one triplet")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(AtLeast(0));
 }
 
 cv::Mat ReadPastImageOption(const std::string& path) {

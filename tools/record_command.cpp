@@ -9,6 +9,7 @@
 #include <optional>
 
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/input/dataset.h"
 #include "halfdr/input/openni2_recorder.h"
@@ -35,7 +36,7 @@ void AddRecordCommand(CLI::App& app) {
   record->add_flag("--oni", options->oni, "Also write one .oni file per sensor into --out, through OpenNI2's recorder, once the frames are in");
   record->add_option("--past", options->past, "A past image (center camera, no arm) to keep with the dataset");
   record->add_option("--count", options->count, "Stop after this many frames (default: until the input ends or Ctrl-C)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0, true));
   record->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
   record->callback([options] {
     const LiveInputOptions& in = options->input;

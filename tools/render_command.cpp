@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/input/dataset.h"
 #include "halfdr/common/error.h"
@@ -41,7 +42,7 @@ void AddRenderCommand(CLI::App& app) {
   render->add_option("--scene", options->scene, "Scene file")->required();
   render->add_option("--out", options->out, "Output dataset directory")->required();
   render->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A; default all");
-  render->add_option("--every", options->every, "Keep every N-th frame")->check(CLI::PositiveNumber);
+  render->add_option("--every", options->every, "Keep every N-th frame")->check(AtLeast(1, true));
   render->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
   render->callback([options] {
     const sim::Scene scene = sim::Scene::Load(options->scene);

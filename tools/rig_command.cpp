@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
@@ -29,7 +30,7 @@ void AddRigCommand(CLI::App& app) {
       ->capture_default_str();
   check->add_option("--depth", options->tolerance.reference_depth_m,
                     "Depth in metres at which row misalignment is measured")
-      ->capture_default_str();
+      ->capture_default_str()->check(InRange(0.01, 1000));
   check->add_flag("--strict", options->strict, "Exit non-zero when the rig is not parallel-view");
   check->callback([options] {
     const Rig rig = Rig::Load(options->file);

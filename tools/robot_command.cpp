@@ -100,6 +100,11 @@ void AddRobotCommand(CLI::App& app) {
     if (!options->orbit.empty()) {
       const JointTrajectory orbit = JointTrajectory::Load(options->orbit);
       orbit.CheckAgainst(robot, options->orbit);
+      if (!(options->t_s >= orbit.start_s() && options->t_s <= orbit.end_s())) {
+        throw InputError("--t: " + FormatNumber(options->t_s) + " s is not on the orbit " + options->orbit +
+                         "; expected a time in [" + FormatNumber(orbit.start_s()) + ", " + FormatNumber(orbit.end_s()) +
+                         "] s");
+      }
       q = orbit.RobotPositions(robot, options->t_s);
       source = options->orbit + " at t = " + std::to_string(options->t_s) + " s";
     } else {

@@ -158,7 +158,9 @@ void RunHalfDr(const RunOptions& opts) {
     live_source = opened.get();
     source = std::move(opened);
   } else if (!options->input.empty()) {
-    source = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
+    auto dataset = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
+    for (const std::string& warning : dataset->reader().warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+    source = std::move(dataset);
   } else {
     simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
     const FrameRange range = ParseFrames(options->frames, simulated->orbit.num_frames());

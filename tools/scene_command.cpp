@@ -66,8 +66,16 @@ void AddSceneCommand(CLI::App& app) {
     assets.orbit = DataPath("robots/hp3j/debris_removal_orbit.yaml");
     assets.texture = DataPath("scenes/textures/brick_wall.png");
     const auto written = sim::GenerateScene(o.kind, o.seed, o.out, assets);
-    // Loading it settles the debris and checks every path in it.
-    const sim::Scene scene = sim::Scene::Load(o.out);
+    // Loading it settles the debris and checks every path in it; a scene that does not load
+    // is not left behind.
+    sim::Scene scene;
+    try {
+      scene = sim::Scene::Load(o.out);
+    } catch (...) {
+      std::error_code ignored;
+      for (const auto& path : written) std::filesystem::remove(path, ignored);
+      throw;
+    }
     for (const auto& path : written) std::printf("wrote %s\n", path.string().c_str());
     std::printf("scene \"%s\": %zu bodies, %zu debris blocks; %s\n", scene.name.c_str(), scene.bodies.size(),
                 scene.debris.size(), sim::KindDescription(o.kind).c_str());

@@ -6,6 +6,7 @@
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/sim/scene/texture.h"
@@ -29,10 +30,10 @@ void AddTextureCommand(CLI::App& app) {
       ->capture_default_str();
   brick->add_option("--width", options->spec.width_px, "Width in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(1, 16384));
+      ->check(InRange(1, 16384, true));
   brick->add_option("--height", options->spec.height_px, "Height in pixels")
       ->capture_default_str()
-      ->check(CLI::Range(1, 16384));
+      ->check(InRange(1, 16384, true));
   brick->callback([options] {
     // The extension picks OpenCV's encoder; anything but PNG would be lossy or unknown.
     std::string extension = std::filesystem::path(options->out).extension().string();

@@ -17,7 +17,7 @@ halfdr_cli_test(pose_count FAIL ARGS "robot|pose|--q-deg|0,0,0"
 halfdr_cli_test(pose_limit FAIL ARGS "robot|pose|--q-deg|0,0,0,0,0,400"
                 EXPECT "joint \"joint_t\" position 400 deg is outside its limits")
 halfdr_cli_test(pose_nan FAIL ARGS "robot|pose|--q-deg|0,nan,0,0,0,0"
-                EXPECT "joint \"joint_l\" position (nan) should be a finite number")
+                EXPECT "--q-deg: nan should be a finite number")
 halfdr_cli_test(pose_nothing FAIL ARGS "robot|pose" EXPECT "give joint angles with --q-deg")
 halfdr_cli_test(missing_rig FAIL ARGS "rig|check|absent.yaml" EXPECT "absent.yaml: cannot open the file")
 halfdr_cli_test(missing_urdf FAIL ARGS "robot|check|--urdf|absent.urdf" EXPECT "absent.urdf: cannot open the URDF")
@@ -60,7 +60,7 @@ halfdr_cli_test(run_bad_mode FAIL ARGS "run|--scene|${paper_scene}|--out|out|--m
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
 halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--alpha|2" EXPECT "--alpha: alpha (2): expected a number in [0, 1]")
 halfdr_cli_test(eval_bad_param FAIL ARGS "eval|--scene|${paper_scene}|--max-e-px|nan|--json|e.json"
-                EXPECT "--max-e-px: max_e_px (nan): expected a number in (0, 100]")
+                EXPECT "--max-e-px: nan should be a finite number")
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.

@@ -1,25 +1,58 @@
 #include "halfdr/common/yaml_fields.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
+#include <map>
+
+#include "halfdr/common/files.h"
+#include "halfdr/common/limits.h"
 
 #include "halfdr/geometry/pose.h"
 
 namespace halfdr::yaml {
 
-YAML::Node LoadFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the file (does it exist?)");
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root.IsDefined() || root.IsNull()) {
-      throw InputError(path.string() + ": the file is empty; expected a YAML mapping");
+namespace {
+
+// A key given twice in one mapping: yaml-cpp keeps both and a lookup finds the first, so
+// the second would be ignored silently.
+void FindDuplicateKeys(const std::string& file, const YAML::Node& node, ProblemList* problems) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) FindDuplicateKeys(file, item, problems);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar()) {
+      const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first);
+      if (!inserted) {
+        problems->Add(Where(file, entry.first) + ": duplicate key \"" + entry.first.Scalar() + "\" (first at line " +
+                      std::to_string(first->second.Mark().line + 1) + "); a key may appear once in a mapping");
+      }
     }
-    return root;
+    FindDuplicateKeys(file, entry.second, problems);
+  }
+}
+
+}  // namespace
+
+YAML::Node LoadFile(const std::filesystem::path& path) {
+  const std::string text = ReadTextFile(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": not valid YAML: " + e.msg);
   }
+  if (!root.IsDefined() || root.IsNull()) {
+    throw InputError(path.string() + ": the file is empty; expected a YAML mapping");
+  }
+  ProblemList problems;
+  FindDuplicateKeys(path.string(), root, &problems);
+  problems.ThrowIfAny();
+  return root;
 }
 
 std::string Where(const std::string& file, const YAML::Node& node) {
@@ -122,29 +155,45 @@ double MapReader::Number(const std::string& key, double fallback) {
   return ParseNumber(key, Child(key)).value_or(fallback);
 }
 
-int MapReader::Integer(const std::string& key) {
+int MapReader::Integer(const std::string& key, int min, int max) {
   const YAML::Node value = Child(key);
-  if (!valid_) return 0;
+  if (!valid_) return min;
   if (!value.IsDefined()) {
     Problem("missing \"" + key + "\" (an integer)");
-    return 0;
+    return min;
   }
   if (value.IsScalar()) {
     try {
-      return value.as<int>();
+      const long long number = value.as<long long>();
+      if (number >= min && number <= max) return static_cast<int>(number);
     } catch (const YAML::Exception&) {
     }
   }
-  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be an integer");
-  return 0;
+  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be a whole number in [" +
+                 std::to_string(min) + ", " + std::to_string(max) + "]");
+  return min;
 }
 
-int MapReader::Integer(const std::string& key, int fallback) {
+int MapReader::Integer(const std::string& key, int fallback, int min, int max) {
   if (!Has(key)) {
     read_keys_.insert(key);
     return fallback;
   }
-  return Integer(key);
+  return Integer(key, min, max);
+}
+
+std::uint64_t MapReader::Seed(const std::string& key, std::uint64_t fallback) {
+  if (!Has(key)) return fallback;
+  const YAML::Node value = Child(key);
+  if (value.IsScalar() && !value.Scalar().empty() && value.Scalar()[0] != '-') {
+    try {
+      return value.as<std::uint64_t>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  problems_->Add(Prefix(value) + key + " (" + Describe(value) + ") should be a whole number in [0, " +
+                 std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]");
+  return fallback;
 }
 
 bool MapReader::Boolean(const std::string& key, bool fallback) {
@@ -258,6 +307,11 @@ void MapReader::RejectUnknownKeys(const std::vector<std::string>& also_known) {
 Eigen::Isometry3d ReadPose(MapReader& pose) {
   const std::vector<double> xyz = pose.OptionalNumbers("xyz_m", 3).value_or(std::vector<double>(3, 0.0));
   const std::vector<double> rpy = pose.OptionalNumbers("rpy_deg", 3).value_or(std::vector<double>(3, 0.0));
+  if (std::max({std::abs(xyz[0]), std::abs(xyz[1]), std::abs(xyz[2])}) > limits::kMaxExtentM) {
+    pose.Problem("xyz_m", "xyz_m (" + FormatNumber(xyz[0]) + ", " + FormatNumber(xyz[1]) + ", " + FormatNumber(xyz[2]) +
+                              ") should lie within " + FormatNumber(limits::kMaxExtentM) +
+                              " m of the origin on each axis (README.md, \"Limits\")");
+  }
   pose.RejectUnknownKeys();
   return PoseFromXyzRpy({xyz[0], xyz[1], xyz[2]},
                         {DegToRad(rpy[0]), DegToRad(rpy[1]), DegToRad(rpy[2])});

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 
 namespace halfdr {
 
@@ -45,9 +46,11 @@ bool CameraIntrinsics::distorted() const {
 
 std::vector<std::string> CameraIntrinsics::Problems() const {
   std::vector<std::string> problems;
-  if (width <= 0) problems.push_back("width (" + std::to_string(width) + ") should be positive");
-  if (height <= 0) {
-    problems.push_back("height (" + std::to_string(height) + ") should be positive");
+  for (const auto& [name, side] : {std::pair<const char*, int>{"width", width}, {"height", height}}) {
+    if (side <= 0 || side > limits::kMaxImageSide) {
+      problems.push_back(std::string(name) + " (" + std::to_string(side) + ") should be a whole number of pixels in [1, " +
+                         std::to_string(limits::kMaxImageSide) + "]");
+    }
   }
   if (!(std::isfinite(fx) && fx > 0)) problems.push_back("fx (" + FormatNumber(fx) + ") should be a positive number of pixels");
   if (!(std::isfinite(fy) && fy > 0)) problems.push_back("fy (" + FormatNumber(fy) + ") should be a positive number of pixels");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/common/yaml_fields.h"
 
@@ -64,8 +65,8 @@ Rig Rig::Read(yaml::MapReader& rig) {
     const std::string context = std::string("camera \"") + ToString(role) + "\"";
     yaml::MapReader camera = rig.Map(ToString(role), context);
     CameraIntrinsics& k = intrinsics[role];
-    k.width = camera.Integer("width");
-    k.height = camera.Integer("height");
+    k.width = camera.Integer("width", 1, limits::kMaxImageSide);
+    k.height = camera.Integer("height", 1, limits::kMaxImageSide);
     k.fx = camera.Number("fx");
     k.fy = camera.Number("fy");
     k.cx = camera.Number("cx");

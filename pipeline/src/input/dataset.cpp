@@ -1,11 +1,18 @@
 #include "halfdr/input/dataset.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
 
 namespace halfdr {
@@ -13,6 +20,19 @@ namespace halfdr {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The whole text as a number, or false.
+bool ParseWhole(const std::string& text, long long* value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, *value);
+  return error == std::errc() && ptr == end && !text.empty();
+}
+bool ParseFinite(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(*value);
+}
 
 constexpr char kFormat[] = "halfdr-dataset";
 constexpr int kVersion = 1;
@@ -50,13 +70,33 @@ std::string FrameDirectoryName(int index) {
   return name;
 }
 
+std::vector<fs::path> IncompleteFrames(const fs::path& dataset_dir) {
+  std::vector<fs::path> found;
+  std::error_code error;
+  for (fs::directory_iterator it(dataset_dir / "frames", error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > 9 && name.front() == '.' && name.substr(name.size() - 8) == ".partial") found.push_back(it->path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path& urdf_source,
                              DatasetInfo info, bool overwrite)
     : dir_(dir), info_(std::move(info)) {
   std::error_code error;
+  if (fs::exists(dir_, error) && !fs::is_directory(dir_, error)) {
+    throw InputError(dir_.string() + ": is a file; expected a directory for the dataset (a new one, or a dataset to replace "
+                     "with --overwrite)");
+  }
   if (fs::exists(dir_ / "dataset.yaml")) {
     if (!overwrite) {
-      throw InputError(dir_.string() + ": already holds a dataset; choose another directory or overwrite it");
+      const std::size_t incomplete = IncompleteFrames(dir_).size();
+      throw InputError(dir_.string() + ": already holds a dataset" +
+                       (incomplete == 0 ? std::string()
+                                        : " (and " + std::to_string(incomplete) + " incomplete frame" +
+                                              (incomplete == 1 ? "" : "s") + " left by an interrupted run)") +
+                       "; choose another directory or overwrite it");
     }
     fs::remove_all(dir_ / "frames", error);
     fs::remove_all(dir_ / "robot", error);
@@ -158,7 +198,7 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
   yaml::MapReader d = top.Map("dataset", "dataset");
   const std::string format = d.String("format");
   if (d.valid() && format != kFormat) d.Problem("format", "format (\"" + format + "\") should be " + kFormat);
-  const int version = d.Integer("version");
+  const int version = d.Integer("version", 0, 1000000);
   if (d.valid() && version != kVersion) {
     d.Problem("version", "version (" + std::to_string(version) + ") is not one this halfdr reads (" +
                              std::to_string(kVersion) + ")");
@@ -205,41 +245,78 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
   problems.ThrowIfAny();
   rig_ = Rig::Load(dir_ / rig_file);
 
-  const fs::path csv_path = dir_ / "frames.csv";
-  std::ifstream csv(csv_path);
-  if (!csv) throw InputError(csv_path.string() + ": cannot open the file");
-  std::string line;
-  std::getline(csv, line);  // header
-  int line_number = 1;
-  while (std::getline(csv, line)) {
+  ReadFramesCsv(dir_ / "frames.csv");
+  const std::vector<fs::path> partial = IncompleteFrames(dir_);
+  if (!partial.empty()) {
+    warnings_.push_back(dir_.string() + ": " + std::to_string(partial.size()) + " incomplete frame" +
+                        (partial.size() == 1 ? "" : "s") + " left by an interrupted run (" + partial.front().filename().string() +
+                        (partial.size() == 1 ? "" : ", ...") + "), not read; writing the dataset again with --overwrite removes them");
+  }
+}
+
+void DatasetReader::ReadFramesCsv(const fs::path& csv_path) {
+  const std::string text = ReadTextFile(csv_path);
+  std::string header = "frame,timestamp_us";
+  for (const std::string& joint : info_.joint_names) header += "," + joint + "_rad";
+  const std::size_t expected = 2 + info_.joint_names.size();
+  std::size_t begin = 0;
+  int line_number = 0;
+  std::map<int, int> line_of_frame;
+  while (begin < text.size()) {
+    const std::size_t end = text.find('\n', begin);
     ++line_number;
+    const std::string where = csv_path.string() + ":" + std::to_string(line_number) + ": ";
+    if (end == std::string::npos) {
+      // halfdr ends every line it writes; a last line without its end was cut by an
+      // interruption, and the frame it describes may be incomplete.
+      warnings_.push_back(where + "a last line cut short by an interruption, not read");
+      break;
+    }
+    std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_number == 1) {
+      if (line != header) throw InputError(where + "header \"" + line + "\"; expected \"" + header + "\"");
+      continue;
+    }
     if (line.empty()) continue;
-    std::stringstream fields(line);
-    std::string field;
     std::vector<std::string> values;
-    while (std::getline(fields, field, ',')) values.push_back(field);
-    const std::size_t expected = 2 + info_.joint_names.size();
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) values.push_back(field);
+    if (line.back() == ',') values.emplace_back();
     if (values.size() != expected) {
-      // A line cut short by an interruption ends the dataset; anything else is an error.
-      if (csv.peek() == std::char_traits<char>::eof()) break;
-      throw InputError(csv_path.string() + ":" + std::to_string(line_number) + ": " +
-                       std::to_string(values.size()) + " fields; expected " + std::to_string(expected) +
+      throw InputError(where + std::to_string(values.size()) + " fields; expected " + std::to_string(expected) +
                        " (frame, timestamp_us and one per joint)");
     }
     FrameRecord record;
-    try {
-      record.index = std::stoi(values[0]);
-      record.timestamp_us = std::stoll(values[1]);
-      record.q.resize(static_cast<Eigen::Index>(info_.joint_names.size()));
-      for (std::size_t j = 0; j < info_.joint_names.size(); ++j) {
-        record.q[static_cast<Eigen::Index>(j)] = std::stod(values[2 + j]);
-      }
-    } catch (const std::exception&) {
-      throw InputError(csv_path.string() + ":" + std::to_string(line_number) + ": \"" + line +
-                       "\" is not frame,timestamp_us,joint values");
+    long long index = -1;
+    long long timestamp_us = -1;
+    bool ok = ParseWhole(values[0], &index) && ParseWhole(values[1], &timestamp_us);
+    record.q.resize(static_cast<Eigen::Index>(info_.joint_names.size()));
+    for (std::size_t j = 0; ok && j < info_.joint_names.size(); ++j) {
+      ok = ParseFinite(values[2 + j], &record.q[static_cast<Eigen::Index>(j)]);
     }
+    if (!ok) {
+      throw InputError(where + "\"" + line + "\" is not frame,timestamp_us,joint values (whole numbers, then finite numbers)");
+    }
+    if (index < 0 || index >= limits::kMaxFrames) {
+      throw InputError(where + "frame " + values[0] + " should be in [0, " + std::to_string(limits::kMaxFrames - 1) + "]");
+    }
+    if (timestamp_us < 0) throw InputError(where + "timestamp_us " + values[1] + " should not be negative");
+    record.index = static_cast<int>(index);
+    record.timestamp_us = timestamp_us;
+    if (!records_.empty() && record.index <= records_.back().index) {
+      const auto earlier = line_of_frame.find(record.index);
+      throw InputError(where + "frame " + std::to_string(record.index) +
+                       (earlier != line_of_frame.end() ? " is listed again (first at line " + std::to_string(earlier->second) + ")"
+                                                       : " comes after frame " + std::to_string(records_.back().index)) +
+                       "; expected each frame once, in increasing order");
+    }
+    line_of_frame[record.index] = line_number;
     records_.push_back(std::move(record));
   }
+  if (line_number == 0) throw InputError(csv_path.string() + ": the file is empty; expected the header \"" + header + "\"");
+  if (records_.empty()) throw InputError(csv_path.string() + ": no frames; expected a line per frame after the header");
 }
 
 cv::Mat DatasetReader::ReadImage(int i, const std::string& name) const {

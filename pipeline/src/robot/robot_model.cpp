@@ -7,98 +7,18 @@
 #include <map>
 #include <sstream>
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/geometry/pose.h"
 
 namespace halfdr {
 
 namespace fs = std::filesystem;
-
-void TriangleMesh::Append(const TriangleMesh& other, const Eigen::Isometry3d& X) {
-  const int offset = static_cast<int>(vertices.size());
-  const Eigen::Isometry3f Xf = X.cast<float>();
-  vertices.reserve(vertices.size() + other.vertices.size());
-  for (const Eigen::Vector3f& v : other.vertices) vertices.push_back(Xf * v);
-  triangles.reserve(triangles.size() + other.triangles.size());
-  for (const Eigen::Vector3i& t : other.triangles) triangles.push_back(t.array() + offset);
-}
-
-TriangleMesh TriangleMesh::Transformed(const Eigen::Isometry3d& X) const {
-  TriangleMesh result;
-  result.Append(*this, X);
-  return result;
-}
-
-Eigen::AlignedBox3d TriangleMesh::Bounds() const {
-  if (vertices.empty()) return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3f& v : vertices) box.extend(v.cast<double>());
-  return box;
-}
-
-TriangleMesh BoxMesh(const Eigen::Vector3d& size) {
-  TriangleMesh mesh;
-  const Eigen::Vector3d h = size / 2;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.emplace_back(static_cast<float>((i & 1) ? h.x() : -h.x()),
-                               static_cast<float>((i & 2) ? h.y() : -h.y()),
-                               static_cast<float>((i & 4) ? h.z() : -h.z()));
-  }
-  // Two counter-clockwise triangles per face, seen from outside.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
-
-TriangleMesh LoadMesh(const fs::path& path, const Eigen::Vector3d& scale) {
-  if (!fs::is_regular_file(path)) {
-    throw InputError(path.string() + ": mesh file not found");
-  }
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (scene == nullptr) {
-    throw InputError(path.string() + ": cannot read the mesh: " + importer.GetErrorString());
-  }
-  TriangleMesh mesh;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* part = scene->mMeshes[m];
-    const int offset = static_cast<int>(mesh.vertices.size());
-    for (unsigned v = 0; v < part->mNumVertices; ++v) {
-      const aiVector3D& p = part->mVertices[v];
-      mesh.vertices.emplace_back(static_cast<float>(p.x * scale.x()),
-                                 static_cast<float>(p.y * scale.y()),
-                                 static_cast<float>(p.z * scale.z()));
-    }
-    for (unsigned f = 0; f < part->mNumFaces; ++f) {
-      const aiFace& face = part->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      mesh.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
-                                  offset + static_cast<int>(face.mIndices[1]),
-                                  offset + static_cast<int>(face.mIndices[2]));
-    }
-  }
-  if (mesh.triangles.empty()) {
-    throw InputError(path.string() + ": the mesh has no triangles");
-  }
-  // A mirroring scale turns the winding inside out; flip it back.
-  if (scale.x() * scale.y() * scale.z() < 0) {
-    for (Eigen::Vector3i& t : mesh.triangles) std::swap(t[1], t[2]);
-  }
-  return mesh;
-}
 
 const char* ToString(JointType type) {
   switch (type) {
@@ -127,7 +47,10 @@ class CapturedLog : public console_bridge::OutputHandler {
 
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) ++errors_;
   }
+  // urdfdom goes on after some errors (a visual it cannot parse is left out of its link).
+  bool has_errors() const { return errors_ > 0; }
   std::string Joined() const {
     std::string joined;
     for (const std::string& m : messages_) joined += (joined.empty() ? "" : "; ") + m;
@@ -136,6 +59,7 @@ class CapturedLog : public console_bridge::OutputHandler {
 
  private:
   std::vector<std::string> messages_;
+  int errors_ = 0;
 };
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
@@ -190,53 +114,6 @@ fs::path ResolveMeshPath(const std::string& uri, const fs::path& urdf_path) {
   return path.is_absolute() ? path : urdf_dir / path;
 }
 
-// Simple closed shapes for URDF <cylinder> and <sphere> visuals.
-TriangleMesh CylinderMesh(double radius, double length, int segments = 32) {
-  TriangleMesh mesh;
-  const float half = static_cast<float>(length / 2);
-  for (int i = 0; i < segments; ++i) {
-    const double a = 2 * kPi * i / segments;
-    const float x = static_cast<float>(radius * std::cos(a));
-    const float y = static_cast<float>(radius * std::sin(a));
-    mesh.vertices.emplace_back(x, y, -half);
-    mesh.vertices.emplace_back(x, y, half);
-  }
-  const int bottom = static_cast<int>(mesh.vertices.size());
-  mesh.vertices.emplace_back(0.f, 0.f, -half);
-  mesh.vertices.emplace_back(0.f, 0.f, half);
-  for (int i = 0; i < segments; ++i) {
-    const int j = (i + 1) % segments;
-    mesh.triangles.emplace_back(2 * i, 2 * j, 2 * j + 1);
-    mesh.triangles.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
-    mesh.triangles.emplace_back(bottom, 2 * j, 2 * i);
-    mesh.triangles.emplace_back(bottom + 1, 2 * i + 1, 2 * j + 1);
-  }
-  return mesh;
-}
-
-TriangleMesh SphereMesh(double radius, int rings = 12, int segments = 24) {
-  TriangleMesh mesh;
-  for (int r = 0; r <= rings; ++r) {
-    const double polar = kPi * r / rings;
-    for (int s = 0; s < segments; ++s) {
-      const double a = 2 * kPi * s / segments;
-      mesh.vertices.emplace_back(static_cast<float>(radius * std::sin(polar) * std::cos(a)),
-                                 static_cast<float>(radius * std::sin(polar) * std::sin(a)),
-                                 static_cast<float>(radius * std::cos(polar)));
-    }
-  }
-  for (int r = 0; r < rings; ++r) {
-    for (int s = 0; s < segments; ++s) {
-      const int a = r * segments + s;
-      const int b = r * segments + (s + 1) % segments;
-      const int c = a + segments;
-      const int d = b + segments;
-      if (r != 0) mesh.triangles.emplace_back(a, c, b);
-      if (r != rings - 1) mesh.triangles.emplace_back(b, c, d);
-    }
-  }
-  return mesh;
-}
 
 TriangleMesh VisualMesh(const urdf::Visual& visual, const fs::path& urdf_path,
                         const std::string& link_name) {
@@ -274,14 +151,97 @@ TriangleMesh VisualMesh(const urdf::Visual& visual, const fs::path& urdf_path,
   return mesh.Transformed(ToIsometry(visual.origin));
 }
 
+// "file:line" of the <tag name="name"> element, for messages (urdfdom keeps no lines).
+std::string ElementWhere(const fs::path& file, const TiXmlDocument& document, const char* tag,
+                         const std::string& name) {
+  const TiXmlElement* robot = document.RootElement();
+  for (const TiXmlElement* e = robot != nullptr ? robot->FirstChildElement(tag) : nullptr; e != nullptr;
+       e = e->NextSiblingElement(tag)) {
+    const char* attribute = e->Attribute("name");
+    if (attribute != nullptr && name == attribute) return file.string() + ":" + std::to_string(e->Row());
+  }
+  return file.string();
+}
+
+bool Finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool Finite(const urdf::Pose& pose) {
+  const urdf::Rotation& r = pose.rotation;
+  return Finite(pose.position) && std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
+}
+std::string Format(const urdf::Vector3& v) {
+  return FormatNumber(v.x) + " " + FormatNumber(v.y) + " " + FormatNumber(v.z);
+}
+
+// urdfdom accepts numbers that are not finite, sizes that are not positive and a link with
+// two parent joints (a cycle, which no tree walk ends on); none of them describes a robot.
+void CheckUrdfNumbers(const urdf::ModelInterface& model, const TiXmlDocument& document, const fs::path& file,
+                      ProblemList* problems) {
+  std::map<std::string, std::string> parent_joint_of;
+  for (const auto& [name, joint] : model.joints_) {
+    const std::string where = ElementWhere(file, document, "joint", name) + ": joint \"" + name + "\": ";
+    const auto [first, inserted] = parent_joint_of.emplace(joint->child_link_name, name);
+    if (!inserted) {
+      problems->Add(where + "link \"" + joint->child_link_name + "\" already has the parent joint \"" + first->second +
+                    "\"; each link has one parent joint (a URDF robot is a tree)");
+    }
+    if (!Finite(joint->parent_to_joint_origin_transform)) problems->Add(where + "origin should be finite numbers");
+    if (!Finite(joint->axis)) problems->Add(where + "axis (" + Format(joint->axis) + ") should be finite numbers");
+    if (joint->limits) {
+      const urdf::JointLimits& l = *joint->limits;
+      for (const auto& [field, value] : {std::pair<const char*, double>{"lower", l.lower}, {"upper", l.upper},
+                                         {"velocity", l.velocity}, {"effort", l.effort}}) {
+        if (!std::isfinite(value)) problems->Add(where + "limit " + field + " (" + FormatNumber(value) + ") should be finite");
+      }
+      if (std::isfinite(l.velocity) && l.velocity < 0) {
+        problems->Add(where + "limit velocity (" + FormatNumber(l.velocity) + ") should not be negative");
+      }
+    }
+  }
+  for (const auto& [name, link] : model.links_) {
+    const std::string where = ElementWhere(file, document, "link", name) + ": link \"" + name + "\": ";
+    for (const urdf::VisualSharedPtr& visual : link->visual_array) {
+      if (!visual) continue;
+      if (!Finite(visual->origin)) problems->Add(where + "visual origin should be finite numbers");
+      if (!visual->geometry) continue;
+      const auto positive = [&](const char* field, double value) {
+        if (!(std::isfinite(value) && value > 0 && value <= limits::kMaxExtentM)) {
+          problems->Add(where + field + " (" + FormatNumber(value) + ") should be a positive number of metres, at most " +
+                        FormatNumber(limits::kMaxExtentM));
+        }
+      };
+      switch (visual->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const urdf::Vector3& d = static_cast<const urdf::Box&>(*visual->geometry).dim;
+          positive("box size x", d.x);
+          positive("box size y", d.y);
+          positive("box size z", d.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = static_cast<const urdf::Cylinder&>(*visual->geometry);
+          positive("cylinder radius", c.radius);
+          positive("cylinder length", c.length);
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          positive("sphere radius", static_cast<const urdf::Sphere&>(*visual->geometry).radius);
+          break;
+        case urdf::Geometry::MESH: {
+          const urdf::Vector3& scale = static_cast<const urdf::Mesh&>(*visual->geometry).scale;
+          if (!(Finite(scale) && scale.x != 0 && scale.y != 0 && scale.z != 0)) {
+            problems->Add(where + "mesh scale (" + Format(scale) + ") should be three finite, non-zero numbers");
+          }
+          break;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 RobotModel RobotModel::Load(const fs::path& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw InputError(urdf_path.string() + ": cannot open the URDF (does it exist?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string xml = buffer.str();
+  const std::string xml = ReadTextFile(urdf_path, "the URDF");
 
   // urdfdom reports XML syntax errors without a line; TinyXML, which it parses with, has one.
   TiXmlDocument document;
@@ -294,11 +254,16 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
   {
     CapturedLog log;
     model = urdf::parseURDF(xml);
-    if (!model) {
+    if (!model || log.has_errors()) {
       throw InputError(urdf_path.string() + ": not a valid URDF: " + log.Joined());
     }
   }
 
+  {
+    ProblemList problems;
+    CheckUrdfNumbers(*model, document, urdf_path, &problems);
+    problems.ThrowIfAny();
+  }
   RobotModel robot;
   robot.name_ = model->getName();
   robot.urdf_path_ = urdf_path;
@@ -307,9 +272,10 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
   // Parents before children: breadth-first from the root link.
   std::map<std::string, int> link_index;
   std::vector<urdf::LinkConstSharedPtr> order = {model->getRoot()};
-  for (std::size_t i = 0; i < order.size(); ++i) {
+  for (std::size_t i = 0; i < order.size() && order.size() <= model->links_.size(); ++i) {
     for (const urdf::LinkSharedPtr& child : order[i]->child_links) order.push_back(child);
   }
+  HALFDR_CHECK(order.size() <= model->links_.size());  // a tree, as CheckUrdfNumbers made sure
   for (const urdf::LinkConstSharedPtr& link : order) {
     link_index[link->name] = static_cast<int>(robot.links_.size());
     Link l;
@@ -379,6 +345,12 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
     }
     robot.links_[joint.child_link].parent_joint = static_cast<int>(robot.joints_.size());
     robot.joints_.push_back(std::move(joint));
+  }
+  std::int64_t triangles = 0;
+  for (const Link& link : robot.links_) triangles += static_cast<std::int64_t>(link.mesh.triangles.size());
+  if (triangles > limits::kMaxTriangles) {
+    problems.Add(urdf_path.string() + ": " + std::to_string(triangles) + " triangles; a scene holds at most " +
+                 std::to_string(limits::kMaxTriangles) + " (README.md, \"Limits\")");
   }
   if (robot.actuated_.empty()) {
     problems.Add(urdf_path.string() + ": the robot has no movable joints");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/robot/robot_model.h"
 #include "halfdr/common/yaml_fields.h"
@@ -40,8 +41,9 @@ JointTrajectory::JointTrajectory(std::vector<std::string> joint_names,
   ProblemList problems;
   if (joint_names_.empty()) problems.Add("the trajectory names no joints");
   if (keyframes_.empty()) problems.Add("the trajectory has no keyframes; expected at least one");
-  if (!(std::isfinite(rate_hz_) && rate_hz_ > 0)) {
-    problems.Add("rate_hz (" + FormatNumber(rate_hz_) + ") should be a positive number of frames per second");
+  if (!(std::isfinite(rate_hz_) && rate_hz_ > 0 && rate_hz_ <= limits::kMaxRateHz)) {
+    problems.Add("rate_hz (" + FormatNumber(rate_hz_) + ") should be a positive number of frames per second, at most " +
+                 FormatNumber(limits::kMaxRateHz));
   }
   for (std::size_t k = 0; k < keyframes_.size(); ++k) {
     const Keyframe& frame = keyframes_[k];
@@ -50,7 +52,10 @@ JointTrajectory::JointTrajectory(std::vector<std::string> joint_names,
       problems.Add(where + ": " + std::to_string(frame.q.size()) + " joint values; expected " +
                    std::to_string(joint_names_.size()) + ", one per name in joints");
     }
-    if (!std::isfinite(frame.t_s)) problems.Add(where + ": t_s should be a finite number of seconds");
+    if (!(std::isfinite(frame.t_s) && std::abs(frame.t_s) <= limits::kMaxOrbitSeconds)) {
+      problems.Add(where + ": t_s should be a number of seconds in [-" + FormatNumber(limits::kMaxOrbitSeconds) + ", " +
+                   FormatNumber(limits::kMaxOrbitSeconds) + "]");
+    }
     if (k > 0 && !(frame.t_s > keyframes_[k - 1].t_s)) {
       problems.Add(where + ": times should increase; the keyframe before is at t_s " +
                    FormatNumber(keyframes_[k - 1].t_s));
@@ -61,6 +66,15 @@ JointTrajectory::JointTrajectory(std::vector<std::string> joint_names,
                      (j < static_cast<Eigen::Index>(joint_names_.size()) ? joint_names_[j] : "?") +
                      "\" (" + FormatNumber(frame.q[j]) + ") should be a finite number");
       }
+    }
+  }
+  if (problems.empty()) {
+    const double seconds = keyframes_.back().t_s - keyframes_.front().t_s;
+    const double frames = std::floor(seconds * rate_hz_ + 1e-9) + 1;
+    if (seconds > limits::kMaxOrbitSeconds || frames > static_cast<double>(limits::kMaxFrames)) {
+      problems.Add("the orbit is " + FormatNumber(seconds) + " s long at " + FormatNumber(rate_hz_) + " Hz, " +
+                   FormatNumber(frames) + " frames; an orbit has at most " + std::to_string(limits::kMaxFrames) +
+                   " frames and lasts at most " + FormatNumber(limits::kMaxOrbitSeconds) + " s (README.md, \"Limits\")");
     }
   }
   problems.ThrowIfAny();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "halfdr/common/limits.h"
 #include "halfdr/common/random.h"
 #include "halfdr/geometry/pose.h"
 
@@ -19,7 +20,10 @@ constexpr double kReleaseInterval_s = 0.25;
 void CheckScatterSpec(const ScatterSpec& spec, const std::vector<StaticBox>& statics) {
   const std::string what = "debris scatter: ";
   ProblemList problems;
-  if (spec.count < 0) problems.Add(what + "count (" + std::to_string(spec.count) + ") should not be negative");
+  if (spec.count < 0 || spec.count > limits::kMaxDebris) {
+    problems.Add(what + "count (" + std::to_string(spec.count) + ") should be in [0, " + std::to_string(limits::kMaxDebris) +
+                 "] (the most debris a scene holds; README.md, \"Limits\")");
+  }
   CheckSize(what, spec.size_m, problems);
   CheckPositive(what, "mass_kg", spec.mass_kg, problems);
   for (const auto& [field, corner] : {std::pair{"region_min_m", &spec.region_min_m}, {"region_max_m", &spec.region_max_m}}) {

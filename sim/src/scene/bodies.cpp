@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/common/format.h"
 #include "halfdr/sim/calibration/board_views.h"
 
@@ -47,7 +48,10 @@ StaticBody ReadStaticBody(yaml::MapReader& b, const std::filesystem::path& base,
   }
   if (box) {
     body.box_size_m = Vector3(*box);
-    if (!(body.box_size_m->minCoeff() > 0)) b.Problem("box_m", "box_m sizes should be positive");
+    if (!(body.box_size_m->minCoeff() > 0 && body.box_size_m->maxCoeff() <= limits::kMaxExtentM)) {
+      b.Problem("box_m", "box_m sizes should be positive, at most " + FormatNumber(limits::kMaxExtentM) +
+                             " m (README.md, \"Limits\")");
+    }
   }
   if (const auto scale = b.OptionalNumbers("scale", 3)) body.mesh_scale = Vector3(*scale);
   if (!body.mesh_path.empty()) {
@@ -100,7 +104,7 @@ namespace {
 // "scatter:", its seed the scene's unless given.
 ScatterSpec ReadScatter(yaml::MapReader& sc, const Eigen::Vector3d& size_m, double mass_kg, std::uint64_t scene_seed) {
   ScatterSpec spec;
-  spec.count = sc.Integer("count");
+  spec.count = sc.Integer("count", 0, limits::kMaxDebris);
   spec.size_m = size_m;
   spec.mass_kg = mass_kg;
   const std::vector<double> lo = sc.Numbers("region_min_m", 2);
@@ -108,7 +112,7 @@ ScatterSpec ReadScatter(yaml::MapReader& sc, const Eigen::Vector3d& size_m, doub
   spec.region_min_m = {lo[0], lo[1]};
   spec.region_max_m = {hi[0], hi[1]};
   spec.drop_height_m = sc.Number("drop_height_m", spec.drop_height_m);
-  spec.seed = static_cast<std::uint64_t>(sc.Integer("seed", static_cast<int>(scene_seed)));
+  spec.seed = sc.Seed("seed", scene_seed);
   sc.RejectUnknownKeys();
   return spec;
 }
@@ -119,7 +123,17 @@ void ReadDebris(yaml::MapReader& d, MaterialTable& materials, Scene* scene) {
   const Eigen::Vector3d size_m = Vector3(d.OptionalNumbers("size_m", 3).value_or(std::vector<double>{0.2, 0.2, 0.1}));
   const double mass_kg = d.Number("mass_kg", 2.0);
   scene->debris_material = materials.Find(d);
+  if (!(size_m.minCoeff() > 0 && size_m.maxCoeff() <= limits::kMaxExtentM)) {
+    d.Problem("size_m", "size_m (" + FormatNumber(size_m.x()) + ", " + FormatNumber(size_m.y()) + ", " +
+                            FormatNumber(size_m.z()) + ") should be positive, at most " + FormatNumber(limits::kMaxExtentM) +
+                            " m (README.md, \"Limits\")");
+  }
   const bool posed = d.Has("poses");
+  if (const YAML::Node poses = d.Child("poses"); poses.IsDefined() && poses.IsSequence() && poses.size() > limits::kMaxDebris) {
+    d.Problem("poses", std::to_string(poses.size()) + " debris poses; a scene holds at most " +
+                           std::to_string(limits::kMaxDebris) + " debris (README.md, \"Limits\")");
+    return;
+  }
   const bool scattered = d.Has("scatter");
   if (posed == scattered) {
     d.Problem("debris needs exactly one of poses: [...] or scatter: {...}");

@@ -1,6 +1,7 @@
 #include "halfdr/sim/scene/scene.h"
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
 #include "scene_file.h"
 
@@ -98,8 +99,9 @@ void ReadRobot(yaml::MapReader& robot, const fs::path& base, MaterialTable& mate
 void ReadFloor(yaml::MapReader& floor, MaterialTable& materials, Scene* scene) {
   scene->floor_material = materials.Find(floor);
   scene->floor_half_size_m = floor.Number("half_size_m", 3.0);
-  if (!(scene->floor_half_size_m > 0)) {
-    floor.Problem("half_size_m", "half_size_m (" + FormatNumber(scene->floor_half_size_m) + ") should be positive");
+  if (!(scene->floor_half_size_m > 0 && scene->floor_half_size_m <= limits::kMaxExtentM)) {
+    floor.Problem("half_size_m", "half_size_m (" + FormatNumber(scene->floor_half_size_m) + ") should be positive, at most " +
+                                     FormatNumber(limits::kMaxExtentM) + " m (README.md, \"Limits\")");
   }
   floor.RejectUnknownKeys();
 }
@@ -130,7 +132,7 @@ Scene Scene::Load(const fs::path& path) {
   Scene scene;
   scene.file = path;
   scene.name = s.String("name", path.stem().string());
-  scene.seed = static_cast<std::uint64_t>(s.Integer("seed", 1));
+  scene.seed = s.Seed("seed", 1);
   ReadRig(s, base, &scene);
   MaterialTable materials;
   materials.Read(s, base, &scene.materials);
@@ -139,6 +141,11 @@ Scene Scene::Load(const fs::path& path) {
   if (s.Has("floor")) {
     yaml::MapReader floor = s.Map("floor", "floor");
     ReadFloor(floor, materials, &scene);
+  }
+  if (const YAML::Node bodies = s.Child("bodies"); bodies.IsDefined() && bodies.IsSequence() && bodies.size() > limits::kMaxBodies) {
+    s.Problem("bodies", std::to_string(bodies.size()) + " bodies; a scene holds at most " +
+                            std::to_string(limits::kMaxBodies) + " (README.md, \"Limits\")");
+    problems.ThrowIfAny();
   }
   ReadSequence(s, "bodies", "body", [&](yaml::MapReader& body, std::size_t) {
     scene.bodies.push_back(ReadStaticBody(body, base, materials));
@@ -157,6 +164,12 @@ Scene Scene::Load(const fs::path& path) {
     scene.sensor = SensorModel::Read(sensor);
   }
   s.RejectUnknownKeys();
+  std::int64_t triangles = static_cast<std::int64_t>(scene.robot.num_triangles());
+  for (const StaticBody& body : scene.bodies) triangles += static_cast<std::int64_t>(body.mesh.triangles.size());
+  if (triangles > limits::kMaxTriangles) {
+    s.Problem(std::to_string(triangles) + " triangles in the robot and the bodies' meshes; a scene holds at most " +
+              std::to_string(limits::kMaxTriangles) + " (README.md, \"Limits\")");
+  }
   problems.ThrowIfAny();
 
   if (scene.scatter) {

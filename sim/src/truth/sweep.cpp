@@ -8,6 +8,7 @@
 #include <set>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/common/format.h"
 #include "halfdr/common/yaml_fields.h"
 #include "halfdr/method/hidden_area.h"
@@ -156,8 +157,7 @@ Grid LoadGrid(const fs::path& file) {
   }
 
   grid.frames = frames;
-  grid.every = s.Integer("every", 1);
-  if (grid.every < 1) s.Problem("every", "every (" + std::to_string(grid.every) + ") should be >= 1 (keep every N-th frame)");
+  grid.every = s.Integer("every", 1, 1, static_cast<int>(limits::kMaxFrames));
   s.RejectUnknownKeys();
   problems.ThrowIfAny();
   return grid;

@@ -11,7 +11,7 @@ TEST(YamlFieldsTest, ReadsTypedFieldsAndReportsEveryProblem) {
   ProblemList problems;
   MapReader reader(node, "f.yaml", "thing", &problems);
   EXPECT_DOUBLE_EQ(reader.Number("a"), 1.5);
-  EXPECT_EQ(reader.Integer("b", 3), 0);
+  EXPECT_EQ(reader.Integer("b", 3, 0, 10), 0);
   EXPECT_EQ(reader.Numbers("c", 3).size(), 3u);
   EXPECT_TRUE(reader.Boolean("d", false));
   EXPECT_DOUBLE_EQ(reader.Number("absent", 2.5), 2.5);
@@ -19,7 +19,7 @@ TEST(YamlFieldsTest, ReadsTypedFieldsAndReportsEveryProblem) {
   reader.RejectUnknownKeys();
   const std::vector<std::string>& p = problems.problems();
   ASSERT_EQ(p.size(), 4u);
-  EXPECT_EQ(p[0], "f.yaml:2: thing: b (\"seven\") should be an integer");
+  EXPECT_EQ(p[0], "f.yaml:2: thing: b (\"seven\") should be a whole number in [0, 10]");
   EXPECT_EQ(p[1], "f.yaml:3: thing: c[2] (\"x\") should be a finite number");
   EXPECT_EQ(p[2], "f.yaml:1: thing: missing \"name\" (a string)");
   EXPECT_EQ(p[3], "f.yaml:5: thing: unknown key \"extra\"; expected one of: a, absent, b, c, d, name");

@@ -93,12 +93,12 @@ TEST(CameraTest, DepthConversions) {
 
 TEST(CameraTest, BadIntrinsicsListEveryProblem) {
   CameraIntrinsics bad{-13, 0, 570, -1, 319.5, std::nan(""), {0.1, 0.2, 0.3}};
-  EXPECT_INPUT_ERROR(PinholeCamera(bad, Eigen::Isometry3d::Identity()), "width (-13) should be positive");
+  EXPECT_INPUT_ERROR(PinholeCamera(bad, Eigen::Isometry3d::Identity()), "width (-13) should be a whole number of pixels in [1, 8192]");
   try {
     PinholeCamera(bad, Eigen::Isometry3d::Identity());
   } catch (const InputError& e) {
     const std::string message = e.what();
-    EXPECT_THAT(message, ::testing::HasSubstr("height (0) should be positive"));
+    EXPECT_THAT(message, ::testing::HasSubstr("height (0) should be a whole number of pixels in [1, 8192]"));
     EXPECT_THAT(message, ::testing::HasSubstr("fy (-1) should be a positive number of pixels"));
     EXPECT_THAT(message, ::testing::HasSubstr("cy (nan) should be a finite number"));
     EXPECT_THAT(message, ::testing::HasSubstr("distortion has 3 coefficients; expected 0, 4, 5 or 8"));

@@ -172,7 +172,7 @@ TEST(RigTest, FileErrorsNameFileLineFieldAndValue) {
   std::string text = RigText();
   text.replace(text.find("width: 640"), 10, "width: -13");
   EXPECT_INPUT_ERROR(Rig::Load(dir.Write("width.yaml", text)),
-                     "width.yaml:3: camera \"left\": width (-13) should be positive");
+                     "width.yaml:3: camera \"left\": width (\"-13\") should be a whole number in [1, 8192]");
 
   text = RigText();
   text.replace(text.find("fx: 570.3"), 9, "fxx: 570.3");

@@ -119,6 +119,19 @@ TEST(DatasetTest, AnInterruptedDatasetKeepsItsCompleteFrames) {
   const DatasetReader reader(dir.path() / "ds");
   EXPECT_EQ(reader.num_frames(), 2);
   EXPECT_EQ(cv::norm(reader.ReadImage(1, "center_color"), Images(1).color, cv::NORM_INF), 0);
+  // Both leftovers are reported, and a new writer says what the directory holds.
+  ASSERT_EQ(reader.warnings().size(), 2u);
+  EXPECT_THAT(reader.warnings()[0], ::testing::EndsWith("frames.csv:4: a last line cut short by an interruption, not read"));
+  EXPECT_THAT(reader.warnings()[1], ::testing::HasSubstr("ds: 1 incomplete frame left by an interrupted run (.000002.partial), "
+                                                         "not read; writing the dataset again with --overwrite removes them"));
+  EXPECT_INPUT_ERROR(DatasetWriter(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false),
+                     "ds: already holds a dataset (and 1 incomplete frame left by an interrupted run); choose another");
+  {
+    DatasetWriter writer(dir.path() / "ds", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), true);
+    writer.WriteFrame({0, 0, Eigen::Vector2d(0, 0)}, Images(0).Named());
+  }
+  EXPECT_TRUE(IncompleteFrames(dir.path() / "ds").empty());
+  EXPECT_TRUE(DatasetReader(dir.path() / "ds").warnings().empty());
 }
 
 TEST(DatasetTest, Errors) {
@@ -135,8 +148,27 @@ TEST(DatasetTest, Errors) {
   EXPECT_INPUT_ERROR(reader.ReadImage(0, "left_color"), "000000/left_color.png: cannot read the image");
   std::ofstream(dir.path() / "ds/frames.csv", std::ios::app) << "1,2,3\n1,2,3,4\n";
   EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv:3: 3 fields; expected 4 (frame, timestamp_us and one per joint)");
-  std::ofstream(dir.path() / "ds/frames.csv", std::ios::trunc) << "frame,timestamp_us,a,b\nx,y,z,w\n1,2,3,4\n";
-  EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv:2: \"x,y,z,w\" is not frame,timestamp_us,joint values");
+  const std::string header = "frame,timestamp_us,joint_s_rad,joint_l_rad\n";
+  const auto with_csv = [&](const std::string& text) {
+    std::ofstream(dir.path() / "ds/frames.csv", std::ios::trunc) << text;
+    return dir.path() / "ds";
+  };
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "x,y,z,w\n1,2,3,4\n")),
+                     "frames.csv:2: \"x,y,z,w\" is not frame,timestamp_us,joint values (whole numbers, then finite numbers)");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "1,2,nan,4\n")), "frames.csv:2: \"1,2,nan,4\" is not frame,timestamp_us");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "1x,2,3,4\n")), "frames.csv:2: \"1x,2,3,4\" is not frame,timestamp_us");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv("frame,timestamp_us,a,b\n1,2,3,4\n")),
+                     "frames.csv:1: header \"frame,timestamp_us,a,b\"; expected \"frame,timestamp_us,joint_s_rad,joint_l_rad\"");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header)), "frames.csv: no frames; expected a line per frame after the header");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv("")), "frames.csv: the file is empty; expected the header");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "0,0,0,0\n1,5,0,0\n0,9,0,0\n")),
+                     "frames.csv:4: frame 0 is listed again (first at line 2); expected each frame once, in increasing order");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "3,0,0,0\n1,5,0,0\n")),
+                     "frames.csv:3: frame 1 comes after frame 3; expected each frame once, in increasing order");
+  EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "-1,0,0,0\n")), "frames.csv:2: frame -1 should be in [0, 999999]");
+  std::filesystem::remove(dir.path() / "ds/frames.csv");
+  std::filesystem::create_directory(dir.path() / "ds/frames.csv");
+  EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv: is a directory; expected the file");
 }
 
 }  // namespace

@@ -219,7 +219,9 @@ TEST(ScatterDebrisTest, InvalidSpecsNameTheFieldAndValue) {
     return spec;
   };
   EXPECT_INPUT_ERROR(ScatterDebris(with([](ScatterSpec& s) { s.count = -1; }), {}),
-                     "debris scatter: count (-1) should not be negative");
+                     "debris scatter: count (-1) should be in [0, 200] (the most debris a scene holds");
+  EXPECT_INPUT_ERROR(ScatterDebris(with([](ScatterSpec& s) { s.count = 201; }), {}),
+                     "debris scatter: count (201) should be in [0, 200]");
   EXPECT_INPUT_ERROR(ScatterDebris(with([](ScatterSpec& s) { s.size_m.y() = -0.2; }), {}),
                      "debris scatter: size_m (0.2, -0.2, 0.1) should be positive");
   EXPECT_INPUT_ERROR(
@@ -246,7 +248,7 @@ TEST(ScatterDebrisTest, InvalidSpecsNameTheFieldAndValue) {
                        s.mass_kg = -1;
                      }),
                                    {}),
-                     "count (-2) should not be negative\ndebris scatter: mass_kg (-1) should be positive");
+                     "count (-2) should be in [0, 200] (the most debris a scene holds; README.md, \"Limits\")\ndebris scatter: mass_kg (-1) should be positive");
 }
 
 // The gripper at the zero pose points along +x with its finger tips at x = 0.444 m, z =

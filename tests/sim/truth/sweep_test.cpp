@@ -113,7 +113,7 @@ TEST(SweepTest, TheGridsErrorsNameTheFileAndLine) {
   EXPECT_INPUT_ERROR(LoadGrid(unknown), unknown.string() + ":4: sweep: unknown key \"mode\"; expected one of: every, "
                                                            "frames, modes, noise_levels, scenes, seeds, sensors");
   const std::filesystem::path every = WriteGrid(dir, {scenes, "sensors: [xtion]", "every: 0"});
-  EXPECT_INPUT_ERROR(LoadGrid(every), every.string() + ":4: sweep: every (0) should be >= 1");
+  EXPECT_INPUT_ERROR(LoadGrid(every), every.string() + ":4: sweep: every (\"0\") should be a whole number in [1, 1000000]");
 }
 
 TEST(SweepTest, AShardKeepsEveryNthRunFromK) {

@@ -7,6 +7,7 @@
 //   rig.yaml:12: camera "left": width (-13) should be positive
 //   rig.yaml:9: camera "left": unknown key "fxx"; expected one of: width, height, ...
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -49,8 +50,11 @@ class MapReader {
 
   double Number(const std::string& key);
   double Number(const std::string& key, double fallback);
-  int Integer(const std::string& key);
-  int Integer(const std::string& key, int fallback);
+  // A whole number in [min, max].
+  int Integer(const std::string& key, int min, int max);
+  int Integer(const std::string& key, int fallback, int min, int max);
+  // A random seed: any whole number that fits 64 bits unsigned.
+  std::uint64_t Seed(const std::string& key, std::uint64_t fallback);
   bool Boolean(const std::string& key, bool fallback);
   std::string String(const std::string& key);
   std::string String(const std::string& key, const std::string& fallback);

@@ -35,6 +35,7 @@ class DatasetTruthSource final : public TruthSource {
   bool Next(Triplet* triplet, TruthFrame* truth) override;
 
   std::filesystem::path urdf_path() const { return frames_.urdf_path(); }
+  const DatasetReader& reader() const { return frames_.reader(); }
 
  private:
   DatasetFrameSource frames_;

@@ -94,13 +94,23 @@ class DatasetReader {
   bool HasImage(int i, const std::string& name) const;
   bool has_past_image() const;
   cv::Mat ReadPastImage() const;
+  // What was read but is worth telling the user: the incomplete frames an interrupted run
+  // left, a last line of frames.csv cut short. One line each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  void ReadFramesCsv(const std::filesystem::path& csv_path);
+
   std::filesystem::path dir_;
   DatasetInfo info_;
   Rig rig_;
   std::vector<FrameRecord> records_;
+  std::vector<std::string> warnings_;
 };
+
+// The hidden frames/.NNNNNN.partial directories of frames a run did not finish (it was
+// killed while writing them), sorted.
+std::vector<std::filesystem::path> IncompleteFrames(const std::filesystem::path& dataset_dir);
 
 // frames/NNNNNN for a frame index.
 std::string FrameDirectoryName(int index);

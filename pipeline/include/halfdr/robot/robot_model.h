@@ -21,26 +21,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "halfdr/robot/triangle_mesh.h"
+
 namespace halfdr {
-
-// Triangles with counter-clockwise winding seen from outside.
-struct TriangleMesh {
-  std::vector<Eigen::Vector3f> vertices;
-  std::vector<Eigen::Vector3i> triangles;
-
-  std::size_t num_triangles() const { return triangles.size(); }
-  void Append(const TriangleMesh& other, const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
-  TriangleMesh Transformed(const Eigen::Isometry3d& X) const;
-  // Axis-aligned bounds; both zero for an empty mesh.
-  Eigen::AlignedBox3d Bounds() const;
-};
-
-// A box of the given edge lengths centered on the origin, 12 triangles.
-TriangleMesh BoxMesh(const Eigen::Vector3d& size);
-
-// Loads every mesh of a file into one TriangleMesh (node transforms applied), scaled per
-// axis. Throws InputError naming the file when assimp cannot read it or it has no triangles.
-TriangleMesh LoadMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale = {1, 1, 1});
 
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed };
 const char* ToString(JointType type);

@@ -1,0 +1,53 @@
+#include "cli_checks.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+#include "halfdr/common/format.h"
+
+namespace halfdr::cli {
+
+namespace {
+
+// The value as a number; false when it is not one (CLI11's conversion reports that).
+bool Parse(const std::string& text, double* value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end != nullptr && *end == '\0';
+}
+
+CLI::Validator Check(std::function<bool(double)> accepts, const std::string& expected) {
+  return CLI::Validator(
+      [accepts, expected](std::string& text) -> std::string {
+        double value = 0;
+        if (!Parse(text, &value)) return {};
+        return accepts(value) ? std::string() : text + " should be " + expected;
+      },
+      "", "");
+}
+
+}  // namespace
+
+CLI::Validator AtLeast(double min, bool whole) {
+  return Check([min](double v) { return v >= min; },
+               std::string(whole ? "a whole number" : "a number") + " >= " + FormatNumber(min));
+}
+
+CLI::Validator InRange(double min, double max, bool whole) {
+  return Check([min, max](double v) { return v >= min && v <= max; },
+               std::string(whole ? "a whole number" : "a number") + " in [" + FormatNumber(min) + ", " +
+                   FormatNumber(max) + "]");
+}
+
+void RejectNonFiniteNumbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) {
+      option->check(Check([](double v) { return std::isfinite(v); }, "a finite number"));
+    }
+  }
+  for (CLI::App* command : app.get_subcommands({})) RejectNonFiniteNumbers(*command);
+}
+
+}  // namespace halfdr::cli
