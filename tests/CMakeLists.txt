@@ -103,6 +103,13 @@ if(NOT HALFDR_WITH_OPENNI2)
                   EXPECT "--driver openni2: this halfdr was built without OpenNI2; install libopenni2-dev")
 endif()
 
+# How fast a command stops on a signal is measured alone on the machine (RUN_SERIAL) against
+# 1 s; a sanitizer build is some times slower.
+set(stop_limit_s 1)
+if(HALFDR_SANITIZE)
+  set(stop_limit_s 5)
+endif()
+
 # The live OpenNI2 path on halfdr's simulated sensors (tests/tools/openni2_sim.sh).
 if(HALFDR_WITH_OPENNI2)
   foreach(scenario live_matches_inprocess record_playback faults unplug interrupt stdin_joints)
@@ -112,7 +119,15 @@ if(HALFDR_WITH_OPENNI2)
     set_tests_properties(openni2.${scenario} PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" LABELS openni2
                          TIMEOUT 300)
   endforeach()
+  set_tests_properties(openni2.interrupt PROPERTIES RUN_SERIAL TRUE
+                       ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT};HALFDR_TEST_STOP_LIMIT_S=${stop_limit_s}")
 endif()
+
+# render, run, eval and sweep stopped by SIGINT or SIGTERM (tests/tools/stop_on_signal.sh).
+add_test(NAME cli.stop_on_signal
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/stop_on_signal.sh $<TARGET_FILE:halfdr> ${HALFDR_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_work/stop_on_signal ${stop_limit_s})
+set_tests_properties(cli.stop_on_signal PROPERTIES RUN_SERIAL TRUE ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 300)
 
 # The size limit on the project's sources (tests/tools/source_limits.cmake).
 add_test(NAME sources.at_most_500_lines

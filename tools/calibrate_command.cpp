@@ -140,7 +140,7 @@ void RunRender(const RenderOptions& o) {
   // Written beside and renamed into place: the set appears whole or not at all.
   const std::filesystem::path temp = o.out + ".partial";
   std::filesystem::remove_all(temp);
-  std::filesystem::create_directories(temp);
+  MakeOutputDirectory(temp.string(), "--out");
   PerCamera<std::unique_ptr<sim::BoardRenderer>> renderers;
   for (CameraRole role : kCameraRoles) {
     if (rig.has(role)) renderers[role] = std::make_unique<sim::BoardRenderer>(rig.camera(role));
@@ -149,7 +149,7 @@ void RunRender(const RenderOptions& o) {
     char name[32];
     std::snprintf(name, sizeof name, "view_%03zu", i);
     const std::filesystem::path dir = temp / name;
-    std::filesystem::create_directories(dir);
+    MakeOutputDirectory(dir.string(), "--out");
     PerCamera<cv::Mat> images;
     sim::SensorImages noisy;
     for (CameraRole role : kCameraRoles) {

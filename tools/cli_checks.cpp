@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 
+#include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
 
 namespace halfdr::cli {
@@ -48,6 +50,15 @@ void RejectNonFiniteNumbers(CLI::App& app) {
     }
   }
   for (CLI::App* command : app.get_subcommands({})) RejectNonFiniteNumbers(*command);
+}
+
+void MakeOutputDirectory(const std::string& path, const std::string& option) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error)) {
+    throw InputError(option + " " + path + ": is a file; expected a directory");
+  }
+  std::filesystem::create_directories(path, error);
+  if (error) throw InputError(option + " " + path + ": cannot create the directory: " + error.message());
 }
 
 }  // namespace halfdr::cli

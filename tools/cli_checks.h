@@ -20,4 +20,9 @@ CLI::Validator InRange(double min, double max, bool whole = false);
 // subcommands, so that nan and inf stop at the command line, before any range check.
 void RejectNonFiniteNumbers(CLI::App& app);
 
+// Creates an output directory (and its parents) given with `option`; InputError when the path
+// is a file or cannot be created:
+//   halfdr: error: --out rig.yaml: is a file; expected a directory
+void MakeOutputDirectory(const std::string& path, const std::string& option);
+
 }  // namespace halfdr::cli

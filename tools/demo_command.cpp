@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli_checks.h"
 #include "commands.h"
 
 namespace halfdr::cli {
@@ -25,7 +26,7 @@ void AddDemoCommand(CLI::App& app) {
     eval.scene = options->scene;
     eval.json = options->out + "/eval.json";
     eval.report = options->out + "/report";
-    std::filesystem::create_directories(options->out);
+    MakeOutputDirectory(options->out, "--out");
     RunEval(eval);
     RunOptions run = *options;
     run.video = options->out + "/half_dr.avi";

@@ -18,6 +18,7 @@
 #include "halfdr/eval/evaluation.h"
 #include "halfdr/sim/truth/simulator_truth_source.h"
 #include "progress.h"
+#include "stop_signals.h"
 #include "report.h"
 
 namespace halfdr::cli {
@@ -172,8 +173,12 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
                               ErrorHeatMap(f.result.cover_bgr, f.truth.arm_free_bgr, f.result.class_map != 0));
     report_frames->push_back(std::move(shown));
   };
+  // A signal stops the evaluation after the frame in hand; nothing is written then.
+  const StopOnSignals stop_on_signals;
+  const int frames = source->num_frames();
   const EvaluationResult result = Evaluate(*source, robot, evaluation, on_frame, [&](int done) {
     if (progress) progress->Update(done);
+    if (done < frames) ThrowIfStopped(std::to_string(done) + " of " + std::to_string(frames) + " frames evaluated; nothing written");
   });
   if (progress) progress->Finish();
   for (const std::string& warning : result.warnings) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());

@@ -10,6 +10,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "stop_signals.h"
 #include "halfdr/common/error.h"
 
 namespace halfdr::cli {
@@ -92,6 +93,9 @@ int main(int argc, char** argv) {
     }
     std::cerr << "halfdr: error: " << e.what() << " (see " << command << " --help)\n";
     return 2;
+  } catch (const halfdr::cli::Interrupted& e) {
+    std::cerr << "halfdr: " << e.what() << "\n";
+    return 128 + e.signal_number();
   } catch (const halfdr::InputError& e) {
     std::istringstream lines(e.what());
     for (std::string line; std::getline(lines, line);) std::cerr << "halfdr: error: " << line << "\n";

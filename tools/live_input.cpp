@@ -1,7 +1,5 @@
 #include "live_input.h"
 
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 
 #include <opencv2/imgcodecs.hpp>
@@ -76,35 +74,5 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
   }
   return OpenOpenNi2Source(o, std::move(joints));
 }
-
-namespace {
-
-std::atomic<LiveFrameSource*> g_source{nullptr};
-std::atomic<bool> g_stopped{false};
-
-extern "C" void HandleStopSignal(int signal_number) {
-  if (g_stopped.exchange(true)) {
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
-    return;
-  }
-  if (LiveFrameSource* source = g_source.load()) source->RequestStop();
-}
-
-}  // namespace
-
-StopOnSignals::StopOnSignals(LiveFrameSource* source) {
-  g_source.store(source);
-  std::signal(SIGINT, HandleStopSignal);
-  std::signal(SIGTERM, HandleStopSignal);
-}
-
-StopOnSignals::~StopOnSignals() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  g_source.store(nullptr);
-}
-
-bool StopOnSignals::stopped() { return g_stopped.load(); }
 
 }  // namespace halfdr::cli

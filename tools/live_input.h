@@ -2,7 +2,7 @@
 
 // The options `halfdr run` and `halfdr record` share for sensors read through OpenNI2:
 // --driver openni2 (live devices) or oni (three recordings), the rig, the robot, the
-// joint-state source and the skew; and stopping cleanly on Ctrl-C / SIGTERM.
+// joint-state source and the skew.
 
 #include <memory>
 #include <string>
@@ -40,16 +40,5 @@ cv::Mat ReadPastImageOption(const std::string& path);
 // Throws InputError for bad options, with the option and value named.
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
                                                const cv::Mat& past_bgr);
-
-// While alive, SIGINT and SIGTERM ask `source` to stop (its Next() then returns false)
-// instead of killing the process; a second signal kills it.
-class StopOnSignals {
- public:
-  explicit StopOnSignals(LiveFrameSource* source);
-  ~StopOnSignals();
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-  static bool stopped();
-};
 
 }  // namespace halfdr::cli

@@ -15,6 +15,7 @@
 #include "halfdr/input/openni2_recorder.h"
 #include "halfdr/common/error.h"
 #include "live_input.h"
+#include "stop_signals.h"
 
 namespace halfdr::cli {
 
@@ -39,6 +40,8 @@ void AddRecordCommand(CLI::App& app) {
       ->check(AtLeast(0, true));
   record->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
   record->callback([options] {
+    // From the start, so that a signal while the sensors open stops the recording too.
+    const StopOnSignals stop_early;
     const LiveInputOptions& in = options->input;
     if (options->oni && in.driver != "openni2") throw InputError("--oni: only with --driver openni2 (the input is already .oni)");
     cv::Mat past = ReadPastImageOption(options->past);
@@ -57,6 +60,8 @@ void AddRecordCommand(CLI::App& app) {
     if (!past.empty()) writer.WritePastImage(past);
 
     std::unique_ptr<LiveFrameSource> source = OpenLiveInput(in, robot.get(), past);
+    // A signal stops the recording after the frame being written (the source hands out
+    // no more, not even what waits in its queue).
     std::optional<StopOnSignals> stop_on_signals;
     stop_on_signals.emplace(source.get());
     const auto print_messages = [&] {
@@ -64,7 +69,8 @@ void AddRecordCommand(CLI::App& app) {
     };
     Triplet triplet;
     std::string lost;
-    while ((options->count == 0 || writer.frames_written() < options->count) && source->Next(&triplet)) {
+    while ((options->count == 0 || writer.frames_written() < options->count) && !StopOnSignals::stopped() &&
+           source->Next(&triplet)) {
       print_messages();
       for (CameraRole role : kCameraRoles) {
         if (!triplet.views[role].present()) lost = ToString(role);

@@ -13,6 +13,7 @@
 #include "halfdr/sim/truth/simulated_dataset.h"
 #include "frame_range.h"
 #include "progress.h"
+#include "stop_signals.h"
 
 namespace halfdr::cli {
 
@@ -59,7 +60,10 @@ void AddRenderCommand(CLI::App& app) {
     const int count = (range.end - range.begin + options->every - 1) / options->every;
     Progress progress("render", count);
     int done = 0;
+    const StopOnSignals stop_on_signals;
     for (int index = range.begin; index < range.end; index += options->every) {
+      ThrowIfStopped(std::to_string(writer.frames_written()) + " of " + std::to_string(count) + " frames written to " +
+                     options->out + ", each whole");
       const sim::SimulatedFrame frame = simulator.Render(index);
       sim::WriteSimulatedFrame(frame, &writer);
       std::array<std::int64_t, 6> counts{};

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/method/half_dr.h"
@@ -20,6 +21,7 @@
 #include "frame_range.h"
 #include "live_view.h"
 #include "progress.h"
+#include "stop_signals.h"
 
 namespace halfdr::cli {
 
@@ -74,6 +76,9 @@ void RecoveredDepthMm(const cv::Mat& depth_m, cv::Mat* depth_mm) {
 void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWriter* video) {
   if (path.empty()) return;
   const std::string extension = std::filesystem::path(path).extension().string();
+  if (std::filesystem::is_directory(path) || (extension != ".avi" && extension != ".mp4")) {
+    throw InputError("--video " + path + ": expected a .avi or .mp4 file to write");
+  }
   const int fourcc =
       extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   const double rate = 30.0;
@@ -141,6 +146,8 @@ struct RunTally {
 };
 
 void RunHalfDr(const RunOptions& opts) {
+  // From the start, so that a signal while the input opens stops the run too.
+  const StopOnSignals stop_early;
   const RunOptions* options = &opts;
   const bool live = options->live.live();
   CheckRunOptions(opts);
@@ -175,8 +182,8 @@ void RunHalfDr(const RunOptions& opts) {
   }
   // Without a past image the pixels no side camera sees stay black (the pipeline notes it).
   if (past.empty() && !live) past = source->PastImage();
-  std::optional<StopOnSignals> stop_on_signals;
-  if (live_source != nullptr) stop_on_signals.emplace(live_source);
+  // A signal stops the run after the frame being written; the summary covers the frames done.
+  const StopOnSignals stop_live(live_source);
   std::optional<LiveView> view;
   if (options->view) view.emplace();
   const auto print_messages = [&] {
@@ -186,7 +193,7 @@ void RunHalfDr(const RunOptions& opts) {
   HalfDrPipeline pipeline(source->rig(), robot.get(), source->X_WBase(), params);
   for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
 
-  std::filesystem::create_directories(options->out);
+  MakeOutputDirectory(options->out, "--out");
   cv::VideoWriter video;
   OpenVideo(options->video, source->rig().center(), &video);
 
@@ -196,7 +203,7 @@ void RunHalfDr(const RunOptions& opts) {
   RunTally tally;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
   cv::Mat depth_mm;
-  while (source->Next(&triplet)) {
+  while (!StopOnSignals::stopped() && source->Next(&triplet)) {
     print_messages();
     pipeline.Process(triplet, past, &result);
     if (view && !view->Show(result, &pipeline)) break;
@@ -222,6 +229,11 @@ void RunHalfDr(const RunOptions& opts) {
   print_messages();
   if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());
   tally.WriteSummary(params, options->out);
+  // Live input ends when the operator stops it; a dataset or a scene was cut short.
+  if (live_source == nullptr) {
+    ThrowIfStopped(std::to_string(tally.frames) + " of " + std::to_string(source->num_frames()) + " frames run; " +
+                   options->out + " holds their images and the summary of them");
+  }
 }
 
 }  // namespace halfdr::cli

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "stop_signals.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
 #include "halfdr/sim/truth/sweep.h"
@@ -81,6 +82,7 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
   std::fflush(stdout);
 
   int count = 0;
+  const StopOnSignals stop_on_signals;
   for (const Run* run : todo) {
     EvalOptions options;
     options.scene = run->scene->path.string();
@@ -96,6 +98,10 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
       figures = sim::Figures(Evaluate(options));
     } catch (const InputError& e) {
       throw InputError("sweep run \"" + run->id + "\": " + e.what());
+    } catch (const Interrupted& e) {
+      throw Interrupted(e.signal_number(), "sweep run \"" + run->id + "\" not finished; " + std::to_string(skipped + count) +
+                                               " of " + Runs(mine.size()) + " of " + share + " in " + out_file +
+                                               ", each line whole; the same command goes on from there");
     }
     out << sim::ResultLine(*run, grid.every, figures).dump() << "\n";
     out.flush();

@@ -146,26 +146,41 @@ case "$scenario" in
     ;;
 
   interrupt)
-    # Ctrl-C (SIGINT) or SIGTERM ends a recording after the frame being written.
-    for sig in INT TERM; do
+    # Ctrl-C (SIGINT) or SIGTERM ends a recording within a second, after the frame being
+    # written, at any moment: before the first frame, early, and with a queue built up (the
+    # sensors at 30 Hz run ahead of the PNG writing). Every frame written is whole.
+    set -m  # background jobs keep SIGINT (without job control bash starts them ignoring it)
+    limit_s=${HALFDR_TEST_STOP_LIMIT_S:-1}
+    for case in INT:0 TERM:1 INT:4 INT:25 TERM:40; do
+      sig=${case%%:*}
+      lines=${case##*:}
       rm -rf rec
-      HALFDR_SIM_FRAMES=0:271 "$halfdr" record --driver openni2 --uris $uris --rig "$rig" --joints "$orbit" \
-        --out rec >out.txt 2>err.txt &
+      HALFDR_SIM_FRAMES=0:271 HALFDR_SIM_FPS=30 "$halfdr" record --driver openni2 --uris $uris --rig "$rig" \
+        --joints "$orbit" --out rec >out.txt 2>err.txt &
       pid=$!
-      for _ in $(seq 300); do
-        [ -f rec/frames.csv ] && [ "$(wc -l <rec/frames.csv)" -ge 4 ] && break
-        sleep 0.1
+      for _ in $(seq 600); do
+        if [ "$lines" -eq 0 ]; then sleep 0.3; break; fi
+        [ -f rec/frames.csv ] && [ "$(wc -l <rec/frames.csv)" -gt "$lines" ] && break
+        sleep 0.05
       done
+      start=$(date +%s%N)
       kill -$sig $pid
       wait $pid
       rc=$?
-      [ $rc -eq 0 ] || { cat err.txt; fail "record after SIG$sig exited with $rc"; }
+      took_ms=$((($(date +%s%N) - start) / 1000000))
+      [ $rc -eq 0 ] || { cat err.txt; fail "record after SIG$sig (at $lines frames) exited with $rc"; }
+      [ "$took_ms" -le $((limit_s * 1000)) ] || { cat err.txt; fail "record took $took_ms ms to stop after SIG$sig (limit ${limit_s} s)"; }
       grep -q "^stopped: " out.txt || fail "record did not say it stopped"
+      [ -z "$(ls -A rec/frames | grep partial)" ] || fail "an incomplete frame was left: $(ls -A rec/frames)"
       n=$(($(wc -l <rec/frames.csv) - 1))
-      [ "$n" -ge 3 ] && [ "$n" -eq "$(ls rec/frames | wc -l)" ] || fail "rec holds $n lines and $(ls rec/frames | wc -l) frames"
-      "$halfdr" run --input rec --past "$(first_color rec)" --out check_$sig >/dev/null 2>&1 \
-        || fail "the recording stopped by SIG$sig is not readable"
-      echo "ok: SIG$sig leaves $n complete frames"
+      [ "$n" -eq "$(ls rec/frames | wc -l)" ] || fail "rec holds $n lines and $(ls rec/frames | wc -l) frames"
+      if [ "$n" -gt 0 ]; then
+        "$halfdr" run --input rec --past "$(first_color rec)" --out check >/dev/null 2>err_run.txt \
+          || { cat err_run.txt; fail "the recording stopped by SIG$sig is not readable"; }
+        [ "$(ls check/*_half_dr.png | wc -l)" -eq "$n" ] || fail "run read $(ls check/*_half_dr.png | wc -l) of $n frames"
+        rm -rf check
+      fi
+      echo "ok: SIG$sig at $lines frames: stopped in $took_ms ms with $n complete frames"
     done
     ;;
 

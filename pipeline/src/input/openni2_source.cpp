@@ -104,6 +104,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     std::string text = std::to_string(assembler_.stats().triplets) + " triplets within " +
                        FormatNumber(static_cast<double>(options_.max_skew_us) / 1000.0) + " ms\n" +
                        assembler_.stats().ToString();
+    if (left_by_stop_ > 0) {
+      text += std::to_string(left_by_stop_) + " triplets in the queue not handed out: the stop came first\n";
+    }
     if (dropped_waiting_ > 0) {
       text += std::to_string(dropped_waiting_) + " triplets dropped because processing fell behind\n";
     }
@@ -144,6 +147,13 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+      // A stop ends the input now: what waits in the queue is not handed out, so that the
+      // consumer stops after the frame it is working on.
+      if (stop_.load()) {
+        left_by_stop_ += static_cast<std::int64_t>(waiting_.size());
+        waiting_.clear();
+        return std::nullopt;
+      }
       if (!waiting_.empty()) {
         AssembledTriplet next = std::move(waiting_.front());
         waiting_.pop_front();
@@ -397,6 +407,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   TripletAssembler assembler_;
   std::deque<AssembledTriplet> waiting_;
   std::int64_t dropped_waiting_ = 0;
+  std::int64_t left_by_stop_ = 0;
   std::vector<std::string> messages_;
   std::exception_ptr error_;
   bool ended_ = false;

@@ -176,8 +176,16 @@ std::string Format(const urdf::Vector3& v) {
 // two parent joints (a cycle, which no tree walk ends on); none of them describes a robot.
 void CheckUrdfNumbers(const urdf::ModelInterface& model, const TiXmlDocument& document, const fs::path& file,
                       ProblemList* problems) {
+  // In the order of the file, so that the second parent joint is the one named.
+  std::vector<std::string> joint_names;
+  const TiXmlElement* root = document.RootElement();
+  for (const TiXmlElement* e = root != nullptr ? root->FirstChildElement("joint") : nullptr; e != nullptr;
+       e = e->NextSiblingElement("joint")) {
+    if (e->Attribute("name") != nullptr && model.joints_.count(e->Attribute("name")) != 0) joint_names.push_back(e->Attribute("name"));
+  }
   std::map<std::string, std::string> parent_joint_of;
-  for (const auto& [name, joint] : model.joints_) {
+  for (const std::string& name : joint_names) {
+    const urdf::JointSharedPtr& joint = model.joints_.at(name);
     const std::string where = ElementWhere(file, document, "joint", name) + ": joint \"" + name + "\": ";
     const auto [first, inserted] = parent_joint_of.emplace(joint->child_link_name, name);
     if (!inserted) {
