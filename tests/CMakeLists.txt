@@ -123,6 +123,12 @@ if(HALFDR_WITH_OPENNI2)
                        ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT};HALFDR_TEST_STOP_LIMIT_S=${stop_limit_s}")
 endif()
 
+# Bad input of every kind, each with its one-line message (tests/tools/hostile_input.sh).
+add_test(NAME cli.hostile_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/hostile_input.sh $<TARGET_FILE:halfdr> ${HALFDR_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_work/hostile_input)
+set_tests_properties(cli.hostile_input PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+
 # render, run, eval and sweep stopped by SIGINT or SIGTERM (tests/tools/stop_on_signal.sh).
 add_test(NAME cli.stop_on_signal
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/stop_on_signal.sh $<TARGET_FILE:halfdr> ${HALFDR_SOURCE_DIR}

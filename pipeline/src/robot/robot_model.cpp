@@ -263,7 +263,17 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
     CapturedLog log;
     model = urdf::parseURDF(xml);
     if (!model || log.has_errors()) {
-      throw InputError(urdf_path.string() + ": not a valid URDF: " + log.Joined());
+      // urdfdom names the element it failed on ("... for Link [base_link]"); say its line.
+      const std::string text = log.Joined();
+      std::string where = urdf_path.string();
+      for (const auto& [tag, marker] : {std::pair<const char*, const char*>{"link", "Link ["}, {"joint", "joint ["}}) {
+        const std::size_t at = text.find(marker);
+        const std::size_t end = at == std::string::npos ? at : text.find(']', at);
+        if (end == std::string::npos || where != urdf_path.string()) continue;
+        const std::size_t begin = at + std::string(marker).size();
+        where = ElementWhere(urdf_path, document, tag, text.substr(begin, end - begin));
+      }
+      throw InputError(where + ": not a valid URDF: " + text);
     }
   }
 
