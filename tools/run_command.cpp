@@ -197,7 +197,8 @@ void RunHalfDr(const RunOptions& opts) {
   cv::VideoWriter video;
   OpenVideo(options->video, source->rig().center(), &video);
 
-  Progress progress("run", source->num_frames());
+  const int total_frames = source->num_frames();
+  Progress progress("run", total_frames);
   Triplet triplet;
   HalfDrResult result;
   RunTally tally;
@@ -231,7 +232,7 @@ void RunHalfDr(const RunOptions& opts) {
   tally.WriteSummary(params, options->out);
   // Live input ends when the operator stops it; a dataset or a scene was cut short.
   if (live_source == nullptr) {
-    ThrowIfStopped(std::to_string(tally.frames) + " of " + std::to_string(source->num_frames()) + " frames run; " +
+    ThrowIfStopped(std::to_string(tally.frames) + " of " + std::to_string(total_frames) + " frames run; " +
                    options->out + " holds their images and the summary of them");
   }
 }
