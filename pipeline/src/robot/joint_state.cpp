@@ -98,14 +98,6 @@ void ReadJointStates(std::istream& in, const std::string& name, int num_joints, 
                      " and " + FormatNumber(kMaxStreamSeconds) + " s (microseconds in 64 bits)";
       break;
     }
-    // Finite numbers, and a time that fits microseconds in 64 bits (any clock's seconds do).
-    bool finite = std::abs(values[0]) <= 1e12;
-    for (double v : values) finite = finite && std::isfinite(v);
-    if (!finite) {
-      shared.error = name + " line " + std::to_string(number) + ": \"" + line +
-                     "\": expected finite numbers, t_s within 1e12 s of zero";
-      break;
-    }
     StreamJointSource::Shared::Sample sample{std::llround(values[0] * 1e6), Eigen::VectorXd(num_joints)};
     for (int j = 0; j < num_joints && shared.error.empty(); ++j) {
       const double degrees = values[static_cast<std::size_t>(j) + 1];
