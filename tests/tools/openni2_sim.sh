@@ -159,8 +159,9 @@ case "$scenario" in
         --joints "$orbit" --out rec >out.txt 2>err.txt &
       pid=$!
       for _ in $(seq 600); do
-        if [ "$lines" -eq 0 ]; then sleep 0.3; break; fi
-        [ -f rec/frames.csv ] && [ "$(wc -l <rec/frames.csv)" -gt "$lines" ] && break
+        # 0: once the dataset is begun (the handler is in place), before the sensors' frames.
+        if [ "$lines" -eq 0 ] && [ -f rec/dataset.yaml ]; then break; fi
+        [ "$lines" -gt 0 ] && [ -f rec/frames.csv ] && [ "$(wc -l <rec/frames.csv)" -gt "$lines" ] && break
         sleep 0.05
       done
       start=$(date +%s%N)
