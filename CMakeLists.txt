@@ -17,6 +17,7 @@ option(HALFDR_WITH_OSMESA "Build the OSMesa offscreen arm rasterizer" ON)
 option(HALFDR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(HALFDR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HALFDR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HALFDR_FUZZ "Build the libFuzzer targets of the input parsers (tests/fuzz; needs clang)" OFF)
 
 # Everything the command line needs ends up in <build>/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -150,6 +151,20 @@ if(HALFDR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz targets need libFuzzer, which only clang has. All of halfdr is compiled with
+# coverage instrumentation (fuzzer-no-link) so that libFuzzer sees the parsers' branches in
+# the shared libraries; only the targets in tests/fuzz link libFuzzer's main.
+if(HALFDR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HALFDR_FUZZ needs clang (libFuzzer), but the C++ compiler is "
+                        "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}): configure a fresh build "
+                        "directory with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The libraries are shared so that the simulated OpenNI2 driver, which OpenNI2 loads into
 # the process, runs the same single copy of the simulator and pipeline code as halfdr.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -177,6 +192,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/halfdrConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfigVersion.cmake
   DESTINATION ${HALFDR_INSTALL_CMAKEDIR})
+
+if(HALFDR_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(HALFDR_BUILD_TESTS)
   find_package(GTest QUIET)

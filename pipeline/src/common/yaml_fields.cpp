@@ -16,23 +16,40 @@ namespace {
 
 // A key given twice in one mapping: yaml-cpp keeps both and a lookup finds the first, so
 // the second would be ignored silently.
-void FindDuplicateKeys(const std::string& file, const YAML::Node& node, ProblemList* problems) {
-  if (node.IsSequence()) {
-    for (const YAML::Node& item : node) FindDuplicateKeys(file, item, problems);
+//
+// An alias (*name) is the very node its anchor (&name) marks, so the document is a graph:
+// an alias inside the mapping or sequence it names makes a cycle, on which a walk never
+// ends, and aliases of aliases can repeat a node exponentially often. So each mapping and
+// sequence is looked at once, known by where it starts in the file (an alias has its
+// anchor's position), and one that contains itself is an error. `path` holds the
+// positions of the collections the walk is inside.
+void FindDuplicateKeys(const std::string& file, const YAML::Node& node, std::set<int>* seen_nodes,
+                       std::vector<int>* path, ProblemList* problems) {
+  if (!node.IsSequence() && !node.IsMap()) return;
+  const int position = node.Mark().pos;
+  if (std::find(path->begin(), path->end(), position) != path->end()) {
+    problems->Add(Where(file, node) + ": this " + (node.IsMap() ? "mapping" : "sequence") +
+                  " contains an alias of itself (a cycle); an alias may only repeat a node outside it");
     return;
   }
-  if (!node.IsMap()) return;
-  std::map<std::string, YAML::Node> seen;
-  for (const auto& entry : node) {
-    if (entry.first.IsScalar()) {
-      const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first);
-      if (!inserted) {
-        problems->Add(Where(file, entry.first) + ": duplicate key \"" + entry.first.Scalar() + "\" (first at line " +
-                      std::to_string(first->second.Mark().line + 1) + "); a key may appear once in a mapping");
+  if (!seen_nodes->insert(position).second) return;
+  path->push_back(position);
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) FindDuplicateKeys(file, item, seen_nodes, path, problems);
+  } else {
+    std::map<std::string, YAML::Node> seen;
+    for (const auto& entry : node) {
+      if (entry.first.IsScalar()) {
+        const auto [first, inserted] = seen.emplace(entry.first.Scalar(), entry.first);
+        if (!inserted) {
+          problems->Add(Where(file, entry.first) + ": duplicate key \"" + entry.first.Scalar() + "\" (first at line " +
+                        std::to_string(first->second.Mark().line + 1) + "); a key may appear once in a mapping");
+        }
       }
+      FindDuplicateKeys(file, entry.second, seen_nodes, path, problems);
     }
-    FindDuplicateKeys(file, entry.second, problems);
   }
+  path->pop_back();
 }
 
 }  // namespace
@@ -50,7 +67,9 @@ YAML::Node LoadFile(const std::filesystem::path& path) {
     throw InputError(path.string() + ": the file is empty; expected a YAML mapping");
   }
   ProblemList problems;
-  FindDuplicateKeys(path.string(), root, &problems);
+  std::set<int> seen_nodes;
+  std::vector<int> inside;
+  FindDuplicateKeys(path.string(), root, &seen_nodes, &inside, &problems);
   problems.ThrowIfAny();
   return root;
 }
@@ -304,7 +323,7 @@ void MapReader::RejectUnknownKeys(const std::vector<std::string>& also_known) {
   }
 }
 
-Eigen::Isometry3d ReadPose(MapReader& pose) {
+Eigen::Isometry3d ReadPose(MapReader& pose, Eigen::Vector3d* rpy_deg) {
   const std::vector<double> xyz = pose.OptionalNumbers("xyz_m", 3).value_or(std::vector<double>(3, 0.0));
   const std::vector<double> rpy = pose.OptionalNumbers("rpy_deg", 3).value_or(std::vector<double>(3, 0.0));
   if (std::max({std::abs(xyz[0]), std::abs(xyz[1]), std::abs(xyz[2])}) > limits::kMaxExtentM) {
@@ -313,18 +332,23 @@ Eigen::Isometry3d ReadPose(MapReader& pose) {
                               " m of the origin on each axis (README.md, \"Limits\")");
   }
   pose.RejectUnknownKeys();
+  if (rpy_deg != nullptr) *rpy_deg = {rpy[0], rpy[1], rpy[2]};
   return PoseFromXyzRpy({xyz[0], xyz[1], xyz[2]},
                         {DegToRad(rpy[0]), DegToRad(rpy[1]), DegToRad(rpy[2])});
 }
 
 void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& X) {
-  const Eigen::Vector3d xyz = X.translation();
   const Eigen::Vector3d rpy = RpyFromRotation(X.linear());
+  EmitPose(out, X, {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())});
+}
+
+void EmitPose(YAML::Emitter& out, const Eigen::Isometry3d& X, const Eigen::Vector3d& rpy_deg) {
+  const Eigen::Vector3d xyz = X.translation();
   out << YAML::BeginMap;
   out << YAML::Key << "xyz_m" << YAML::Value;
   EmitNumbers(out, {xyz.x(), xyz.y(), xyz.z()});
   out << YAML::Key << "rpy_deg" << YAML::Value;
-  EmitNumbers(out, {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())});
+  EmitNumbers(out, {rpy_deg.x(), rpy_deg.y(), rpy_deg.z()});
   out << YAML::EndMap;
 }
 

@@ -55,6 +55,7 @@ Rig Rig::Read(yaml::MapReader& rig) {
   PerCamera<CameraIntrinsics> intrinsics;
   PerCamera<Eigen::Isometry3d> X_WB;
   PerCamera<SensorDevice> devices;
+  PerCamera<Eigen::Vector3d> rpy_deg = PerCamera<Eigen::Vector3d>::Filled(Eigen::Vector3d::Zero());
   PerCamera<bool> present = PerCamera<bool>::Filled(true);
   for (CameraRole role : kSideRoles) present[role] = rig.Has(ToString(role));
   if (!present.left() && !present.right()) {
@@ -73,7 +74,7 @@ Rig Rig::Read(yaml::MapReader& rig) {
     k.cy = camera.Number("cy");
     k.distortion = camera.OptionalNumbers("distortion").value_or(std::vector<double>{});
     yaml::MapReader pose = camera.Map("pose", context);
-    X_WB[role] = yaml::ReadPose(pose);
+    X_WB[role] = yaml::ReadPose(pose, &rpy_deg[role]);
     devices[role].uri = camera.String("uri", "");
     devices[role].serial = camera.String("serial", "");
     if (camera.valid()) {
@@ -95,7 +96,10 @@ Rig Rig::Read(yaml::MapReader& rig) {
     }
   }
   Rig result(std::move(intrinsics), X_WB);
-  for (CameraRole role : kCameraRoles) result.set_device(role, devices[role]);
+  for (CameraRole role : kCameraRoles) {
+    result.set_device(role, devices[role]);
+    if (present[role]) result.rpy_deg_[role] = rpy_deg[role];
+  }
   result.present_ = present;
   return result;
 }
@@ -139,7 +143,11 @@ std::string Rig::ToYaml() const {
     out << YAML::Key << "distortion" << YAML::Value;
     yaml::EmitNumbers(out, k.distortion);
     out << YAML::Key << "pose" << YAML::Value;
-    yaml::EmitPose(out, X_WB(role));
+    if (rpy_deg_[role]) {
+      yaml::EmitPose(out, X_WB(role), *rpy_deg_[role]);
+    } else {
+      yaml::EmitPose(out, X_WB(role));
+    }
     if (!device(role).uri.empty()) out << YAML::Key << "uri" << YAML::Value << device(role).uri;
     if (!device(role).serial.empty()) out << YAML::Key << "serial" << YAML::Value << device(role).serial;
     out << YAML::EndMap;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -58,6 +59,17 @@ StreamJointSource::~StreamJointSource() = default;
 
 namespace {
 
+// A whitespace-separated field as a finite number: the whole field, so that "2.5.5" or
+// "1e" is not read as something else (a stream's >> would take "2.5" and ".5").
+bool ParseField(const std::string& field, double* value) {
+  char* end = nullptr;
+  *value = std::strtod(field.c_str(), &end);
+  return end == field.c_str() + field.size() && std::isfinite(*value);
+}
+
+// Timestamps are microseconds in 64 bits.
+constexpr double kMaxStreamSeconds = 9.2e12;
+
 void ReadJointStates(std::istream& in, const std::string& name, int num_joints, StreamJointSource::Shared& shared) {
   std::string line;
   int number = 0;
@@ -67,18 +79,35 @@ void ReadJointStates(std::istream& in, const std::string& name, int num_joints, 
     if (hash != std::string::npos) line.resize(hash);
     std::istringstream fields(line);
     std::vector<double> values;
-    for (double v; fields >> v;) values.push_back(v);
-    const bool clean = fields.eof();
-    if (values.empty() && clean) continue;
+    bool clean = true;
+    for (std::string field; clean && fields >> field;) {
+      double value = 0;
+      clean = ParseField(field, &value);
+      values.push_back(value);
+    }
+    if (values.empty()) continue;
+    const std::string where = name + " line " + std::to_string(number) + ": ";
     std::lock_guard<std::mutex> lock(shared.mutex);
     if (!clean || static_cast<int>(values.size()) != num_joints + 1) {
-      shared.error = name + " line " + std::to_string(number) + ": expected " + std::to_string(num_joints + 1) +
-                     " numbers (t_s, then " + std::to_string(num_joints) + " joint positions in degrees), got \"" +
-                     line + "\"";
+      shared.error = where + "expected " + std::to_string(num_joints + 1) + " numbers (t_s, then " +
+                     std::to_string(num_joints) + " joint positions in degrees), got \"" + line + "\"";
+      break;
+    }
+    if (!(std::abs(values[0]) <= kMaxStreamSeconds)) {
+      shared.error = where + "t_s " + FormatNumber(values[0]) + " should be within " + FormatNumber(-kMaxStreamSeconds) +
+                     " and " + FormatNumber(kMaxStreamSeconds) + " s (microseconds in 64 bits)";
       break;
     }
     StreamJointSource::Shared::Sample sample{std::llround(values[0] * 1e6), Eigen::VectorXd(num_joints)};
-    for (int j = 0; j < num_joints; ++j) sample.q[j] = DegToRad(values[static_cast<std::size_t>(j) + 1]);
+    for (int j = 0; j < num_joints && shared.error.empty(); ++j) {
+      const double degrees = values[static_cast<std::size_t>(j) + 1];
+      sample.q[j] = DegToRad(degrees);
+      if (!std::isfinite(sample.q[j])) {
+        shared.error = where + "joint position " + std::to_string(j + 1) + " (" + FormatNumber(degrees) +
+                       " degrees) is too large: not a finite number of radians";
+      }
+    }
+    if (!shared.error.empty()) break;
     if (!shared.samples.empty() && sample.t_us <= shared.samples.back().t_us) {
       shared.error = name + " line " + std::to_string(number) + ": t_s " + FormatNumber(values[0]) +
                      " is not after the previous line's";

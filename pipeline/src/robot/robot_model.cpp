@@ -251,6 +251,18 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
                      ": not valid XML: " + document.ErrorDesc());
   }
   urdf::ModelInterfaceSharedPtr model;
+  // urdfdom's links own their children: joints that make a cycle (which CheckUrdfNumbers
+  // rejects) would keep each other alive, and the model would leak, so the links let go of
+  // their children when Load is done with the model.
+  const struct ReleaseLinks {
+    const urdf::ModelInterfaceSharedPtr& model;
+    ~ReleaseLinks() {
+      if (!model) return;
+      for (const auto& [name, link] : model->links_) {
+        if (link) link->child_links.clear();
+      }
+    }
+  } release_links{model};
   {
     CapturedLog log;
     model = urdf::parseURDF(xml);

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,10 @@ class Rig {
   PerCamera<bool> present_ = PerCamera<bool>::Filled(true);
   PerCamera<PinholeCamera> cameras_;
   PerCamera<Eigen::Isometry3d> X_WB_ = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
+  // The pose angles of a rig that was read (degrees, as the file gave them), which Save
+  // writes back: angles recomputed from X_WB read back only to rounding, and each save
+  // would move the cameras by a little.
+  PerCamera<std::optional<Eigen::Vector3d>> rpy_deg_;
 };
 
 // X_WC of the optical frame for a sensor body pose X_WB.

@@ -1,0 +1,31 @@
+# The paper's rig with lens distortion on all three sensors (k1 = -0.1, k2 = 0.05, OpenCV's
+# order): the simulator renders it through the lenses; the pipeline serves it rectified
+# (README.md, "Calibrated rigs").
+rig:
+  left:
+    width: 640
+    height: 480
+    fx: 570.3
+    fy: 570.3
+    cx: 319.5
+    cy: 239.5
+    distortion: [-0.1, 0.05, 0, 0, 0]
+    pose: {xyz_m: [-0.55, 0.20, 1.05], rpy_deg: [0, 35, 0]}
+  center:
+    width: 640
+    height: 480
+    fx: 570.3
+    fy: 570.3
+    cx: 319.5
+    cy: 239.5
+    distortion: [-0.1, 0.05, 0, 0, 0]
+    pose: {xyz_m: [-0.55, 0.00, 1.05], rpy_deg: [0, 35, 0]}
+  right:
+    width: 640
+    height: 480
+    fx: 570.3
+    fy: 570.3
+    cx: 319.5
+    cy: 239.5
+    distortion: [-0.1, 0.05, 0, 0, 0]
+    pose: {xyz_m: [-0.55, -0.20, 1.05], rpy_deg: [0, 35, 0]}

@@ -1,0 +1,54 @@
+# The paper's scene (paper_debris.yaml) with a 9 x 6 checkerboard of 40 mm squares
+# standing in front of the brick board at a known pose in the robot's base frame: the
+# view that gives a calibrated rig its world pose (README.md, "Calibrating a real rig").
+scene:
+  name: board_in_view
+  seed: 21
+  rig: rigs/paper_rig.yaml
+  robot:
+    urdf: ../robots/hp3j/hp3j.urdf
+    base: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}
+    orbit: ../robots/hp3j/debris_removal_orbit.yaml
+    material: motoman_blue
+  materials:
+    motoman_blue: {rgb: [0.10, 0.25, 0.60]}
+    brick_picture: {texture: textures/brick_wall.png}
+    concrete: {rgb: [0.45, 0.45, 0.43]}
+    debris: {rgb: [0.70, 0.66, 0.58]}
+  floor: {material: concrete, half_size_m: 3.0}
+  bodies:
+    # The board stands upright behind the debris, its picture facing the robot; its
+    # front face is at x = 0.70 m.
+    - name: board
+      box_m: [0.02, 1.0, 0.8]
+      pose: {xyz_m: [0.71, 0, 0.4]}
+      material: brick_picture
+    # The calibration board, standing upright in front of the brick board and facing the
+    # sensors. Its pose is the board's frame: the first inner corner (top left as the
+    # center sensor sees it) at (0.60, 0.16, 0.65), its rows along -y, its columns down
+    # -z; `halfdr calibrate --world-view ... --board-pose 0.60,0.16,0.65,-90,0,-90` takes
+    # the same numbers.
+    - name: calibration_board
+      checkerboard: {corners: 9x6, square_mm: 40, thickness_mm: 5}
+      pose: {xyz_m: [0.60, 0.16, 0.65], rpy_deg: [-90, 0, -90]}
+  # Four blocks as they settled when dropped one after another onto the floor: three lie on
+  # the floor and one on top of another straight in front of the robot, where the orbit's
+  # gripper comes down on the pile. The poses are written out (to 0.01 mm and 0.0001 deg)
+  # rather than drawn, so that this scene, which every figure of the README is measured on,
+  # stays the same whatever the random generator; `scatter:` (as in scenes/changing/)
+  # drops blocks instead.
+  debris:
+    size_m: [0.2, 0.2, 0.1]
+    mass_kg: 2.0
+    material: debris
+    poses:
+      - {xyz_m: [0.33271, 0.02797, 0.05], rpy_deg: [0, 0, -24.0634]}
+      - {xyz_m: [0.36708, -0.25834, 0.05], rpy_deg: [0, 0, 18.1214]}
+      - {xyz_m: [0.45603, 0.19371, 0.05], rpy_deg: [0, 0, -113.9647]}
+      - {xyz_m: [0.35029, 0.02342, 0.15], rpy_deg: [0, 0, 95.2142]}
+  lights:
+    - {direction: [0.4, -0.3, -1.0], intensity: 0.6}
+    - {direction: [-0.6, 0.5, -0.4], intensity: 0.25}
+  ambient: 0.3
+  shadows: false
+  sensor: {model: perfect}
