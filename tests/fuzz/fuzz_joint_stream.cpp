@@ -86,9 +86,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!answers) return 0;
 
   for (std::size_t i = 0; i < stamps.size(); ++i) {
-    // A source with one line answers it at any time, so the timestamp need not be exact.
+    // A source with one line answers it at any time, so the timestamp need not be exact;
+    // the first and last query times are beyond what a line may state.
     char line[512];
-    int length = std::snprintf(line, sizeof line, "%.17g", static_cast<double>(stamps[i]) / 1e6);
+    int length = std::snprintf(line, sizeof line, "%.17g", std::clamp(static_cast<double>(stamps[i]) / 1e6, -9e12, 9e12));
     // Degrees, divided first so that no finite position overflows (RadToDeg multiplies first).
     for (int j = 0; j < kJoints; ++j) {
       length += std::snprintf(line + length, sizeof line - static_cast<std::size_t>(length), " %.17g",

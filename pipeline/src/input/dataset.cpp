@@ -226,17 +226,27 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
       d.Problem(table, std::string(table) + " should be a mapping of values to names");
       continue;
     }
+    // The keys are pixel values of 16-bit label or 8-bit truth_class images; one beyond
+    // that would wrap around onto another key.
+    const bool labels = std::string(table) == "labels";
+    const long long max = labels ? 65535 : 255;
     for (const auto& entry : node) {
+      long long value = -1;
       try {
-        const int value = entry.first.as<int>();
-        const std::string name = entry.second.Scalar();
-        if (std::string(table) == "labels") {
-          info_.labels[static_cast<std::uint16_t>(value)] = name;
-        } else {
-          info_.truth_classes[static_cast<std::uint8_t>(value)] = name;
-        }
+        value = entry.first.as<long long>();
       } catch (const YAML::Exception&) {
-        problems.Add(yaml::Where(yaml_path.string(), entry.first) + ": " + table + " keys should be integers");
+      }
+      if (value < 0 || value > max) {
+        problems.Add(yaml::Where(yaml_path.string(), entry.first) + ": " + table + " key " + yaml::Describe(entry.first) +
+                     " should be a whole number in [0, " + std::to_string(max) + "] (a value of the " +
+                     (labels ? "16-bit label" : "8-bit truth_class") + " images)");
+        continue;
+      }
+      const std::string name = entry.second.Scalar();
+      if (labels) {
+        info_.labels[static_cast<std::uint16_t>(value)] = name;
+      } else {
+        info_.truth_classes[static_cast<std::uint8_t>(value)] = name;
       }
     }
   }

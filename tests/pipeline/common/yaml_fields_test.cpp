@@ -44,5 +44,36 @@ TEST(YamlFieldsTest, NotAMapping) {
   EXPECT_EQ(problems.problems()[0], "f.yaml:1: rig: expected a mapping of keys to values, found <a sequence>");
 }
 
+// An alias is the node its anchor names: one inside that node made a cycle, on which the
+// duplicate-key check recursed until the stack overflowed (found by tests/fuzz).
+TEST(YamlFieldsTest, AnAliasInsideItsOwnNodeIsAnError) {
+  const testing::ScratchDir dir;
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("seq.yaml", "rig: &a [*a]\n")); }),
+            (dir.path() / "seq.yaml").string() +
+                ":1: this sequence contains an alias of itself (a cycle); an alias may only repeat a node outside it");
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("map.yaml", "rig:\n  a: &a\n    b: [1, *a]\n")); }),
+            (dir.path() / "map.yaml").string() +
+                ":2: this mapping contains an alias of itself (a cycle); an alias may only repeat a node outside it");
+}
+
+// Aliases of aliases repeat a node exponentially often; each node is checked once.
+TEST(YamlFieldsTest, NestedAliasesLoadWithoutWalkingEveryRepeat) {
+  const testing::ScratchDir dir;
+  std::string text = "l0: &l0 [{a: 1}, {a: 1}]\n";
+  // (Built with append: GCC 12 warns falsely about operator+ on a short string, its bug
+  // 105651.)
+  for (int level = 1; level <= 60; ++level) {
+    const std::string name = std::to_string(level);
+    const std::string previous = std::to_string(level - 1);
+    text.append("l").append(name).append(": &l").append(name);
+    text.append(" [*l").append(previous).append(", *l").append(previous).append("]\n");
+  }
+  EXPECT_TRUE(LoadFile(dir.Write("laughs.yaml", text)).IsMap());
+  // A key given twice under a repeated node is still found, once.
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("dup.yaml", "a: &a {k: 1, k: 2}\nb: [*a, *a]\n")); }),
+            (dir.path() / "dup.yaml").string() +
+                ":1: duplicate key \"k\" (first at line 1); a key may appear once in a mapping");
+}
+
 }  // namespace
 }  // namespace halfdr::yaml

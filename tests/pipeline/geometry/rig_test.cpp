@@ -1,5 +1,8 @@
 #include "halfdr/geometry/rig.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
 #include "test_support.h"
@@ -26,6 +29,13 @@ std::string Camera(const std::string& name, double y) {
   text.replace(text.find("NAME"), 4, name);
   text.replace(text.find("Y,"), 1, std::to_string(y));
   return text;
+}
+
+std::string FileText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string RigText() { return "rig:" + Camera("left", 0.2) + Camera("center", 0.0) + Camera("right", -0.2); }
@@ -86,6 +96,19 @@ TEST(RigTest, SaveAndLoadRoundTrip) {
     // Poses pass through roll-pitch-yaw in degrees: exact to rounding, not bit for bit.
     EXPECT_TRUE(rig.camera(role).X_WC().isApprox(back.camera(role).X_WC(), 1e-13));
   }
+}
+
+// Angles recomputed from the rotation matrix read back only to rounding: the toed-in rig
+// saved as yaw -9.999999999999998 and roll -4.85e-16, and each save moved it a little more
+// (found by tests/fuzz). A rig that was read is saved with its own angles.
+TEST(RigTest, SavingARigThatWasReadKeepsItsAnglesAndSavingAgainChangesNothing) {
+  const ScratchDir dir;
+  Rig::Load(SourcePath("scenes/rigs/toed_in_rig.yaml")).Save(dir.path() / "saved.yaml");
+  Rig::Load(dir.path() / "saved.yaml").Save(dir.path() / "saved_again.yaml");
+  const std::string saved = FileText(dir.path() / "saved.yaml");
+  EXPECT_THAT(saved, ::testing::HasSubstr("rpy_deg: [0, 35, -10]"));
+  EXPECT_THAT(saved, ::testing::HasSubstr("rpy_deg: [0, 35, 10]"));
+  EXPECT_EQ(FileText(dir.path() / "saved_again.yaml"), saved);
 }
 
 TEST(RigTest, AOneSidedRigReadsSavesAndReportsOnlyItsSide) {

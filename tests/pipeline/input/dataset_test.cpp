@@ -1,6 +1,8 @@
 #include "halfdr/input/dataset.h"
 
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -166,6 +168,24 @@ TEST(DatasetTest, Errors) {
   EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "3,0,0,0\n1,5,0,0\n")),
                      "frames.csv:3: frame 1 comes after frame 3; expected each frame once, in increasing order");
   EXPECT_INPUT_ERROR(DatasetReader(with_csv(header + "-1,0,0,0\n")), "frames.csv:2: frame -1 should be in [0, 999999]");
+  // A label beyond 16 bits wrapped around onto another (70000 read as 4464).
+  {
+    std::ofstream(dir.path() / "ds/frames.csv", std::ios::trunc) << header << "0,0,0,0\n";
+    std::ifstream in(dir.path() / "ds/dataset.yaml");
+    const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string yaml = original;
+    yaml.replace(yaml.find("1000: base_link"), 4, "70000");
+    yaml.replace(yaml.find("4: c_neither"), 1, "-4");
+    std::ofstream(dir.path() / "ds/dataset.yaml", std::ios::trunc) << yaml;
+    const std::string error = testing::InputErrorOf([&] { DatasetReader(dir.path() / "ds"); });
+    EXPECT_THAT(error, ::testing::HasSubstr(
+                           "dataset.yaml:17: labels key \"70000\" should be a whole number in [0, 65535] (a value of the "
+                           "16-bit label images)"));
+    EXPECT_THAT(error, ::testing::HasSubstr(
+                           "dataset.yaml:20: truth_classes key \"-4\" should be a whole number in [0, 255] (a value of the "
+                           "8-bit truth_class images)"));
+    std::ofstream(dir.path() / "ds/dataset.yaml", std::ios::trunc) << original;
+  }
   std::filesystem::remove(dir.path() / "ds/frames.csv");
   std::filesystem::create_directory(dir.path() / "ds/frames.csv");
   EXPECT_INPUT_ERROR(DatasetReader(dir.path() / "ds"), "frames.csv: is a directory; expected the file");

@@ -48,6 +48,26 @@ TEST(StreamJointSourceTest, AMalformedLineIsAnErrorNamingIt) {
   EXPECT_INPUT_ERROR(source.At(200000), "standard input line 2: expected 7 numbers");
 }
 
+// Each field is read whole: a stream's >> read "2.5.5" as 2.5 and .5, and skipped a line
+// "1e" as empty; 1e308 degrees became an infinite position (found by tests/fuzz).
+TEST(StreamJointSourceTest, EveryFieldIsOneFiniteNumber) {
+  const auto error_of = [](const std::string& text) {
+    std::istringstream in(text);
+    StreamJointSource source(in, "stdin", 6);
+    return testing::InputErrorOf([&] { source.At(0); });
+  };
+  EXPECT_EQ(error_of("2.5.5 0 0 0 0 -45\n"),
+            "stdin line 1: expected 7 numbers (t_s, then 6 joint positions in degrees), got \"2.5.5 0 0 0 0 -45\"");
+  EXPECT_EQ(error_of("1e\n0 0 0 0 0 -45 0\n"),
+            "stdin line 1: expected 7 numbers (t_s, then 6 joint positions in degrees), got \"1e\"");
+  EXPECT_EQ(error_of("0 0 nan 0 0 -45 0\n"),
+            "stdin line 1: expected 7 numbers (t_s, then 6 joint positions in degrees), got \"0 0 nan 0 0 -45 0\"");
+  EXPECT_EQ(error_of("0 0 1e308 0 0 -45 0\n"),
+            "stdin line 1: joint position 2 (1e+308 degrees) is too large: not a finite number of radians");
+  EXPECT_EQ(error_of("1e300 0 0 0 0 -45 0\n"),
+            "stdin line 1: t_s 1e+300 should be within -9.2e+12 and 9.2e+12 s (microseconds in 64 bits)");
+}
+
 TEST(StreamJointSourceTest, TimesMustIncrease) {
   std::istringstream in("0.5 0 0 0 0 -45 0\n0.2 0 0 0 0 -45 0\n");
   StreamJointSource source(in, "stdin", 6);

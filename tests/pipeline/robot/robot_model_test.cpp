@@ -218,5 +218,22 @@ TEST(RobotModelTest, FileErrorsNameTheFileAndTheProblem) {
                      "joint \"hinge\": lower limit (1) is above the upper limit (-1)");
 }
 
+// urdfdom returns this model with links a and b each holding the other as a child; the
+// model leaked (seen under the sanitizers) until Load released its links (found by
+// tests/fuzz).
+TEST(RobotModelTest, JointsThatMakeACycleAreAnError) {
+  const ScratchDir dir;
+  const auto path = dir.Write("cycle.urdf",
+                              "<robot name=\"cycle\">\n"
+                              "  <link name=\"r\"/>\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+                              "  <joint name=\"j1\" type=\"fixed\"><parent link=\"r\"/><child link=\"a\"/></joint>\n"
+                              "  <joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+                              "  <joint name=\"j3\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n"
+                              "</robot>\n");
+  EXPECT_EQ(testing::InputErrorOf([&] { RobotModel::Load(path); }),
+            path.string() + ":7: joint \"j3\": link \"a\" already has the parent joint \"j1\"; each link has one parent "
+                            "joint (a URDF robot is a tree)");
+}
+
 }  // namespace
 }  // namespace halfdr
