@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 
@@ -52,10 +53,53 @@ void FindDuplicateKeys(const std::string& file, const YAML::Node& node, std::set
   path->pop_back();
 }
 
+// Where the text stops being UTF-8 (a byte that starts no character, a character cut
+// short, an overlong form, a surrogate, beyond U+10FFFF), or npos. yaml-cpp reads such
+// bytes as they are and writes them as U+FFFD, so a name read and written back would
+// change.
+std::size_t FirstNonUtf8(const std::string& text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = byte(i);
+    std::size_t length = 0;
+    if (lead < 0x80) {
+      length = 1;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+    }
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) return i;
+    }
+    if (length > 2) {
+      const unsigned char second = byte(i + 1);
+      if ((lead == 0xE0 && second < 0xA0) || (lead == 0xED && second > 0x9F) || (lead == 0xF0 && second < 0x90) ||
+          (lead == 0xF4 && second > 0x8F)) {
+        return i;
+      }
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 YAML::Node LoadFile(const std::filesystem::path& path) {
   const std::string text = ReadTextFile(path);
+  if (const std::size_t bad = FirstNonUtf8(text); bad != std::string::npos) {
+    const std::size_t line_start = text.rfind('\n', bad);
+    const std::size_t column = bad - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n') + 1;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[bad]));
+    throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not UTF-8 text (byte " +
+                     byte + "); expected a YAML file in UTF-8");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -75,5 +75,20 @@ TEST(YamlFieldsTest, NestedAliasesLoadWithoutWalkingEveryRepeat) {
                 ":1: duplicate key \"k\" (first at line 1); a key may appear once in a mapping");
 }
 
+// yaml-cpp read bytes that are not UTF-8 as they were and wrote them back as U+FFFD: a
+// dataset's image name "center\x7f\xc0arm" changed when the dataset was written again
+// (found by tests/fuzz).
+TEST(YamlFieldsTest, TextThatIsNotUtf8IsAnError) {
+  const testing::ScratchDir dir;
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("bad.yaml", "a: 1\nimages: [center\x7f\xc0" "arm]\n")); }),
+            (dir.path() / "bad.yaml").string() + ":2:17: not UTF-8 text (byte 0xc0); expected a YAML file in UTF-8");
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("cut.yaml", "name: caf\xc3")); }),
+            (dir.path() / "cut.yaml").string() + ":1:10: not UTF-8 text (byte 0xc3); expected a YAML file in UTF-8");
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("surrogate.yaml", "name: \xed\xa0\x80\n")); }),
+            (dir.path() / "surrogate.yaml").string() + ":1:7: not UTF-8 text (byte 0xed); expected a YAML file in UTF-8");
+  EXPECT_EQ(LoadFile(dir.Write("good.yaml", "\xef\xbb\xbfname: caf\xc3\xa9 \xf0\x9f\xa4\x96\n"))["name"].as<std::string>(),
+            "caf\xc3\xa9 \xf0\x9f\xa4\x96");
+}
+
 }  // namespace
 }  // namespace halfdr::yaml
