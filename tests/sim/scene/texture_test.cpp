@@ -164,7 +164,8 @@ TEST(TextureTest, CoarsestLevelIsTheMean) {
 }
 
 TEST(TextureTest, ConstructorRejectsEmptyAndWrongTypes) {
-  EXPECT_INPUT_ERROR(Texture(cv::Mat()),
+  // Braces: clang reads the statement Texture(cv::Mat()); as a declaration of cv::Mat.
+  EXPECT_INPUT_ERROR(Texture{cv::Mat()},
                      "texture image is empty (expected an 8-bit BGR image, CV_8UC3)");
   EXPECT_INPUT_ERROR(Texture(cv::Mat(4, 4, CV_8UC1, cv::Scalar(0))),
                      "texture image has type CV_8UC1 (expected an 8-bit BGR image, CV_8UC3)");
