@@ -45,7 +45,8 @@ TEST(YamlFieldsTest, NotAMapping) {
 }
 
 // An alias is the node its anchor names: one inside that node made a cycle, on which the
-// duplicate-key check recursed until the stack overflowed (found by tests/fuzz).
+// duplicate-key check recursed until the stack overflowed (seen while writing tests/fuzz:
+// `halfdr rig check` crashed on "rig: &a [*a]").
 TEST(YamlFieldsTest, AnAliasInsideItsOwnNodeIsAnError) {
   const testing::ScratchDir dir;
   EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("seq.yaml", "rig: &a [*a]\n")); }),
