@@ -36,7 +36,8 @@ function(halfdr_fuzz_target name dictionary)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   # Leaks that third-party libraries keep are suppressed as in the sanitizer build.
-  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300
+  math(EXPR timeout "${HALFDR_FUZZ_SECONDS} + 300")
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout}
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${HALFDR_SOURCE_DIR}/tests/lsan_suppressions.txt:print_suppressions=0")
 endfunction()
 
