@@ -1,5 +1,6 @@
 #include "halfdr/sim/sensor/sensor_noise.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "halfdr/geometry/pose.h"
@@ -116,11 +117,16 @@ TEST(SensorNoiseTest, NguyenAxialNoiseOnAFrontalPlane) {
   EXPECT_NEAR(m.sd, std::sqrt(sigma_mm * sigma_mm + 1.0 / 12), 0.03 * sigma_mm);
 }
 
-// A plane z = z0 + slope (u - 320) mm: tilted about the camera's y axis.
+// A plane z = z0 + slope (u - 320) mm: tilted about the camera's y axis. A steep plane
+// leaves the 16-bit range near the image's sides, away from what the tests measure; it is
+// clamped there (converting a value out of range is undefined behaviour, which UBSan in
+// the clang build reports).
 cv::Mat TiltedPlane(double z0_mm, double slope_mm_per_px) {
   cv::Mat depth(480, 640, CV_16UC1);
   for (int v = 0; v < 480; ++v) {
-    for (int u = 0; u < 640; ++u) depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(z0_mm + slope_mm_per_px * (u - 320));
+    for (int u = 0; u < 640; ++u) {
+      depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::clamp(z0_mm + slope_mm_per_px * (u - 320), 0.0, 65535.0));
+    }
   }
   return depth;
 }
