@@ -87,18 +87,33 @@ std::size_t FirstNonUtf8(const std::string& text) {
   return std::string::npos;
 }
 
+// Where the text holds a control character YAML does not allow (C0 other than tab, line
+// feed and carriage return, or DEL), or npos. yaml-cpp reads a NUL into a name and writes it
+// back as bytes that are not UTF-8 (found by fuzz_dataset).
+std::size_t FirstControlCharacter(const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) return i;
+  }
+  return std::string::npos;
+}
+
 }  // namespace
 
 YAML::Node LoadFile(const std::filesystem::path& path) {
   const std::string text = ReadTextFile(path);
-  if (const std::size_t bad = FirstNonUtf8(text); bad != std::string::npos) {
+  const std::size_t not_utf8 = FirstNonUtf8(text);
+  const std::size_t control = FirstControlCharacter(text);
+  if (const std::size_t bad = std::min(not_utf8, control); bad != std::string::npos) {
     const std::size_t line_start = text.rfind('\n', bad);
     const std::size_t column = bad - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
     const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n') + 1;
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[bad]));
-    throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ": not UTF-8 text (byte " +
-                     byte + "); expected a YAML file in UTF-8");
+    throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     (bad == control ? std::string(": a control character (byte ") + byte +
+                                           "); YAML allows only tab, line feed and carriage return"
+                                     : std::string(": not UTF-8 text (byte ") + byte + "); expected a YAML file in UTF-8"));
   }
   YAML::Node root;
   try {

@@ -81,7 +81,7 @@ TEST(YamlFieldsTest, NestedAliasesLoadWithoutWalkingEveryRepeat) {
 // (found by tests/fuzz).
 TEST(YamlFieldsTest, TextThatIsNotUtf8IsAnError) {
   const testing::ScratchDir dir;
-  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("bad.yaml", "a: 1\nimages: [center\x7f\xc0" "arm]\n")); }),
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("bad.yaml", "a: 1\nimages: [center_\xc0" "arm]\n")); }),
             (dir.path() / "bad.yaml").string() + ":2:17: not UTF-8 text (byte 0xc0); expected a YAML file in UTF-8");
   EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("cut.yaml", "name: caf\xc3")); }),
             (dir.path() / "cut.yaml").string() + ":1:10: not UTF-8 text (byte 0xc3); expected a YAML file in UTF-8");
@@ -89,6 +89,20 @@ TEST(YamlFieldsTest, TextThatIsNotUtf8IsAnError) {
             (dir.path() / "surrogate.yaml").string() + ":1:7: not UTF-8 text (byte 0xed); expected a YAML file in UTF-8");
   EXPECT_EQ(LoadFile(dir.Write("good.yaml", "\xef\xbb\xbfname: caf\xc3\xa9 \xf0\x9f\xa4\x96\n"))["name"].as<std::string>(),
             "caf\xc3\xa9 \xf0\x9f\xa4\x96");
+}
+
+// yaml-cpp read a NUL into an image name and wrote it back as bytes that are not UTF-8
+// (found by fuzz_dataset in a 10-minute run); YAML allows no control characters but tab,
+// line feed and carriage return.
+TEST(YamlFieldsTest, ControlCharactersAreAnError) {
+  const testing::ScratchDir dir;
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("nul.yaml", std::string("images: [center") + '\0' + "_color]\n")); }),
+            (dir.path() / "nul.yaml").string() + ":1:16: a control character (byte 0x00); YAML allows only tab, line feed and "
+                                                 "carriage return");
+  EXPECT_EQ(testing::InputErrorOf([&] { LoadFile(dir.Write("del.yaml", "a: 1\nname: x\x7fy\n")); }),
+            (dir.path() / "del.yaml").string() + ":2:8: a control character (byte 0x7f); YAML allows only tab, line feed and "
+                                                 "carriage return");
+  EXPECT_EQ(LoadFile(dir.Write("tabs.yaml", "a: 1\r\nb: \"x\ty\"\n"))["b"].as<std::string>(), "x\ty");
 }
 
 }  // namespace
