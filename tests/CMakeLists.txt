@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Under the sanitizers, leaks inside third-party libraries are suppressed (see the file).
+# Under the sanitizers (HALFDR_SANITIZE, and HALFDR_FUZZ, which builds everything with
+# them), leaks inside third-party libraries are suppressed (see the file).
 set(HALFDR_TEST_ENVIRONMENT "")
-if(HALFDR_SANITIZE)
+if(HALFDR_SANITIZE OR HALFDR_FUZZ)
   set(HALFDR_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
 endif()
 
