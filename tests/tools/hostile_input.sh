@@ -123,6 +123,9 @@ bad frames_csv_twice "ds_twice/frames.csv:5: frame 0 is listed again (first at l
   "$halfdr" run --input ds_twice --out o_twice
 cp -r ds ds_nan && sed -i '3s/,[^,]*$/,nan/' ds_nan/frames.csv
 bad frames_csv_nan "ds_nan/frames.csv:3: \"" "$halfdr" run --input ds_nan --out o_nan
+cp -r ds ds_rate && sed -i 's/rate_hz: 30/rate_hz: 1e9/' ds_rate/dataset.yaml
+bad dataset_rate "ds_rate/dataset.yaml:6: dataset: rate_hz (1e+09) should be a positive number of frames per second, at most 1000" \
+  "$halfdr" run --input ds_rate --out o_rate
 bad render_over_dataset "ds: already holds a dataset; choose another directory or overwrite it" \
   "$halfdr" render --scene scene.yaml --frames 0:1 --out ds
 

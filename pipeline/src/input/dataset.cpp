@@ -205,6 +205,10 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
   }
   info_.scene = d.String("scene", "");
   info_.rate_hz = d.Number("rate_hz", 30.0);
+  if (!(info_.rate_hz > 0 && info_.rate_hz <= limits::kMaxRateHz)) {
+    d.Problem("rate_hz", "rate_hz (" + FormatNumber(info_.rate_hz) + ") should be a positive number of frames per second, at most " +
+                             FormatNumber(limits::kMaxRateHz));
+  }
   const std::string rig_file = d.String("rig", "rig.yaml");
   // A dataset without a robot (e.g. recorded or imported data with arm masks) has no
   // joint angles; it runs with its masks (--use-masks).
