@@ -135,6 +135,9 @@ add_test(NAME cli.stop_on_signal
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/stop_on_signal.sh $<TARGET_FILE:halfdr> ${HALFDR_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_work/stop_on_signal ${stop_limit_s})
 set_tests_properties(cli.stop_on_signal PROPERTIES RUN_SERIAL TRUE ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 300)
+if(NOT HALFDR_WITH_OSMESA)
+  set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
+endif()
 
 # The size limit on the project's sources (tests/tools/source_limits.cmake).
 add_test(NAME sources.at_most_500_lines

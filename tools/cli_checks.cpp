@@ -52,11 +52,16 @@ void RejectNonFiniteNumbers(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) RejectNonFiniteNumbers(*command);
 }
 
-void MakeOutputDirectory(const std::string& path, const std::string& option) {
+void CheckOutputDirectory(const std::string& path, const std::string& option) {
   std::error_code error;
   if (std::filesystem::exists(path, error) && !std::filesystem::is_directory(path, error)) {
     throw InputError(option + " " + path + ": is a file; expected a directory");
   }
+}
+
+void MakeOutputDirectory(const std::string& path, const std::string& option) {
+  CheckOutputDirectory(path, option);
+  std::error_code error;
   std::filesystem::create_directories(path, error);
   if (error) throw InputError(option + " " + path + ": cannot create the directory: " + error.message());
 }

@@ -20,6 +20,10 @@ CLI::Validator InRange(double min, double max, bool whole = false);
 // subcommands, so that nan and inf stop at the command line, before any range check.
 void RejectNonFiniteNumbers(CLI::App& app);
 
+// InputError when an output directory given with `option` exists as a file; checked with the
+// other options, before any input is opened.
+void CheckOutputDirectory(const std::string& path, const std::string& option);
+
 // Creates an output directory (and its parents) given with `option`; InputError when the path
 // is a file or cannot be created:
 //   halfdr: error: --out rig.yaml: is a file; expected a directory

@@ -44,6 +44,15 @@ void AddRunCommand(CLI::App& app) {
 }
 
 // The combinations of options `halfdr run` refuses.
+// --video FILE names a .avi or .mp4 file (not a directory).
+void CheckVideoPath(const std::string& path) {
+  if (path.empty()) return;
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (std::filesystem::is_directory(path) || (extension != ".avi" && extension != ".mp4")) {
+    throw InputError("--video " + path + ": expected a .avi or .mp4 file to write");
+  }
+}
+
 void CheckRunOptions(const RunOptions& opts) {
   const RunOptions* options = &opts;
   const bool live = options->live.live();
@@ -60,6 +69,8 @@ void CheckRunOptions(const RunOptions& opts) {
   }
   if (!options->frames.empty() && options->scene.empty()) throw InputError("--frames: only with --scene");
   if (live && options->use_masks) throw InputError("--use-masks: only with --input (live sensors bring no arm masks)");
+  CheckOutputDirectory(options->out, "--out");
+  CheckVideoPath(options->video);
 }
 
 // The recovered depth (metres, 0 where none) as a 16-bit millimetre image, 0 = none.
@@ -75,10 +86,8 @@ void RecoveredDepthMm(const cv::Mat& depth_m, cv::Mat* depth_mm) {
 // --video FILE: the half-DR images as an MJPG (.avi) or MPEG-4 (.mp4) video.
 void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWriter* video) {
   if (path.empty()) return;
+  CheckVideoPath(path);
   const std::string extension = std::filesystem::path(path).extension().string();
-  if (std::filesystem::is_directory(path) || (extension != ".avi" && extension != ".mp4")) {
-    throw InputError("--video " + path + ": expected a .avi or .mp4 file to write");
-  }
   const int fourcc =
       extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   const double rate = 30.0;
