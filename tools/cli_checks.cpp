@@ -12,19 +12,13 @@ namespace halfdr::cli {
 
 namespace {
 
-// The value as a number; false when it is not one (CLI11's conversion reports that).
-bool Parse(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end != nullptr && *end == '\0';
-}
-
+// An option's value checked by `accepts`; a value that is not a number passes here, and
+// CLI11's conversion reports it.
 CLI::Validator Check(std::function<bool(double)> accepts, const std::string& expected) {
   return CLI::Validator(
       [accepts, expected](std::string& text) -> std::string {
         double value = 0;
-        if (!Parse(text, &value)) return {};
+        if (!ParseNumber(text, &value)) return {};
         return accepts(value) ? std::string() : text + " should be " + expected;
       },
       "", "");

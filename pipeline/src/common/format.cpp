@@ -1,7 +1,9 @@
 #include "halfdr/common/format.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 #include "halfdr/common/error.h"
 
@@ -43,5 +45,14 @@ std::string FormatFixed(double value, int digits) {
   if (out[0] == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
   return out;
 }
+
+bool ParseNumber(const std::string& text, double* value) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return false;  // strtod would skip it
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+bool ParseFiniteNumber(const std::string& text, double* value) { return ParseNumber(text, value) && std::isfinite(*value); }
 
 }  // namespace halfdr

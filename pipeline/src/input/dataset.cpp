@@ -12,6 +12,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/files.h"
+#include "halfdr/common/format.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
 
@@ -27,13 +28,6 @@ bool ParseWhole(const std::string& text, long long* value) {
   const auto [ptr, error] = std::from_chars(text.data(), end, *value);
   return error == std::errc() && ptr == end && !text.empty();
 }
-bool ParseFinite(const std::string& text, double* value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(*value);
-}
-
 constexpr char kFormat[] = "halfdr-dataset";
 constexpr int kVersion = 1;
 // Fast PNG compression: datasets are large and written at the sensors' rate; the bytes
@@ -308,7 +302,7 @@ void DatasetReader::ReadFramesCsv(const fs::path& csv_path) {
     bool ok = ParseWhole(values[0], &index) && ParseWhole(values[1], &timestamp_us);
     record.q.resize(static_cast<Eigen::Index>(info_.joint_names.size()));
     for (std::size_t j = 0; ok && j < info_.joint_names.size(); ++j) {
-      ok = ParseFinite(values[2 + j], &record.q[static_cast<Eigen::Index>(j)]);
+      ok = ParseFiniteNumber(values[2 + j], &record.q[static_cast<Eigen::Index>(j)]);
     }
     if (!ok) {
       throw InputError(where + "\"" + line + "\" is not frame,timestamp_us,joint values (whole numbers, then finite numbers)");

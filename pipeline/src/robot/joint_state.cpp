@@ -12,6 +12,7 @@
 
 #include "halfdr/geometry/pose.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
 
 namespace halfdr {
 
@@ -59,14 +60,6 @@ StreamJointSource::~StreamJointSource() = default;
 
 namespace {
 
-// A whitespace-separated field as a finite number: the whole field, so that "2.5.5" or
-// "1e" is not read as something else (a stream's >> would take "2.5" and ".5").
-bool ParseField(const std::string& field, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(field.c_str(), &end);
-  return end == field.c_str() + field.size() && std::isfinite(*value);
-}
-
 // Timestamps are microseconds in 64 bits.
 constexpr double kMaxStreamSeconds = 9.2e12;
 
@@ -82,7 +75,7 @@ void ReadJointStates(std::istream& in, const std::string& name, int num_joints, 
     bool clean = true;
     for (std::string field; clean && fields >> field;) {
       double value = 0;
-      clean = ParseField(field, &value);
+      clean = ParseFiniteNumber(field, &value);  // the whole field: "2.5.5" is not 2.5
       values.push_back(value);
     }
     if (values.empty()) continue;

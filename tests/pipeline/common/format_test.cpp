@@ -52,5 +52,22 @@ TEST(FormatTest, FixedRoundsAndNeverShowsMinusZero) {
   EXPECT_EQ(FormatFixed(std::nan(""), 2), "nan");
 }
 
+TEST(FormatTest, ParseTakesTheWholeTextAsOneNumber) {
+  double value = 0;
+  EXPECT_TRUE(ParseNumber("570.3", &value));
+  EXPECT_EQ(value, 570.3);
+  EXPECT_TRUE(ParseNumber("-1e-07", &value));
+  EXPECT_EQ(value, -1e-07);
+  for (const char* text : {"", "1.5x", " 2", "2 ", "2.5.5", "1e", "one"}) EXPECT_FALSE(ParseNumber(text, &value)) << text;
+  EXPECT_TRUE(ParseNumber("nan", &value));
+  EXPECT_TRUE(std::isnan(value));
+  EXPECT_TRUE(ParseNumber("-inf", &value));
+  EXPECT_FALSE(ParseFiniteNumber("nan", &value));
+  EXPECT_FALSE(ParseFiniteNumber("inf", &value));
+  EXPECT_FALSE(ParseFiniteNumber("1e400", &value));  // overflows to inf
+  EXPECT_TRUE(ParseFiniteNumber("2.5", &value));
+  EXPECT_EQ(value, 2.5);
+}
+
 }  // namespace
 }  // namespace halfdr
