@@ -20,6 +20,8 @@ add_library(halfdr_pipeline SHARED
   src/input/device_uri.cpp
   src/input/frame_source.cpp
   src/input/triplet_assembler.cpp
+  src/method/background_memory.cpp
+  src/method/color_transfer.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
   src/method/rectified_search.cpp

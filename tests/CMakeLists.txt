@@ -23,6 +23,8 @@ add_executable(pipeline_tests
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp
   pipeline/input/triplet_assembler_test.cpp
+  pipeline/method/background_memory_test.cpp
+  pipeline/method/color_transfer_test.cpp
   pipeline/method/half_dr_test.cpp
   pipeline/method/hidden_area_test.cpp
   pipeline/method/params_test.cpp

@@ -83,7 +83,7 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   std::ofstream csv(dir / "per_frame.csv");
   if (!csv) throw InputError((dir / "per_frame.csv").string() + ": cannot write the file");
   csv << "frame,t_s,mode,precision,recall,class_c_detection,psnr_pipeline_db,psnr_past_only_db,psnr_homography_db,"
-         "psnr_inpaint_db,green,red,blue,yellow\n";
+         "psnr_inpaint_db,green,red,blue,yellow,orange\n";
   std::vector<double> t;
   std::map<std::string, std::vector<double>> column;
   for (const nlohmann::json& f : eval["per_frame"]) {
@@ -91,9 +91,10 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
     for (const auto& [name, m] : f.items()) {
       if (!m.is_object()) continue;
       double arm = 0;
-      std::array<double, 4> classes{};
-      const char* names[4] = {"green_own_side", "red_left_half_from_right", "blue_right_half_from_left", "yellow_past_image"};
-      for (int k = 0; k < 4; ++k) {
+      std::array<double, 5> classes{};
+      const char* names[5] = {"green_own_side", "red_left_half_from_right", "blue_right_half_from_left", "yellow_past_image",
+                              "orange_stale_memory"};
+      for (int k = 0; k < 5; ++k) {
         double sum = 0;
         if (m["confusion"].contains(names[k])) {
           for (const auto& [truth, count] : m["confusion"][names[k]].items()) sum += count.get<double>();
@@ -113,7 +114,7 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
       column["past_only/psnr"].push_back(Get(m, {"psnr_db", "past_only"}));
       column["homography/psnr"].push_back(Get(m, {"psnr_db", "homography"}));
       column["inpaint/psnr"].push_back(Get(m, {"psnr_db", "inpaint"}));
-      for (int k = 0; k < 4; ++k) column[name + "/class" + std::to_string(k)].push_back(arm > 0 ? classes[static_cast<std::size_t>(k)] / arm : NAN);
+      for (int k = 0; k < 5; ++k) column[name + "/class" + std::to_string(k)].push_back(arm > 0 ? classes[static_cast<std::size_t>(k)] / arm : NAN);
     }
   }
   // Baseline columns were filled once per mode; keep one value per frame.
@@ -157,7 +158,8 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
                 {{"green: own side", column[mode + "/class0"], "#1a9a1a"},
                  {"red: left from right", column[mode + "/class1"], "#d62020"},
                  {"blue: right from left", column[mode + "/class2"], "#2050d6"},
-                 {"yellow: past image", column[mode + "/class3"], "#d6b400"}},
+                 {"yellow: memory", column[mode + "/class3"], "#d6b400"},
+                 {"orange: stale memory", column[mode + "/class4"], "#ff7800"}},
                 0, 1);
   std::vector<ChartSeries> quality;
   const std::vector<std::string> colors = {"#1a9a1a", "#d62020", "#2050d6", "#8a2be2"};

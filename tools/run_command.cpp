@@ -1,7 +1,9 @@
 // halfdr run: the half-DR pipeline over a dataset directory (or a scene simulated
 // in-process), writing the half-DR image, the cover image and the class map per frame.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
+#include "halfdr/eval/metrics.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/params.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
@@ -96,24 +99,37 @@ void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWr
   }
 }
 
-// What summary.json and the last lines of `halfdr run` say: class shares and stage times.
+// What summary.json and the last lines of `halfdr run` say: class shares, the age of the
+// filled pixels and stage times.
 struct RunTally {
-  std::array<std::int64_t, 6> class_pixels{};  // by CoverClass
+  std::array<std::int64_t, 7> class_pixels{};  // by CoverClass
+  AgeHistogram filled_age;
   StageTimes total;
   int frames = 0;
   std::vector<std::string> notes_seen;
   nlohmann::json per_frame = nlohmann::json::array();
 
+  static std::int64_t ArmPixels(const std::array<std::int64_t, 7>& counts) {
+    return counts[1] + counts[2] + counts[3] + counts[4] + counts[6];
+  }
+
   void Add(const Triplet& triplet, const HalfDrResult& result) {
-    std::array<std::int64_t, 6> counts{};
-    for (auto it = result.class_map.begin<std::uint8_t>(); it != result.class_map.end<std::uint8_t>(); ++it) {
-      ++counts[std::min<std::size_t>(*it, counts.size() - 1)];
+    std::array<std::int64_t, 7> counts{};
+    for (int v = 0; v < result.class_map.rows; ++v) {
+      const auto* cls = result.class_map.ptr<std::uint8_t>(v);
+      const auto* age = result.age_s.ptr<float>(v);
+      for (int u = 0; u < result.class_map.cols; ++u) {
+        ++counts[std::min<std::size_t>(cls[u], counts.size() - 1)];
+        if (IsFilled(static_cast<CoverClass>(cls[u]))) filled_age.Add(age[u]);
+      }
     }
     for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
     total.arm_area_ms += result.times.arm_area_ms;
     total.hidden_area_ms += result.times.hidden_area_ms;
     total.fill_blend_ms += result.times.fill_blend_ms;
     total.class_image_ms += result.times.class_image_ms;
+    total.memory_ms += result.times.memory_ms;
+    total.color_ms += result.times.color_ms;
     for (const std::string& note : result.notes) {
       if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
         notes_seen.push_back(note);
@@ -122,15 +138,16 @@ struct RunTally {
     }
     per_frame.push_back({{"frame", triplet.index},
                          {"timestamp_us", triplet.timestamp_us},
-                         {"arm_pixels", counts[1] + counts[2] + counts[3] + counts[4]},
+                         {"arm_pixels", ArmPixels(counts)},
                          {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
+                         {"orange", counts[6]},
                          {"foreground_kept", counts[5]},
                          {"ms", result.times.total_ms()}});
     ++frames;
   }
 
   void WriteSummary(const HalfDrParams& params, const std::string& out_dir) const {
-    const std::int64_t arm = class_pixels[1] + class_pixels[2] + class_pixels[3] + class_pixels[4];
+    const std::int64_t arm = ArmPixels(class_pixels);
     const auto share = [&](int k) { return arm > 0 ? static_cast<double>(class_pixels[k]) / static_cast<double>(arm) : 0.0; };
     const auto mean = [&](double ms) { return frames > 0 ? ms / frames : 0.0; };
     nlohmann::json summary = {
@@ -138,21 +155,45 @@ struct RunTally {
         {"mode", ToString(params.hidden.mode)},
         {"alpha", params.alpha},
         {"params", ParamsToJson(params)},
-        {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}}},
+        {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}, {"orange", share(6)}}},
         // Arm-model pixels where the center saw a surface in front of the arm: kept live.
         {"foreground_kept_pixels", class_pixels[5]},
+        {"filled_age", filled_age.ToJson()},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
-                          {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)}, {"total", mean(total.total_ms())}}},
+                          {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)},
+                          {"memory", mean(total.memory_ms)}, {"color_transfer", mean(total.color_ms)},
+                          {"total", mean(total.total_ms())}}},
         {"per_frame", per_frame}};
     const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
     std::ofstream(summary_path) << summary.dump(2) << "\n";
-    std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%\n", frames,
-                ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4));
-    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill and blend %.2f, class image %.2f\n", mean(total.arm_area_ms),
-                mean(total.hidden_area_ms), mean(total.fill_blend_ms), mean(total.class_image_ms));
+    std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%, orange (stale) %.1f%%\n",
+                frames, ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4),
+                100 * share(6));
+    std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill and blend %.2f, class image %.2f, memory %.2f, "
+                "color transfer %.2f\n",
+                mean(total.arm_area_ms), mean(total.hidden_area_ms), mean(total.fill_blend_ms),
+                mean(total.class_image_ms), mean(total.memory_ms), mean(total.color_ms));
     std::printf("wrote %s\n", summary_path.c_str());
   }
 };
+
+// The age map as a 16-bit image: 0 where nothing was filled (not arm, recovered live,
+// inpainted), 1 + the age in milliseconds up to 65534, and 65535 for the past image's own
+// pixels (unknown age) and anything older.
+void AgeMapMs(const cv::Mat& age_s, const cv::Mat& class_map, cv::Mat* age_ms) {
+  age_ms->create(age_s.size(), CV_16UC1);
+  for (int v = 0; v < age_s.rows; ++v) {
+    const auto* age = age_s.ptr<float>(v);
+    const auto* cls = class_map.ptr<std::uint8_t>(v);
+    auto* out = age_ms->ptr<std::uint16_t>(v);
+    for (int u = 0; u < age_s.cols; ++u) {
+      const double ms = 1.0 + 1e3 * static_cast<double>(age[u]);
+      out[u] = !IsFilled(static_cast<CoverClass>(cls[u])) || age[u] < 0 ? 0
+               : ms >= 65535.0                                           ? 65535
+                                                                         : static_cast<std::uint16_t>(std::lround(ms));
+    }
+  }
+}
 
 void RunHalfDr(const RunOptions& opts) {
   // From the start, so that a signal while the input opens stops the run too.
@@ -213,6 +254,7 @@ void RunHalfDr(const RunOptions& opts) {
   RunTally tally;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
   cv::Mat depth_mm;
+  cv::Mat age_ms;
   while (!StopOnSignals::stopped() && source->Next(&triplet)) {
     print_messages();
     pipeline.Process(triplet, past, &result);
@@ -222,12 +264,14 @@ void RunHalfDr(const RunOptions& opts) {
     const std::filesystem::path base = std::filesystem::path(options->out) / name;
     // The raw outputs beside the display images: class codes, source camera, depth in mm.
     RecoveredDepthMm(result.hidden.depth_m, &depth_mm);
+    AgeMapMs(result.age_s, result.class_map, &age_ms);
     for (const auto& [suffix, image] : {std::pair<const char*, const cv::Mat*>{"_half_dr.png", &result.half_dr_bgr},
                                         {"_cover.png", &result.cover_bgr},
                                         {"_class.png", &result.class_bgr},
                                         {"_class_codes.png", &result.class_map},
                                         {"_source.png", &result.hidden.source},
-                                        {"_depth.png", &depth_mm}}) {
+                                        {"_depth.png", &depth_mm},
+                                        {"_age.png", &age_ms}}) {
       const std::string path = base.string() + suffix;
       if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
     }

@@ -4,7 +4,7 @@
 #   IMPORT                     instead of SCENE: `halfdr import stereo` arguments, separated
 #                              by "|"; the dataset is evaluated with --dataset --use-masks
 #   ARGS                       more eval arguments, separated by "|" (optional)
-#   GATES                      "mode:key:minimum|..." with key precision, recall,
+#   GATES                      "mode:key:minimum|..." (or "mode:key:<=maximum") with key precision, recall,
 #                              class_c_detection, psnr_db or a dotted path into the mode's
 #                              figures (psnr_db_by_true_class.pipeline.a_left_only), or
 #                              PATH-PATH for a difference of two; or "mode:beats:method":
@@ -87,7 +87,13 @@ foreach(gate ${gates})
   if(value STREQUAL "null")
     set(value 1000)  # an infinite PSNR: no error at all
   endif()
-  if(value LESS minimum)
+  if(minimum MATCHES "^<=(.*)$")
+    if(value GREATER CMAKE_MATCH_1)
+      string(APPEND failed "  ${mode} ${key} = ${value}, above the gate ${CMAKE_MATCH_1}\n")
+    else()
+      message("${mode} ${key} = ${value} (gate at most ${CMAKE_MATCH_1})")
+    endif()
+  elseif(value LESS minimum)
     string(APPEND failed "  ${mode} ${key} = ${value}, below the gate ${minimum}\n")
   else()
     message("${mode} ${key} = ${value} (gate ${minimum})")

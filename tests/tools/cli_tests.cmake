@@ -219,11 +219,21 @@ endif()
 # Scenes that change after the past image was taken: inside the changed region the past
 # image is stale, and the pipeline (which fills from the side sensors where it can) must
 # beat the past image alone there, with perfect and with Xtion-like sensors.
+# The background memory (docs/method.md#background-memory) must keep the stale fraction
+# and the PSNR in the changed region where it was measured (README.md, "Beyond the paper"),
+# with a small margin; with the past image alone (--memory 0) they were 0.175 and 22.96 dB
+# (block_falls, perfect), 0.274 and 19.75 (xtion), 0.292 and 22.55 (lights_dim, perfect),
+# 0.366 and 21.13 (xtion), so a memory that does not work fails.
+set(memory_gates_block_falls_perfect "zero-crossing:changed.pipeline_from_stale:<=0.13|zero-crossing:changed.psnr_db.pipeline:24.0")
+set(memory_gates_block_falls_xtion "zero-crossing:changed.pipeline_from_stale:<=0.215|zero-crossing:changed.psnr_db.pipeline:20.4")
+set(memory_gates_lights_dim_perfect "zero-crossing:changed.pipeline_from_stale:<=0.275|zero-crossing:changed.psnr_db.pipeline:22.65")
+set(memory_gates_lights_dim_xtion "zero-crossing:changed.pipeline_from_stale:<=0.34|zero-crossing:changed.psnr_db.pipeline:21.2")
 foreach(changing block_falls lights_dim)
   foreach(sensor perfect xtion)
     add_test(NAME accuracy.changed_${changing}_${sensor}
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/changing/${changing}.yaml
-                     -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}" "-DGATES=changed:beats:past_only"
+                     -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}"
+                     "-DGATES=changed:beats:past_only|${memory_gates_${changing}_${sensor}}"
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${changing}_${sensor}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
     set_tests_properties(accuracy.changed_${changing}_${sensor} PROPERTIES LABELS accuracy TIMEOUT 600

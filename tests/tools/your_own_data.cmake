@@ -24,7 +24,7 @@ expect_error("the dataset has no robot" "--use-masks")
 halfdr(run --input cones --use-masks --out run)
 expect_success("1 frames, mode zero-crossing")
 expect_in(stderr "${err}" "right camera missing: its half of the arm area was searched in the other camera"
-          "no past image: the pixels no side camera sees are inpainted")
+          "no past image: the pixels no side camera sees and the background memory does not hold yet are inpainted")
 foreach(suffix half_dr cover class class_codes source depth)
   if(NOT EXISTS "${WORK}/run/000000_${suffix}.png")
     message(FATAL_ERROR "halfdr run wrote no 000000_${suffix}.png")

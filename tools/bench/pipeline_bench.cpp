@@ -15,6 +15,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -167,6 +168,33 @@ void BM_PipelineOnRig(benchmark::State& state) {
   state.counters["rectified"] = pipeline.rectification().service == RigService::kRectified ? 1 : 0;
 }
 
+// The whole frame on the paper rig with the parts beyond the paper on and off: memory
+// (0, 1) and color transfer (0, 1). The frames alternate between two orbit frames so that
+// the memory sees the arm move.
+void BM_PipelineBeyondPaper(benchmark::State& state) {
+  const sim::Scene& scene = PaperScene();
+  sim::SimulatorFrameSource source(scene, 130, 132);
+  std::array<Triplet, 2> triplets;
+  source.Next(&triplets[0]);
+  source.Next(&triplets[1]);
+  const cv::Mat past = source.PastImage().clone();
+  HalfDrParams params;
+  params.memory.enabled = state.range(0) != 0;
+  params.colors.enabled = state.range(1) != 0;
+  HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, params);
+  HalfDrResult result;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    Triplet& triplet = triplets[static_cast<std::size_t>(k % 2)];
+    triplet.timestamp_us = k * 33333;  // time goes on
+    ++k;
+    pipeline.Process(triplet, past, &result);
+    benchmark::DoNotOptimize(result.half_dr_bgr.data);
+  }
+  state.counters["memory_ms"] = result.times.memory_ms;
+  state.counters["color_ms"] = result.times.color_ms;
+}
+
 // Frames along the orbit: at rest (0), swinging (40, 75), at the debris (135), lifting (200).
 void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
   for (int frame : {0, 40, 75, 135, 200}) {
@@ -182,6 +210,10 @@ void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
 BENCHMARK(BM_HiddenAreaFillBlend)->ArgNames({"paper_mode", "frame"})->Apply([](auto* b) { Frames(b, true); })->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LiteralPaperJ)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmArea)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineBeyondPaper)
+    ->ArgNames({"memory", "colors"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineOnRig)
     ->ArgNames({"rig", "frame"})
     ->ArgsProduct({{0, 1, 2, 3}, {135}})

@@ -1,5 +1,7 @@
 #include "halfdr/eval/evaluation.h"
 
+#include <cstdlib>
+#include <limits>
 #include <memory>
 
 #include "halfdr/common/error.h"
@@ -44,12 +46,16 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
   TruthFrame truth;
   HalfDrResult result;
   int done = 0;
+  ChangeClock clock;
+  std::vector<FlickerMeter> flicker(options.modes.size());
   while (source.Next(&triplet, &truth)) {
+    clock.Update(&truth);
     const Baselines baselines = ComputeBaselines(triplet, truth, past);
     nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
     for (std::size_t m = 0; m < options.modes.size(); ++m) {
       pipelines[m]->Process(triplet, past, &result);
-      const Scores scores = ScoreFrame(truth, result, baselines, fb);
+      Scores scores = ScoreFrame(truth, result, baselines, fb);
+      flicker[m].Add(truth, result, &scores);
       out.totals[m].Add(scores);
       nlohmann::json figures = scores.ToJson();
       figures.erase("frames");
@@ -61,6 +67,74 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
     if (on_progress) on_progress(done);
   }
   return out;
+}
+
+void ChangeClock::Update(TruthFrame* truth) {
+  HALFDR_CHECK(truth != nullptr);
+  if (truth->changed.empty() && last_change_s_.empty()) return;  // nothing has changed yet
+  const cv::Size size = truth->arm_free_bgr.size();
+  if (last_change_s_.empty()) last_change_s_ = cv::Mat(size, CV_64FC1, cv::Scalar(-std::numeric_limits<double>::infinity()));
+  HALFDR_CHECK(last_change_s_.size() == size);
+  const bool has_depth = !truth->arm_free_depth_mm.empty() && !previous_depth_mm_.empty();
+  for (int v = 0; v < size.height; ++v) {
+    const auto* changed = truth->changed.empty() ? nullptr : truth->changed.ptr<std::uint8_t>(v);
+    if (changed == nullptr) continue;
+    const auto* was_changed = previous_changed_.empty() ? nullptr : previous_changed_.ptr<std::uint8_t>(v);
+    const auto* color = truth->arm_free_bgr.ptr<cv::Vec3b>(v);
+    const auto* color_before = previous_bgr_.empty() ? nullptr : previous_bgr_.ptr<cv::Vec3b>(v);
+    const auto* depth = has_depth ? truth->arm_free_depth_mm.ptr<std::uint16_t>(v) : nullptr;
+    const auto* depth_before = has_depth ? previous_depth_mm_.ptr<std::uint16_t>(v) : nullptr;
+    auto* last = last_change_s_.ptr<double>(v);
+    for (int u = 0; u < size.width; ++u) {
+      if (changed[u] == 0) continue;
+      const bool newly = was_changed == nullptr || was_changed[u] == 0 || color_before == nullptr;
+      const bool moved = !newly && BackgroundChanged(depth_before != nullptr ? depth_before[u] : 0,
+                                                     depth != nullptr ? depth[u] : 0, color_before[u], color[u]);
+      if (newly || moved) last[u] = truth->t_s;
+    }
+  }
+  previous_changed_ = truth->changed.empty() ? cv::Mat::zeros(size, CV_8UC1) : truth->changed.clone();
+  previous_bgr_ = truth->arm_free_bgr.clone();
+  previous_depth_mm_ = truth->arm_free_depth_mm.empty() ? cv::Mat() : truth->arm_free_depth_mm.clone();
+  truth->last_change_s = last_change_s_;
+}
+
+void FlickerMeter::Add(const TruthFrame& truth, const HalfDrResult& result, Scores* scores) {
+  HALFDR_CHECK(scores != nullptr);
+  const cv::Size size = truth.arm_free_bgr.size();
+  cv::Mat arm = result.arm.center().mask.empty() ? cv::Mat::zeros(size, CV_8UC1) : result.arm.center().mask.clone();
+  if (!truth.truth_class.empty()) {
+    arm.setTo(0, truth.truth_class == static_cast<int>(OcclusionClass::kNotArm));
+    arm.setTo(0, truth.truth_class == static_cast<int>(OcclusionClass::kNoBackground));
+  } else if (!truth.arm_mask.center().empty()) {
+    arm.setTo(0, truth.arm_mask.center() == 0);
+  }
+  if (!previous_cover_.empty() && previous_cover_.size() == size) {
+    const bool depth = !truth.arm_free_depth_mm.empty() && !previous_depth_mm_.empty();
+    for (int v = 0; v < size.height; ++v) {
+      const auto* now = arm.ptr<std::uint8_t>(v);
+      const auto* before = previous_arm_.ptr<std::uint8_t>(v);
+      const auto* cover = result.cover_bgr.ptr<cv::Vec3b>(v);
+      const auto* cover_before = previous_cover_.ptr<cv::Vec3b>(v);
+      const auto* truth_now = truth.arm_free_bgr.ptr<cv::Vec3b>(v);
+      const auto* truth_before = previous_bgr_.ptr<cv::Vec3b>(v);
+      const auto* z_now = depth ? truth.arm_free_depth_mm.ptr<std::uint16_t>(v) : nullptr;
+      const auto* z_before = depth ? previous_depth_mm_.ptr<std::uint16_t>(v) : nullptr;
+      for (int u = 0; u < size.width; ++u) {
+        if (now[u] == 0 || before[u] == 0) continue;
+        if (BackgroundChanged(z_before != nullptr ? z_before[u] : 0, z_now != nullptr ? z_now[u] : 0, truth_before[u],
+                              truth_now[u])) {
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) scores->flicker_absolute += std::abs(static_cast<int>(cover[u][k]) - static_cast<int>(cover_before[u][k]));
+        ++scores->flicker_pixels;
+      }
+    }
+  }
+  previous_cover_ = result.cover_bgr.clone();
+  previous_arm_ = arm;
+  previous_bgr_ = truth.arm_free_bgr.clone();
+  previous_depth_mm_ = truth.arm_free_depth_mm.empty() ? cv::Mat() : truth.arm_free_depth_mm.clone();
 }
 
 nlohmann::json EvaluationResult::ToJson() const {

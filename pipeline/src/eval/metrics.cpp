@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
 
 namespace halfdr {
 
@@ -33,6 +34,45 @@ double ColorError::mae() const {
   return pixels > 0 ? absolute / (3.0 * static_cast<double>(pixels)) : std::numeric_limits<double>::quiet_NaN();
 }
 
+void AgeHistogram::Add(float age_s) {
+  std::size_t bin = 7;  // inpainted
+  if (std::isinf(age_s)) {
+    bin = 6;
+  } else if (age_s >= 0) {
+    bin = 0;
+    while (bin + 1 < kEdges_s.size() && age_s >= kEdges_s[bin + 1]) ++bin;
+    finite_sum_s += age_s;
+  }
+  ++counts[bin];
+}
+
+void AgeHistogram::Add(const AgeHistogram& other) {
+  for (std::size_t k = 0; k < counts.size(); ++k) counts[k] += other.counts[k];
+  finite_sum_s += other.finite_sum_s;
+}
+
+std::int64_t AgeHistogram::total() const {
+  std::int64_t n = 0;
+  for (std::int64_t c : counts) n += c;
+  return n;
+}
+
+nlohmann::json AgeHistogram::ToJson() const {
+  const std::int64_t n = total();
+  std::int64_t finite = 0;
+  for (std::size_t k = 0; k < kEdges_s.size(); ++k) finite += counts[k];
+  const auto share = [&](std::int64_t c) { return n > 0 ? static_cast<double>(c) / static_cast<double>(n) : 0.0; };
+  nlohmann::json out = {{"pixels", n},
+                        {"mean_s", finite > 0 ? nlohmann::json(finite_sum_s / static_cast<double>(finite)) : nlohmann::json(nullptr)},
+                        {"past_image", share(counts[6])},
+                        {"inpainted", share(counts[7])}};
+  for (std::size_t k = 0; k < kEdges_s.size(); ++k) {
+    const std::string upper = k + 1 < kEdges_s.size() ? FormatNumber(kEdges_s[k + 1]) : "inf";
+    out["bins"][FormatNumber(kEdges_s[k]) + "-" + upper + " s"] = share(counts[k]);
+  }
+  return out;
+}
+
 void Scores::Add(const Scores& o) {
   recovered += o.recovered;
   correct += o.correct;
@@ -55,11 +95,17 @@ void Scores::Add(const Scores& o) {
   }
   changed += o.changed;
   changed_from_past += o.changed_from_past;
+  changed_from_stale += o.changed_from_stale;
+  filled_age.Add(o.filled_age);
+  flicker_absolute += o.flicker_absolute;
+  flicker_pixels += o.flicker_pixels;
   for (std::size_t m = 0; m < color_changed.size(); ++m) color_changed[m].Add(o.color_changed[m]);
   times.arm_area_ms += o.times.arm_area_ms;
   times.hidden_area_ms += o.times.hidden_area_ms;
   times.fill_blend_ms += o.times.fill_blend_ms;
   times.class_image_ms += o.times.class_image_ms;
+  times.memory_ms += o.times.memory_ms;
+  times.color_ms += o.times.color_ms;
   frames += o.frames;
   frames_with_classes += o.frames_with_classes;
   if (classes_absent.empty()) classes_absent = o.classes_absent;
@@ -119,6 +165,7 @@ nlohmann::json Scores::ToJson() const {
   if (changed > 0) {
     out["changed"]["pixels"] = changed;
     out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
+    out["changed"]["pipeline_from_stale"] = static_cast<double>(changed_from_stale) / static_cast<double>(changed);
     for (CoverMethod m : kCoverMethods) out["changed"]["psnr_db"][ToString(m)] = Number(color_changed[static_cast<int>(m)].psnr_db());
   }
   if (arm_true + arm_pipeline > 0) {
@@ -130,6 +177,10 @@ nlohmann::json Scores::ToJson() const {
                        {"foreground_kept", Number(arm_hidden > 0 ? static_cast<double>(arm_hidden_kept) / static_cast<double>(arm_hidden) : NAN)}};
   }
   const std::int64_t wrong = recovered - correct;
+  if (filled_age.total() > 0) out["filled_age"] = filled_age.ToJson();
+  if (flicker_pixels > 0) {
+    out["flicker"] = {{"levels", flicker_absolute / (3.0 * static_cast<double>(flicker_pixels))}, {"pixels", flicker_pixels}};
+  }
   out["depth_error_mm"] = {{"correct", Number(correct > 0 ? depth_error_correct_mm / static_cast<double>(correct) : NAN)},
                            {"wrong", Number(wrong > 0 ? depth_error_wrong_mm / static_cast<double>(wrong) : NAN)}};
   const double n = frames > 0 ? frames : 1;
@@ -137,6 +188,8 @@ nlohmann::json Scores::ToJson() const {
                          {"hidden_area", times.hidden_area_ms / n},
                          {"fill_blend", times.fill_blend_ms / n},
                          {"class_image", times.class_image_ms / n},
+                         {"memory", times.memory_ms / n},
+                         {"color_transfer", times.color_ms / n},
                          {"total", times.total_ms() / n}};
   return out;
 }
@@ -180,6 +233,8 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
                                                 &baselines.inpaint};
   for (int v = 0; v < truth_color.rows; ++v) {
     const std::uint8_t* changed = truth.changed.empty() ? nullptr : truth.changed.ptr<std::uint8_t>(v);
+    const double* last_change = truth.last_change_s.empty() ? nullptr : truth.last_change_s.ptr<double>(v);
+    const float* age = result.age_s.empty() ? nullptr : result.age_s.ptr<float>(v);
     for (int u = 0; u < truth_color.cols; ++u) {
       const int pipeline_class = result.class_map.at<std::uint8_t>(v, u);
       OcclusionClass cls = OcclusionClass::kNoBackground;
@@ -200,9 +255,18 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
         if (classes) s.color_by_class[static_cast<int>(m)][static_cast<int>(cls)].Add(got, want);
         if (changed != nullptr && changed[u] != 0) s.color_changed[static_cast<int>(m)].Add(got, want);
       }
+      const bool filled = IsFilled(static_cast<CoverClass>(pipeline_class));
+      if (filled && age != nullptr) s.filled_age.Add(age[u]);
       if (changed != nullptr && changed[u] != 0) {
         ++s.changed;
-        if (pipeline_class == static_cast<int>(CoverClass::kPast)) ++s.changed_from_past;
+        if (filled) {
+          ++s.changed_from_past;
+          // Stale: the content is older than the time since the pixel last changed (an
+          // unknown age, the past image's, is older than any change).
+          const double since_change = last_change != nullptr ? truth.t_s - last_change[u] : 0.0;
+          const double a = age != nullptr ? age[u] : BackgroundMemory::kUnknownAge;
+          if (a > since_change) ++s.changed_from_stale;  // not the inpainted (-1)
+        }
       }
       if (!classes) continue;
       const bool left_sees = cls == OcclusionClass::kLeftOnly || cls == OcclusionClass::kBoth;
@@ -210,10 +274,9 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
       if (left_sees || right_sees) ++s.recoverable;
       if (cls == OcclusionClass::kNeither) {
         ++s.class_c;
-        if (pipeline_class == static_cast<int>(CoverClass::kPast)) ++s.class_c_to_past;
+        if (filled) ++s.class_c_to_past;
       }
-      if (pipeline_class == 0 || pipeline_class == static_cast<int>(CoverClass::kPast) ||
-          pipeline_class == static_cast<int>(CoverClass::kForeground)) {
+      if (pipeline_class == 0 || filled || pipeline_class == static_cast<int>(CoverClass::kForeground)) {
         continue;
       }
       ++s.recovered;

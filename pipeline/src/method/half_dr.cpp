@@ -35,7 +35,8 @@ void CheckView(const RgbdView& view, const PinholeCamera& camera, const char* na
 
 HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Eigen::Isometry3d& X_WBase,
                                HalfDrParams params)
-    : rig_(rig), robot_(robot), X_WBase_(X_WBase), params_(params) {
+    : rig_(rig), robot_(robot), X_WBase_(X_WBase), params_(params), memory_(params.memory),
+      colors_(rig, params.colors) {
   ProblemList problems;
   if (!(params_.alpha >= 0 && params_.alpha <= 1)) problems.Add("alpha (" + FormatNumber(params_.alpha) + ") should be in [0, 1]");
   if (params_.margin_px < 0) problems.Add("margin (" + std::to_string(params_.margin_px) + " px) should not be negative");
@@ -141,14 +142,51 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
   result->times.hidden_area_ms = MillisecondsSince(start);
 
-  // C. The past image where nobody saw the background, and the blend.
+  // The side cameras' colors mapped to the center's.
   start = std::chrono::steady_clock::now();
-  if (past_bgr.empty()) result->notes.push_back("no past image: the pixels no side camera sees are inpainted");
-  FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
+  if (params_.colors.enabled) {
+    std::array<const cv::Mat*, 2> bgr{}, depth{}, mask{};
+    for (int k = 0; k < 2; ++k) {
+      const RgbdView& view = frame.views[kSideRoles[static_cast<std::size_t>(k)]];
+      bgr[static_cast<std::size_t>(k)] = &view.color_bgr;
+      depth[static_cast<std::size_t>(k)] = &view.depth_mm;
+      mask[static_cast<std::size_t>(k)] = &result->arm[kSideRoles[static_cast<std::size_t>(k)]].mask;
+    }
+    colors_.Fit(center.color_bgr, center.depth_mm, center_area.mask, bgr, depth, mask);
+    colors_.Apply(&result->hidden);
+  }
+  result->times.color_ms = MillisecondsSince(start);
+
+  // C. The memory (or the past image) where nobody saw the background, and the blend.
+  start = std::chrono::steady_clock::now();
+  const double t_s = static_cast<double>(frame.timestamp_us) * 1e-6;
+  const bool remember = params_.memory.enabled;
+  if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, center.color_bgr.size());
+  if (remember) {
+    // Only the arm's pixels are filled: the memory's image is made inside its box.
+    memory_.Image(&memory_bgr_, &memory_known_, cv::boundingRect(center_area.mask));
+    FillAndBlend(center.color_bgr, center_area.mask, memory_bgr_, params_.alpha, &result->hidden, &result->half_dr_bgr,
+                 memory_known_);
+  } else {
+    if (past_bgr.empty()) result->notes.push_back("no past image: the pixels no side camera sees are inpainted");
+    FillAndBlend(center.color_bgr, center_area.mask, past_bgr, params_.alpha, &result->hidden, &result->half_dr_bgr);
+  }
   result->cover_bgr = result->hidden.cover_bgr;
   result->class_map = result->hidden.cover_class;
+  const int unknown = MarkAges(center_area.mask, past_bgr.empty(), t_s, result);
+  if (remember && unknown > 0) {
+    result->notes.push_back(std::string(past_bgr.empty() ? "no past image: " : "") +
+                            "the pixels no side camera sees and the background memory does not hold yet are inpainted");
+  }
   if (result->foreground_px.center() > 0) result->class_map.setTo(static_cast<int>(CoverClass::kForeground), center_area.foreground);
   result->times.fill_blend_ms = MillisecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  if (remember) {
+    memory_.ObserveCenter(center.color_bgr, center.depth_mm, center_area.mask, t_s);
+    memory_.ObserveRecovered(result->hidden, t_s);
+  }
+  result->times.memory_ms = MillisecondsSince(start);
 
   start = std::chrono::steady_clock::now();
   result->class_bgr.create(center.color_bgr.size(), CV_8UC3);
@@ -161,6 +199,36 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
   }
   result->times.class_image_ms = MillisecondsSince(start);
+}
+
+int HalfDrPipeline::MarkAges(const cv::Mat& arm_mask, bool no_past, double t_s, HalfDrResult* result) const {
+  int unknown = 0;
+  result->age_s.create(arm_mask.size(), CV_32FC1);
+  result->age_s.setTo(-1.0f);
+  const bool remember = params_.memory.enabled;
+  const double limit = params_.memory.max_age_s;
+  for (int v = 0; v < arm_mask.rows; ++v) {
+    const auto* mask = arm_mask.ptr<std::uint8_t>(v);
+    auto* cls = result->class_map.ptr<std::uint8_t>(v);
+    auto* age = result->age_s.ptr<float>(v);
+    for (int u = 0; u < arm_mask.cols; ++u) {
+      if (mask[u] == 0) continue;
+      if (cls[u] != static_cast<std::uint8_t>(CoverClass::kPast)) {
+        age[u] = 0.0f;
+        continue;
+      }
+      double a = -1;
+      if (remember) {
+        if (memory_.SourceAt(v, u) != MemorySource::kNone) a = memory_.AgeAt(v, u, t_s);
+      } else if (!no_past) {
+        a = BackgroundMemory::kUnknownAge;
+      }
+      age[u] = static_cast<float>(a);
+      if (a < 0) ++unknown;
+      if (limit > 0 && a > limit) cls[u] = static_cast<std::uint8_t>(CoverClass::kStale);
+    }
+  }
+  return unknown;
 }
 
 int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
@@ -194,18 +262,20 @@ int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
 }
 
 void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,
-                  HiddenArea* hidden, cv::Mat* half_dr_bgr) {
+                  HiddenArea* hidden, cv::Mat* half_dr_bgr, const cv::Mat& known) {
   HALFDR_CHECK(hidden != nullptr && half_dr_bgr != nullptr);
   center_bgr.copyTo(*half_dr_bgr);
   // Without a past image, the pixels nobody saw are inpainted (Telea) from what surrounds
   // them: the recovered cover and the center view around the arm.
   cv::Mat inpainted;
-  if (past_bgr.empty()) {
-    const cv::Mat deficient = hidden->cover_class == static_cast<int>(CoverClass::kPast);
+  if (past_bgr.empty() || !known.empty()) {
+    cv::Mat deficient = hidden->cover_class == static_cast<int>(CoverClass::kPast);
+    if (!past_bgr.empty()) deficient.setTo(0, known);
     if (cv::countNonZero(deficient) > 0) {
-      cv::Mat known = center_bgr.clone();
-      hidden->cover_bgr.copyTo(known, arm_mask);
-      cv::inpaint(known, deficient, inpainted, 5.0, cv::INPAINT_TELEA);
+      cv::Mat around = center_bgr.clone();
+      hidden->cover_bgr.copyTo(around, arm_mask);
+      if (!past_bgr.empty()) past_bgr.copyTo(around, known & (hidden->cover_class == static_cast<int>(CoverClass::kPast)));
+      cv::inpaint(around, deficient, inpainted, 5.0, cv::INPAINT_TELEA);
     }
   }
   const float a = static_cast<float>(alpha);
@@ -216,11 +286,15 @@ void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::
     const auto* past = !past_bgr.empty() ? past_bgr.ptr<cv::Vec3b>(v)
                        : !inpainted.empty() ? inpainted.ptr<cv::Vec3b>(v)
                                             : nullptr;
+    const auto* past_known = known.empty() ? nullptr : known.ptr<std::uint8_t>(v);
+    const auto* painted = inpainted.empty() ? nullptr : inpainted.ptr<cv::Vec3b>(v);
     auto* cover = hidden->cover_bgr.ptr<cv::Vec3b>(v);
     auto* out = half_dr_bgr->ptr<cv::Vec3b>(v);
     for (int u = 0; u < center_bgr.cols; ++u) {
       if (mask[u] == 0) continue;
-      if (cls[u] == static_cast<std::uint8_t>(CoverClass::kPast) && past != nullptr) cover[u] = past[u];
+      if (cls[u] == static_cast<std::uint8_t>(CoverClass::kPast) && past != nullptr) {
+        cover[u] = past_known == nullptr || past_known[u] != 0 || painted == nullptr ? past[u] : painted[u];
+      }
       for (int k = 0; k < 3; ++k) {
         out[u][k] = static_cast<std::uint8_t>(a * arm[u][k] + (1.0f - a) * cover[u][k] + 0.5f);
       }

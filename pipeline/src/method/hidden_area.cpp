@@ -42,6 +42,8 @@ const char* ToString(CoverClass c) {
       return "yellow_past_image";
     case CoverClass::kForeground:
       return "magenta_foreground_kept";
+    case CoverClass::kStale:
+      return "orange_stale_memory";
   }
   return "?";
 }
@@ -60,6 +62,8 @@ cv::Vec3b DisplayColor(CoverClass c) {
       return {0, 220, 240};
     case CoverClass::kForeground:
       return {230, 0, 230};
+    case CoverClass::kStale:
+      return {0, 120, 255};
   }
   return {0, 0, 0};
 }

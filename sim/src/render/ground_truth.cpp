@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "halfdr/eval/truth.h"
 #include "halfdr/sim/render/simulator.h"
 
 namespace halfdr::sim {
@@ -55,9 +56,7 @@ void ChangedRegion(const View& then, const View& now, cv::Mat* changed) {
     const auto* color1 = now.color_bgr.ptr<cv::Vec3b>(v);
     auto* out = changed->ptr<std::uint8_t>(v);
     for (int u = 0; u < now.depth_mm.cols; ++u) {
-      const int dz = std::abs(static_cast<int>(depth1[u]) - static_cast<int>(depth0[u]));
-      bool moved = label0[u] != label1[u] || dz > std::max(10, depth0[u] / 100);
-      for (int ch = 0; ch < 3 && !moved; ++ch) moved = std::abs(static_cast<int>(color1[u][ch]) - static_cast<int>(color0[u][ch])) > 6;
+      const bool moved = label0[u] != label1[u] || BackgroundChanged(depth0[u], depth1[u], color0[u], color1[u]);
       out[u] = moved ? 255 : 0;
     }
   });

@@ -196,7 +196,7 @@ TEST(ScoreFrameTest, CountsPrecisionRecallAndClassCByHand) {
 
 TEST(ScoreFrameTest, ConfusionCountsEveryPixelThePipelineTookForArm) {
   const Scores s = Score(MakeFrame(MainLayout()));
-  std::array<std::array<std::int64_t, 6>, 6> want{};
+  std::array<std::array<std::int64_t, 6>, 7> want{};
   want[I(PC::kOwnSide)][I(OC::kNotArm)] = 1;       // (0,1)
   want[I(PC::kPast)][I(OC::kNoBackground)] = 1;    // (0,2)
   want[I(PC::kOwnSide)][I(OC::kLeftOnly)] = 3;     // (1,0..2)
@@ -326,7 +326,7 @@ TEST(ScoreFrameTest, WithoutTrueClassesColorsAreOverTheArmMaskAndTheClassFigures
   EXPECT_EQ(s.recovered, 0);
   EXPECT_EQ(s.recoverable, 0);
   EXPECT_EQ(s.class_c, 0);
-  EXPECT_EQ(s.confusion, (std::array<std::array<std::int64_t, 6>, 6>{}));
+  EXPECT_EQ(s.confusion, (std::array<std::array<std::int64_t, 6>, 7>{}));
   // 4 px, 100 squared: MSE 100/12 (row 3's 20-off pixel is outside the mask).
   EXPECT_EQ(s.color[I(CoverMethod::kPipeline)].pixels, 4);
   EXPECT_NEAR(s.color[I(CoverMethod::kPipeline)].psnr_db(), Psnr(100.0 / 12.0), 1e-9);

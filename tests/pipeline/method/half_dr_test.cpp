@@ -1,5 +1,7 @@
 #include "halfdr/method/half_dr.h"
 
+#include <cmath>
+
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
 #include "test_support.h"
@@ -80,6 +82,55 @@ TEST(HalfDrPipelineTest, AMissingCameraAPastImageAndEmptyDepthAreSaid) {
   EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kPast)), 8 * 48);
 }
 
+// What the center saw before the arm moved over it fills what no side camera sees, with
+// its age; off, the past image does.
+TEST(HalfDrPipelineTest, TheMemoryFillsWhatTheCenterSawBeforeTheArmCameOverIt) {
+  const cv::Rect bar(28, 0, 8, 48);
+  Triplet before = WallFrame();
+  before.timestamp_us = 1'000'000;
+  before.views.center().arm_mask.setTo(0);
+  before.views.center().arm_mask(cv::Rect(0, 0, 8, 48)).setTo(255);
+  before.views.center().depth_mm.setTo(2000);
+  before.views.center().color_bgr(bar).setTo(cv::Scalar(200, 0, 0));  // a red patch
+  Triplet after = WallFrame();
+  after.timestamp_us = 1'250'000;
+  after.views.left().depth_mm.setTo(0);  // no side camera sees behind the bar
+  after.views.right().depth_mm.setTo(0);
+  const cv::Mat past(48, 64, CV_8UC3, cv::Scalar(10, 20, 30));
+  for (const bool remember : {true, false}) {
+    HalfDrParams params;
+    params.memory.enabled = remember;
+    params.memory.max_age_s = 0;
+    HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), params);
+    HalfDrResult result;
+    pipeline.Process(before, past, &result);
+    pipeline.Process(after, past, &result);
+    EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kPast)), 8 * 48);
+    EXPECT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 31), remember ? cv::Vec3b(200, 0, 0) : cv::Vec3b(10, 20, 30));
+    if (remember) {
+      EXPECT_FLOAT_EQ(result.age_s.at<float>(10, 31), 0.25f);
+    } else {
+      EXPECT_TRUE(std::isinf(result.age_s.at<float>(10, 31)));
+    }
+    EXPECT_EQ(result.age_s.at<float>(10, 5), -1.0f);  // not arm
+  }
+  // With a limit of 0.2 s the fill is stale, and still the memory's.
+  HalfDrParams params;
+  params.memory.max_age_s = 0.2;
+  HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), params);
+  HalfDrResult result;
+  pipeline.Process(before, past, &result);
+  pipeline.Process(after, past, &result);
+  EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kStale)), 8 * 48);
+  EXPECT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 31), cv::Vec3b(200, 0, 0));
+  // A timestamp before the last one starts a new sequence: the memory starts again from
+  // the past image.
+  after.timestamp_us = 0;
+  pipeline.Process(after, past, &result);
+  EXPECT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 31), cv::Vec3b(10, 20, 30));
+  EXPECT_TRUE(std::isinf(result.age_s.at<float>(10, 31)));
+}
+
 TEST(HalfDrPipelineTest, BadFramesAreNamed) {
   HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
   HalfDrResult result;
@@ -101,7 +152,9 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
                      "past image: should be 8-bit BGR of the center camera's size");
   frame.views.center().arm_mask = cv::Mat();
   EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "no arm mask given and no robot model");
-  EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{{}, 1.5, 0}),
+  HalfDrParams opaque_beyond_one;
+  opaque_beyond_one.alpha = 1.5;
+  EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), opaque_beyond_one),
                      "alpha (1.5) should be in [0, 1]");
 }
 

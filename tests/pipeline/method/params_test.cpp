@@ -90,7 +90,8 @@ TEST(ParamsTest, ParamProblemsListsEveryBadParameter) {
 TEST(ParamsTest, GetAndSetAreTheSameField) {
   for (const NumericParam& p : NumericParams()) {
     HalfDrParams params;
-    const double value = p.integer ? 7.0 : (p.min + p.max) / 2;  // inside every range
+    // Inside every range, and not the default.
+    const double value = !p.integer ? (p.min + p.max) / 2 : p.get(params) != p.max ? p.max : p.min;
     ASSERT_EQ(p.Problem(value), "") << p.name;
     p.set(&params, value);
     EXPECT_EQ(p.get(params), value) << p.name;

@@ -98,7 +98,7 @@ TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTr
         bool found[2];
         for (int m = 0; m < 2; ++m) {
           const int cls = results[m].class_map.at<std::uint8_t>(v, u);
-          found[m] = cls != 0 && cls != static_cast<int>(CoverClass::kPast);
+          found[m] = cls != 0 && !IsFilled(static_cast<CoverClass>(cls));
           if (!found[m]) continue;
           const double z_mm = truth_depth.at<std::uint16_t>(v, u);
           const double recovered_mm = 1e3 * results[m].hidden.depth_m.at<float>(v, u);

@@ -57,6 +57,35 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
                           const std::function<void(const EvaluatedFrame&)>& on_frame = {},
                           const std::function<void(int)>& on_progress = {});
 
+// When the true background last changed at each center pixel (TruthFrame::last_change_s),
+// from the frames in order: a pixel of the changed region changes at the first frame it is
+// in that region, and again at every frame whose exact arm-free view differs there from
+// the previous frame's (BackgroundChanged).
+class ChangeClock {
+ public:
+  void Update(TruthFrame* truth);
+
+ private:
+  cv::Mat last_change_s_;  // CV_64FC1
+  cv::Mat previous_changed_;
+  cv::Mat previous_bgr_;
+  cv::Mat previous_depth_mm_;
+};
+
+// Flicker (Scores::flicker_*): per mode, the cover's change from the previous frame where
+// neither the truth's background changed nor the pixel left the arm area (true and the
+// pipeline's), in 8-bit levels per channel.
+class FlickerMeter {
+ public:
+  void Add(const TruthFrame& truth, const HalfDrResult& result, Scores* scores);
+
+ private:
+  cv::Mat previous_cover_;
+  cv::Mat previous_arm_;  // true and pipeline's arm area with a background, both
+  cv::Mat previous_bgr_;
+  cv::Mat previous_depth_mm_;
+};
+
 // f b of the left and right camera in mm px (0 for a missing side): the side camera's fx
 // times its baseline, the scale of that camera's disparity. ScoreFrame's tolerance and
 // the classes by reprojection both use it (the same as the center fx times the x offset

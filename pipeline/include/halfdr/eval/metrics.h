@@ -44,9 +44,23 @@ struct ColorError {
 inline constexpr std::array<OcclusionClass, 5> kTrueClasses = {OcclusionClass::kLeftOnly, OcclusionClass::kRightOnly,
                                                                OcclusionClass::kBoth, OcclusionClass::kNeither,
                                                                OcclusionClass::kNoBackground};
-inline constexpr std::array<CoverClass, 5> kPipelineClasses = {CoverClass::kOwnSide, CoverClass::kLeftFromRight,
+inline constexpr std::array<CoverClass, 6> kPipelineClasses = {CoverClass::kOwnSide, CoverClass::kLeftFromRight,
                                                                CoverClass::kRightFromLeft, CoverClass::kPast,
-                                                               CoverClass::kForeground};
+                                                               CoverClass::kForeground, CoverClass::kStale};
+
+// How old the content of the filled pixels is (HalfDrResult::age_s), in bins of seconds:
+// [0, 0.1), [0.1, 0.5), [0.5, 1), [1, 2), [2, 5), [5, inf), the past image's own pixels
+// (unknown age) and pixels nothing was known for (inpainted).
+struct AgeHistogram {
+  static constexpr std::array<double, 6> kEdges_s = {0.0, 0.1, 0.5, 1.0, 2.0, 5.0};
+  std::array<std::int64_t, 8> counts{};
+  double finite_sum_s = 0;
+  void Add(float age_s);
+  void Add(const AgeHistogram& other);
+  std::int64_t total() const;
+  // {"pixels", "mean_s" (of the known ages), "past_image", "inpainted", "bins": {"0-0.1 s": fraction, ...}}
+  nlohmann::json ToJson() const;
+};
 
 struct Scores {
   std::int64_t recovered = 0;
@@ -55,7 +69,7 @@ struct Scores {
   std::int64_t class_c = 0;
   std::int64_t class_c_to_past = 0;
   // confusion[pipeline class][true class] pixel counts, indexed by the enums' values.
-  std::array<std::array<std::int64_t, 6>, 6> confusion{};
+  std::array<std::array<std::int64_t, 6>, 7> confusion{};
   // The center's arm area against the true (visible) arm: pixels of each and of both; and
   // the arm-model pixels a nearer surface hides in truth, with how many of them the
   // pipeline kept live (CoverClass::kForeground).
@@ -69,9 +83,17 @@ struct Scores {
   std::array<ColorError, 4> color;                            // by CoverMethod
   std::array<std::array<ColorError, 6>, 4> color_by_class{};  // [CoverMethod][OcclusionClass]
   // Inside the changed region of the true arm area: the pixels, each method's color
-  // error, and the pixels the pipeline filled from the past image.
+  // error, the pixels the pipeline filled (from the memory or the past image), and those
+  // it filled with content from before the pixel last changed (stale).
   std::int64_t changed = 0;
   std::int64_t changed_from_past = 0;
+  std::int64_t changed_from_stale = 0;
+  AgeHistogram filled_age;  // the pipeline's filled pixels in the true arm area
+  // Flicker: the change of the cover from the previous frame, summed over channels, at the
+  // pixels of the true and the pipeline's arm area in both frames where the true
+  // background did not change (FlickerMeter, evaluation.h).
+  double flicker_absolute = 0;
+  std::int64_t flicker_pixels = 0;
   std::array<ColorError, 4> color_changed{};  // by CoverMethod
   StageTimes times;
   int frames = 0;

@@ -54,7 +54,25 @@ struct TruthFrame {
   cv::Mat truth_class;          // center, CV_8UC1 OcclusionClass; empty when not known
   std::string classes_absent;   // why truth_class is empty, for the figures it rules out
   cv::Mat changed;              // center, CV_8UC1; empty while nothing has changed
+  // center, CV_64FC1: when the true background last changed at each pixel (seconds, on the
+  // clock of t_s; -inf: not since the past image). Set by Evaluate from the frames in
+  // order (ChangeClock, evaluation.h); empty while nothing has changed.
+  cv::Mat last_change_s;
 };
+
+// The changed-region test (docs/method.md#changed-region) on one pixel of two exact views:
+// the depth moved by more than max(10 mm, z_then / 100), or a color channel by more than 6
+// levels.
+inline bool BackgroundChanged(std::uint16_t z_then_mm, std::uint16_t z_now_mm, const cv::Vec3b& then,
+                              const cv::Vec3b& now) {
+  const int dz = static_cast<int>(z_now_mm) - static_cast<int>(z_then_mm);
+  if ((dz < 0 ? -dz : dz) > (z_then_mm / 100 > 10 ? z_then_mm / 100 : 10)) return true;
+  for (int k = 0; k < 3; ++k) {
+    const int dc = static_cast<int>(now[k]) - static_cast<int>(then[k]);
+    if ((dc < 0 ? -dc : dc) > 6) return true;
+  }
+  return false;
+}
 
 class TruthSource {
  public:

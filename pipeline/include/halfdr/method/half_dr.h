@@ -16,6 +16,8 @@
 
 #include "halfdr/robot/arm_area.h"
 #include "halfdr/input/frame_source.h"
+#include "halfdr/method/background_memory.h"
+#include "halfdr/method/color_transfer.h"
 #include "halfdr/method/hidden_area.h"
 #include "halfdr/geometry/rectification.h"
 #include "halfdr/geometry/rig.h"
@@ -30,6 +32,10 @@ struct HalfDrParams {
   // Where a camera's measured depth shows a surface nearer than the arm model by more than
   // this, something stands in front of the arm: the pixel is not arm (0: off).
   double foreground_margin_mm = 50.0;
+  // What fills the pixels no side camera sees (background_memory.h); off: the past image.
+  BackgroundMemoryParams memory;
+  // Side colors mapped to the center's (color_transfer.h); off: as the side sensor saw them.
+  ColorTransferParams colors;
 };
 
 struct StageTimes {
@@ -37,7 +43,11 @@ struct StageTimes {
   double hidden_area_ms = 0;
   double fill_blend_ms = 0;
   double class_image_ms = 0;
-  double total_ms() const { return arm_area_ms + hidden_area_ms + fill_blend_ms + class_image_ms; }
+  double memory_ms = 0;  // the background memory's update
+  double color_ms = 0;   // the side colors' fit and map
+  double total_ms() const {
+    return arm_area_ms + hidden_area_ms + fill_blend_ms + class_image_ms + memory_ms + color_ms;
+  }
 };
 
 struct HalfDrResult {
@@ -46,6 +56,11 @@ struct HalfDrResult {
   cv::Mat class_map;    // CV_8UC1, CoverClass per pixel
   cv::Mat class_bgr;    // CV_8UC3, the class map in the paper's colors over the dimmed image
   HiddenArea hidden;    // source camera, match column and recovered depth per pixel
+  // CV_32FC1, per center pixel, the age in seconds of what covers it: 0 where a side
+  // camera recovered it this frame, the memory's age where it was filled (infinite for the
+  // past image's own pixels), -1 outside the arm area and where nothing was known
+  // (inpainted).
+  cv::Mat age_s;
   PerCamera<ArmArea> arm;
   StageTimes times;
   std::vector<std::string> notes;  // what the frame lacked (a camera, the past image)
@@ -70,8 +85,12 @@ class HalfDrPipeline {
   void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
 
   // Throws InputError when the frame does not fit the rig or the robot (image sizes and
-  // types, joint angles) or the center view is missing.
+  // types, joint angles) or the center view is missing. Frames come in time order: the
+  // background memory starts from past_bgr on the first frame, and again when a frame's
+  // timestamp is earlier than the last one's (a new sequence).
   void Process(const Triplet& frame, const cv::Mat& past_bgr, HalfDrResult* result);
+  const BackgroundMemory& memory() const { return memory_; }
+  const ColorTransfer& colors() const { return colors_; }
 
  private:
   Rig rig_;
@@ -82,6 +101,14 @@ class HalfDrPipeline {
   std::vector<std::string> warnings_;
   std::array<double, 2> side_baselines_m_{};  // left, right: along the center's rows
   RigRectification rectification_;             // how the rig is served
+  BackgroundMemory memory_;
+  ColorTransfer colors_;
+  cv::Mat memory_bgr_;    // the memory's image of the frame, inside the arm's box
+  cv::Mat memory_known_;  // where it holds something
+
+  // The age map, and the fills older than the memory's limit marked stale; returns how
+  // many filled pixels were not known (inpainted).
+  int MarkAges(const cv::Mat& arm_mask, bool no_past, double t_s, HalfDrResult* result) const;
 };
 
 // Takes out of the arm area the pixels where the camera's measured depth is nearer than
@@ -91,8 +118,10 @@ class HalfDrPipeline {
 // a margin of 0.
 int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area);
 
-// The cover image completed from the past image and blended (eq. 7) with the center image.
+// The cover image completed from the past image (or the memory's image) and blended
+// (eq. 7) with the center image. Deficient pixels the past image does not know (`known`
+// 0; empty: it knows every pixel), or all of them without a past image, are inpainted.
 void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::Mat& past_bgr, double alpha,
-                  HiddenArea* hidden, cv::Mat* half_dr_bgr);
+                  HiddenArea* hidden, cv::Mat* half_dr_bgr, const cv::Mat& known = cv::Mat());
 
 }  // namespace halfdr

@@ -77,13 +77,18 @@ enum class CoverClass : std::uint8_t {
   kOwnSide = 1,        // green: found by its own half's camera
   kLeftFromRight = 2,  // red: a left-half pixel found by the right camera
   kRightFromLeft = 3,  // blue: a right-half pixel found by the left camera
-  kPast = 4,           // yellow: deficient, filled from the past image
+  kPast = 4,           // yellow: deficient, filled from the background memory (or the past image)
   // magenta: the arm model covers the pixel, but the center's depth shows a surface in
   // front of the arm; the live pixel is kept (half_dr.h, foreground_margin_mm).
   kForeground = 5,
+  // orange: deficient, filled from the memory with content older than its limit
+  // (background_memory.h, max_age_s); otherwise as kPast.
+  kStale = 6,
 };
+// kPast or kStale: filled from what was seen before, not recovered this frame.
+inline bool IsFilled(CoverClass c) { return c == CoverClass::kPast || c == CoverClass::kStale; }
 const char* ToString(CoverClass c);
-// The class map's display colors (BGR): green, red, blue, yellow, magenta.
+// The class map's display colors (BGR): green, red, blue, yellow, magenta, orange.
 cv::Vec3b DisplayColor(CoverClass c);
 
 // One side camera's images; empty images mean the camera is missing.

@@ -13,6 +13,8 @@
 //     max_e_px: 1.5           # paper mode
 //     max_e_prime_px: 4
 //     max_step_px: 1          # zero-crossing mode
+//     memory: 1               # 0: the past image alone fills (background_memory.h)
+//     max_age_s: 1
 // Every key is optional (the default stays); an unknown key or a value out of range is an
 // error naming the file, the line, the value and the range.
 

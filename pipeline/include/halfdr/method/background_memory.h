@@ -1,0 +1,102 @@
+#pragma once
+
+// The background memory (docs/method.md#background-memory): per center pixel, the last
+// background seen there, with its depth, its time and where it came from. The center's own
+// pixels outside the arm area keep it fresh, and so do the arm pixels the side cameras
+// recover; the pixels no side camera sees are filled from it. The past image is only its
+// starting state, of unknown age (before the first frame).
+//
+// Per pixel and frame, an observation of color c and depth z (0: none) against the memory
+// (color m, depth z_m, n samples):
+//   - agrees (every channel within color_change_levels of m, and the depths within
+//     max(depth_floor_mm, depth_ratio z_m) or one of them unknown): m takes the running
+//     mean over at most max_samples observations, and the time is the observation's;
+//   - disagrees: the background changed, and the observation replaces the memory (n = 1).
+//     A side camera's recovered pixel that agrees only renews the time (the memory keeps
+//     the center's own color, not an interpolated one); one that disagrees replaces the
+//     memory only when the same pixel's recovered observation in the next frame agrees
+//     with it: a single wrong match does not overwrite what the center saw.
+// The center pixels within edge_px of the arm area are not taken: the arm model's edge and
+// a sensor's lateral jitter mix arm and background there.
+//
+// Memory and time are bounded: a fixed set of images of the center's size, one pass over
+// them per frame.
+
+#include <cstdint>
+#include <limits>
+
+#include <opencv2/core.hpp>
+
+namespace halfdr {
+
+struct HiddenArea;
+
+struct BackgroundMemoryParams {
+  bool enabled = true;  // off: the past image alone fills what no side camera sees
+  // A filled pixel older than this is marked stale in the class map (CoverClass::kStale);
+  // 0: never marked. The past image's own pixels are of unknown age, older than any limit.
+  double max_age_s = 1.0;
+  int edge_px = 2;
+  int max_samples = 8;
+  double color_change_levels = 16.0;
+  double depth_floor_mm = 10.0;
+  double depth_ratio = 0.02;
+  // Whether a recovered pixel that disagrees with the memory may replace it: after
+  // confirm_frames frames in a row of matches that agree with each other. Off, recovered
+  // pixels only renew what agrees and fill what the memory does not hold. Off by default:
+  // wrong matches that persist over frames (docs/method.md#background-memory) cost the
+  // static paper scene 0.3 to 0.5 dB.
+  bool replace_from_sides = false;
+  int confirm_frames = 2;
+};
+
+// Where a memory pixel's content came from.
+enum class MemorySource : std::uint8_t { kNone = 0, kPast = 1, kCenter = 2, kLeft = 3, kRight = 4 };
+
+class BackgroundMemory {
+ public:
+  // The age of the past image's pixels.
+  static constexpr double kUnknownAge = std::numeric_limits<double>::infinity();
+
+  explicit BackgroundMemory(BackgroundMemoryParams params = {});
+
+  // Empties the memory and starts it from the past image (CV_8UC3, may be empty: then the
+  // memory starts with nothing) for images of `size`.
+  void Reset(const cv::Mat& past_bgr, cv::Size size);
+  bool started() const { return !color16_.empty(); }
+  // The time of the last observation (-inf before any).
+  double last_time_s() const { return last_time_s_; }
+
+  // The center view outside its arm area (CV_8UC1 mask, 255 = arm), at time t_s.
+  void ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& depth_mm, const cv::Mat& arm_mask, double t_s);
+  // The arm pixels the side cameras recovered this frame (hidden.source 1 or 2).
+  void ObserveRecovered(const HiddenArea& hidden, double t_s);
+
+  // The memory's content as an 8-bit image inside `roi` (empty: everywhere; outside it
+  // the images are left as they were), with `known` 255 where it holds something.
+  void Image(cv::Mat* color_bgr, cv::Mat* known, cv::Rect roi = {}) const;
+  // The age at t_s of a pixel's content: kUnknownAge for the past image's pixels and
+  // where the memory holds nothing.
+  double AgeAt(int v, int u, double t_s) const;
+  MemorySource SourceAt(int v, int u) const { return static_cast<MemorySource>(source_.at<std::uint8_t>(v, u)); }
+  const cv::Mat& depth_mm() const { return depth_mm_; }
+
+ private:
+  BackgroundMemoryParams params_;
+  cv::Mat color16_;   // CV_16UC3, the running mean in 1/16 levels
+  cv::Mat depth_mm_;  // CV_16UC1, 0 = unknown
+  cv::Mat time_s_;    // CV_32FC1, seconds after time_base_s_; -inf = the past image or nothing
+  cv::Mat samples_;   // CV_8UC1, 0 = nothing held
+  cv::Mat source_;    // CV_8UC1, MemorySource
+  // The last recovered observation that disagreed with the memory, per pixel.
+  cv::Mat pending_color_;     // CV_8UC3
+  cv::Mat pending_depth_mm_;  // CV_16UC1, 0 = none pending
+  cv::Mat pending_call_;      // CV_32SC1, the ObserveRecovered call that left it
+  cv::Mat pending_count_;     // CV_8UC1, how many frames in a row it has matched alike
+  cv::Mat excluded_;          // CV_8UC1, the arm area grown by edge_px (a buffer)
+  int recovered_calls_ = 0;
+  double time_base_s_ = 0;
+  double last_time_s_ = -std::numeric_limits<double>::infinity();
+};
+
+}  // namespace halfdr

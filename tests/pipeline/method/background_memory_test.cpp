@@ -1,0 +1,176 @@
+#include "halfdr/method/background_memory.h"
+
+#include <cmath>
+
+#include "halfdr/method/half_dr.h"
+#include "halfdr/method/hidden_area.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+const cv::Size kSize(16, 8);
+
+cv::Mat Color(const cv::Scalar& bgr) { return cv::Mat(kSize, CV_8UC3, bgr); }
+cv::Mat Depth(int mm) { return cv::Mat(kSize, CV_16UC1, cv::Scalar(mm)); }
+
+// An arm over columns 6 to 9.
+cv::Mat ArmMask() {
+  cv::Mat mask = cv::Mat::zeros(kSize, CV_8UC1);
+  mask(cv::Rect(6, 0, 4, kSize.height)).setTo(255);
+  return mask;
+}
+
+cv::Vec3b MemoryColor(const BackgroundMemory& memory, int v, int u) {
+  cv::Mat image, known;
+  memory.Image(&image, &known);
+  return image.at<cv::Vec3b>(v, u);
+}
+
+TEST(BackgroundMemoryTest, StartsFromThePastImageOfUnknownAge) {
+  BackgroundMemory memory;
+  memory.Reset(Color({10, 20, 30}), kSize);
+  EXPECT_EQ(MemoryColor(memory, 3, 3), cv::Vec3b(10, 20, 30));
+  EXPECT_EQ(memory.SourceAt(3, 3), MemorySource::kPast);
+  EXPECT_TRUE(std::isinf(memory.AgeAt(3, 3, 5.0)));
+  BackgroundMemory empty;
+  empty.Reset(cv::Mat(), kSize);
+  cv::Mat image, known;
+  empty.Image(&image, &known);
+  EXPECT_EQ(cv::countNonZero(known), 0);
+  EXPECT_EQ(empty.SourceAt(3, 3), MemorySource::kNone);
+}
+
+TEST(BackgroundMemoryTest, TheCenterReplacesWhatChangedOutsideTheArmAndItsEdge) {
+  BackgroundMemoryParams params;
+  params.edge_px = 1;
+  BackgroundMemory memory(params);
+  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.ObserveCenter(Color({100, 110, 120}), Depth(1500), ArmMask(), 2.0);
+  EXPECT_EQ(MemoryColor(memory, 3, 2), cv::Vec3b(100, 110, 120));  // far from the arm
+  EXPECT_EQ(memory.SourceAt(3, 2), MemorySource::kCenter);
+  EXPECT_EQ(memory.depth_mm().at<std::uint16_t>(3, 2), 1500);
+  EXPECT_DOUBLE_EQ(memory.AgeAt(3, 2, 2.5), 0.5);
+  EXPECT_EQ(MemoryColor(memory, 3, 5), cv::Vec3b(10, 20, 30));  // the arm's edge, 1 px
+  EXPECT_EQ(MemoryColor(memory, 3, 7), cv::Vec3b(10, 20, 30));  // under the arm
+  EXPECT_EQ(MemoryColor(memory, 3, 11), cv::Vec3b(100, 110, 120));
+}
+
+TEST(BackgroundMemoryTest, AgreeingObservationsAreAveragedAndAChangeStartsAfresh) {
+  BackgroundMemoryParams params;
+  params.max_samples = 4;
+  BackgroundMemory memory(params);
+  memory.Reset(cv::Mat(), kSize);
+  // Noise of +-4 levels around 100 on a wall at 1.5 m: the mean of the last four.
+  const int levels[] = {104, 96, 104, 96, 104, 96};
+  for (int k = 0; k < 6; ++k) memory.ObserveCenter(Color(cv::Scalar::all(levels[k])), Depth(1500 + k), cv::Mat(), k);
+  const cv::Vec3b mean = MemoryColor(memory, 0, 0);
+  EXPECT_NEAR(mean[0], 100, 1);
+  EXPECT_DOUBLE_EQ(memory.AgeAt(0, 0, 5.0), 0.0);
+  // A block lands 100 mm nearer: the same color, another surface.
+  memory.ObserveCenter(Color(cv::Scalar::all(110)), Depth(1400), cv::Mat(), 6.0);
+  EXPECT_EQ(MemoryColor(memory, 0, 0), cv::Vec3b(110, 110, 110));
+  EXPECT_EQ(memory.depth_mm().at<std::uint16_t>(0, 0), 1400);
+  // The light dims: the same depth, another color.
+  memory.ObserveCenter(Color(cv::Scalar::all(60)), Depth(1400), cv::Mat(), 7.0);
+  EXPECT_EQ(MemoryColor(memory, 0, 0), cv::Vec3b(60, 60, 60));
+}
+
+// The side cameras' recovered pixels of a frame, all at one depth and color.
+HiddenArea Recovered(int mm, const cv::Scalar& bgr) {
+  HiddenArea hidden;
+  hidden.source = cv::Mat::zeros(kSize, CV_8UC1);
+  hidden.cover_bgr = cv::Mat::zeros(kSize, CV_8UC3);
+  hidden.depth_m = cv::Mat::zeros(kSize, CV_32FC1);
+  const cv::Rect arm(6, 0, 4, kSize.height);
+  hidden.source(arm).setTo(1);
+  hidden.cover_bgr(arm).setTo(bgr);
+  hidden.depth_m(arm).setTo(mm * 1e-3);
+  return hidden;
+}
+
+BackgroundMemoryParams FromSides() {
+  BackgroundMemoryParams params;
+  params.replace_from_sides = true;
+  return params;
+}
+
+TEST(BackgroundMemoryTest, ARecoveredPixelReplacesWhatTheCenterSawOnlyWhenConfirmed) {
+  BackgroundMemory memory(FromSides());
+  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.ObserveCenter(Color({50, 50, 50}), Depth(1500), cv::Mat(), 0.0);
+  // One recovered match 300 mm off: a wrong match, or a change; it waits.
+  memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(50, 50, 50));
+  EXPECT_EQ(memory.SourceAt(2, 7), MemorySource::kCenter);
+  // The next frame agrees with it: the background changed.
+  memory.ObserveRecovered(Recovered(1201, {91, 91, 91}), 2.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(91, 91, 91));
+  EXPECT_EQ(memory.SourceAt(2, 7), MemorySource::kLeft);
+  EXPECT_EQ(memory.depth_mm().at<std::uint16_t>(2, 7), 1201);
+  // An agreeing recovered pixel renews it, and keeps its color.
+  memory.ObserveRecovered(Recovered(1205, {93, 93, 93}), 3.0);
+  EXPECT_DOUBLE_EQ(memory.AgeAt(2, 7, 3.0), 0.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(91, 91, 91));
+  // Two disagreeing matches that are not in consecutive frames do not replace it (frame 5
+  // recovers nothing there).
+  memory.ObserveRecovered(Recovered(900, {200, 200, 200}), 4.0);
+  HiddenArea nothing = Recovered(900, {200, 200, 200});
+  nothing.source.setTo(0);
+  memory.ObserveRecovered(nothing, 5.0);
+  memory.ObserveRecovered(Recovered(900, {200, 200, 200}), 6.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(91, 91, 91));
+}
+
+TEST(BackgroundMemoryTest, ByDefaultARecoveredPixelOnlyRenewsOrFillsWhatIsNotHeld) {
+  BackgroundMemory memory;
+  memory.Reset(cv::Mat(), kSize);
+  memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
+  for (double t : {1.0, 2.0, 3.0}) memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), t);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
+  BackgroundMemory empty;
+  empty.Reset(cv::Mat(), kSize);
+  empty.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  EXPECT_EQ(MemoryColor(empty, 2, 7), cv::Vec3b(90, 90, 90));
+  EXPECT_EQ(empty.SourceAt(2, 7), MemorySource::kLeft);
+}
+
+TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {
+  BackgroundMemoryParams params = FromSides();
+  params.confirm_frames = 3;
+  BackgroundMemory memory(params);
+  memory.Reset(cv::Mat(), kSize);
+  memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
+  memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 2.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
+  memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 3.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(90, 90, 90));
+}
+
+TEST(BackgroundMemoryTest, AnAgreeingRecoveredPixelRenewsTheTimeAndKeepsTheCentersColor) {
+  BackgroundMemory memory;
+  memory.Reset(cv::Mat(), kSize);
+  memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
+  memory.ObserveRecovered(Recovered(1505, {154, 150, 150}), 1.0);
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
+  EXPECT_EQ(memory.SourceAt(2, 7), MemorySource::kCenter);
+  EXPECT_DOUBLE_EQ(memory.AgeAt(2, 7, 1.0), 0.0);
+}
+
+TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsConfirmed) {
+  BackgroundMemory memory;
+  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.ObserveRecovered(Recovered(1200, {12, 20, 30}), 1.0);  // the past image's color
+  EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(10, 20, 30));
+  EXPECT_DOUBLE_EQ(memory.AgeAt(2, 7, 1.5), 0.5);  // seen again at 1 s
+  BackgroundMemory other(FromSides());
+  other.Reset(Color({10, 20, 30}), kSize);
+  other.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);  // another color: it waits
+  EXPECT_EQ(other.SourceAt(2, 7), MemorySource::kPast);
+  other.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
+  EXPECT_EQ(MemoryColor(other, 2, 7), cv::Vec3b(91, 90, 90));
+}
+
+}  // namespace
+}  // namespace halfdr
