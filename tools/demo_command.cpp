@@ -20,10 +20,12 @@ void AddDemoCommand(CLI::App& app) {
       "demo", "The main job: the paper's experiment simulated and run through the half-DR pipeline");
   demo->add_option("--out", options->out, "Output directory")->capture_default_str();
   demo->add_option("--scene", options->scene, "Scene file")->capture_default_str();
+  demo->add_option("--frames", options->frames, "Frames A:B (A to B-1), A: or A of the orbit; default all");
   demo->add_option("--mode", options->pipeline.mode, "Hidden-area mode of the run: paper or zero-crossing (default zero-crossing)");
   demo->callback([options] {
     EvalOptions eval;
     eval.scene = options->scene;
+    eval.frames = options->frames;
     eval.json = options->out + "/eval.json";
     eval.report = options->out + "/report";
     MakeOutputDirectory(options->out, "--out");

@@ -9,7 +9,13 @@ halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal
                 EXPECT "\"tool0\"")
 halfdr_cli_test(rig_check ARGS "rig|check|${paper_rig}" EXPECT "parallel-view: yes")
 halfdr_cli_test(orbit ARGS "orbit|--csv|orbit.csv" EXPECT "271 frames at 30.0 Hz")
-halfdr_cli_test(demo ARGS "demo|--out|demo" EXPECT "271 frames, mode zero-crossing")
+# Under the sanitizers the demo runs a stretch of the orbit: every code path, a tenth of the
+# frames.
+if(HALFDR_SANITIZE)
+  halfdr_cli_test(demo ARGS "demo|--out|demo|--frames|120:150" EXPECT "30 frames, mode zero-crossing")
+else()
+  halfdr_cli_test(demo ARGS "demo|--out|demo" EXPECT "271 frames, mode zero-crossing")
+endif()
 
 halfdr_cli_test(unknown_command FAIL ARGS "fly" EXPECT "unknown command \"fly\"; expected one of: robot, rig, orbit, demo")
 halfdr_cli_test(pose_count FAIL ARGS "robot|pose|--q-deg|0,0,0"
