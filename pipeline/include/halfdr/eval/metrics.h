@@ -9,7 +9,7 @@
 // Over the arm pixels that have a background:
 //   precision          correct recovered / recovered
 //   recall             correct recovered / pixels of class a, b or both
-//   class_c_detection  class c pixels sent to the past image / class c pixels
+//   class_c_detection  class c pixels filled (memory or past image) / class c pixels
 // These need the true classes; without them they are absent, with the reason.
 // The color error of a cover image is measured against the arm-free center view inside
 // the true arm area (without true classes: every pixel of the true center arm mask):
