@@ -3,6 +3,7 @@ add_library(halfdr_pipeline SHARED
   src/common/error.cpp
   src/common/files.cpp
   src/common/format.cpp
+  src/common/worker_threads.cpp
   src/common/yaml_fields.cpp
   src/eval/baselines.cpp
   src/eval/dataset_truth.cpp
@@ -39,7 +40,7 @@ target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 target_link_libraries(halfdr_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo urdfdom::urdfdom_model assimp::assimp
-          console_bridge::console_bridge PkgConfig::TINYXML)
+          console_bridge::console_bridge PkgConfig::TINYXML TBB::tbb)
 
 if(HALFDR_WITH_OSMESA)
   target_sources(halfdr_pipeline PRIVATE src/robot/arm_area_osmesa.cpp)

@@ -12,6 +12,7 @@ endif()
 add_executable(pipeline_tests
   pipeline/common/format_test.cpp
   pipeline/common/random_test.cpp
+  pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
   pipeline/eval/baselines_test.cpp
   pipeline/eval/metrics_test.cpp
@@ -32,9 +33,10 @@ add_executable(pipeline_tests
   pipeline/robot/joint_state_test.cpp
   pipeline/robot/robot_model_test.cpp
   pipeline/robot/trajectory_test.cpp
+  test_main.cpp
   test_support.cpp
 )
-target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest_main GTest::gmock
+target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock
                       opencv_imgproc opencv_imgcodecs opencv_calib3d)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
@@ -54,9 +56,10 @@ add_executable(sim_tests
   sim/truth/sweep_results_test.cpp
   sim/calibration/board_views_test.cpp
   sim/truth/sweep_test.cpp
+  test_main.cpp
   test_support.cpp
 )
-target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings opencv_calib3d GTest::gtest_main GTest::gmock
+target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings opencv_calib3d GTest::gtest GTest::gmock
                       opencv_imgproc opencv_imgcodecs)
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"

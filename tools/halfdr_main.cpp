@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "stop_signals.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/worker_threads.h"
 
 namespace halfdr::cli {
 
@@ -34,7 +35,9 @@ std::filesystem::path DataPath(const std::string& relative) {
 
 }  // namespace halfdr::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{
       "halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.\n"
       "Draws the robot arm translucent over the background it hides, recovered from the\n"
@@ -105,4 +108,13 @@ int main(int argc, char** argv) {
     return 70;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int status = Run(argc, argv);
+  // No thread of the parallel loops left running at the exit (halfdr/common/worker_threads.h).
+  halfdr::JoinWorkerThreads();
+  return status;
 }
