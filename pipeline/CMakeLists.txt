@@ -23,6 +23,7 @@ add_library(halfdr_pipeline SHARED
   src/input/triplet_assembler.cpp
   src/method/background_memory.cpp
   src/method/color_transfer.cpp
+  src/method/side_depth.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
   src/method/rectified_search.cpp

@@ -15,6 +15,7 @@ add_executable(pipeline_tests
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
   pipeline/eval/baselines_test.cpp
+  pipeline/eval/evaluation_test.cpp
   pipeline/eval/metrics_test.cpp
   pipeline/eval/reprojection_test.cpp
   pipeline/eval/stereo_import_test.cpp
@@ -29,6 +30,7 @@ add_executable(pipeline_tests
   pipeline/method/half_dr_test.cpp
   pipeline/method/hidden_area_test.cpp
   pipeline/method/params_test.cpp
+  pipeline/method/side_depth_test.cpp
   pipeline/robot/arm_area_test.cpp
   pipeline/robot/joint_state_test.cpp
   pipeline/robot/robot_model_test.cpp

@@ -171,6 +171,10 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
     }
     shown.images.emplace_back("cover error |cover - arm-free| (x4)",
                               ErrorHeatMap(f.result.cover_bgr, f.truth.arm_free_bgr, f.result.class_map != 0));
+    if (!f.result.age_s.empty()) {
+      shown.images.emplace_back("age of the cover: 0 s purple to 5 s and more yellow, the past image white",
+                                AgeMap(f.result.age_s));
+    }
     report_frames->push_back(std::move(shown));
   };
   // A signal stops the evaluation after the frame in hand; nothing is written then.

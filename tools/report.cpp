@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <cstdio>
 #include <cstdlib>
@@ -71,6 +72,24 @@ cv::Mat ErrorHeatMap(const cv::Mat& cover_bgr, const cv::Mat& truth_bgr, const c
   cv::applyColorMap(scaled, heat, cv::COLORMAP_INFERNO);
   heat.setTo(cv::Scalar(0, 0, 0), mask == 0);
   return heat;
+}
+
+cv::Mat AgeMap(const cv::Mat& age_s) {
+  cv::Mat level(age_s.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < age_s.rows; ++v) {
+    const float* age = age_s.ptr<float>(v);
+    auto* out = level.ptr<std::uint8_t>(v);
+    for (int u = 0; u < age_s.cols; ++u) {
+      if (age[u] >= 0 && std::isfinite(age[u])) {
+        out[u] = static_cast<std::uint8_t>(std::lround(255.0 * std::min(1.0, age[u] / kAgeMapFullScale_s)));
+      }
+    }
+  }
+  cv::Mat map;
+  cv::applyColorMap(level, map, cv::COLORMAP_VIRIDIS);
+  map.setTo(cv::Scalar(0, 0, 0), age_s < 0);
+  map.setTo(cv::Scalar(255, 255, 255), age_s == std::numeric_limits<float>::infinity());
+  return map;
 }
 
 void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames) {

@@ -27,4 +27,10 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
 // outside): what the report shows as the cover image's error.
 cv::Mat ErrorHeatMap(const cv::Mat& cover_bgr, const cv::Mat& truth_bgr, const cv::Mat& mask);
 
+// The age of every arm pixel's content (HalfDrResult::age_s) as a color map: 0 s (seen
+// this frame) dark purple to kAgeMapFullScale_s and older yellow, the past image's pixels
+// (unknown age) white, the rest (outside the arm, inpainted) black.
+inline constexpr double kAgeMapFullScale_s = 5.0;
+cv::Mat AgeMap(const cv::Mat& age_s);
+
 }  // namespace halfdr::cli

@@ -180,12 +180,26 @@ set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS a
 # class-c detection 0.9936, 31.7 dB; paper 0.9402, 0.7545, 0.9934, 31.0 dB. The gates sit
 # just below, rounded down: the figures are deterministic, and the margin only absorbs
 # floating-point differences between machines.
+# Scored against the arm-free view in the center sensor's colors, the past image alone is
+# the static scene's background up to its noise (41.9 dB), as it is exact with perfect
+# sensors: on a static scene neither test asks the pipeline to beat it; the changing
+# scenes' tests do (changed:beats:past_only).
 add_test(NAME accuracy.paper_scene_xtion_sensors
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DARGS=--sensor|xtion
-                 "-DGATES=zero-crossing:precision:0.96|zero-crossing:recall:0.86|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:31.5|paper:precision:0.935|paper:recall:0.75|paper:class_c_detection:0.99|paper:psnr_db:30.9|zero-crossing:beats:homography|zero-crossing:beats:inpaint|zero-crossing:beats:past_only"
+                 "-DGATES=zero-crossing:precision:0.97|zero-crossing:recall:0.93|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:35|zero-crossing:flicker.levels:<=1.0|paper:precision:0.97|paper:recall:0.93|paper:class_c_detection:0.99|paper:psnr_db:35|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600
+                     ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# Twice the xtion model's random parts: the side depths' smoothing, gaps and shadows
+# (side_depth.h) keep the recall (0.63 without them).
+add_test(NAME accuracy.paper_scene_xtion_noise_level_2
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 "-DARGS=--sensor|xtion|--noise-level|2|--mode|zero-crossing"
+                 "-DGATES=zero-crossing:precision:0.95|zero-crossing:recall:0.80|zero-crossing:psnr_db:32"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion_level_2
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+set_tests_properties(accuracy.paper_scene_xtion_noise_level_2 PROPERTIES LABELS accuracy TIMEOUT 600
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The external-dataset path: a simulated dataset scored from its masks and arm-free images
@@ -225,15 +239,16 @@ endif()
 # Scenes that change after the past image was taken: inside the changed region the past
 # image is stale, and the pipeline (which fills from the side sensors where it can) must
 # beat the past image alone there, with perfect and with Xtion-like sensors.
-# The background memory (docs/method.md#background-memory) must keep the stale fraction
-# and the PSNR in the changed region where it was measured (README.md, "Beyond the paper"),
-# with a small margin; with the past image alone (--memory 0) they were 0.175 and 22.96 dB
-# (block_falls, perfect), 0.274 and 19.75 (xtion), 0.292 and 22.55 (lights_dim, perfect),
-# 0.366 and 21.13 (xtion), so a memory that does not work fails.
-set(memory_gates_block_falls_perfect "zero-crossing:changed.pipeline_from_stale:<=0.13|zero-crossing:changed.psnr_db.pipeline:24.0")
-set(memory_gates_block_falls_xtion "zero-crossing:changed.pipeline_from_stale:<=0.215|zero-crossing:changed.psnr_db.pipeline:20.4")
-set(memory_gates_lights_dim_perfect "zero-crossing:changed.pipeline_from_stale:<=0.275|zero-crossing:changed.psnr_db.pipeline:22.65")
-set(memory_gates_lights_dim_xtion "zero-crossing:changed.pipeline_from_stale:<=0.34|zero-crossing:changed.psnr_db.pipeline:21.2")
+# The background memory (docs/method.md#background-memory) and the other parts beyond the
+# paper must keep the stale fraction and the PSNR in the changed region where they were
+# measured (README.md, "Beyond the paper"), with a small margin. With every part off they
+# were 0.175 and 22.96 dB (block_falls, perfect), 0.274 and 19.65 (xtion), 0.292 and 22.55
+# (lights_dim, perfect), 0.366 and 21.31 (xtion); no method that uses only what the sensors
+# saw gets below 0.099 (block_falls) and 0.235 (lights_dim): changed.unseen_since_change.
+set(memory_gates_block_falls_perfect "zero-crossing:changed.pipeline_from_stale:<=0.112|zero-crossing:changed.psnr_db.pipeline:25.2")
+set(memory_gates_block_falls_xtion "zero-crossing:changed.pipeline_from_stale:<=0.117|zero-crossing:changed.psnr_db.pipeline:23.75")
+set(memory_gates_lights_dim_perfect "zero-crossing:changed.pipeline_from_stale:<=0.243|zero-crossing:changed.psnr_db.pipeline:23.2")
+set(memory_gates_lights_dim_xtion "zero-crossing:changed.pipeline_from_stale:<=0.254|zero-crossing:changed.psnr_db.pipeline:22.9")
 foreach(changing block_falls lights_dim)
   foreach(sensor perfect xtion)
     add_test(NAME accuracy.changed_${changing}_${sensor}

@@ -73,7 +73,10 @@ void ChangeClock::Update(TruthFrame* truth) {
   HALFDR_CHECK(truth != nullptr);
   if (truth->changed.empty() && last_change_s_.empty()) return;  // nothing has changed yet
   const cv::Size size = truth->arm_free_bgr.size();
-  if (last_change_s_.empty()) last_change_s_ = cv::Mat(size, CV_64FC1, cv::Scalar(-std::numeric_limits<double>::infinity()));
+  if (last_change_s_.empty()) {
+    last_change_s_ = cv::Mat(size, CV_64FC1, cv::Scalar(-std::numeric_limits<double>::infinity()));
+    last_seen_s_ = last_change_s_.clone();
+  }
   HALFDR_CHECK(last_change_s_.size() == size);
   const bool has_depth = !truth->arm_free_depth_mm.empty() && !previous_depth_mm_.empty();
   for (int v = 0; v < size.height; ++v) {
@@ -93,10 +96,29 @@ void ChangeClock::Update(TruthFrame* truth) {
       if (newly || moved) last[u] = truth->t_s;
     }
   }
+  // What a sensor sees this frame: the center outside the arm, a side camera by the class.
+  const cv::Mat& arm = truth->arm_mask.center();
+  for (int v = 0; v < size.height; ++v) {
+    const auto* cls = truth->truth_class.empty() ? nullptr : truth->truth_class.ptr<std::uint8_t>(v);
+    const auto* mask = arm.empty() ? nullptr : arm.ptr<std::uint8_t>(v);
+    auto* seen = last_seen_s_.ptr<double>(v);
+    for (int u = 0; u < size.width; ++u) {
+      bool sees = false;
+      if (cls != nullptr) {
+        const auto c = static_cast<OcclusionClass>(cls[u]);
+        sees = c == OcclusionClass::kNotArm || c == OcclusionClass::kLeftOnly || c == OcclusionClass::kRightOnly ||
+               c == OcclusionClass::kBoth;
+      } else {
+        sees = mask != nullptr && mask[u] == 0;
+      }
+      if (sees) seen[u] = truth->t_s;
+    }
+  }
   previous_changed_ = truth->changed.empty() ? cv::Mat::zeros(size, CV_8UC1) : truth->changed.clone();
   previous_bgr_ = truth->arm_free_bgr.clone();
   previous_depth_mm_ = truth->arm_free_depth_mm.empty() ? cv::Mat() : truth->arm_free_depth_mm.clone();
   truth->last_change_s = last_change_s_;
+  truth->last_seen_s = last_seen_s_;
 }
 
 void FlickerMeter::Add(const TruthFrame& truth, const HalfDrResult& result, Scores* scores) {

@@ -96,6 +96,7 @@ void Scores::Add(const Scores& o) {
   changed += o.changed;
   changed_from_past += o.changed_from_past;
   changed_from_stale += o.changed_from_stale;
+  changed_unseen += o.changed_unseen;
   filled_age.Add(o.filled_age);
   flicker_absolute += o.flicker_absolute;
   flicker_pixels += o.flicker_pixels;
@@ -166,6 +167,7 @@ nlohmann::json Scores::ToJson() const {
     out["changed"]["pixels"] = changed;
     out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
     out["changed"]["pipeline_from_stale"] = static_cast<double>(changed_from_stale) / static_cast<double>(changed);
+    out["changed"]["unseen_since_change"] = static_cast<double>(changed_unseen) / static_cast<double>(changed);
     for (CoverMethod m : kCoverMethods) out["changed"]["psnr_db"][ToString(m)] = Number(color_changed[static_cast<int>(m)].psnr_db());
   }
   if (arm_true + arm_pipeline > 0) {
@@ -234,6 +236,7 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
   for (int v = 0; v < truth_color.rows; ++v) {
     const std::uint8_t* changed = truth.changed.empty() ? nullptr : truth.changed.ptr<std::uint8_t>(v);
     const double* last_change = truth.last_change_s.empty() ? nullptr : truth.last_change_s.ptr<double>(v);
+    const double* last_seen = truth.last_seen_s.empty() ? nullptr : truth.last_seen_s.ptr<double>(v);
     const float* age = result.age_s.empty() ? nullptr : result.age_s.ptr<float>(v);
     for (int u = 0; u < truth_color.cols; ++u) {
       const int pipeline_class = result.class_map.at<std::uint8_t>(v, u);
@@ -259,6 +262,7 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
       if (filled && age != nullptr) s.filled_age.Add(age[u]);
       if (changed != nullptr && changed[u] != 0) {
         ++s.changed;
+        if (last_change != nullptr && last_seen != nullptr && last_seen[u] < last_change[u]) ++s.changed_unseen;
         if (filled) {
           ++s.changed_from_past;
           // Stale: the content is older than the time since the pixel last changed (an

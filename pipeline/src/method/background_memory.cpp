@@ -200,6 +200,30 @@ void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s) {
   }
 }
 
+int BackgroundMemory::Steady(HiddenArea* hidden) const {
+  HALFDR_CHECK(hidden != nullptr && started() && hidden->source.size() == color16_.size());
+  if (!params_.steady) return 0;
+  const Rule rule(params_);
+  int steadied = 0;
+  for (int v = 0; v < color16_.rows; ++v) {
+    const auto* from = hidden->source.ptr<std::uint8_t>(v);
+    auto* color = hidden->cover_bgr.ptr<std::uint8_t>(v);
+    const auto* depth = hidden->depth_m.ptr<float>(v);
+    const auto* mean = color16_.ptr<std::uint16_t>(v);
+    const auto* n = samples_.ptr<std::uint8_t>(v);
+    const auto* z_memory = depth_mm_.ptr<std::uint16_t>(v);
+    for (int u = 0; u < color16_.cols; ++u) {
+      if (from[u] == 0 || n[u] == 0) continue;
+      const std::uint16_t z = ToMm(depth[u]);
+      std::uint8_t* c = color + 3 * u;
+      if (z == kNoDepth || !rule.Agrees(mean + 3 * u, c, z_memory[u], z)) continue;
+      for (int k = 0; k < 3; ++k) c[k] = static_cast<std::uint8_t>((mean[3 * u + k] + 8) >> 4);
+      ++steadied;
+    }
+  }
+  return steadied;
+}
+
 void BackgroundMemory::Image(cv::Mat* color_bgr, cv::Mat* known, cv::Rect roi) const {
   HALFDR_CHECK(started() && color_bgr != nullptr && known != nullptr);
   const cv::Rect all(cv::Point(), color16_.size());

@@ -6,8 +6,11 @@
 #include <array>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 #include "halfdr/geometry/camera.h"
 #include "halfdr/common/error.h"
+#include "halfdr/method/side_depth.h"
 #include "side_search.h"
 
 namespace halfdr {
@@ -428,7 +431,30 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   out->match_u.setTo(0);
   out->depth_m.setTo(0);
 
-  const std::array<const SideImages*, 2> sides = {&input.left, &input.right};
+  // The side depths made ready for the search (side_depth.h), kept from frame to frame.
+  std::array<const SideImages*, 2> sides = {&input.left, &input.right};
+  thread_local std::array<SideImages, 2> prepared;
+  const SideDepthParams side_depth{params.smooth_depth, params.close_gap_px, params.shadow_fill_px, params.max_step_px};
+  if (side_depth.enabled()) {
+    // As they are, a side's rows are the center's: only the arm's rows are searched.
+    cv::Range rows = cv::Range::all();
+    if (!rectified) {
+      const cv::Rect arm = cv::boundingRect(input.center_arm_mask);
+      rows = cv::Range(arm.y, arm.y + arm.height);
+    }
+    for (int k = 0; k < 2; ++k) {
+      if (!sides[k]->present()) continue;
+      // In the side image as it is, with its own f b to the center.
+      const SideRectification* pair = !rectified ? nullptr : k == 0 ? &input.rectification->left : &input.rectification->right;
+      const double fb_mm_px = pair != nullptr ? pair->real_side.intrinsics().fx * pair->baseline_m * 1e3
+                                              : input.focal_px * sides[k]->baseline_m * 1e3;
+      const cv::Mat kept = prepared[k].depth_mm;  // its buffer
+      prepared[k] = *sides[k];
+      prepared[k].depth_mm = kept;
+      PrepareSideDepth(sides[k]->depth_mm, sides[k]->arm_mask, fb_mm_px, side_depth, rows, &prepared[k].depth_mm);
+      sides[k] = &prepared[k];
+    }
+  }
   // Rectified, the covers are full images; kept from frame to frame (see rectified_search.cpp).
   thread_local std::array<SideCover, 2> rectified_covers;
   std::array<SideCover, 2> as_is_covers;

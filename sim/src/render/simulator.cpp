@@ -300,7 +300,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
   } else {
     frame.changed.release();
   }
-  // What the sensors make of it (the delivered views only; the arm-free views and the
+  // What the sensors make of it (the delivered views; the arm-free views' depths and the
   // ground truth stay exact).
   if (scene_.sensor.noise.any()) {
     SensorImages images;
@@ -310,6 +310,13 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
       images.color_bgr[role] = &frame.views[role].color_bgr;
     }
     ApplySensorNoise(scene_.sensor.noise, scene_.seed, index, images);
+  }
+  // The arm-free views in each sensor's colors (its gains, not its per-pixel noise): the
+  // cover is scored against the picture the center sensor shows around it. The cache and
+  // the changed region above keep the exact colors; the past image (rendered while
+  // past_truth_ is empty) takes the gains with its noise.
+  if (scene_.sensor.noise.color_gain_sigma > 0 && !past_truth_.depth_mm.empty()) {
+    for (CameraRole role : kCameraRoles) ApplyColorResponse(scene_.sensor.noise, scene_.seed, role, &frame.arm_free[role].color_bgr);
   }
 }
 

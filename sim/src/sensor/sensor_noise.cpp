@@ -455,6 +455,14 @@ void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, c
   }
 }
 
+void ApplyColorResponse(const SensorNoise& noise, std::uint64_t seed, CameraRole role, cv::Mat* color_bgr) {
+  HALFDR_CHECK(color_bgr != nullptr && color_bgr->type() == CV_8UC3);
+  if (!(noise.color_gain_sigma > 0)) return;
+  SensorNoise gains_only;
+  gains_only.color_gain_sigma = noise.color_gain_sigma;
+  NoisyColor(gains_only, seed, 0, role, color_bgr);  // no noise: the frame does not matter
+}
+
 void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, CameraRole role,
                       const PinholeCamera& camera, cv::Mat* depth_mm, cv::Mat* color_bgr) {
   HALFDR_CHECK(depth_mm != nullptr && color_bgr != nullptr);

@@ -122,17 +122,46 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesWhatTheCenterSawOnlyWhenConfir
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(91, 91, 91));
 }
 
-TEST(BackgroundMemoryTest, ByDefaultARecoveredPixelOnlyRenewsOrFillsWhatIsNotHeld) {
-  BackgroundMemory memory;
+TEST(BackgroundMemoryTest, WithoutSidesARecoveredPixelOnlyRenewsOrFillsWhatIsNotHeld) {
+  BackgroundMemoryParams params;
+  params.replace_from_sides = false;
+  BackgroundMemory memory(params);
   memory.Reset(cv::Mat(), kSize);
   memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
   for (double t : {1.0, 2.0, 3.0}) memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), t);
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
-  BackgroundMemory empty;
+  BackgroundMemory empty(params);
   empty.Reset(cv::Mat(), kSize);
   empty.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   EXPECT_EQ(MemoryColor(empty, 2, 7), cv::Vec3b(90, 90, 90));
   EXPECT_EQ(empty.SourceAt(2, 7), MemorySource::kLeft);
+}
+
+TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOneItsOwn) {
+  BackgroundMemory memory;
+  memory.Reset(cv::Mat(), kSize);
+  // The center saw 100 and 104 there (mean 102) before the arm came.
+  memory.ObserveCenter(Color({100, 100, 100}), Depth(1200), cv::Mat(), 0.0);
+  memory.ObserveCenter(Color({104, 104, 104}), Depth(1200), cv::Mat(), 0.1);
+  HiddenArea agreeing = Recovered(1203, {97, 109, 99});
+  EXPECT_EQ(memory.Steady(&agreeing), 4 * kSize.height);
+  EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(102, 102, 102));
+  EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 2), cv::Vec3b(0, 0, 0));  // not recovered: left alone
+  // Another color, or another depth: a change (or a wrong match) keeps its own.
+  HiddenArea other_color = Recovered(1200, {60, 100, 100});
+  HiddenArea other_depth = Recovered(1000, {101, 101, 101});
+  EXPECT_EQ(memory.Steady(&other_color), 0);
+  EXPECT_EQ(memory.Steady(&other_depth), 0);
+  EXPECT_EQ(other_color.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(60, 100, 100));
+  EXPECT_EQ(other_depth.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(101, 101, 101));
+  // Off: nothing changes.
+  BackgroundMemoryParams off;
+  off.steady = false;
+  BackgroundMemory plain(off);
+  plain.Reset(Color({100, 100, 100}), kSize);
+  HiddenArea kept = Recovered(1200, {101, 101, 101});
+  EXPECT_EQ(plain.Steady(&kept), 0);
+  EXPECT_EQ(kept.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(101, 101, 101));
 }
 
 TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {

@@ -67,6 +67,7 @@ class ChangeClock {
 
  private:
   cv::Mat last_change_s_;  // CV_64FC1
+  cv::Mat last_seen_s_;    // CV_64FC1
   cv::Mat previous_changed_;
   cv::Mat previous_bgr_;
   cv::Mat previous_depth_mm_;

@@ -88,6 +88,9 @@ struct Scores {
   std::int64_t changed = 0;
   std::int64_t changed_from_past = 0;
   std::int64_t changed_from_stale = 0;
+  // Of those, the pixels no sensor has seen since they last changed: any method that uses
+  // only what the sensors saw fills these with stale content (or none).
+  std::int64_t changed_unseen = 0;
   AgeHistogram filled_age;  // the pipeline's filled pixels in the true arm area
   // Flicker: the change of the cover from the previous frame, summed over channels, at the
   // pixels of the true and the pipeline's arm area in both frames where the true

@@ -58,6 +58,10 @@ struct TruthFrame {
   // clock of t_s; -inf: not since the past image). Set by Evaluate from the frames in
   // order (ChangeClock, evaluation.h); empty while nothing has changed.
   cv::Mat last_change_s;
+  // center, CV_64FC1: when a sensor last saw the true background at each pixel: the center
+  // where the arm is not, a side camera where the true class says it sees the background
+  // (-inf: not since the first change). Set by ChangeClock with last_change_s.
+  cv::Mat last_seen_s;
 };
 
 // The changed-region test (docs/method.md#changed-region) on one pixel of two exact views:

@@ -43,11 +43,15 @@ struct BackgroundMemoryParams {
   double depth_ratio = 0.02;
   // Whether a recovered pixel that disagrees with the memory may replace it: after
   // confirm_frames frames in a row of matches that agree with each other. Off, recovered
-  // pixels only renew what agrees and fill what the memory does not hold. Off by default:
-  // wrong matches that persist over frames (docs/method.md#background-memory) cost the
-  // static paper scene 0.3 to 0.5 dB.
-  bool replace_from_sides = false;
+  // pixels only renew what agrees and fill what the memory does not hold. On by default
+  // since the side depths are prepared (side_depth.h): fewer wrong matches persist, and
+  // the changed regions come within 1 % of the least stale fraction any method reaches
+  // (docs/method.md#background-memory).
+  bool replace_from_sides = true;
   int confirm_frames = 2;
+  // Whether a recovered pixel that agrees with the memory shows the memory's color
+  // instead of this frame's match (Steady).
+  bool steady = true;
 };
 
 // Where a memory pixel's content came from.
@@ -71,6 +75,13 @@ class BackgroundMemory {
   void ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& depth_mm, const cv::Mat& arm_mask, double t_s);
   // The arm pixels the side cameras recovered this frame (hidden.source 1 or 2).
   void ObserveRecovered(const HiddenArea& hidden, double t_s);
+
+  // Where a pixel recovered this frame agrees with what the memory holds there (the
+  // center's running mean, or the past image), its cover takes the memory's color: the
+  // center's own colors, its noise averaged over up to max_samples views, and the same from
+  // frame to frame. A match that disagrees (a change, or a wrong match) keeps its own
+  // color. Returns how many pixels took the memory's. Does nothing unless params.steady.
+  int Steady(HiddenArea* hidden) const;
 
   // The memory's content as an 8-bit image inside `roi` (empty: everywhere; outside it
   // the images are left as they were), with `known` 255 where it holds something.

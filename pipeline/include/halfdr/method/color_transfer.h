@@ -25,9 +25,9 @@ namespace halfdr {
 struct HiddenArea;
 
 struct ColorTransferParams {
-  // Off by default: it matches the side colors to the center sensor's, whose own gain the
-  // evaluation's exact arm-free render does not have (docs/method.md#color-transfer).
-  bool enabled = false;
+  // On by default: the cover is drawn inside the center sensor's picture, and scored
+  // against the arm-free view in the center's colors (docs/method.md#color-transfer).
+  bool enabled = true;
   int stride_px = 8;    // the center grid of candidate pairs
   int min_pairs = 200;  // fewer: the frame's fit is not used
   // Weight of the frame's fit against the running map (1: this frame only).

@@ -69,6 +69,14 @@ struct HiddenAreaParams {
   // kZeroCrossing: a surface's last side pixel before a depth edge or a hole also covers
   // the center pixels within this many pixels of where it lands (no pair brackets them).
   double edge_reach_px = 0.25;
+  // The side depths made ready for the search (side_depth.h): smoothed on their
+  // surfaces (the bilateral filter's range sigma in multiples of the depth's measured
+  // noise), gaps between two
+  // ends on one surface up to close_gap_px long closed, and gaps between the camera's
+  // arm and a surface up to shadow_fill_px long filled; 0 turns each off.
+  double smooth_depth = 5.0;
+  int close_gap_px = 8;
+  int shadow_fill_px = 16;
 };
 
 // Where a center arm pixel's cover comes from: the classes of the paper's Fig. 11(b).

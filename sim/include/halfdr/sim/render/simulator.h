@@ -51,7 +51,9 @@ struct SimulatedFrame {
   std::int64_t timestamp_us = 0;
   Eigen::VectorXd q;                // joint positions, radians, the robot's order
   PerCamera<View> views;        // with the arm
-  PerCamera<View> arm_free;     // the same instant without the arm
+  // The same instant without the arm: exact depths and labels, colors as each sensor shows
+  // them without per-pixel noise (its gains, ApplyColorResponse).
+  PerCamera<View> arm_free;
   PerCamera<cv::Mat> arm_mask;
   cv::Mat truth_class;              // center camera
   // Center camera, 255 where the arm-free view is no longer what the past image was taken

@@ -88,6 +88,12 @@ void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, c
 void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, CameraRole role,
                       const PinholeCamera& camera, cv::Mat* depth_mm, cv::Mat* color_bgr);
 
+// The sensor's color response alone: its per-channel gains (the same in every frame),
+// without the per-pixel noise; in place on `color_bgr` (CV_8UC3). This is how the sensor
+// shows a scene's colors: the arm-free views are scored in the center's
+// (docs/method.md#color-gain-and-noise).
+void ApplyColorResponse(const SensorNoise& noise, std::uint64_t seed, CameraRole role, cv::Mat* color_bgr);
+
 // A standard normal number from a 64-bit key (a hash, then a table of the normal's
 // quantiles at 2^16 levels): the same key, the same number.
 double NormalFromKey(std::uint64_t key);
