@@ -24,6 +24,7 @@
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/hidden_area.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
+#include "halfdr/sim/sensor/sensor_model.h"
 
 namespace halfdr {
 namespace {
@@ -169,10 +170,16 @@ void BM_PipelineOnRig(benchmark::State& state) {
 }
 
 // The whole frame on the paper rig with the parts beyond the paper on and off: memory
-// (0, 1) and color transfer (0, 1). The frames alternate between two orbit frames so that
-// the memory sees the arm move.
+// (0, 1, with its steady covers and side matches), color transfer (0, 1) and the side
+// depths' preparation (0, 1), with perfect (0) or xtion (1) sensors. The frames alternate
+// between two orbit frames so that the memory sees the arm move.
 void BM_PipelineBeyondPaper(benchmark::State& state) {
-  const sim::Scene& scene = PaperScene();
+  static const sim::Scene xtion = [] {
+    sim::Scene scene = PaperScene();
+    scene.sensor = sim::SensorPreset("xtion");
+    return scene;
+  }();
+  const sim::Scene& scene = state.range(3) != 0 ? xtion : PaperScene();
   sim::SimulatorFrameSource source(scene, 130, 132);
   std::array<Triplet, 2> triplets;
   source.Next(&triplets[0]);
@@ -181,18 +188,26 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
   HalfDrParams params;
   params.memory.enabled = state.range(0) != 0;
   params.colors.enabled = state.range(1) != 0;
+  if (state.range(2) == 0) {
+    params.hidden.smooth_depth = 0;
+    params.hidden.close_gap_px = 0;
+    params.hidden.shadow_fill_px = 0;
+  }
   HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, params);
   HalfDrResult result;
   std::int64_t k = 0;
+  double hidden_ms = 0;
   for (auto _ : state) {
     Triplet& triplet = triplets[static_cast<std::size_t>(k % 2)];
     triplet.timestamp_us = k * 33333;  // time goes on
     ++k;
     pipeline.Process(triplet, past, &result);
+    hidden_ms += result.times.hidden_area_ms;
     benchmark::DoNotOptimize(result.half_dr_bgr.data);
   }
   state.counters["memory_ms"] = result.times.memory_ms;
   state.counters["color_ms"] = result.times.color_ms;
+  state.counters["hidden_ms"] = k > 0 ? hidden_ms / static_cast<double>(k) : 0.0;
 }
 
 // Frames along the orbit: at rest (0), swinging (40, 75), at the debris (135), lifting (200).
@@ -211,8 +226,8 @@ BENCHMARK(BM_HiddenAreaFillBlend)->ArgNames({"paper_mode", "frame"})->Apply([](a
 BENCHMARK(BM_LiteralPaperJ)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmArea)->ArgName("frame")->Arg(135)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineBeyondPaper)
-    ->ArgNames({"memory", "colors"})
-    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"memory", "colors", "side_depth", "xtion"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineOnRig)
     ->ArgNames({"rig", "frame"})
