@@ -193,9 +193,14 @@ set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accura
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Twice the xtion model's random parts: the side depths' smoothing, gaps and shadows
-# (side_depth.h) keep the recall (0.63 without them).
+# (side_depth.h) keep the recall (0.63 without them). Under the sanitizers every 30th
+# frame (0.9698 / 0.9314 / 33.1 dB there), to keep that leg's time.
+set(level_2_every 10)
+if(HALFDR_SANITIZE)
+  set(level_2_every 30)
+endif()
 add_test(NAME accuracy.paper_scene_xtion_noise_level_2
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 "-DARGS=--sensor|xtion|--noise-level|2|--mode|zero-crossing"
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${level_2_every} "-DARGS=--sensor|xtion|--noise-level|2|--mode|zero-crossing"
                  "-DGATES=zero-crossing:precision:0.95|zero-crossing:recall:0.80|zero-crossing:psnr_db:32"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion_level_2
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
