@@ -200,19 +200,21 @@ void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s) {
   }
 }
 
-int BackgroundMemory::Steady(HiddenArea* hidden) const {
+int BackgroundMemory::Steady(HiddenArea* hidden, cv::Rect roi) const {
   HALFDR_CHECK(hidden != nullptr && started() && hidden->source.size() == color16_.size());
   if (!params_.steady) return 0;
+  const cv::Rect all(cv::Point(), color16_.size());
+  roi = roi.empty() ? all : roi & all;
   const Rule rule(params_);
   int steadied = 0;
-  for (int v = 0; v < color16_.rows; ++v) {
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const auto* from = hidden->source.ptr<std::uint8_t>(v);
     auto* color = hidden->cover_bgr.ptr<std::uint8_t>(v);
     const auto* depth = hidden->depth_m.ptr<float>(v);
     const auto* mean = color16_.ptr<std::uint16_t>(v);
     const auto* n = samples_.ptr<std::uint8_t>(v);
     const auto* z_memory = depth_mm_.ptr<std::uint16_t>(v);
-    for (int u = 0; u < color16_.cols; ++u) {
+    for (int u = roi.x; u < roi.x + roi.width; ++u) {
       if (from[u] == 0 || n[u] == 0) continue;
       const std::uint16_t z = ToMm(depth[u]);
       std::uint8_t* c = color + 3 * u;

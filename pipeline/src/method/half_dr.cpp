@@ -163,9 +163,10 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   const bool remember = params_.memory.enabled;
   if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, center.color_bgr.size());
   if (remember) {
-    memory_.Steady(&result->hidden);
-    // Only the arm's pixels are filled: the memory's image is made inside its box.
-    memory_.Image(&memory_bgr_, &memory_known_, cv::boundingRect(center_area.mask));
+    // Only the arm's pixels are recovered and filled: both work inside its box.
+    const cv::Rect arm_box = cv::boundingRect(center_area.mask);
+    memory_.Steady(&result->hidden, arm_box);
+    memory_.Image(&memory_bgr_, &memory_known_, arm_box);
     FillAndBlend(center.color_bgr, center_area.mask, memory_bgr_, params_.alpha, &result->hidden, &result->half_dr_bgr,
                  memory_known_);
   } else {

@@ -144,7 +144,10 @@ TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOne
   memory.ObserveCenter(Color({100, 100, 100}), Depth(1200), cv::Mat(), 0.0);
   memory.ObserveCenter(Color({104, 104, 104}), Depth(1200), cv::Mat(), 0.1);
   HiddenArea agreeing = Recovered(1203, {97, 109, 99});
-  EXPECT_EQ(memory.Steady(&agreeing), 4 * kSize.height);
+  EXPECT_EQ(memory.Steady(&agreeing, cv::Rect(0, 0, 6, kSize.height)), 0);  // a box beside the arm
+  EXPECT_EQ(memory.Steady(&agreeing, cv::Rect(7, 0, 9, 2)), 3 * 2);
+  EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(97, 109, 99));  // outside that box
+  EXPECT_EQ(memory.Steady(&agreeing), 4 * kSize.height);  // those 6 agree as well, with the mean
   EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(102, 102, 102));
   EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 2), cv::Vec3b(0, 0, 0));  // not recovered: left alone
   // Another color, or another depth: a change (or a wrong match) keeps its own.

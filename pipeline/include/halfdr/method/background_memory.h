@@ -80,8 +80,9 @@ class BackgroundMemory {
   // center's running mean, or the past image), its cover takes the memory's color: the
   // center's own colors, its noise averaged over up to max_samples views, and the same from
   // frame to frame. A match that disagrees (a change, or a wrong match) keeps its own
-  // color. Returns how many pixels took the memory's. Does nothing unless params.steady.
-  int Steady(HiddenArea* hidden) const;
+  // color. Only inside `roi` (empty: everywhere); the recovered pixels all lie in the
+  // arm's box. Returns how many pixels took the memory's. Does nothing unless params.steady.
+  int Steady(HiddenArea* hidden, cv::Rect roi = {}) const;
 
   // The memory's content as an 8-bit image inside `roi` (empty: everywhere; outside it
   // the images are left as they were), with `known` 255 where it holds something.
