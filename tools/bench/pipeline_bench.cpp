@@ -12,14 +12,21 @@
 //   on a frame rendered with one of the rigs of scenes/rigs: 0 the paper's (served as it
 //   is), 1 misaligned, 2 toed in and raised, 3 with lenses (served rectified); the ratio of
 //   a rectified rig's time to rig 0's is the cost of rectification.
+// BM_PipelineBeyondPaper/memory/colors/side_depth/xtion: the whole pipeline with the parts
+//   beyond the paper on and off.
+// BM_MemoryObserveCenter/baseline: the background memory's pass over the center view
+//   (640x480, an arm in a quarter of it, the memory settled), in the processor's vector
+//   build (0) or the baseline's (1, HALFDR_SIMD=baseline).
 
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 
+#include "halfdr/method/background_memory.h"
 #include "halfdr/robot/arm_area.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/hidden_area.h"
@@ -210,6 +217,28 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
   state.counters["hidden_ms"] = k > 0 ? hidden_ms / static_cast<double>(k) : 0.0;
 }
 
+void BM_MemoryObserveCenter(benchmark::State& state) {
+  if (state.range(0) != 0) {
+    ::setenv("HALFDR_SIMD", "baseline", 1);
+  } else {
+    ::unsetenv("HALFDR_SIMD");
+  }
+  const cv::Size size(640, 480);
+  cv::Mat color(size, CV_8UC3), depth(size, CV_16UC1), arm = cv::Mat::zeros(size, CV_8UC1);
+  cv::randu(color, 0, 256);
+  cv::randu(depth, 500, 3000);
+  arm(cv::Rect(200, 120, 320, 240)).setTo(255);
+  BackgroundMemory memory;
+  memory.Reset(color, size);
+  double t = 0;
+  for (int k = 0; k < 10; ++k) memory.ObserveCenter(color, depth, arm, t += 0.033);  // settled
+  for (auto _ : state) {
+    memory.ObserveCenter(color, depth, arm, t += 0.033);
+    benchmark::ClobberMemory();
+  }
+  ::unsetenv("HALFDR_SIMD");
+}
+
 // Frames along the orbit: at rest (0), swinging (40, 75), at the debris (135), lifting (200).
 void Frames(benchmark::internal::Benchmark* b, bool with_mode) {
   for (int frame : {0, 40, 75, 135, 200}) {
@@ -229,6 +258,7 @@ BENCHMARK(BM_PipelineBeyondPaper)
     ->ArgNames({"memory", "colors", "side_depth", "xtion"})
     ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryObserveCenter)->ArgName("baseline")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineOnRig)
     ->ArgNames({"rig", "frame"})
     ->ArgsProduct({{0, 1, 2, 3}, {135}})

@@ -35,7 +35,7 @@ ChannelMap RatioOfSums(const std::vector<float>& s, const std::vector<float>& c,
 
 cv::Vec3b ColorMap::Apply(const cv::Vec3b& bgr) const {
   cv::Vec3b out;
-  for (int k = 0; k < 3; ++k) out[k] = Clamp8(channels[static_cast<std::size_t>(k)].gain * bgr[k] + channels[static_cast<std::size_t>(k)].offset);
+  for (int k = 0; k < 3; ++k) out[k] = Clamp8(channels[static_cast<std::size_t>(k)].gain * bgr[k]);
   return out;
 }
 
@@ -45,7 +45,7 @@ ChannelMap FitChannel(const std::vector<float>& side, const std::vector<float>& 
   ChannelMap map = RatioOfSums(side, center, use);
   std::vector<double> residual(side.size());
   for (int round = 0; round < 2; ++round) {
-    for (std::size_t i = 0; i < side.size(); ++i) residual[i] = std::abs(center[i] - (map.gain * side[i] + map.offset));
+    for (std::size_t i = 0; i < side.size(); ++i) residual[i] = std::abs(center[i] - map.gain * side[i]);
     std::vector<double> sorted = residual;
     const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
     if (sorted.empty()) break;
@@ -75,10 +75,12 @@ void ColorTransfer::Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_m
   if (!params_.enabled || center_depth_mm.empty()) return;
   const int stride = params_.stride_px;
   const int guard = 8;  // away from the arm: its edge mixes arm and background
+  const bool center_has_arm = !center_arm_mask.empty();
   for (std::size_t k = 0; k < 2; ++k) {
     if (!has_side_[k] || side_bgr[k] == nullptr || side_bgr[k]->empty() || side_depth_mm[k]->empty()) continue;
     const PinholeCamera& side = sides_[k];
     const cv::Mat& arm = side_arm_mask[k] != nullptr ? *side_arm_mask[k] : cv::Mat();
+    const bool side_has_arm = !arm.empty();
     std::array<std::vector<float>, 3> s, c;
     for (std::size_t ch = 0; ch < 3; ++ch) {
       s[ch].reserve(static_cast<std::size_t>(center_bgr.rows / stride + 1) * static_cast<std::size_t>(center_bgr.cols / stride + 1));
@@ -90,7 +92,7 @@ void ColorTransfer::Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_m
       const auto* color = center_bgr.ptr<cv::Vec3b>(v);
       for (int u = guard; u < center_bgr.cols - guard; u += stride) {
         if (depth[u] == kNoDepth) continue;
-        if (!center_arm_mask.empty() &&
+        if (center_has_arm &&
             (center_arm_mask.at<std::uint8_t>(v, u) != 0 || center_arm_mask.at<std::uint8_t>(v - guard, u) != 0 ||
              center_arm_mask.at<std::uint8_t>(v + guard, u) != 0 || center_arm_mask.at<std::uint8_t>(v, u - guard) != 0 ||
              center_arm_mask.at<std::uint8_t>(v, u + guard) != 0)) {
@@ -104,7 +106,7 @@ void ColorTransfer::Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_m
         const int us = static_cast<int>(std::lround(uv.x()));
         const int vs = static_cast<int>(std::lround(uv.y()));
         if (us < 0 || vs < 0 || us >= side_bgr[k]->cols || vs >= side_bgr[k]->rows) continue;
-        if (!arm.empty() && arm.at<std::uint8_t>(vs, us) != 0) continue;
+        if (side_has_arm && arm.at<std::uint8_t>(vs, us) != 0) continue;
         const std::uint16_t zs = side_depth_mm[k]->at<std::uint16_t>(vs, us);
         const double expected_mm = 1e3 * p_S.z();
         if (zs == kNoDepth || std::abs(zs - expected_mm) > std::max(10.0, 0.02 * expected_mm)) continue;
@@ -122,22 +124,33 @@ void ColorTransfer::Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_m
     for (std::size_t ch = 0; ch < 3; ++ch) {
       const ChannelMap fit = FitChannel(s[ch], c[ch]);
       map.channels[ch].gain += w * (fit.gain - map.channels[ch].gain);
-      map.channels[ch].offset += w * (fit.offset - map.channels[ch].offset);
     }
     map.fitted = true;
   }
 }
 
-void ColorTransfer::Apply(HiddenArea* hidden) const {
+void ColorTransfer::Apply(HiddenArea* hidden, cv::Rect roi) const {
   HALFDR_CHECK(hidden != nullptr);
   if (!params_.enabled || (!maps_[0].fitted && !maps_[1].fitted)) return;
-  for (int v = 0; v < hidden->source.rows; ++v) {
+  const cv::Rect all(cv::Point(), hidden->source.size());
+  roi = roi.empty() ? all : roi & all;
+  // Each map as a table per channel: tables[k][256 ch + level], the identity where unfitted.
+  std::array<std::array<std::uint8_t, 3 * 256>, 2> tables{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (int level = 0; level < 256; ++level) {
+      const cv::Vec3b gray(static_cast<std::uint8_t>(level), static_cast<std::uint8_t>(level), static_cast<std::uint8_t>(level));
+      const cv::Vec3b mapped = maps_[k].fitted ? maps_[k].Apply(gray) : gray;
+      for (std::size_t ch = 0; ch < 3; ++ch) tables[k][256 * ch + static_cast<std::size_t>(level)] = mapped[static_cast<int>(ch)];
+    }
+  }
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const auto* source = hidden->source.ptr<std::uint8_t>(v);
-    auto* cover = hidden->cover_bgr.ptr<cv::Vec3b>(v);
-    for (int u = 0; u < hidden->source.cols; ++u) {
+    auto* cover = hidden->cover_bgr.ptr<std::uint8_t>(v);
+    for (int u = roi.x; u < roi.x + roi.width; ++u) {
       if (source[u] == 0) continue;
-      const ColorMap& map = maps_[source[u] == 1 ? 0 : 1];
-      if (map.fitted) cover[u] = map.Apply(cover[u]);
+      const std::array<std::uint8_t, 3 * 256>& table = tables[source[u] == 1 ? 0 : 1];
+      std::uint8_t* c = cover + 3 * u;
+      for (std::size_t ch = 0; ch < 3; ++ch) c[ch] = table[256 * ch + c[ch]];
     }
   }
 }

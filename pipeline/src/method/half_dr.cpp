@@ -142,6 +142,9 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
   result->times.hidden_area_ms = MillisecondsSince(start);
 
+  // Only the arm's pixels are recovered and filled: what follows works inside its box.
+  const cv::Rect arm_box = cv::boundingRect(center_area.mask);
+
   // The side cameras' colors mapped to the center's.
   start = std::chrono::steady_clock::now();
   if (params_.colors.enabled) {
@@ -153,7 +156,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
       mask[static_cast<std::size_t>(k)] = &result->arm[kSideRoles[static_cast<std::size_t>(k)]].mask;
     }
     colors_.Fit(center.color_bgr, center.depth_mm, center_area.mask, bgr, depth, mask);
-    colors_.Apply(&result->hidden);
+    colors_.Apply(&result->hidden, arm_box);
   }
   result->times.color_ms = MillisecondsSince(start);
 
@@ -163,8 +166,6 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   const bool remember = params_.memory.enabled;
   if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, center.color_bgr.size());
   if (remember) {
-    // Only the arm's pixels are recovered and filled: both work inside its box.
-    const cv::Rect arm_box = cv::boundingRect(center_area.mask);
     memory_.Steady(&result->hidden, arm_box);
     memory_.Image(&memory_bgr_, &memory_known_, arm_box);
     FillAndBlend(center.color_bgr, center_area.mask, memory_bgr_, params_.alpha, &result->hidden, &result->half_dr_bgr,
@@ -186,7 +187,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   start = std::chrono::steady_clock::now();
   if (remember) {
     memory_.ObserveCenter(center.color_bgr, center.depth_mm, center_area.mask, t_s);
-    memory_.ObserveRecovered(result->hidden, t_s);
+    memory_.ObserveRecovered(result->hidden, t_s, arm_box);
   }
   result->times.memory_ms = MillisecondsSince(start);
 

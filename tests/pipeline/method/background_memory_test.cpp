@@ -1,6 +1,8 @@
 #include "halfdr/method/background_memory.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/hidden_area.h"
@@ -202,6 +204,72 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsCo
   EXPECT_EQ(other.SourceAt(2, 7), MemorySource::kPast);
   other.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
   EXPECT_EQ(MemoryColor(other, 2, 7), cv::Vec3b(91, 90, 90));
+}
+
+// The center's observations run 16 pixels at a time where a row has them, one by one
+// elsewhere. Every pixel's memory is its own, so a sequence of images and the same
+// sequence transposed must leave transposed memories: the 37 wide rows go mostly through
+// the vector path, the 13 wide ones through the scalar path only. Both vector builds run:
+// the processor's (AVX2 where it has it) and the baseline's (HALFDR_SIMD=baseline).
+TEST(BackgroundMemoryTest, SixteenPixelsAtATimeGiveWhatOneAtATimeGives) {
+  for (const char* simd : {"", "baseline"}) {
+    SCOPED_TRACE(std::string("HALFDR_SIMD=") + simd);
+    ::setenv("HALFDR_SIMD", simd, 1);
+    for (int edge_px : {0, 1}) {
+      for (int max_samples : {8, 3}) {
+        BackgroundMemoryParams params;
+        params.edge_px = edge_px;
+        params.max_samples = max_samples;
+        BackgroundMemory wide(params), tall(params);
+        const cv::Size size(37, 13);
+        cv::Mat past(size, CV_8UC3);
+        cv::randu(past, 0, 256);
+        wide.Reset(past, size);
+        tall.Reset(past.t(), cv::Size(size.height, size.width));
+        cv::RNG random(static_cast<std::uint64_t>(7 + edge_px + max_samples));
+        cv::Mat base(size, CV_8UC3), base_depth(size, CV_16UC1);
+        random.fill(base, cv::RNG::UNIFORM, 0, 256);
+        random.fill(base_depth, cv::RNG::UNIFORM, 300, 4000);
+        for (int frame = 0; frame < 12; ++frame) {
+          cv::Mat color = base.clone(), depth = base_depth.clone();
+          cv::Mat noise(size, CV_16SC3);
+          random.fill(noise, cv::RNG::UNIFORM, -20, 21);  // some within the color limit, some not
+          cv::add(color, noise, color, cv::noArray(), CV_8UC3);
+          cv::Mat depth_noise(size, CV_16SC1);
+          random.fill(depth_noise, cv::RNG::UNIFORM, -40, 41);
+          cv::add(depth, depth_noise, depth, cv::noArray(), CV_16UC1);
+          cv::Mat holes(size, CV_8UC1);
+          random.fill(holes, cv::RNG::UNIFORM, 0, 10);
+          depth.setTo(0, holes == 0);  // one pixel in ten without depth
+          if (frame == 6) {  // a change over a third of the image
+            base(cv::Rect(0, 0, 12, 13)).setTo(cv::Scalar(200, 30, 90));
+            base_depth(cv::Rect(0, 0, 12, 13)).setTo(900);
+          }
+          cv::Mat arm = cv::Mat::zeros(size, CV_8UC1);
+          arm(cv::Rect(frame % 20, 2 + frame % 5, 9, 6)).setTo(255);
+          wide.ObserveCenter(color, depth, arm, 0.1 * frame);
+          tall.ObserveCenter(color.t(), depth.t(), arm.t(), 0.1 * frame);
+        }
+        cv::Mat wide_bgr, wide_known, tall_bgr, tall_known;
+        wide.Image(&wide_bgr, &wide_known);
+        tall.Image(&tall_bgr, &tall_known);
+        const cv::Mat tall_bgr_t = tall_bgr.t(), tall_known_t = tall_known.t(), tall_depth_t = tall.depth_mm().t();
+        EXPECT_EQ(cv::norm(wide_bgr, tall_bgr_t, cv::NORM_INF), 0) << edge_px << " " << max_samples;
+        EXPECT_EQ(cv::norm(wide_known, tall_known_t, cv::NORM_INF), 0);
+        EXPECT_EQ(cv::norm(wide.depth_mm(), tall_depth_t, cv::NORM_INF), 0);
+        int differing = 0;
+        for (int v = 0; v < size.height; ++v) {
+          for (int u = 0; u < size.width; ++u) {
+            differing += wide.AgeAt(v, u, 2.0) != tall.AgeAt(u, v, 2.0) || wide.SourceAt(v, u) != tall.SourceAt(u, v);
+          }
+        }
+        EXPECT_EQ(differing, 0);
+        // And the sequence did change the memory: the center replaced most of the past.
+        EXPECT_GT(cv::norm(wide_bgr, past, cv::NORM_L1), 100.0 * size.area());
+      }
+    }
+  }
+  ::unsetenv("HALFDR_SIMD");
 }
 
 }  // namespace

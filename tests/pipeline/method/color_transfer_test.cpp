@@ -22,11 +22,10 @@ TEST(ColorTransferTest, TheChannelFitIgnoresOutliers) {
   }
   const ChannelMap map = FitChannel(side, center);
   EXPECT_NEAR(map.gain, 0.9, 0.002);
-  EXPECT_EQ(map.offset, 0.0);
 }
 
 // Three cameras 0.2 m apart facing a textured wall 2 m away; each side sensor has its
-// own gains and offsets.
+// own gains.
 class ColorTransferRigTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -99,6 +98,12 @@ TEST_F(ColorTransferRigTest, EachSideIsMappedToTheCentersColors) {
   EXPECT_NEAR(l[1], 100, 1);
   EXPECT_NEAR(l[2], 200, 1);
   EXPECT_NEAR(hidden.cover_bgr.at<cv::Vec3b>(5, 80)[1], 106, 1);  // 100 / 0.94
+  // Inside a box only: the pixel outside it keeps its color.
+  hidden.cover_bgr.at<cv::Vec3b>(5, 75) = cv::Vec3b(108, 100, 216);
+  hidden.cover_bgr.at<cv::Vec3b>(5, 80) = cv::Vec3b(100, 100, 100);
+  transfer.Apply(&hidden, cv::Rect(78, 0, 10, 120));
+  EXPECT_EQ(hidden.cover_bgr.at<cv::Vec3b>(5, 75), cv::Vec3b(108, 100, 216));
+  EXPECT_EQ(hidden.cover_bgr.at<cv::Vec3b>(5, 80), right.Apply(cv::Vec3b(100, 100, 100)));
 }
 
 TEST_F(ColorTransferRigTest, OffOrWithoutPairsNothingIsMapped) {

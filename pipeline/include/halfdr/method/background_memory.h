@@ -20,8 +20,9 @@
 // a sensor's lateral jitter mix arm and background there.
 //
 // Memory and time are bounded: a fixed set of images of the center's size, one pass over
-// them per frame.
+// them per frame (16 pixels at a time), and passes over the arm's box.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -67,14 +68,17 @@ class BackgroundMemory {
   // Empties the memory and starts it from the past image (CV_8UC3, may be empty: then the
   // memory starts with nothing) for images of `size`.
   void Reset(const cv::Mat& past_bgr, cv::Size size);
-  bool started() const { return !color16_.empty(); }
+  bool started() const { return !samples_.empty(); }
+  // The images' size (empty before Reset).
+  cv::Size size() const { return samples_.size(); }
   // The time of the last observation (-inf before any).
   double last_time_s() const { return last_time_s_; }
 
   // The center view outside its arm area (CV_8UC1 mask, 255 = arm), at time t_s.
   void ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& depth_mm, const cv::Mat& arm_mask, double t_s);
-  // The arm pixels the side cameras recovered this frame (hidden.source 1 or 2).
-  void ObserveRecovered(const HiddenArea& hidden, double t_s);
+  // The arm pixels the side cameras recovered this frame (hidden.source 1 or 2), inside
+  // `roi` (empty: everywhere).
+  void ObserveRecovered(const HiddenArea& hidden, double t_s, cv::Rect roi = {});
 
   // Where a pixel recovered this frame agrees with what the memory holds there (the
   // center's running mean, or the past image), its cover takes the memory's color: the
@@ -95,7 +99,10 @@ class BackgroundMemory {
 
  private:
   BackgroundMemoryParams params_;
-  cv::Mat color16_;   // CV_16UC3, the running mean in 1/16 levels
+  // Pointers to row v of the three planes of the mean.
+  std::array<std::uint16_t*, 3> MeanRow(int v);
+
+  std::array<cv::Mat, 3> mean16_;  // CV_16UC1 B, G, R planes: the running mean in 1/16 levels
   cv::Mat depth_mm_;  // CV_16UC1, 0 = unknown
   cv::Mat time_s_;    // CV_32FC1, seconds after time_base_s_; -inf = the past image or nothing
   cv::Mat samples_;   // CV_8UC1, 0 = nothing held

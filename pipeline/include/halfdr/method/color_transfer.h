@@ -6,7 +6,7 @@
 // is fitted on surface points both see outside the arm, robustly (then again without the
 // residuals beyond 2.5 robust
 // sigmas, twice), smoothed over frames, and applied to the colors that camera recovers.
-// The map is a gain, c_center = gain c_side (offset 0): the ratio of the sums over the
+// The map is a gain, c_center = gain c_side (no offset): the ratio of the sums over the
 // pairs kept, which the images' noise does not bias.
 //
 // A pair is a center pixel on a stride grid, away from the center's arm area, with depth:
@@ -35,8 +35,7 @@ struct ColorTransferParams {
 };
 
 struct ChannelMap {
-  double gain = 1.0;
-  double offset = 0.0;
+  double gain = 1.0;  // c_center = gain c_side
 };
 
 struct ColorMap {
@@ -60,8 +59,9 @@ class ColorTransfer {
   void Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_mm, const cv::Mat& center_arm_mask,
            const std::array<const cv::Mat*, 2>& side_bgr, const std::array<const cv::Mat*, 2>& side_depth_mm,
            const std::array<const cv::Mat*, 2>& side_arm_mask);
-  // Maps the colors of the pixels each side camera recovered (hidden->source 1, 2).
-  void Apply(HiddenArea* hidden) const;
+  // Maps the colors of the pixels each side camera recovered (hidden->source 1, 2) inside
+  // `roi` (empty: everywhere).
+  void Apply(HiddenArea* hidden, cv::Rect roi = {}) const;
   // Left (0) and right (1).
   const std::array<ColorMap, 2>& maps() const { return maps_; }
 
