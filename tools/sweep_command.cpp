@@ -62,6 +62,12 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
                    (line.frames.empty() ? "?" : line.frames) + ", every " + line.every.dump() +
                    "; the grid asks for frames " + run->scene->frames + ", every " + std::to_string(grid.every) +
                    ": write to a new --out file");
+    } else if (line.parameters != grid.parameters) {
+      problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with " +
+                   (line.parameters.empty() ? "the default parameters" : "parameters \"" + line.parameters + "\"") +
+                   "; the grid asks for " +
+                   (grid.parameters.empty() ? "the default parameters" : "parameters \"" + grid.parameters + "\"") +
+                   ": write to a new --out file");
     }
   }
   problems.ThrowIfAny();
@@ -89,6 +95,7 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
     options.frames = grid.frames;
     options.every = grid.every;
     options.pipeline.mode = run->mode;
+    options.pipeline.params_file = grid.parameters_path.string();
     options.sensor = run->sensor;
     options.noise_level = run->noise_level;
     options.seed = run->seed;

@@ -12,6 +12,7 @@
 #include "halfdr/common/format.h"
 #include "halfdr/common/yaml_fields.h"
 #include "halfdr/method/hidden_area.h"
+#include "halfdr/method/params.h"
 #include "halfdr/sim/scene/frame_range.h"
 #include "halfdr/sim/scene/scene.h"
 #include "halfdr/sim/sensor/sensor_model.h"
@@ -158,6 +159,16 @@ Grid LoadGrid(const fs::path& file) {
 
   grid.frames = frames;
   grid.every = s.Integer("every", 1, 1, static_cast<int>(limits::kMaxFrames));
+  grid.parameters = s.String("parameters", "");
+  if (!grid.parameters.empty()) {
+    const fs::path path(grid.parameters);
+    grid.parameters_path = path.is_absolute() ? path : file.parent_path() / path;
+    try {
+      LoadParams(grid.parameters_path, HalfDrParams{});
+    } catch (const InputError& e) {
+      s.Problem("parameters", "parameters file \"" + grid.parameters + "\": " + e.what());
+    }
+  }
   s.RejectUnknownKeys();
   problems.ThrowIfAny();
   return grid;
@@ -184,6 +195,7 @@ std::vector<Run> ListRuns(const Grid& grid) {
             run.noise_level = level;
             run.mode = mode;
             run.seed = seed;
+            run.parameters = grid.parameters;
             run.id = scene.as_written + "|" + sensor + "|" + FormatNumber(level) + "|" + mode + "|" + std::to_string(seed);
             runs.push_back(run);
           }
@@ -220,6 +232,7 @@ nlohmann::ordered_json ResultLine(const Run& run, int every, const nlohmann::jso
   line["seed"] = run.seed;
   line["frames"] = run.scene->frames;
   line["every"] = every;
+  if (!run.parameters.empty()) line["parameters"] = run.parameters;
   // json and ordered_json do not convert into each other: through text.
   line["figures"] = nlohmann::ordered_json::parse(figures.dump());
   return line;
@@ -257,6 +270,7 @@ std::map<std::string, DoneLine> ReadDone(const fs::path& out, const Notify& noti
       entry.line = number;
       if (line.contains("frames") && line["frames"].is_string()) entry.frames = line["frames"].get<std::string>();
       if (line.contains("every")) entry.every = line["every"];
+      if (line.contains("parameters") && line["parameters"].is_string()) entry.parameters = line["parameters"].get<std::string>();
       const auto [it, inserted] = done.emplace(id, entry);
       if (!inserted) {
         problems.Add(where + ": run \"" + id + "\" is also on line " + std::to_string(it->second.line) +

@@ -111,9 +111,39 @@ TEST(SweepTest, TheGridsErrorsNameTheFileAndLine) {
                      empty.string() + ":3: sweep: sensors is empty; expected a sequence of at least one sensor preset");
   const std::filesystem::path unknown = WriteGrid(dir, {scenes, "sensors: [xtion]", "mode: [paper]"});
   EXPECT_INPUT_ERROR(LoadGrid(unknown), unknown.string() + ":4: sweep: unknown key \"mode\"; expected one of: every, "
-                                                           "frames, modes, noise_levels, scenes, seeds, sensors");
+                                                           "frames, modes, noise_levels, parameters, scenes, seeds, "
+                                                           "sensors");
   const std::filesystem::path every = WriteGrid(dir, {scenes, "sensors: [xtion]", "every: 0"});
   EXPECT_INPUT_ERROR(LoadGrid(every), every.string() + ":4: sweep: every (\"0\") should be a whole number in [1, 1000000]");
+}
+
+TEST(SweepTest, AParametersFileGoesToEveryRunAndItsLine) {
+  const ScratchDir dir;
+  dir.Write("off.yaml", "params:\n  memory: 0\n  color_transfer: 0\n");
+  const Grid grid = LoadGrid(WriteGrid(dir, {"scenes: [" + Paper() + "]", "sensors: [perfect]", "parameters: off.yaml"}));
+  EXPECT_EQ(grid.parameters, "off.yaml");
+  EXPECT_EQ(grid.parameters_path, dir.path() / "off.yaml");  // found from the grid file's directory
+  const std::vector<sim::Run> runs = ListRuns(grid);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].parameters, "off.yaml");
+  const std::string line = ResultLine(runs[0], 1, {{"recall", 0.5}}).dump();
+  EXPECT_NE(line.find("\"every\":1,\"parameters\":\"off.yaml\",\"figures\""), std::string::npos) << line;
+  const std::map<std::string, DoneLine> done = ReadDone(dir.Write("out.jsonl", line + "\n"), nullptr);
+  EXPECT_EQ(done.at(runs[0].id).parameters, "off.yaml");
+  // Without the key, runs and lines say nothing of parameters (lines of earlier sweeps match).
+  const Grid plain = LoadGrid(WriteGrid(dir, {"scenes: [" + Paper() + "]", "sensors: [perfect]"}));
+  EXPECT_EQ(ResultLine(ListRuns(plain)[0], 1, {}).dump().find("parameters"), std::string::npos);
+  // A parameters file that does not load is the grid's error, with the file's own.
+  dir.Write("bad.yaml", "params:\n  memory: 2\n");
+  const std::filesystem::path bad = WriteGrid(dir, {"scenes: [" + Paper() + "]", "sensors: [perfect]", "parameters: bad.yaml"});
+  try {
+    LoadGrid(bad);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(bad.string() + ":4: sweep: parameters file \"bad.yaml\": "), std::string::npos) << what;
+    EXPECT_NE(what.find("memory"), std::string::npos) << what;
+  }
 }
 
 TEST(SweepTest, AShardKeepsEveryNthRunFromK) {

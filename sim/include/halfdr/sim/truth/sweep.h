@@ -16,6 +16,8 @@
 //     seeds: [1, 2]               # optional, default each scene's own seed
 //     frames: "130:140"           # optional, as --frames takes it; default all
 //     every: 2                    # optional, keep every N-th frame; default 1
+//     parameters: p.yaml          # optional, the pipeline's parameters file for every run
+//                                 # (relative to the grid file); default the defaults
 
 #include <cstdint>
 #include <filesystem>
@@ -44,6 +46,10 @@ struct Grid {
   std::vector<std::uint64_t> seeds;  // empty: each scene's own seed
   std::string frames;                // as `halfdr eval --frames` takes it; empty: all
   int every = 1;
+  // The pipeline's parameters file of every run, as the grid gives it (empty: the
+  // defaults), and where it is (found from the grid file's directory when relative).
+  std::string parameters;
+  std::filesystem::path parameters_path;
 };
 
 // Reads and checks a grid file. Its scenes are loaded, so that a bad scene or frame range
@@ -61,6 +67,7 @@ struct Run {
   double noise_level = 1;
   std::string mode;
   std::uint64_t seed = 0;
+  std::string parameters;  // the grid's parameters file as written; empty: the defaults
 };
 
 // The runs of the grid in its nesting order: scenes, sensors, noise levels, modes, seeds.
@@ -82,7 +89,8 @@ struct Shard {
 Shard ParseShard(const std::string& text);
 
 // The line of a run in the sweep's output file: the run's id and axes, the frames and
-// `every` it was made with, and the figures (Figures of eval's JSON).
+// `every` it was made with, its parameters file when the grid gives one, and the figures
+// (Figures of eval's JSON).
 nlohmann::ordered_json ResultLine(const Run& run, int every, const nlohmann::json& figures);
 
 // A result line already in the output file.
@@ -90,6 +98,7 @@ struct DoneLine {
   int line = 0;           // its line number, from 1
   std::string frames;     // the frames it was made with; empty when the line does not say
   nlohmann::json every;   // the `every` it was made with; null when the line does not say
+  std::string parameters;  // the parameters file it was made with; empty: the defaults
 };
 
 // Receives what a reader tells the user without stopping (a line it dropped or skipped),
