@@ -102,6 +102,22 @@ if(SCENARIO STREQUAL "grid")
   halfdr(sweep --grid grid.yaml --out bad.jsonl)
   expect_error("bad.jsonl:2: not a sweep result line")
 
+  # A parameters file for every run: its lines say so, and results made without it are
+  # not taken for its runs.
+  file(WRITE "${WORK}/off.yaml" "params:\n  memory: 0\n  color_transfer: 0\n")
+  file(WRITE "${WORK}/grid_off.yaml"
+       "sweep:\n  scenes: [${SCENE}]\n  sensors: [perfect]\n  seeds: [1, 2]\n  frames: \"130:132\"\n  parameters: off.yaml\n")
+  halfdr(sweep --grid grid_off.yaml --out full.jsonl)
+  expect_error("full.jsonl:1: run \"${SCENE}|perfect|1|zero-crossing|1\" was made with the default parameters; the grid "
+               "asks for parameters \"off.yaml\": write to a new --out file")
+  halfdr(sweep --grid grid_off.yaml --out off.jsonl)
+  expect_success("run 1/1 ${SCENE}|perfect|1|zero-crossing|1")
+  file(READ "${WORK}/off.jsonl" off_line)
+  string(JSON off_parameters GET "${off_line}" parameters)
+  if(NOT off_parameters STREQUAL "off.yaml")
+    message(FATAL_ERROR "the line of a run with parameters off.yaml says \"${off_parameters}\"")
+  endif()
+
   # Shards: runs 0 and 2 in 0/2, run 1 in 1/2; together the full grid, line for line.
   halfdr(sweep --grid grid.yaml --out shard0.jsonl --shard 0/2)
   expect_success("3 runs in the grid, 2 in shard 0/2" "run 2/2 ${SCENE}|xtion|1|zero-crossing|2")
@@ -136,7 +152,7 @@ elseif(SCENARIO STREQUAL "errors")
   endfunction()
   set(ok_scene "  scenes: [${SCENE}]\n")
   grid_error(unknown_key "${ok_scene}  sensors: [xtion]\n  sensor: [perfect]\n"
-             "grid.yaml:4: sweep: unknown key \"sensor\"; expected one of: every, frames, modes, noise_levels, scenes, seeds, sensors")
+             "grid.yaml:4: sweep: unknown key \"sensor\"; expected one of: every, frames, modes, noise_levels, parameters, scenes, seeds, sensors")
   grid_error(unknown_sensor "${ok_scene}  sensors: [perfect, kinect]\n"
              "grid.yaml:3: sweep: sensors[1] (\"kinect\"): sensor model \"kinect\": expected perfect or xtion")
   grid_error(negative_level "${ok_scene}  sensors: [xtion]\n  noise_levels: [1, -0.5]\n"
