@@ -342,41 +342,50 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
   if (last_time_s_ == -std::numeric_limits<double>::infinity()) time_base_s_ = t_s;
   last_time_s_ = std::max(last_time_s_, t_s);
   const float t = static_cast<float>(t_s - time_base_s_);
-  // The arm area grown by edge_px, inside its bounding box only.
-  const bool has_arm = !arm_mask.empty() && cv::countNonZero(arm_mask) > 0;
+  // The arm area grown by edge_px, inside its bounding box only; the buffer is cleared
+  // where the last frame's was set.
+  const cv::Rect box = arm_mask.empty() ? cv::Rect() : cv::boundingRect(arm_mask);
+  const bool has_arm = !box.empty();
+  if (excluded_.size() != size()) {
+    excluded_ = cv::Mat::zeros(size(), CV_8UC1);
+    excluded_box_ = cv::Rect();
+  }
+  excluded_(excluded_box_).setTo(0);
+  excluded_box_ = cv::Rect();
   if (has_arm) {
-    excluded_.create(arm_mask.size(), CV_8UC1);
-    excluded_.setTo(0);
     const int r = params_.edge_px;
-    const cv::Rect box = cv::boundingRect(arm_mask);
-    const cv::Rect grown = cv::Rect(box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r) & cv::Rect(cv::Point(), arm_mask.size());
+    excluded_box_ = cv::Rect(box.x - r, box.y - r, box.width + 2 * r, box.height + 2 * r) & cv::Rect(cv::Point(), size());
     if (r > 0) {
-      cv::dilate(arm_mask(grown), excluded_(grown), cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+      cv::dilate(arm_mask(excluded_box_), excluded_(excluded_box_),
+                 cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
     } else {
-      arm_mask(grown).copyTo(excluded_(grown));
+      arm_mask(excluded_box_).copyTo(excluded_(excluded_box_));
     }
   }
   const Rule rule(params_);
   const std::uint8_t kCenter = static_cast<std::uint8_t>(MemorySource::kCenter);
   const RowKernel lanes = LanesHoldTheRule(rule) ? ChooseRowKernel() : nullptr;
-  for (int v = 0; v < samples_.rows; ++v) {
-    const CenterRow row{color_bgr.ptr<std::uint8_t>(v),
-                        depth_mm.empty() ? nullptr : depth_mm.ptr<std::uint16_t>(v),
-                        has_arm ? excluded_.ptr<std::uint8_t>(v) : nullptr,
-                        MeanRow(v),
-                        samples_.ptr<std::uint8_t>(v),
-                        depth_mm_.ptr<std::uint16_t>(v),
-                        time_s_.ptr<float>(v),
-                        source_.ptr<std::uint8_t>(v)};
-    int u = lanes != nullptr ? lanes(rule, row, samples_.cols, t, kCenter) : 0;
-    for (; u < samples_.cols; ++u) {
-      if (row.excluded != nullptr && row.excluded[u] != 0) continue;
-      rule.Take(MeanAt(row.mean, u), row.samples + u, row.depth_memory + u, row.color + 3 * u,
-                row.depth != nullptr ? row.depth[u] : kNoDepth);
-      row.time[u] = t;
-      row.source[u] = kCenter;
+  // Every pixel's memory is its own: bands of rows in parallel give the same bytes.
+  cv::parallel_for_(cv::Range(0, samples_.rows), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      const CenterRow row{color_bgr.ptr<std::uint8_t>(v),
+                          depth_mm.empty() ? nullptr : depth_mm.ptr<std::uint16_t>(v),
+                          has_arm ? excluded_.ptr<std::uint8_t>(v) : nullptr,
+                          MeanRow(v),
+                          samples_.ptr<std::uint8_t>(v),
+                          depth_mm_.ptr<std::uint16_t>(v),
+                          time_s_.ptr<float>(v),
+                          source_.ptr<std::uint8_t>(v)};
+      int u = lanes != nullptr ? lanes(rule, row, samples_.cols, t, kCenter) : 0;
+      for (; u < samples_.cols; ++u) {
+        if (row.excluded != nullptr && row.excluded[u] != 0) continue;
+        rule.Take(MeanAt(row.mean, u), row.samples + u, row.depth_memory + u, row.color + 3 * u,
+                  row.depth != nullptr ? row.depth[u] : kNoDepth);
+        row.time[u] = t;
+        row.source[u] = kCenter;
+      }
     }
-  }
+  }, 4);
 }
 
 void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv::Rect roi) {

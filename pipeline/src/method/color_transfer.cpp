@@ -76,57 +76,60 @@ void ColorTransfer::Fit(const cv::Mat& center_bgr, const cv::Mat& center_depth_m
   const int stride = params_.stride_px;
   const int guard = 8;  // away from the arm: its edge mixes arm and background
   const bool center_has_arm = !center_arm_mask.empty();
-  for (std::size_t k = 0; k < 2; ++k) {
-    if (!has_side_[k] || side_bgr[k] == nullptr || side_bgr[k]->empty() || side_depth_mm[k]->empty()) continue;
-    const PinholeCamera& side = sides_[k];
-    const cv::Mat& arm = side_arm_mask[k] != nullptr ? *side_arm_mask[k] : cv::Mat();
-    const bool side_has_arm = !arm.empty();
-    std::array<std::vector<float>, 3> s, c;
-    for (std::size_t ch = 0; ch < 3; ++ch) {
-      s[ch].reserve(static_cast<std::size_t>(center_bgr.rows / stride + 1) * static_cast<std::size_t>(center_bgr.cols / stride + 1));
-      c[ch].reserve(s[ch].capacity());
-    }
-    for (int v = guard; v < center_bgr.rows - guard; v += stride) {
-      const auto* depth = center_depth_mm.ptr<std::uint16_t>(v);
-      const auto* rays = center_rays_.ptr<cv::Vec2f>(v);
-      const auto* color = center_bgr.ptr<cv::Vec3b>(v);
-      for (int u = guard; u < center_bgr.cols - guard; u += stride) {
-        if (depth[u] == kNoDepth) continue;
-        if (center_has_arm &&
-            (center_arm_mask.at<std::uint8_t>(v, u) != 0 || center_arm_mask.at<std::uint8_t>(v - guard, u) != 0 ||
-             center_arm_mask.at<std::uint8_t>(v + guard, u) != 0 || center_arm_mask.at<std::uint8_t>(v, u - guard) != 0 ||
-             center_arm_mask.at<std::uint8_t>(v, u + guard) != 0)) {
-          continue;
-        }
-        const double z = 1e-3 * depth[u];
-        const Eigen::Vector3d p_C(rays[u][0] * z, rays[u][1] * z, z);
-        const Eigen::Vector3d p_S = X_SC_[k] * p_C;
-        if (!(p_S.z() > 0)) continue;
-        const Eigen::Vector2d uv = side.ImagePointFromCamera(p_S);
-        const int us = static_cast<int>(std::lround(uv.x()));
-        const int vs = static_cast<int>(std::lround(uv.y()));
-        if (us < 0 || vs < 0 || us >= side_bgr[k]->cols || vs >= side_bgr[k]->rows) continue;
-        if (side_has_arm && arm.at<std::uint8_t>(vs, us) != 0) continue;
-        const std::uint16_t zs = side_depth_mm[k]->at<std::uint16_t>(vs, us);
-        const double expected_mm = 1e3 * p_S.z();
-        if (zs == kNoDepth || std::abs(zs - expected_mm) > std::max(10.0, 0.02 * expected_mm)) continue;
-        const cv::Vec3b side_color = side_bgr[k]->at<cv::Vec3b>(vs, us);
-        for (std::size_t ch = 0; ch < 3; ++ch) {
-          s[ch].push_back(side_color[static_cast<int>(ch)]);
-          c[ch].push_back(color[u][static_cast<int>(ch)]);
+  // The two sides are fitted in parallel: each writes its own map.
+  cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& sides) {
+    for (std::size_t k = static_cast<std::size_t>(sides.start); k < static_cast<std::size_t>(sides.end); ++k) {
+      if (!has_side_[k] || side_bgr[k] == nullptr || side_bgr[k]->empty() || side_depth_mm[k]->empty()) continue;
+      const PinholeCamera& side = sides_[k];
+      const cv::Mat& arm = side_arm_mask[k] != nullptr ? *side_arm_mask[k] : cv::Mat();
+      const bool side_has_arm = !arm.empty();
+      std::array<std::vector<float>, 3> s, c;
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        s[ch].reserve(static_cast<std::size_t>(center_bgr.rows / stride + 1) * static_cast<std::size_t>(center_bgr.cols / stride + 1));
+        c[ch].reserve(s[ch].capacity());
+      }
+      for (int v = guard; v < center_bgr.rows - guard; v += stride) {
+        const auto* depth = center_depth_mm.ptr<std::uint16_t>(v);
+        const auto* rays = center_rays_.ptr<cv::Vec2f>(v);
+        const auto* color = center_bgr.ptr<cv::Vec3b>(v);
+        for (int u = guard; u < center_bgr.cols - guard; u += stride) {
+          if (depth[u] == kNoDepth) continue;
+          if (center_has_arm &&
+              (center_arm_mask.at<std::uint8_t>(v, u) != 0 || center_arm_mask.at<std::uint8_t>(v - guard, u) != 0 ||
+               center_arm_mask.at<std::uint8_t>(v + guard, u) != 0 || center_arm_mask.at<std::uint8_t>(v, u - guard) != 0 ||
+               center_arm_mask.at<std::uint8_t>(v, u + guard) != 0)) {
+            continue;
+          }
+          const double z = 1e-3 * depth[u];
+          const Eigen::Vector3d p_C(rays[u][0] * z, rays[u][1] * z, z);
+          const Eigen::Vector3d p_S = X_SC_[k] * p_C;
+          if (!(p_S.z() > 0)) continue;
+          const Eigen::Vector2d uv = side.ImagePointFromCamera(p_S);
+          const int us = static_cast<int>(std::lround(uv.x()));
+          const int vs = static_cast<int>(std::lround(uv.y()));
+          if (us < 0 || vs < 0 || us >= side_bgr[k]->cols || vs >= side_bgr[k]->rows) continue;
+          if (side_has_arm && arm.at<std::uint8_t>(vs, us) != 0) continue;
+          const std::uint16_t zs = side_depth_mm[k]->at<std::uint16_t>(vs, us);
+          const double expected_mm = 1e3 * p_S.z();
+          if (zs == kNoDepth || std::abs(zs - expected_mm) > std::max(10.0, 0.02 * expected_mm)) continue;
+          const cv::Vec3b side_color = side_bgr[k]->at<cv::Vec3b>(vs, us);
+          for (std::size_t ch = 0; ch < 3; ++ch) {
+            s[ch].push_back(side_color[static_cast<int>(ch)]);
+            c[ch].push_back(color[u][static_cast<int>(ch)]);
+          }
         }
       }
+      ColorMap& map = maps_[k];
+      map.pairs = static_cast<int>(s[0].size());
+      if (map.pairs < params_.min_pairs) continue;
+      const double w = map.fitted ? params_.smoothing : 1.0;
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        const ChannelMap fit = FitChannel(s[ch], c[ch]);
+        map.channels[ch].gain += w * (fit.gain - map.channels[ch].gain);
+      }
+      map.fitted = true;
     }
-    ColorMap& map = maps_[k];
-    map.pairs = static_cast<int>(s[0].size());
-    if (map.pairs < params_.min_pairs) continue;
-    const double w = map.fitted ? params_.smoothing : 1.0;
-    for (std::size_t ch = 0; ch < 3; ++ch) {
-      const ChannelMap fit = FitChannel(s[ch], c[ch]);
-      map.channels[ch].gain += w * (fit.gain - map.channels[ch].gain);
-    }
-    map.fitted = true;
-  }
+  });
 }
 
 void ColorTransfer::Apply(HiddenArea* hidden, cv::Rect roi) const {

@@ -113,6 +113,7 @@ class BackgroundMemory {
   cv::Mat pending_call_;      // CV_32SC1, the ObserveRecovered call that left it
   cv::Mat pending_count_;     // CV_8UC1, how many frames in a row it has matched alike
   cv::Mat excluded_;          // CV_8UC1, the arm area grown by edge_px (a buffer)
+  cv::Rect excluded_box_;     // where excluded_ was last set
   int recovered_calls_ = 0;
   double time_base_s_ = 0;
   double last_time_s_ = -std::numeric_limits<double>::infinity();
