@@ -176,10 +176,12 @@ set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS a
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The same scene through Xtion-like sensors (the xtion preset: noise, holes, unsynchronized
-# sensors). Measured every 10th frame: zero-crossing precision 0.9628, recall 0.8666,
-# class-c detection 0.9936, 31.7 dB; paper 0.9402, 0.7545, 0.9934, 31.0 dB. The gates sit
-# just below, rounded down: the figures are deterministic, and the margin only absorbs
-# floating-point differences between machines.
+# sensors). Measured every 10th frame with the defaults: zero-crossing precision 0.9857,
+# recall 0.9529, class-c detection 0.9927, 36.0 dB, flicker 0.25 levels; paper 0.9871,
+# 0.9504, 0.9918, 35.5 dB (with every part beyond the paper off: 0.9628, 0.8666, 0.9936,
+# 31.1 dB, flicker 1.95; 0.9402, 0.7545, 0.9934, 31.1 dB). The gates are the goals set for
+# those parts (README.md, "Beyond the paper"): precision 0.97, recall 0.93, 35 dB, flicker
+# at most half of what it was.
 # Scored against the arm-free view in the center sensor's colors, the past image alone is
 # the static scene's background up to its noise (41.9 dB), as it is exact with perfect
 # sensors: on a static scene neither test asks the pipeline to beat it; the changing

@@ -66,7 +66,8 @@ struct Rule {
   }
 
   // Joins the observation to the mean when it agrees; else it replaces the memory.
-  void Take(const Mean& mean, std::uint8_t* n, std::uint16_t* z_memory, const std::uint8_t* color, int z) const {
+  // Returns whether it replaced something the memory held (a change).
+  bool Take(const Mean& mean, std::uint8_t* n, std::uint16_t* z_memory, const std::uint8_t* color, int z) const {
     if (*n > 0 && Agrees(mean, color, *z_memory, z)) {
       const int samples = std::min<int>(*n + 1, max_samples);
       const int w = weight_q16[static_cast<std::size_t>(samples)];
@@ -75,11 +76,13 @@ struct Rule {
       if (z != kNoDepth) {
         *z_memory = static_cast<std::uint16_t>(*z_memory == kNoDepth ? z : *z_memory + (((z - *z_memory) * w + 32768) >> 16));
       }
-    } else {
-      *n = 1;
-      for (int k = 0; k < 3; ++k) mean.Set(k, 16 * color[k]);
-      *z_memory = static_cast<std::uint16_t>(z);
+      return false;
     }
+    const bool held = *n > 0;
+    *n = 1;
+    for (int k = 0; k < 3; ++k) mean.Set(k, 16 * color[k]);
+    *z_memory = static_cast<std::uint16_t>(z);
+    return held;
   }
 };
 
@@ -93,6 +96,7 @@ struct CenterRow {
   std::uint16_t* depth_memory;
   float* time;
   std::uint8_t* source;
+  std::uint8_t* changed;  // set to 255 where the observation replaced what was held
 };
 
 // N pixels at a time in GCC's vector extensions: one source, compiled for the baseline
@@ -259,6 +263,11 @@ template <int N, bool kByteShuffle>
     const U16 z_agreed = Select(z == 0, zm, Select(zm == 0, z, MeanStep<N>(zm, z, w)));
     Store(Select(excluded, zm, Select(agrees, z_agreed, z)), row.depth_memory + u);
     Store(__builtin_convertvector(Select(excluded, n, taken), U8v<N>), row.samples + u);
+    U8v<N> changed8;
+    Load(row.changed + u, &changed8);
+    const I16 replaced = ~excluded & ~agrees & (n != 0);
+    const U16 changed = Select(replaced, U16{} + 255, __builtin_convertvector(changed8, U16));
+    Store(__builtin_convertvector(changed, U8v<N>), row.changed + u);
     U8v<N> source;
     Load(row.source + u, &source);
     const U16 source16 = Select(excluded, __builtin_convertvector(source, U16), U16{} + center_source);
@@ -304,7 +313,7 @@ RowKernel ChooseRowKernel() {
 }  // namespace
 
 BackgroundMemory::BackgroundMemory(BackgroundMemoryParams params) : params_(params) {
-  HALFDR_CHECK(params_.max_samples >= 1 && params_.max_samples <= 255 && params_.edge_px >= 0 &&
+  HALFDR_CHECK(params_.max_samples >= 1 && params_.max_samples <= 255 && params_.edge_px >= 0 && params_.change_radius_px >= 0 &&
                params_.confirm_frames >= 1);
 }
 
@@ -317,6 +326,7 @@ void BackgroundMemory::Reset(const cv::Mat& past_bgr, cv::Size size) {
   pending_depth_mm_ = cv::Mat::zeros(size, CV_16UC1);
   pending_call_ = cv::Mat::zeros(size, CV_32SC1);
   pending_count_ = cv::Mat::zeros(size, CV_8UC1);
+  changed_ = cv::Mat::zeros(size, CV_8UC1);
   recovered_calls_ = 0;
   last_time_s_ = -std::numeric_limits<double>::infinity();
   time_base_s_ = 0;
@@ -375,12 +385,15 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
                           samples_.ptr<std::uint8_t>(v),
                           depth_mm_.ptr<std::uint16_t>(v),
                           time_s_.ptr<float>(v),
-                          source_.ptr<std::uint8_t>(v)};
+                          source_.ptr<std::uint8_t>(v),
+                          changed_.ptr<std::uint8_t>(v)};
       int u = lanes != nullptr ? lanes(rule, row, samples_.cols, t, kCenter) : 0;
       for (; u < samples_.cols; ++u) {
         if (row.excluded != nullptr && row.excluded[u] != 0) continue;
-        rule.Take(MeanAt(row.mean, u), row.samples + u, row.depth_memory + u, row.color + 3 * u,
-                  row.depth != nullptr ? row.depth[u] : kNoDepth);
+        if (rule.Take(MeanAt(row.mean, u), row.samples + u, row.depth_memory + u, row.color + 3 * u,
+                      row.depth != nullptr ? row.depth[u] : kNoDepth)) {
+          row.changed[u] = 255;
+        }
         row.time[u] = t;
         row.source[u] = kCenter;
       }
@@ -397,6 +410,21 @@ void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv
   const float t = static_cast<float>(t_s - time_base_s_);
   ++recovered_calls_;
   const Rule rule(params_);
+  // Where a recovered pixel may replace what the memory holds: within change_radius_px of a
+  // pixel where the center saw the background change.
+  // A box of side 2 radius + 1 around each pixel holds a mark when its sum in the integral
+  // image of the marks, over the box grown by the radius, is not 0.
+  const int radius = params_.change_radius_px;
+  const cv::Rect grown =
+      cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
+  if (radius > 0) cv::integral(changed_(grown), change_sums_, CV_32S);
+  const auto near_change = [&](int v, int u) {
+    const int top = std::max(v - radius, grown.y) - grown.y, bottom = std::min(v + radius + 1, grown.y + grown.height) - grown.y;
+    const int left = std::max(u - radius, grown.x) - grown.x, right = std::min(u + radius + 1, grown.x + grown.width) - grown.x;
+    const auto* upper = change_sums_.ptr<std::int32_t>(top);
+    const auto* lower = change_sums_.ptr<std::int32_t>(bottom);
+    return lower[right] - lower[left] - upper[right] + upper[left] > 0;
+  };
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const auto* from = hidden.source.ptr<std::uint8_t>(v);
     const auto* color = hidden.cover_bgr.ptr<std::uint8_t>(v);
@@ -426,6 +454,7 @@ void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv
         continue;
       }
       if (n[u] > 0 && !params_.replace_from_sides) continue;
+      if (n[u] > 0 && radius > 0 && !near_change(v, u)) continue;
       // How many frames in a row, this one included, have matched here alike.
       int in_a_row = 1;
       if (pending_depth[u] != kNoDepth && pending_call[u] == recovered_calls_ - 1) {

@@ -172,6 +172,7 @@ TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOne
 TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {
   BackgroundMemoryParams params = FromSides();
   params.confirm_frames = 3;
+  params.change_radius_px = 0;  // the center saw no change here: replaced anywhere
   BackgroundMemory memory(params);
   memory.Reset(cv::Mat(), kSize);
   memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
@@ -198,12 +199,43 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsCo
   memory.ObserveRecovered(Recovered(1200, {12, 20, 30}), 1.0);  // the past image's color
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(10, 20, 30));
   EXPECT_DOUBLE_EQ(memory.AgeAt(2, 7, 1.5), 0.5);  // seen again at 1 s
+  // Where the center has seen nothing change, the past image is right: a confirmed match
+  // of another color does not replace it.
+  BackgroundMemory unchanged(FromSides());
+  unchanged.Reset(Color({10, 20, 30}), kSize);
+  unchanged.ObserveCenter(Color({10, 20, 30}), Depth(1200), ArmMask(), 0.5);
+  unchanged.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  unchanged.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
+  EXPECT_EQ(MemoryColor(unchanged, 2, 7), cv::Vec3b(10, 20, 30));
+  EXPECT_EQ(unchanged.SourceAt(2, 7), MemorySource::kPast);
+  // The center saw the background change beside the arm (column 2): now the match,
+  // confirmed, replaces the past image.
   BackgroundMemory other(FromSides());
   other.Reset(Color({10, 20, 30}), kSize);
+  cv::Mat changed = Color({10, 20, 30});
+  changed(cv::Rect(2, 0, 1, kSize.height)).setTo(cv::Scalar(90, 90, 90));
+  other.ObserveCenter(changed, Depth(1200), ArmMask(), 0.5);
   other.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);  // another color: it waits
   EXPECT_EQ(other.SourceAt(2, 7), MemorySource::kPast);
   other.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
   EXPECT_EQ(MemoryColor(other, 2, 7), cv::Vec3b(91, 90, 90));
+  // The same far from any change: with a radius of 2 px, column 7 is 5 px from column 2.
+  BackgroundMemoryParams near = FromSides();
+  near.change_radius_px = 2;
+  BackgroundMemory far(near);
+  far.Reset(Color({10, 20, 30}), kSize);
+  far.ObserveCenter(changed, Depth(1200), ArmMask(), 0.5);
+  far.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  far.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
+  EXPECT_EQ(MemoryColor(far, 2, 7), cv::Vec3b(10, 20, 30));
+  EXPECT_EQ(MemoryColor(far, 2, 6), cv::Vec3b(10, 20, 30));  // 4 px away
+  // And with no radius, anywhere.
+  near.change_radius_px = 0;
+  BackgroundMemory anywhere(near);
+  anywhere.Reset(Color({10, 20, 30}), kSize);
+  anywhere.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
+  anywhere.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
+  EXPECT_EQ(MemoryColor(anywhere, 2, 7), cv::Vec3b(91, 90, 90));
 }
 
 // The center's observations run 16 pixels at a time where a row has them, one by one
@@ -257,6 +289,9 @@ TEST(BackgroundMemoryTest, SixteenPixelsAtATimeGiveWhatOneAtATimeGives) {
         EXPECT_EQ(cv::norm(wide_bgr, tall_bgr_t, cv::NORM_INF), 0) << edge_px << " " << max_samples;
         EXPECT_EQ(cv::norm(wide_known, tall_known_t, cv::NORM_INF), 0);
         EXPECT_EQ(cv::norm(wide.depth_mm(), tall_depth_t, cv::NORM_INF), 0);
+        const cv::Mat tall_changed_t = tall.changed().t();
+        EXPECT_EQ(cv::norm(wide.changed(), tall_changed_t, cv::NORM_INF), 0);
+        EXPECT_GT(cv::countNonZero(wide.changed()), 0);
         int differing = 0;
         for (int v = 0; v < size.height; ++v) {
           for (int u = 0; u < size.width; ++u) {

@@ -15,7 +15,8 @@
 //     A side camera's recovered pixel that agrees only renews the time (the memory keeps
 //     the center's own color, not an interpolated one); one that disagrees replaces the
 //     memory only when the same pixel's recovered observation in the next frame agrees
-//     with it: a single wrong match does not overwrite what the center saw.
+//     with it: a single wrong match does not overwrite what the center saw. And it
+//     replaces it only near where the center has seen the background change.
 // The center pixels within edge_px of the arm area are not taken: the arm model's edge and
 // a sensor's lateral jitter mix arm and background there.
 //
@@ -50,6 +51,12 @@ struct BackgroundMemoryParams {
   // (docs/method.md#background-memory).
   bool replace_from_sides = true;
   int confirm_frames = 2;
+  // With replace_from_sides: a recovered pixel may replace what the memory holds only
+  // within this many pixels of where the center has seen the background change (0:
+  // anywhere). What the memory holds is the center's own view (or a confirmed match): where
+  // the scene has not changed around the arm it is right, and a match that disagrees with
+  // it is wrong.
+  int change_radius_px = 128;
   // Whether a recovered pixel that agrees with the memory shows the memory's color
   // instead of this frame's match (Steady).
   bool steady = true;
@@ -96,6 +103,9 @@ class BackgroundMemory {
   double AgeAt(int v, int u, double t_s) const;
   MemorySource SourceAt(int v, int u) const { return static_cast<MemorySource>(source_.at<std::uint8_t>(v, u)); }
   const cv::Mat& depth_mm() const { return depth_mm_; }
+  // 255 where the center has seen the background change (an observation replaced what the
+  // memory held), CV_8UC1.
+  const cv::Mat& changed() const { return changed_; }
 
  private:
   BackgroundMemoryParams params_;
@@ -112,6 +122,8 @@ class BackgroundMemory {
   cv::Mat pending_depth_mm_;  // CV_16UC1, 0 = none pending
   cv::Mat pending_call_;      // CV_32SC1, the ObserveRecovered call that left it
   cv::Mat pending_count_;     // CV_8UC1, how many frames in a row it has matched alike
+  cv::Mat changed_;           // CV_8UC1, 255 where the center saw the background change
+  cv::Mat change_sums_;       // CV_32SC1, the integral image of changed_ around the box (a buffer)
   cv::Mat excluded_;          // CV_8UC1, the arm area grown by edge_px (a buffer)
   cv::Rect excluded_box_;     // where excluded_ was last set
   int recovered_calls_ = 0;
