@@ -22,6 +22,7 @@ add_library(halfdr_pipeline SHARED
   src/input/frame_source.cpp
   src/input/triplet_assembler.cpp
   src/method/background_memory.cpp
+  src/method/memory_rows.cpp
   src/method/color_transfer.cpp
   src/method/side_depth.cpp
   src/method/half_dr.cpp
