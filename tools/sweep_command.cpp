@@ -63,10 +63,11 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
                    "; the grid asks for frames " + run->scene->frames + ", every " + std::to_string(grid.every) +
                    ": write to a new --out file");
     } else if (line.parameters != grid.parameters) {
+      const auto named = [](const std::string& file) {
+        return file.empty() ? std::string("the default parameters") : "parameters \"" + file + "\"";
+      };
       problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with " +
-                   (line.parameters.empty() ? "the default parameters" : "parameters \"" + line.parameters + "\"") +
-                   "; the grid asks for " +
-                   (grid.parameters.empty() ? "the default parameters" : "parameters \"" + grid.parameters + "\"") +
+                   named(line.parameters) + "; the grid asks for " + named(grid.parameters) +
                    ": write to a new --out file");
     }
   }

@@ -207,8 +207,7 @@ int BackgroundMemory::Steady(HiddenArea* hidden, cv::Rect roi) const {
     const auto* from = hidden->source.ptr<std::uint8_t>(v);
     auto* color = hidden->cover_bgr.ptr<std::uint8_t>(v);
     const auto* depth = hidden->depth_m.ptr<float>(v);
-    const std::array<const std::uint16_t*, 3> mean = {mean16_[0].ptr<std::uint16_t>(v), mean16_[1].ptr<std::uint16_t>(v),
-                                                      mean16_[2].ptr<std::uint16_t>(v)};
+    const std::array<const std::uint16_t*, 3> mean = MeanRow(v);
     const auto* n = samples_.ptr<std::uint8_t>(v);
     const auto* z_memory = depth_mm_.ptr<std::uint16_t>(v);
     for (int u = roi.x; u < roi.x + roi.width; ++u) {
@@ -236,6 +235,10 @@ void BackgroundMemory::Image(cv::Mat* color_bgr, cv::Mat* known, cv::Rect roi) c
 }
 
 std::array<std::uint16_t*, 3> BackgroundMemory::MeanRow(int v) {
+  return {mean16_[0].ptr<std::uint16_t>(v), mean16_[1].ptr<std::uint16_t>(v), mean16_[2].ptr<std::uint16_t>(v)};
+}
+
+std::array<const std::uint16_t*, 3> BackgroundMemory::MeanRow(int v) const {
   return {mean16_[0].ptr<std::uint16_t>(v), mean16_[1].ptr<std::uint16_t>(v), mean16_[2].ptr<std::uint16_t>(v)};
 }
 

@@ -74,6 +74,12 @@ void CheckEach(yaml::MapReader& map, const std::string& key, const std::vector<s
   }
 }
 
+// A path as the grid file gives it: found from the grid file's directory when relative.
+fs::path FromGridFile(const fs::path& file, const std::string& as_written) {
+  const fs::path path(as_written);
+  return path.is_absolute() ? path : file.parent_path() / path;
+}
+
 }  // namespace
 
 Grid LoadGrid(const fs::path& file) {
@@ -91,8 +97,7 @@ Grid LoadGrid(const fs::path& file) {
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       Grid::SceneEntry entry;
       entry.as_written = scenes[i];
-      const fs::path path(scenes[i]);
-      entry.path = path.is_absolute() ? path : file.parent_path() / path;
+      entry.path = FromGridFile(file, scenes[i]);
       // Loaded now, so that a bad scene or frame range stops the sweep before its first run.
       std::optional<Scene> scene;
       try {
@@ -161,8 +166,7 @@ Grid LoadGrid(const fs::path& file) {
   grid.every = s.Integer("every", 1, 1, static_cast<int>(limits::kMaxFrames));
   grid.parameters = s.String("parameters", "");
   if (!grid.parameters.empty()) {
-    const fs::path path(grid.parameters);
-    grid.parameters_path = path.is_absolute() ? path : file.parent_path() / path;
+    grid.parameters_path = FromGridFile(file, grid.parameters);
     try {
       LoadParams(grid.parameters_path, HalfDrParams{});
     } catch (const InputError& e) {

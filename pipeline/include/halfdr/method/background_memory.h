@@ -111,6 +111,7 @@ class BackgroundMemory {
   BackgroundMemoryParams params_;
   // Pointers to row v of the three planes of the mean.
   std::array<std::uint16_t*, 3> MeanRow(int v);
+  std::array<const std::uint16_t*, 3> MeanRow(int v) const;
 
   std::array<cv::Mat, 3> mean16_;  // CV_16UC1 B, G, R planes: the running mean in 1/16 levels
   cv::Mat depth_mm_;  // CV_16UC1, 0 = unknown
