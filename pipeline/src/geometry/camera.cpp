@@ -13,14 +13,6 @@
 
 namespace halfdr {
 
-std::uint16_t DepthMToMm(double depth_m) {
-  // Rounds half up, which for positive depths is std::round without its library call
-  // (this runs for every pixel of every rendered image).
-  const double shifted_mm = depth_m * 1e3 + 0.5;
-  if (!(shifted_mm >= 1.0 && shifted_mm < 65536.0)) return kNoDepth;
-  return static_cast<std::uint16_t>(shifted_mm);
-}
-
 const Eigen::Matrix3d& OpticalInBody() {
   // Columns are the optical axes expressed in the body frame: x_C = -y_B (right),
   // y_C = -z_B (down), z_C = x_B (forward).

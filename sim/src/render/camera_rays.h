@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -19,31 +20,35 @@ inline constexpr int kTile = 4;  // 4 x 4 pixels = one packet of 16 rays
 static_assert(kTile * kTile == kPacketSize);
 
 // The ray through pixel (u, v) starts at the optical center; its direction has z = 1 in the
-// camera frame, so the ray parameter of a hit is its depth z (metres), not its range. A
-// camera with lens distortion brings its rays as a table (PinholeCamera::ImageRays).
+// camera frame, so the ray parameter of a hit is its depth z (metres), not its range. The
+// directions are computed once per camera, in the world frame, as a table of one row per
+// image row (a camera with lens distortion brings its rays through PinholeCamera::ImageRays).
 struct CameraRays {
   Eigen::Vector3f origin;
-  Eigen::Matrix3f R_WC;
-  float fx, fy, cx, cy;
+  float fx;
   int width, height;
-  const cv::Mat* lens_rays = nullptr;  // CV_32FC2 (x/z, y/z) per pixel, or null for none
-  explicit CameraRays(const PinholeCamera& camera, const cv::Mat* lens = nullptr)
+  std::vector<Eigen::Vector3f> directions;  // row-major, one per pixel, in W
+
+  explicit CameraRays(const PinholeCamera& camera)
       : origin(camera.p_WCo().cast<float>()),
-        R_WC(camera.X_WC().linear().cast<float>()),
         fx(static_cast<float>(camera.intrinsics().fx)),
-        fy(static_cast<float>(camera.intrinsics().fy)),
-        cx(static_cast<float>(camera.intrinsics().cx)),
-        cy(static_cast<float>(camera.intrinsics().cy)),
         width(camera.width()),
         height(camera.height()),
-        lens_rays(lens) {}
-  Eigen::Vector3f Direction(int u, int v) const {
-    if (lens_rays != nullptr) {
-      const cv::Vec2f r = lens_rays->at<cv::Vec2f>(v, u);
-      return R_WC * Eigen::Vector3f(r[0], r[1], 1.0f);
+        directions(static_cast<std::size_t>(width) * height) {
+    const Eigen::Matrix3f R_WC = camera.X_WC().linear().cast<float>();
+    const float fy = static_cast<float>(camera.intrinsics().fy);
+    const float cx = static_cast<float>(camera.intrinsics().cx);
+    const float cy = static_cast<float>(camera.intrinsics().cy);
+    const cv::Mat lens = camera.intrinsics().distorted() ? camera.ImageRays() : cv::Mat();
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) {
+        Eigen::Vector3f ray_C((static_cast<float>(u) - cx) / fx, (static_cast<float>(v) - cy) / fy, 1.0f);
+        if (!lens.empty()) ray_C.head<2>() = Eigen::Vector2f(lens.at<cv::Vec2f>(v, u)[0], lens.at<cv::Vec2f>(v, u)[1]);
+        directions[static_cast<std::size_t>(v) * width + u] = R_WC * ray_C;
+      }
     }
-    return R_WC * Eigen::Vector3f((static_cast<float>(u) - cx) / fx, (static_cast<float>(v) - cy) / fy, 1.0f);
   }
+  const Eigen::Vector3f& Direction(int u, int v) const { return directions[static_cast<std::size_t>(v) * width + u]; }
 };
 
 // A rectangle of pixels, inclusive; empty when u1 < u0.

@@ -31,30 +31,7 @@ Surface::UvMap BoxFaceUvMap(const Eigen::Vector3f& n_O, const Eigen::Vector3f& h
 }
 
 // Shading is linear (materials and textures are linear reflectance); 8-bit images are sRGB,
-// like a camera's. A table of 4096 steps keeps the encoding exact to the 8-bit step.
-constexpr int kSrgbSteps = 4096;
-
-const std::array<std::uint8_t, kSrgbSteps + 1>& SrgbTable() {
-  static const std::array<std::uint8_t, kSrgbSteps + 1> table = [] {
-    std::array<std::uint8_t, kSrgbSteps + 1> t{};
-    for (int i = 0; i <= kSrgbSteps; ++i) {
-      const double linear = static_cast<double>(i) / kSrgbSteps;
-      const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
-      t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(encoded * 255.0));
-    }
-    return t;
-  }();
-  return table;
-}
-
-cv::Vec3b ToBgr8(const Eigen::Vector3f& bgr) {
-  const auto& table = SrgbTable();
-  auto channel = [&](float c) {
-    return table[static_cast<std::size_t>(std::clamp(c, 0.0f, 1.0f) * kSrgbSteps + 0.5f)];
-  };
-  return {channel(bgr.x()), channel(bgr.y()), channel(bgr.z())};
-}
-
+// like a camera's (Shader::ToBgr8).
 Eigen::Vector3f AlbedoBgr(const Material& m) { return {m.albedo_rgb.z(), m.albedo_rgb.y(), m.albedo_rgb.x()}; }
 
 }  // namespace
@@ -68,6 +45,11 @@ Surface MakeSurface(SurfaceKind kind, std::uint16_t label, const Material& mater
 }
 
 Shader::Shader(const Scene& scene) : scene_(scene) {
+  for (int i = 0; i <= kSrgbSteps; ++i) {
+    const double linear = static_cast<double>(i) / kSrgbSteps;
+    const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+    srgb_[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(encoded * 255.0));
+  }
   flat_lighting_ = !scene.shadows;
   for (const Light& light : scene.lights) flat_lighting_ = flat_lighting_ && !light.position_m;
 }
@@ -113,25 +95,8 @@ void Shader::ComputeTriangleTables(Surface* surface, const TriangleMesh& mesh_W)
   }
 }
 
-Eigen::Vector3f Shader::Albedo(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, float depth_m, float fx,
-                               float cos_incidence) const {
-  const Material& m = *surface.material;
-  if (!m.texture) return AlbedoBgr(m);
-  const Surface::UvMap& map = surface.uv[prim];
-  Eigen::Vector2f uv = map.A * p_W + map.b;
-  if (map.wrap) uv -= Eigen::Vector2f(std::floor(uv.x()), std::floor(uv.y()));
-  const float texels = depth_m / fx / std::max(cos_incidence, 0.2f) * map.texels_per_metre;
-  return m.texture->Sample(uv.x(), uv.y(), texels);
-}
-
-cv::Vec3b Shader::Shade(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
-                        const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const {
-  if (flat_lighting_) {
-    const int side = surface.normals[prim].dot(dir) < 0 ? 0 : 1;
-    if (!surface.material->texture) return surface.color[prim][side];
-    const float cos_incidence = std::abs(surface.normals[prim].dot(dir)) / dir.norm();
-    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, cos_incidence) * surface.light[prim][side]);
-  }
+cv::Vec3b Shader::ShadeLit(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
+                           const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const {
   Eigen::Vector3f n = Ng.normalized();
   const Eigen::Vector3f view = dir.normalized();
   if (n.dot(view) > 0) n = -n;

@@ -5,7 +5,9 @@
 // lights and optional shadows, textures sampled with the pixel's footprint, and the sRGB
 // encoding of the 8-bit images (docs/method.md#simulator).
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -66,8 +68,16 @@ class Shader {
   // The color of a hit of triangle `prim` at p_W seen along `dir` (geometric normal Ng)
   // from `depth_m` by a camera of focal length fx. `lit` says which lights reach the point
   // (shadows); with flat lighting it is ignored and the per-triangle tables are used.
+  // Inline: it runs for every pixel of every view.
   cv::Vec3b Shade(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
-                  const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const;
+                  const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const {
+    if (!flat_lighting_) return ShadeLit(surface, prim, p_W, dir, Ng, depth_m, fx, lit);
+    const float facing = surface.normals[prim].dot(dir);
+    const int side = facing < 0 ? 0 : 1;
+    if (!surface.material->texture) return surface.color[prim][side];
+    const float cos_incidence = std::abs(facing) / dir.norm();
+    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, cos_incidence) * surface.light[prim][side]);
+  }
 
   // Which lights reach the hits of a packet: for the arm-free view (static occluders) and
   // the view with the arm (static and arm occluders). All lit when the scene has no shadows.
@@ -78,10 +88,32 @@ class Shader {
  private:
   // Ambient plus every directional light on a surface of unit normal n.
   float DirectionalLight(const Eigen::Vector3f& n) const;
+  // Shade with point lights or shadows: the light of each hit on its own.
+  cv::Vec3b ShadeLit(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
+                     const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const;
   // BGR reflectance in [0, 1] at a point of triangle `prim`; the depth and the cosine of
   // the incidence angle size the pixel's footprint on the texture.
   Eigen::Vector3f Albedo(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, float depth_m, float fx,
-                         float cos_incidence) const;
+                         float cos_incidence) const {
+    const Material& m = *surface.material;
+    if (!m.texture) return {m.albedo_rgb.z(), m.albedo_rgb.y(), m.albedo_rgb.x()};
+    const Surface::UvMap& map = surface.uv[prim];
+    Eigen::Vector2f uv = map.A * p_W + map.b;
+    if (map.wrap) uv -= Eigen::Vector2f(std::floor(uv.x()), std::floor(uv.y()));
+    const float texels = depth_m / fx / std::max(cos_incidence, 0.2f) * map.texels_per_metre;
+    return m.texture->Sample(uv.x(), uv.y(), texels);
+  }
+  // Linear BGR in [0, 1] to 8-bit sRGB, through a table of kSrgbSteps steps, which keeps
+  // the encoding exact to the 8-bit step.
+  cv::Vec3b ToBgr8(const Eigen::Vector3f& bgr) const {
+    auto channel = [&](float c) {
+      return srgb_[static_cast<std::size_t>(std::clamp(c, 0.0f, 1.0f) * kSrgbSteps + 0.5f)];
+    };
+    return {channel(bgr.x()), channel(bgr.y()), channel(bgr.z())};
+  }
+
+  static constexpr int kSrgbSteps = 4096;
+  std::array<std::uint8_t, kSrgbSteps + 1> srgb_{};
 
   const Scene& scene_;
   bool flat_lighting_ = true;

@@ -33,8 +33,8 @@ namespace {
 // One camera's trace: its rays, what must be traced, and where the result goes (the
 // images' first pixels, row-major).
 struct CameraTrace {
-  CameraTrace(const PinholeCamera& camera, const cv::Mat* lens_rays) : rays(camera, lens_rays) {}
-  CameraRays rays;
+  explicit CameraTrace(const CameraRays& camera_rays) : rays(camera_rays) {}
+  const CameraRays& rays;
   PixelBox arm_box;
   bool from_cache = false;  // the arm-free views are already there; trace the arm only
   bool center = false;      // the center camera: its ground truth too
@@ -89,7 +89,7 @@ struct Simulator::Impl {
   std::vector<TriangleMesh> static_meshes;  // per static surface, in W (lighting changes)
   Shader shader;
   PerCamera<double> frame_offsets{};  // per CameraRole, the sensor's frame time after the frame's
-  PerCamera<cv::Mat> lens_rays;       // per distorted camera, its rays (camera_rays.h)
+  PerCamera<std::optional<CameraRays>> camera_rays;  // per camera of the rig, its primary rays
 
   // One camera's views, arm mask and (center) ground truth of the frame.
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
@@ -99,7 +99,7 @@ struct Simulator::Impl {
   explicit Impl(const Scene& s)
       : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
     for (CameraRole role : kCameraRoles) {
-      if (s.rig.has(role) && s.rig.camera(role).intrinsics().distorted()) lens_rays[role] = s.rig.camera(role).ImageRays();
+      if (s.rig.has(role)) camera_rays[role].emplace(s.rig.camera(role));
     }
   }
 
@@ -322,7 +322,7 @@ void Simulator::Render(int index, SimulatedFrame* frame_out) {
 
 void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame) {
   const PinholeCamera& camera = scene.rig.camera(role);
-  CameraTrace trace(camera, lens_rays[role].empty() ? nullptr : &lens_rays[role]);
+  CameraTrace trace(*camera_rays[role]);
   trace.arm_box = ProjectedBox(camera, arm_W);
   trace.from_cache = from_cache;
   trace.center = role == CameraRole::kCenter;

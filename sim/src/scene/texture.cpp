@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,39 +28,6 @@ std::array<float, 256> SrgbToLinearTable() {
   }
   return table;
 }
-
-struct Bgr {
-  float b, g, r;
-};
-
-// The bilinear sample of one mip level at (u, v) in [0, 1].
-inline Bgr Bilinear(const cv::Mat& level, float u, float v) {
-  const int cols = level.cols;
-  const int rows = level.rows;
-  // Texel i's center is at u = (i + 0.5) / cols, so x is in [-0.5, cols - 0.5] and
-  // truncating x + 1 (which is positive) gives floor(x) + 1 without a libm call.
-  const float x = u * static_cast<float>(cols) - 0.5f;
-  const float y = v * static_cast<float>(rows) - 0.5f;
-  const int x0 = static_cast<int>(x + 1.0f) - 1;
-  const int y0 = static_cast<int>(y + 1.0f) - 1;
-  const float fx = x - static_cast<float>(x0);
-  const float fy = y - static_cast<float>(y0);
-  const int xa = 3 * std::max(x0, 0);
-  const int xb = 3 * std::min(x0 + 1, cols - 1);
-  const float* row_a = level.ptr<float>(std::max(y0, 0));
-  const float* row_b = level.ptr<float>(std::min(y0 + 1, rows - 1));
-  const float w00 = (1.0f - fx) * (1.0f - fy);
-  const float w01 = fx * (1.0f - fy);
-  const float w10 = (1.0f - fx) * fy;
-  const float w11 = fx * fy;
-  const auto blend = [&](int c) {
-    return w00 * row_a[xa + c] + w01 * row_a[xb + c] + w10 * row_b[xa + c] + w11 * row_b[xb + c];
-  };
-  return {blend(0), blend(1), blend(2)};
-}
-
-// NaN compares false, so it lands on 0 instead of indexing outside the image.
-inline float Clamp01(float t) { return t > 0.0f ? (t < 1.0f ? t : 1.0f) : 0.0f; }
 
 // Smooth noise in [-1, 1] whose features are about cell_px wide: random values on a
 // lattice, interpolated with a smoothstep so that no lattice lines show.
@@ -374,34 +340,6 @@ Texture Texture::Load(const std::filesystem::path& path) {
     throw InputError(path.string() + ": cannot read the image (expected a PNG or JPEG file)");
   }
   return Texture(bgr);
-}
-
-Eigen::Vector3f Texture::Sample(float u, float v, float footprint_texels) const {
-  HALFDR_CHECK(!levels_.empty());
-  u = Clamp01(u);
-  v = Clamp01(v);
-  // Written so that NaN takes the full-size branch.
-  if (!(footprint_texels > 1.0f)) {
-    const Bgr c = Bilinear(levels_[0], u, v);
-    return {c.b, c.g, c.r};
-  }
-  // log2 of the footprint from its float bits, several times cheaper than std::log2: the
-  // exponent is the finer level (an integer, so the level's address is known early), and
-  // a cubic fitted to log2 of the mantissa, within 0.001 and exact at powers of two, is the
-  // weight of the coarser one. The footprint is above 1, so it is a normal positive float.
-  const std::uint32_t bits = std::bit_cast<std::uint32_t>(footprint_texels);
-  const int fine = static_cast<int>(bits >> 23) - 127;
-  const int coarsest = static_cast<int>(levels_.size()) - 1;
-  if (fine >= coarsest) {  // infinity too
-    const Bgr c = Bilinear(levels_[coarsest], u, v);
-    return {c.b, c.g, c.r};
-  }
-  const float m = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3F800000u) - 1.0f;
-  const float t = m * (1.423f + m * (-0.582f + m * 0.159f));
-  const Bgr a = Bilinear(levels_[fine], u, v);
-  if (t <= 0.0f) return {a.b, a.g, a.r};
-  const Bgr b = Bilinear(levels_[fine + 1], u, v);
-  return {a.b + t * (b.b - a.b), a.g + t * (b.g - a.g), a.r + t * (b.r - a.r)};
 }
 
 cv::Mat GenerateBrickWall(const BrickWallSpec& spec) {

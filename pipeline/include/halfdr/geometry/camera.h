@@ -42,8 +42,14 @@ namespace halfdr {
 inline constexpr std::uint16_t kNoDepth = 0;
 
 inline double DepthMmToM(std::uint16_t depth_mm) { return depth_mm * 1e-3; }
-// Rounds to the nearest millimetre; depths outside (0, 65.535 m] become kNoDepth.
-std::uint16_t DepthMToMm(double depth_m);
+// Rounds to the nearest millimetre; depths outside (0, 65.535 m] become kNoDepth. Half up,
+// which for positive depths is std::round without its library call (it runs for every pixel
+// of every rendered image, so it is inline).
+inline std::uint16_t DepthMToMm(double depth_m) {
+  const double shifted_mm = depth_m * 1e3 + 0.5;
+  if (!(shifted_mm >= 1.0 && shifted_mm < 65536.0)) return kNoDepth;
+  return static_cast<std::uint16_t>(shifted_mm);
+}
 
 // R_BC: the optical frame C in the sensor body frame B (x fwd, y left, z up).
 const Eigen::Matrix3d& OpticalInBody();
