@@ -48,6 +48,7 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 # Unit tests of sim/.
 add_executable(sim_tests
   sim/physics/physics_test.cpp
+  sim/render/shade_lanes_test.cpp
   sim/render/simulator_frame_source_test.cpp
   sim/render/simulator_test.cpp
   sim/scene/scene_generator_test.cpp
@@ -63,7 +64,8 @@ add_executable(sim_tests
 )
 target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings opencv_calib3d GTest::gtest GTest::gmock
                       opencv_imgproc opencv_imgcodecs)
-target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# sim/src: the tests of the renderer's private parts (shade_lanes_test.cpp).
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/sim/src)
 target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                              HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")

@@ -49,6 +49,7 @@ Shader::Shader(const Scene& scene) : scene_(scene) {
     const double linear = static_cast<double>(i) / kSrgbSteps;
     const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
     srgb_[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(encoded * 255.0));
+    srgb32_[static_cast<std::size_t>(i)] = srgb_[static_cast<std::size_t>(i)];
   }
   flat_lighting_ = !scene.shadows;
   for (const Light& light : scene.lights) flat_lighting_ = flat_lighting_ && !light.position_m;
@@ -95,8 +96,16 @@ void Shader::ComputeTriangleTables(Surface* surface, const TriangleMesh& mesh_W)
   }
 }
 
-cv::Vec3b Shader::ShadeLit(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
-                           const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const {
+cv::Vec3b Shader::ShadeComputed(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W,
+                                const Eigen::Vector3f& dir, const Eigen::Vector3f& Ng, float depth_m, float fx,
+                                const LitLights& lit) const {
+  if (flat_lighting_) {
+    const float facing = surface.normals[prim].dot(dir);
+    const int side = facing < 0 ? 0 : 1;
+    if (!surface.material->texture) return surface.color[prim][side];
+    const float cos_incidence = std::abs(facing) / dir.norm();
+    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, cos_incidence) * surface.light[prim][side]);
+  }
   Eigen::Vector3f n = Ng.normalized();
   const Eigen::Vector3f view = dir.normalized();
   if (n.dot(view) > 0) n = -n;

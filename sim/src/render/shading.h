@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "embree_scene.h"
+#include "shade_lanes.h"
 #include "halfdr/sim/scene/scene.h"
 
 namespace halfdr::sim {
@@ -47,6 +48,36 @@ struct Surface {
 
 Surface MakeSurface(SurfaceKind kind, std::uint16_t label, const Material& material);
 
+// Adds a hit of triangle `prim` of a textured surface at depth t along dir to a packet
+// for ShadeTexturedHits (flat lighting: the surface's light tables are set); returns its
+// index in the packet.
+inline int AppendTexturedHit(const Surface& surface, unsigned prim, float t, const Eigen::Vector3f& dir,
+                             TexturedHits* hits) {
+  const int k = hits->count++;
+  hits->t[k] = t;
+  hits->dir_x[k] = dir.x();
+  hits->dir_y[k] = dir.y();
+  hits->dir_z[k] = dir.z();
+  const Eigen::Vector3f& n = surface.normals[prim];
+  hits->n_x[k] = n.x();
+  hits->n_y[k] = n.y();
+  hits->n_z[k] = n.z();
+  const Surface::UvMap& map = surface.uv[prim];
+  hits->a00[k] = map.A(0, 0);
+  hits->a01[k] = map.A(0, 1);
+  hits->a02[k] = map.A(0, 2);
+  hits->a10[k] = map.A(1, 0);
+  hits->a11[k] = map.A(1, 1);
+  hits->a12[k] = map.A(1, 2);
+  hits->b0[k] = map.b.x();
+  hits->b1[k] = map.b.y();
+  hits->texels_per_metre[k] = map.texels_per_metre;
+  hits->wrap[k] = map.wrap ? 1.0f : 0.0f;
+  hits->light_front[k] = surface.light[prim][0];
+  hits->light_back[k] = surface.light[prim][1];
+  return k;
+}
+
 // Which of the scene's lights (at most kMaxLights) reach a hit.
 using LitLights = std::array<bool, kMaxLights>;
 using PacketLights = std::array<LitLights, kPacketSize>;
@@ -62,21 +93,23 @@ class Shader {
   // Every light scaled (a lighting change); the tables must be computed again.
   void set_light_scale(float scale) { light_scale_ = scale; }
 
+  // The constants ShadeTexturedHits needs for a camera (shade_lanes.h).
+  ShadeLanesConstants LanesConstants(const Eigen::Vector3f& origin, float fx, const Texture& texture) const {
+    return {origin.x(), origin.y(), origin.z(), fx, &texture.mip_table(), srgb32_.data(), kSrgbSteps};
+  }
+
   // Per-triangle normals, texture maps and (with flat lighting) light and colors.
   void ComputeTriangleTables(Surface* surface, const TriangleMesh& mesh_W) const;
 
   // The color of a hit of triangle `prim` at p_W seen along `dir` (geometric normal Ng)
   // from `depth_m` by a camera of focal length fx. `lit` says which lights reach the point
   // (shadows); with flat lighting it is ignored and the per-triangle tables are used.
-  // Inline: it runs for every pixel of every view.
+  // Untextured surfaces under flat lighting, the most common case, take their color from
+  // the triangle's table inline; the rest is ShadeComputed.
   cv::Vec3b Shade(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
                   const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const {
-    if (!flat_lighting_) return ShadeLit(surface, prim, p_W, dir, Ng, depth_m, fx, lit);
-    const float facing = surface.normals[prim].dot(dir);
-    const int side = facing < 0 ? 0 : 1;
-    if (!surface.material->texture) return surface.color[prim][side];
-    const float cos_incidence = std::abs(facing) / dir.norm();
-    return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, cos_incidence) * surface.light[prim][side]);
+    if (flat_lighting_ && !surface.material->texture) return surface.color[prim][surface.normals[prim].dot(dir) < 0 ? 0 : 1];
+    return ShadeComputed(surface, prim, p_W, dir, Ng, depth_m, fx, lit);
   }
 
   // Which lights reach the hits of a packet: for the arm-free view (static occluders) and
@@ -88,9 +121,10 @@ class Shader {
  private:
   // Ambient plus every directional light on a surface of unit normal n.
   float DirectionalLight(const Eigen::Vector3f& n) const;
-  // Shade with point lights or shadows: the light of each hit on its own.
-  cv::Vec3b ShadeLit(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
-                     const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const;
+  // Shade of a textured surface under flat lighting, or of any surface with point lights or
+  // shadows (the light of each hit on its own).
+  cv::Vec3b ShadeComputed(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, const Eigen::Vector3f& dir,
+                          const Eigen::Vector3f& Ng, float depth_m, float fx, const LitLights& lit) const;
   // BGR reflectance in [0, 1] at a point of triangle `prim`; the depth and the cosine of
   // the incidence angle size the pixel's footprint on the texture.
   Eigen::Vector3f Albedo(const Surface& surface, unsigned prim, const Eigen::Vector3f& p_W, float depth_m, float fx,
@@ -114,6 +148,7 @@ class Shader {
 
   static constexpr int kSrgbSteps = 4096;
   std::array<std::uint8_t, kSrgbSteps + 1> srgb_{};
+  std::array<std::int32_t, kSrgbSteps + 1> srgb32_{};  // the same, for vector gathers
 
   const Scene& scene_;
   bool flat_lighting_ = true;

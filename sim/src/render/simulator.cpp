@@ -64,6 +64,11 @@ struct TileScratch {
   PacketLights lit_free{};
   PacketLights lit_arm{};
   PendingPixels pending;
+  // The static hits on a textured material, shaded lane-parallel: slot[i] is lane i's index
+  // in `textured` (-1 for none), and its color is bgr[3 slot[i]] on.
+  TexturedHits textured;
+  std::array<std::int8_t, kPacketSize> slot{};
+  std::array<std::uint8_t, 3 * kPacketSize> bgr{};
 };
 
 }  // namespace
@@ -95,6 +100,10 @@ struct Simulator::Impl {
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
   // The 4 x 4 pixels of one packet whose first pixel is (u0, v0).
   void TraceTile(const CameraTrace& trace, int u0, int v0, TileScratch* scratch) const;
+  // Shades the packet's static hits on the first textured material among them, all lanes at
+  // once (flat lighting only), and notes which lanes it shaded.
+  void ShadeTexturedStaticHits(const CameraTrace& trace, const LaneMask& valid, const RayHitPacket& hits,
+                               TileScratch* scratch) const;
 
   explicit Impl(const Scene& s)
       : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
@@ -417,6 +426,23 @@ void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileSc
                        &scratch->lit_arm);
   }
 
+  scratch->slot.fill(-1);
+  if (!from_cache && shader.flat_lighting()) ShadeTexturedStaticHits(trace, valid, hits, scratch);
+
+  // The images through local pointers that alias nothing: a byte store through a member
+  // pointer would make the compiler load every pointer again.
+  cv::Vec3b* __restrict free_color = trace.free_color;
+  std::uint16_t* __restrict free_depth = trace.free_depth;
+  std::uint16_t* __restrict free_label = trace.free_label;
+  float* __restrict static_t = trace.static_t;
+  cv::Vec3b* __restrict view_color = trace.view_color;
+  std::uint16_t* __restrict view_depth = trace.view_depth;
+  std::uint16_t* __restrict view_label = trace.view_label;
+  std::uint8_t* __restrict mask = trace.mask;
+  std::uint8_t* __restrict truth = trace.truth;
+  const bool center = trace.center;
+  const bool shadows = scene.shadows;
+
   PendingPixels& pending = scratch->pending;
   pending.count = 0;
   for (int i = 0; i < kPacketSize; ++i) {
@@ -434,44 +460,68 @@ void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileSc
       const Eigen::Vector3f Ng(hits.hit.Ng_x[i], hits.hit.Ng_y[i], hits.hit.Ng_z[i]);
       if (static_hit) {
         const Surface& surface = static_surfaces[hits.hit.geomID[i]];
-        color = shader.Shade(surface, hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx, scratch->lit_free[i]);
+        const int slot = scratch->slot[i];
+        color = slot >= 0 ? cv::Vec3b(scratch->bgr[3 * slot], scratch->bgr[3 * slot + 1], scratch->bgr[3 * slot + 2])
+                          : shader.Shade(surface, hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx,
+                                         scratch->lit_free[i]);
         depth = trace.ToMm(t);
         label = surface.label;
       }
-      trace.free_color[pixel] = color;
-      trace.free_depth[pixel] = depth;
-      trace.free_label[pixel] = label;
-      trace.static_t[pixel] = static_hit ? t : kInfinity;
+      free_color[pixel] = color;
+      free_depth[pixel] = depth;
+      free_label[pixel] = label;
+      static_t[pixel] = static_hit ? t : kInfinity;
       if (!arm_hit) {
-        if (static_hit && scene.shadows) {
+        if (static_hit && shadows) {
           color = shader.Shade(static_surfaces[hits.hit.geomID[i]], hits.hit.primID[i], rays.origin + t * d, d, Ng, t,
                                rays.fx, scratch->lit_arm[i]);
         }
-        trace.view_color[pixel] = color;
-        trace.view_depth[pixel] = depth;
-        trace.view_label[pixel] = label;
-        trace.mask[pixel] = 0;
-        if (trace.center) trace.truth[pixel] = static_cast<std::uint8_t>(OcclusionClass::kNotArm);
+        view_color[pixel] = color;
+        view_depth[pixel] = depth;
+        view_label[pixel] = label;
+        mask[pixel] = 0;
+        if (center) truth[pixel] = static_cast<std::uint8_t>(OcclusionClass::kNotArm);
       }
     }
     if (!arm_hit) continue;
     const Surface& surface = arm_surfaces[arm_hits.hit.geomID[i]];
     const float t = arm_hits.ray.tfar[i];
     const Eigen::Vector3f Ng(arm_hits.hit.Ng_x[i], arm_hits.hit.Ng_y[i], arm_hits.hit.Ng_z[i]);
-    trace.view_color[pixel] =
+    view_color[pixel] =
         shader.Shade(surface, arm_hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx, scratch->lit_arm[i]);
-    trace.view_depth[pixel] = trace.ToMm(t);
-    trace.view_label[pixel] = surface.label;
-    trace.mask[pixel] = 255;
-    if (!trace.center) continue;
-    const bool measurable = static_hit && trace.free_depth[pixel] != kNoDepth;
-    trace.truth[pixel] = static_cast<std::uint8_t>(measurable ? OcclusionClass::kNeither : OcclusionClass::kNoBackground);
+    view_depth[pixel] = trace.ToMm(t);
+    view_label[pixel] = surface.label;
+    mask[pixel] = 255;
+    if (!center) continue;
+    const bool measurable = static_hit && free_depth[pixel] != kNoDepth;
+    truth[pixel] = static_cast<std::uint8_t>(measurable ? OcclusionClass::kNeither : OcclusionClass::kNoBackground);
     if (measurable) pending.lane[pending.count++] = i;
   }
   // Ground truth of this tile's center arm pixels: can each side camera see X_gt?
   if (pending.count > 0) {
     ClassifyHiddenPoints(statics, arm, scene.rig, trace.min_depth_m, trace.max_depth_m, hits, pending,
                          trace.truth + v0 * w + u0, w);
+  }
+}
+
+void Simulator::Impl::ShadeTexturedStaticHits(const CameraTrace& trace, const LaneMask& valid,
+                                              const RayHitPacket& hits, TileScratch* scratch) const {
+  TexturedHits& out = scratch->textured;
+  out.count = 0;
+  const Texture* texture = nullptr;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!valid[i] || hits.hit.geomID[i] == kNoGeometry) continue;
+    const Surface& surface = static_surfaces[hits.hit.geomID[i]];
+    if (!surface.material->texture) continue;
+    const Texture* mine = &*surface.material->texture;
+    if (texture == nullptr) texture = mine;
+    if (mine != texture) continue;  // another texture: shaded one at a time
+    const int k = AppendTexturedHit(surface, hits.hit.primID[i], hits.ray.tfar[i],
+                                    Eigen::Vector3f(hits.ray.dir_x[i], hits.ray.dir_y[i], hits.ray.dir_z[i]), &out);
+    scratch->slot[i] = static_cast<std::int8_t>(k);
+  }
+  if (out.count > 0) {
+    ShadeTexturedHits(out, shader.LanesConstants(trace.rays.origin, trace.rays.fx, *texture), scratch->bgr.data());
   }
 }
 

@@ -328,6 +328,25 @@ Texture::Texture(const cv::Mat& bgr) {
                cv::INTER_AREA);
     levels_.push_back(coarser);
   }
+  // Every level in one buffer, shared by copies, so that a packet of samples indexes them
+  // from one base (Texture::MipTable); the levels become views of it.
+  std::size_t total = 0;
+  for (const cv::Mat& l : levels_) total += l.total() * 3;
+  auto pool = std::make_shared<std::vector<float>>(total);
+  HALFDR_CHECK(levels_.size() <= kMaxLevels && total < (std::size_t{1} << 31));
+  table_.texels = pool->data();
+  table_.count = static_cast<int>(levels_.size());
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    cv::Mat view(levels_[k].rows, levels_[k].cols, CV_32FC3, pool->data() + offset);
+    levels_[k].copyTo(view);
+    levels_[k] = view;
+    table_.offset[k] = static_cast<int>(offset);
+    table_.cols[k] = view.cols;
+    table_.rows[k] = view.rows;
+    offset += view.total() * 3;
+  }
+  pool_ = std::move(pool);
 }
 
 Texture Texture::Load(const std::filesystem::path& path) {

@@ -9,9 +9,11 @@
 // are clamped. Sampled colors are linear floats in [0, 1], in BGR order.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,11 +40,23 @@ class Texture {
   // Inline: the renderer samples a texture for every pixel of a textured surface.
   Eigen::Vector3f Sample(float u, float v, float footprint_texels = 1.0f) const;
 
+  // The mip levels as one buffer of BGR floats, each level's rows contiguous (cols * 3
+  // floats per row), for samplers that index every level from one base.
+  static constexpr std::size_t kMaxLevels = 32;
+  struct MipTable {
+    const float* texels = nullptr;
+    int count = 0;
+    std::array<int, kMaxLevels> offset{}, cols{}, rows{};  // offset in floats
+  };
+  const MipTable& mip_table() const { return table_; }
+
  private:
   // The bilinear sample of one mip level at (u, v) in [0, 1], BGR.
   static Eigen::Vector3f Bilinear(const cv::Mat& level, float u, float v);
 
-  std::vector<cv::Mat> levels_;  // CV_32FC3, BGR in [0, 1]; level k is 2^k times smaller
+  std::vector<cv::Mat> levels_;               // views of pool_
+  std::shared_ptr<const std::vector<float>> pool_;
+  MipTable table_;  // CV_32FC3, BGR in [0, 1]; level k is 2^k times smaller
 };
 
 // The brick wall of the paper's board, generated reproducibly: running bond of bricks in
