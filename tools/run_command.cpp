@@ -22,6 +22,7 @@
 #include "halfdr/method/params.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "frame_range.h"
+#include "image_writer.h"
 #include "live_view.h"
 #include "progress.h"
 #include "stop_signals.h"
@@ -252,7 +253,8 @@ void RunHalfDr(const RunOptions& opts) {
   Triplet triplet;
   HalfDrResult result;
   RunTally tally;
-  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  // The images are encoded on a thread of their own while the next frame runs.
+  ImageWriter writer;
   cv::Mat depth_mm;
   cv::Mat age_ms;
   while (!StopOnSignals::stopped() && source->Next(&triplet)) {
@@ -272,13 +274,13 @@ void RunHalfDr(const RunOptions& opts) {
                                         {"_source.png", &result.hidden.source},
                                         {"_depth.png", &depth_mm},
                                         {"_age.png", &age_ms}}) {
-      const std::string path = base.string() + suffix;
-      if (!cv::imwrite(path, *image, png)) throw InputError(path + ": cannot write the image");
+      writer.Write(base.string() + suffix, *image);
     }
     if (video.isOpened()) video.write(result.half_dr_bgr);
     tally.Add(triplet, result);
     progress.Update(tally.frames);
   }
+  writer.Finish();
   progress.Finish();
   print_messages();
   if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());

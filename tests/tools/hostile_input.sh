@@ -150,6 +150,11 @@ bad pose_t_off_orbit "--t: 100 s is not on the orbit $orbit; expected a time in 
 bad depth_zero "--depth: 0 should be a number in [0.01, 1000]" "$halfdr" rig check "$rig" --depth 0
 bad video_directory "--video dir: expected a .avi or .mp4 file to write" \
   "$halfdr" run --scene scene.yaml --frames 0:1 --out o4 --video dir
+# An image that cannot be written (here a directory stands where it goes): the writing
+# thread's error reaches the run, which stops with it.
+mkdir -p o5/000002_cover.png
+bad run_image_unwritable "o5/000002_cover.png: cannot write the image" \
+  "$halfdr" run --scene scene.yaml --frames 0:6 --out o5
 bad texture_size "--width: 0 should be a whole number in [1, 16384]" "$halfdr" texture brick --out t.png --width 0
 
 echo "== seeds"

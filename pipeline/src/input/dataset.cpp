@@ -30,21 +30,20 @@ bool ParseWhole(const std::string& text, long long* value) {
 }
 constexpr char kFormat[] = "halfdr-dataset";
 constexpr int kVersion = 1;
-// Fast PNG compression: datasets are large and written at the sensors' rate; the bytes
-// are still the same every run.
-const std::vector<int> kPngParams = {cv::IMWRITE_PNG_COMPRESSION, 1};
+}  // namespace
 
-void WriteImage(const fs::path& path, const cv::Mat& image) {
+void WritePng(const fs::path& path, const cv::Mat& image) {
+  // No parameters: OpenCV then tunes libpng for speed (the "sub" filter, zlib level 1). An
+  // explicit compression level makes libpng try every filter on every row, which takes
+  // twice as long for a file no smaller. The bytes are the same every run.
   bool ok = false;
   try {
-    ok = cv::imwrite(path.string(), image, kPngParams);
+    ok = cv::imwrite(path.string(), image);
   } catch (const cv::Exception& e) {
     throw InputError(path.string() + ": cannot write the image: " + e.what());
   }
   if (!ok) throw InputError(path.string() + ": cannot write the image");
 }
-
-}  // namespace
 
 std::string DatasetImageName(CameraRole role, CameraImage image) {
   switch (image) {
@@ -149,7 +148,7 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
 }
 
 void DatasetWriter::WritePastImage(const cv::Mat& center_color_bgr) {
-  WriteImage(dir_ / "past_center_color.png", center_color_bgr);
+  WritePng(dir_ / "past_center_color.png", center_color_bgr);
 }
 
 void DatasetWriter::WriteFrame(const FrameRecord& record,
@@ -165,7 +164,7 @@ void DatasetWriter::WriteFrame(const FrameRecord& record,
   fs::remove_all(final_dir, error);
   fs::create_directories(temp_dir, error);
   if (error) throw InputError(temp_dir.string() + ": cannot create the directory: " + error.message());
-  for (const auto& [name, image] : images) WriteImage(temp_dir / (name + ".png"), *image);
+  for (const auto& [name, image] : images) WritePng(temp_dir / (name + ".png"), *image);
   fs::rename(temp_dir, final_dir, error);
   if (error) throw InputError(final_dir.string() + ": cannot move the frame into place: " + error.message());
   char line[64];

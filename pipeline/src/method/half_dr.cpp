@@ -94,6 +94,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
     if (!view.arm_mask.empty()) {
       area.mask = view.arm_mask.clone();
+      area.box = cv::Rect();  // not known: ArmBox finds it
       area.depth_m = cv::Mat();
       // Grown given masks take the arm's depth from the view's own depth inside the given
       // mask: a grown pixel shows the background, whose depth would exclude its own match.
@@ -108,9 +109,10 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
       DilateArmArea(params_.margin_px, &area);
       if (view.arm_mask.empty()) result->foreground_px[role] = KeepForeground(view.depth_mm, params_.foreground_margin_mm, &area);
     } else if (params_.margin_px > 0) {
-      ArmArea without_depth{area.mask, cv::Mat::zeros(area.mask.size(), CV_32FC1), cv::Mat()};
+      ArmArea without_depth{area.mask, cv::Mat::zeros(area.mask.size(), CV_32FC1), cv::Mat(), area.box};
       DilateArmArea(params_.margin_px, &without_depth);
       area.mask = without_depth.mask;
+      area.box = without_depth.box;
     }
   }
   result->times.arm_area_ms = MillisecondsSince(start);
@@ -241,16 +243,21 @@ int KeepForeground(const cv::Mat& depth_mm, double margin_mm, ArmArea* area) {
   // The nearest arm depth within two pixels: a sensor's lateral jitter makes a pixel read
   // its neighbour's depth, and where the arm passes in front of itself that neighbour may
   // be a nearer part of the arm, not something in front of it.
-  const cv::Mat inverse = NearestArmInverseDepth(area->depth_m, cv::Mat::ones(5, 5, CV_8UC1));
+  // Within the arm's box: outside it there is no arm pixel, and the arm's inverse depth is
+  // 0, which the dilation's maximum over the box alone already is at least.
+  const cv::Rect box = ArmBox(*area);
+  if (box.empty()) return 0;
+  const cv::Mat inverse = NearestArmInverseDepth(area->depth_m(box), cv::Mat::ones(5, 5, CV_8UC1));
   cv::Mat foreground = cv::Mat::zeros(area->mask.size(), CV_8UC1);
   int count = 0;
-  for (int v = 0; v < area->mask.rows; ++v) {
+  for (int r = 0; r < box.height; ++r) {
+    const int v = box.y + r;
     auto* mask = area->mask.ptr<std::uint8_t>(v);
     auto* arm_m = area->depth_m.ptr<float>(v);
-    const auto* nearest_inverse = inverse.ptr<float>(v);
+    const auto* nearest_inverse = inverse.ptr<float>(r) - box.x;
     const auto* measured = depth_mm.ptr<std::uint16_t>(v);
     auto* kept = foreground.ptr<std::uint8_t>(v);
-    for (int u = 0; u < area->mask.cols; ++u) {
+    for (int u = box.x; u < box.x + box.width; ++u) {
       if (mask[u] == 0 || measured[u] == kNoDepth || !(arm_m[u] > 0)) continue;
       if (measured[u] < 1e3 / nearest_inverse[u] - margin_mm) {
         mask[u] = 0;

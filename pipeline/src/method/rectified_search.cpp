@@ -146,7 +146,7 @@ void MatchRectified(const HiddenAreaInput& input, const SideImages& images, cons
   if (input.center_arm_depth_m.empty()) arm.depth_m = cv::Mat();
   if (!input.center_arm_depth_m.empty()) {
     RectifyDepth(input.center_arm_depth_m, pair.center_map, fb_mm_px, 0.0, &arm.depth_m, center_roi, true);
-    ArmArea inside{arm.mask(center_roi).clone(), arm.depth_m(center_roi).clone(), cv::Mat()};
+    ArmArea inside{arm.mask(center_roi).clone(), arm.depth_m(center_roi).clone(), cv::Mat(), cv::Rect()};
     DilateArmArea(1, &inside);
     inside.mask.copyTo(arm.mask(center_roi));
     inside.depth_m.copyTo(arm.depth_m(center_roi));

@@ -14,6 +14,11 @@ std::unique_ptr<ArmRasterizer> MakeOsMesaRasterizer() {
 }
 #endif
 
+cv::Rect ArmBox(const ArmArea& area) {
+  if (!area.box.empty() || area.mask.empty()) return area.box;
+  return cv::boundingRect(area.mask);
+}
+
 cv::Mat NearestArmInverseDepth(const cv::Mat& depth_m, const cv::Mat& kernel) {
   // Dilate 1/z, where no arm is 0.
   cv::Mat inverse;
@@ -28,6 +33,10 @@ void DilateArmArea(int margin_px, ArmArea* area) {
   if (margin_px <= 0) return;
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * margin_px + 1, 2 * margin_px + 1});
   cv::dilate(area->mask, area->mask, disc);
+  if (!area->box.empty()) {
+    area->box = (area->box + cv::Size(2 * margin_px, 2 * margin_px) - cv::Point(margin_px, margin_px)) &
+                cv::Rect(0, 0, area->mask.cols, area->mask.rows);
+  }
   const cv::Mat inverse = NearestArmInverseDepth(area->depth_m, disc);
   cv::Mat depth;
   cv::divide(1.0, inverse, depth, CV_32F);

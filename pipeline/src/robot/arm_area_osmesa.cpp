@@ -3,6 +3,9 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "halfdr/robot/arm_area.h"
@@ -47,6 +50,34 @@ void LensVertices(const PinholeCamera& camera, const TriangleMesh& mesh_W, std::
   }
 }
 
+// The pixels the triangles drawn from these camera-frame vertices can cover (u0, v0, width,
+// height), with a pixel of margin: the whole image when a vertex is not in front of the
+// near plane, where the drawing is clipped rather than projected. Empty for no vertex.
+cv::Rect DrawnBox(const CameraIntrinsics& k, const std::vector<Eigen::Vector3f>& vertices_C) {
+  const cv::Rect image(0, 0, k.width, k.height);
+  if (vertices_C.empty()) return {};
+  float lo_x = std::numeric_limits<float>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
+  for (const Eigen::Vector3f& p : vertices_C) {
+    if (!(p.z() > static_cast<float>(kNear_m))) return image;
+    const float x = p.x() / p.z();
+    const float y = p.y() / p.z();
+    lo_x = std::min(lo_x, x);
+    hi_x = std::max(hi_x, x);
+    lo_y = std::min(lo_y, y);
+    hi_y = std::max(hi_y, y);
+  }
+  const double u0 = std::floor(k.fx * lo_x + k.cx) - 1;
+  const double u1 = std::ceil(k.fx * hi_x + k.cx) + 1;
+  const double v0 = std::floor(k.fy * lo_y + k.cy) - 1;
+  const double v1 = std::ceil(k.fy * hi_y + k.cy) + 1;
+  if (!(u1 >= 0 && v1 >= 0 && u0 < k.width && v0 < k.height)) return {};
+  const int left = static_cast<int>(std::max(0.0, u0));
+  const int top = static_cast<int>(std::max(0.0, v0));
+  const int right = static_cast<int>(std::min<double>(k.width - 1, u1));
+  const int bottom = static_cast<int>(std::min<double>(k.height - 1, v1));
+  return cv::Rect(left, top, right - left + 1, bottom - top + 1);
+}
+
 class OsMesaRasterizer final : public ArmRasterizer {
  public:
   OsMesaRasterizer() {
@@ -67,18 +98,40 @@ class OsMesaRasterizer final : public ArmRasterizer {
     }
     // Rows from the top, like images, so no flip is needed when reading back.
     OSMesaPixelStore(OSMESA_Y_UP, 0);
+    const CameraIntrinsics& k = camera.intrinsics();
+    // The vertices as drawn, in the camera frame: through a lens, each moved to where the
+    // lens shows it, at its own depth, so that K puts it on its pixel of the real image;
+    // the triangles between are drawn straight, which for the arm's small triangles follows
+    // the lens closely.
+    if (k.distorted()) {
+      LensVertices(camera, mesh_W, &vertices_C_);
+    } else {
+      const Eigen::Isometry3f X_CW = camera.X_CW().cast<float>();
+      vertices_C_.resize(mesh_W.vertices.size());
+      for (std::size_t i = 0; i < mesh_W.vertices.size(); ++i) vertices_C_[i] = X_CW * mesh_W.vertices[i];
+    }
+    // Only the arm's box is cleared, drawn and read back (window y is v, see below).
+    const cv::Rect box = DrawnBox(k, vertices_C_);
+    area->mask.create(h, w, CV_8UC1);
+    area->depth_m.create(h, w, CV_32FC1);
+    area->mask.setTo(0);
+    area->depth_m.setTo(0.0f);
+    area->box = box;
+    if (box.empty()) return;
     glViewport(0, 0, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box.x, box.y, box.width, box.height);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // depth alone is read
     glDisable(GL_CULL_FACE);
     glDisable(GL_LIGHTING);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT);
 
     // Projection from K for points in the optical frame (x right, y down, z forward),
     // with pixel centers at integer (u, v): u + 0.5 is the window x of a pixel center.
     // With OSMESA_Y_UP off, window y grows downward like v.
-    const CameraIntrinsics& k = camera.intrinsics();
     const double A = (kFar_m + kNear_m) / (kFar_m - kNear_m);
     const double B = -2.0 * kFar_m * kNear_m / (kFar_m - kNear_m);
     // Column-major 4x4 for OpenGL.
@@ -91,13 +144,10 @@ class OsMesaRasterizer final : public ArmRasterizer {
     glMatrixMode(GL_MODELVIEW);
     glEnableClientState(GL_VERTEX_ARRAY);
     if (k.distorted()) {
-      // Through a lens: each vertex moved to where the lens shows it, at its own depth, so
-      // that K puts it on its pixel of the real image; the triangles between are drawn
-      // straight, which for the arm's small triangles follows the lens closely.
-      LensVertices(camera, mesh_W, &lens_vertices_);
       glLoadIdentity();
-      glVertexPointer(3, GL_FLOAT, 0, lens_vertices_.data());
+      glVertexPointer(3, GL_FLOAT, 0, vertices_C_.data());
     } else {
+      // OpenGL moves the vertices itself (vertices_C_ only bounds the box).
       const Eigen::Matrix4d X_CW = camera.X_CW().matrix();
       glLoadMatrixd(X_CW.data());
       glVertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
@@ -106,25 +156,20 @@ class OsMesaRasterizer final : public ArmRasterizer {
                    mesh_W.triangles.data());
     glDisableClientState(GL_VERTEX_ARRAY);
 
-    depth_.create(h, w, CV_32FC1);
-    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
+    depth_.create(box.height, box.width, CV_32FC1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(box.x, box.y, box.width, box.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
     glFinish();
-    area->mask.create(h, w, CV_8UC1);
-    area->depth_m.create(h, w, CV_32FC1);
-    for (int v = 0; v < h; ++v) {
-      const float* window_z = depth_.ptr<float>(v);
-      std::uint8_t* mask = area->mask.ptr<std::uint8_t>(v);
-      float* depth = area->depth_m.ptr<float>(v);
-      for (int u = 0; u < w; ++u) {
-        if (window_z[u] >= 1.0f) {
-          mask[u] = 0;
-          depth[u] = 0.0f;
-          continue;
-        }
+    for (int r = 0; r < box.height; ++r) {
+      const float* window_z = depth_.ptr<float>(r);
+      std::uint8_t* mask = area->mask.ptr<std::uint8_t>(box.y + r) + box.x;
+      float* depth = area->depth_m.ptr<float>(box.y + r) + box.x;
+      for (int c = 0; c < box.width; ++c) {
+        if (window_z[c] >= 1.0f) continue;
         // Window depth back to z: z_ndc = 2 z_w - 1 = A + B / z.
-        const double z_ndc = 2.0 * window_z[u] - 1.0;
-        mask[u] = 255;
-        depth[u] = static_cast<float>(B / (z_ndc - A));
+        const double z_ndc = 2.0 * window_z[c] - 1.0;
+        mask[c] = 255;
+        depth[c] = static_cast<float>(B / (z_ndc - A));
       }
     }
   }
@@ -132,7 +177,7 @@ class OsMesaRasterizer final : public ArmRasterizer {
  private:
   OSMesaContext context_ = nullptr;
   std::vector<std::uint8_t> color_;
-  std::vector<Eigen::Vector3f> lens_vertices_;
+  std::vector<Eigen::Vector3f> vertices_C_;  // the mesh's vertices as drawn, camera frame
   cv::Mat depth_;
 };
 

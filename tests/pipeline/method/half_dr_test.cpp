@@ -194,7 +194,7 @@ namespace {
 // except where a box 0.9 m away stands in front (columns 0-1) and one pixel 30 mm nearer
 // than the arm (noise, not a body).
 TEST(KeepForegroundTest, PixelsNearerThanTheArmByTheMarginAreKeptLive) {
-  ArmArea area{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(4, 6, CV_32FC1, cv::Scalar(1.5f)), cv::Mat()};
+  ArmArea area{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(4, 6, CV_32FC1, cv::Scalar(1.5f)), cv::Mat(), cv::Rect()};
   cv::Mat depth(4, 6, CV_16UC1, cv::Scalar(1500));
   depth.colRange(0, 2).setTo(900);
   depth.at<std::uint16_t>(3, 5) = 1470;
@@ -207,10 +207,10 @@ TEST(KeepForegroundTest, PixelsNearerThanTheArmByTheMarginAreKeptLive) {
   EXPECT_EQ(area.depth_m.at<float>(1, 1), 0.0f);
   EXPECT_EQ(area.mask.at<std::uint8_t>(3, 5), 255);
   // A margin of 0 is off; so is an area without the arm's depth.
-  ArmArea off{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(4, 6, CV_32FC1, cv::Scalar(1.5f)), cv::Mat()};
+  ArmArea off{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(4, 6, CV_32FC1, cv::Scalar(1.5f)), cv::Mat(), cv::Rect()};
   EXPECT_EQ(KeepForeground(depth, 0.0, &off), 0);
   EXPECT_EQ(cv::countNonZero(off.mask), 24);
-  ArmArea given{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(), cv::Mat()};
+  ArmArea given{cv::Mat(4, 6, CV_8UC1, cv::Scalar(255)), cv::Mat(), cv::Mat(), cv::Rect()};
   EXPECT_EQ(KeepForeground(depth, 50.0, &given), 0);
 }
 

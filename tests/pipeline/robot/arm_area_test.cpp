@@ -1,5 +1,7 @@
 #include "halfdr/robot/arm_area.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/geometry/rig.h"
@@ -30,6 +32,21 @@ TEST(ArmAreaTest, ABoxOfKnownPoseCoversThePredictedPixels) {
       }
     }
   }
+  // Only the box around the arm was drawn: it holds every arm pixel, with a pixel or two
+  // of margin.
+  const cv::Rect pixels(140, 100, 80, 40);
+  EXPECT_EQ(area.box & pixels, pixels);
+  EXPECT_EQ(area.box & (pixels + cv::Size(4, 4) - cv::Point(2, 2)), area.box);
+  // The same area again for a box elsewhere: nothing of the first one stays.
+  const TriangleMesh moved = BoxMesh({0.2, 0.2, 0.2}).Transformed(PoseFromXyzRpy({2.1, 0.3, 0.2}, {0, 0, 0}));
+  rasterizer->Rasterize(camera, moved, &area);
+  EXPECT_EQ(cv::countNonZero(area.mask(pixels)), 0);
+  EXPECT_EQ(cv::countNonZero(area.depth_m(pixels)), 0);
+  EXPECT_EQ(cv::boundingRect(area.mask) & area.box, cv::boundingRect(area.mask));
+  EXPECT_GT(cv::countNonZero(area.mask), 0);
+  // Behind the camera: nothing, and an empty box.
+  rasterizer->Rasterize(camera, BoxMesh({0.2, 0.2, 0.2}).Transformed(PoseFromXyzRpy({-2.0, 0, 0}, {0, 0, 0})), &area);
+  EXPECT_EQ(cv::countNonZero(area.mask), 0);
 }
 
 #if !HALFDR_TEST_WITH_OSMESA
@@ -52,6 +69,16 @@ TEST(ArmAreaTest, DilationGrowsTheMaskAndKeepsTheNearestDepth) {
   EXPECT_NEAR(area.depth_m.at<float>(10, 8), 1.5f, 1e-6);
   EXPECT_NEAR(area.depth_m.at<float>(10, 11), 1.0f, 1e-6);  // between both: the nearer
   EXPECT_EQ(area.depth_m.at<float>(0, 0), 0.0f);
+  // A known box grows with the mask.
+  ArmArea boxed;
+  boxed.mask = cv::Mat::zeros(20, 20, CV_8UC1);
+  boxed.depth_m = cv::Mat::zeros(20, 20, CV_32FC1);
+  boxed.mask.at<std::uint8_t>(1, 10) = 255;
+  boxed.depth_m.at<float>(1, 10) = 1.0f;
+  boxed.box = cv::Rect(10, 1, 1, 1);
+  DilateArmArea(2, &boxed);
+  EXPECT_EQ(boxed.box, cv::Rect(8, 0, 5, 4));
+  EXPECT_EQ(cv::boundingRect(boxed.mask), boxed.box);
 }
 
 }  // namespace

@@ -23,7 +23,13 @@ struct ArmArea {
   cv::Mat mask;
   cv::Mat depth_m;
   cv::Mat foreground;  // CV_8UC1, 255 where the model's arm is hidden by a nearer surface; may be empty
+  // A rectangle that holds every arm pixel (mask != 0), so that work on the arm can skip
+  // the rest of the image; empty for no arm. ArmBox gives it for a mask that came without.
+  cv::Rect box;
 };
+
+// area.box if it was set, else the bounding box of the mask's pixels.
+cv::Rect ArmBox(const ArmArea& area);
 
 class ArmRasterizer {
  public:
