@@ -3,11 +3,13 @@ add_library(halfdr_pipeline SHARED
   src/common/error.cpp
   src/common/files.cpp
   src/common/format.cpp
+  src/common/simd.cpp
   src/common/worker_threads.cpp
   src/common/yaml_fields.cpp
   src/eval/baselines.cpp
   src/eval/dataset_truth.cpp
   src/eval/evaluation.cpp
+  src/eval/hamming_match.cpp
   src/eval/metrics.cpp
   src/eval/reprojection.cpp
   src/eval/stereo_import.cpp
@@ -36,13 +38,18 @@ add_library(halfdr_pipeline SHARED
   src/robot/trajectory.cpp
 )
 add_library(halfdr::pipeline ALIAS halfdr_pipeline)
+# Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE).
+target_include_directories(halfdr_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# The matcher's popcount has an instruction of its own on AVX-512 processors with VPOPCNTDQ
+# (Highway's AVX3_DL target, which it builds only when asked).
+set_source_files_properties(src/eval/hamming_match.cpp PROPERTIES COMPILE_DEFINITIONS HWY_WANT_AVX3_DL)
 set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
 target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo urdfdom::urdfdom_model assimp::assimp
-          console_bridge::console_bridge PkgConfig::TINYXML TBB::tbb)
+          console_bridge::console_bridge PkgConfig::TINYXML TBB::tbb hwy::hwy)
 
 if(HALFDR_WITH_OSMESA)
   target_sources(halfdr_pipeline PRIVATE src/robot/arm_area_osmesa.cpp)

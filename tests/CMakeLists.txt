@@ -16,6 +16,7 @@ add_executable(pipeline_tests
   pipeline/common/yaml_fields_test.cpp
   pipeline/eval/baselines_test.cpp
   pipeline/eval/evaluation_test.cpp
+  pipeline/eval/hamming_match_test.cpp
   pipeline/eval/metrics_test.cpp
   pipeline/eval/reprojection_test.cpp
   pipeline/eval/stereo_import_test.cpp
@@ -39,8 +40,9 @@ add_executable(pipeline_tests
   test_support.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock
-                      opencv_imgproc opencv_imgcodecs opencv_calib3d)
-target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+                      opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d)
+# pipeline/src: the tests of private parts (hamming_match_test.cpp).
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/pipeline/src)
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                                   HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")

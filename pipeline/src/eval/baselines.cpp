@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
+#include "hamming_match.h"
+
 namespace halfdr {
 
 const char* ToString(CoverMethod method) {
@@ -25,34 +27,41 @@ const char* ToString(CoverMethod method) {
 
 namespace {
 
+// ORB features of an image outside a mask (the arm): the planar baseline's input.
+struct Features {
+  std::vector<cv::KeyPoint> points;
+  cv::Mat descriptors;
+};
+
+Features OrbFeatures(const cv::Mat& bgr, const cv::Mat& arm) {
+  cv::Ptr<cv::ORB> orb = cv::ORB::create(2000);
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  Features f;
+  orb->detectAndCompute(gray, arm == 0, f.points, f.descriptors);
+  return f;
+}
+
 // A side view warped into the center by the homography of feature matches outside the
 // arm: the planar-background assumption of most earlier see-through systems.
-bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const cv::Mat& center_bgr,
-                      const cv::Mat& center_arm, cv::Mat* warped, cv::Mat* valid) {
-  cv::Ptr<cv::ORB> orb = cv::ORB::create(2000);
-  cv::Mat side_gray, center_gray;
-  cv::cvtColor(side_bgr, side_gray, cv::COLOR_BGR2GRAY);
-  cv::cvtColor(center_bgr, center_gray, cv::COLOR_BGR2GRAY);
-  std::vector<cv::KeyPoint> side_points, center_points;
-  cv::Mat side_descriptors, center_descriptors;
-  orb->detectAndCompute(side_gray, side_arm == 0, side_points, side_descriptors);
-  orb->detectAndCompute(center_gray, center_arm == 0, center_points, center_descriptors);
-  if (side_descriptors.empty() || center_descriptors.empty()) return false;
-  cv::BFMatcher matcher(cv::NORM_HAMMING, /*crossCheck=*/true);
-  std::vector<cv::DMatch> matches;
-  matcher.match(side_descriptors, center_descriptors, matches);
+bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const Features& center, cv::Size center_size,
+                      cv::Mat* warped, cv::Mat* valid) {
+  const Features side = OrbFeatures(side_bgr, side_arm);
+  if (side.descriptors.empty() || center.descriptors.empty()) return false;
+  // cv::BFMatcher(NORM_HAMMING, crossCheck)'s matches, faster.
+  const std::vector<cv::DMatch> matches = CrossCheckedHammingMatches(side.descriptors, center.descriptors);
   if (matches.size() < 8) return false;
   std::vector<cv::Point2f> from, to;
   for (const cv::DMatch& m : matches) {
-    from.push_back(side_points[static_cast<std::size_t>(m.queryIdx)].pt);
-    to.push_back(center_points[static_cast<std::size_t>(m.trainIdx)].pt);
+    from.push_back(side.points[static_cast<std::size_t>(m.queryIdx)].pt);
+    to.push_back(center.points[static_cast<std::size_t>(m.trainIdx)].pt);
   }
   const cv::Mat H = cv::findHomography(from, to, cv::RANSAC, 3.0);
   if (H.empty()) return false;
-  cv::warpPerspective(side_bgr, *warped, H, center_bgr.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::warpPerspective(side_bgr, *warped, H, center_size, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
   // Valid where the warp lands inside the side image and not on the side view's own arm.
   cv::Mat usable = side_arm == 0;
-  cv::warpPerspective(usable, *valid, H, center_bgr.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+  cv::warpPerspective(usable, *valid, H, center_size, cv::INTER_NEAREST, cv::BORDER_CONSTANT);
   return true;
 }
 
@@ -64,6 +73,7 @@ Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const 
   const cv::Mat& arm_mask = truth.arm_mask.center();
   if (!past_bgr.empty()) b.past_only = past_bgr.clone();
 
+  const Features center_features = OrbFeatures(center, arm_mask);
   cv::Mat sum = cv::Mat::zeros(center.size(), CV_32FC3);
   cv::Mat count = cv::Mat::zeros(center.size(), CV_32FC1);
   for (CameraRole side : kSideRoles) {
@@ -72,7 +82,7 @@ Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const 
     const cv::Mat side_arm =
         truth.arm_mask[side].empty() ? cv::Mat(cv::Mat::zeros(view.color_bgr.size(), CV_8UC1)) : truth.arm_mask[side];
     cv::Mat warped, valid;
-    if (!WarpByHomography(view.color_bgr, side_arm, center, arm_mask, &warped, &valid)) continue;
+    if (!WarpByHomography(view.color_bgr, side_arm, center_features, center.size(), &warped, &valid)) continue;
     cv::Mat warped_f;
     warped.convertTo(warped_f, CV_32FC3);
     cv::add(sum, warped_f, sum, valid);

@@ -4,6 +4,8 @@
 #include <limits>
 #include <memory>
 
+#include <tbb/task_group.h>
+
 #include "halfdr/common/error.h"
 #include "halfdr/method/params.h"
 
@@ -44,16 +46,24 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
   const std::array<double, 2> fb = SideFocalBaselines(source.rig());
   Triplet triplet;
   TruthFrame truth;
-  HalfDrResult result;
+  std::vector<HalfDrResult> results(options.modes.size());
   int done = 0;
   ChangeClock clock;
   std::vector<FlickerMeter> flicker(options.modes.size());
   while (source.Next(&triplet, &truth)) {
     clock.Update(&truth);
-    const Baselines baselines = ComputeBaselines(triplet, truth, past);
+    // The baselines and every mode's pipeline are independent of each other: they run side
+    // by side, each on its own state, and are scored in order after.
+    Baselines baselines;
+    tbb::task_group work;
+    work.run([&] { baselines = ComputeBaselines(triplet, truth, past); });
+    for (std::size_t m = 0; m < options.modes.size(); ++m) {
+      work.run([&, m] { pipelines[m]->Process(triplet, past, &results[m]); });
+    }
+    work.wait();
     nlohmann::json frame = {{"frame", triplet.index}, {"t_s", truth.t_s}};
     for (std::size_t m = 0; m < options.modes.size(); ++m) {
-      pipelines[m]->Process(triplet, past, &result);
+      const HalfDrResult& result = results[m];
       Scores scores = ScoreFrame(truth, result, baselines, fb);
       flicker[m].Add(truth, result, &scores);
       out.totals[m].Add(scores);

@@ -2,9 +2,9 @@
 
 #include <cstdlib>
 #include <cstring>
-#include <string_view>
 
 #include "memory_rule.h"
+#include "halfdr/common/simd.h"
 
 namespace halfdr::memory {
 
@@ -213,8 +213,7 @@ __attribute__((target("avx2"))) int ObserveCenterAvx2(const Rule& rule, const Ce
 
 RowKernel ChooseRowKernel(const Rule& rule) {
   if (!LanesHoldTheRule(rule)) return nullptr;
-  const char* simd = std::getenv("HALFDR_SIMD");
-  if (simd != nullptr && std::string_view(simd) == "baseline") return &ObserveCenterBaseline;
+  if (SimdBaselineRequested()) return &ObserveCenterBaseline;
 #if defined(__x86_64__)
   if (__builtin_cpu_supports("avx2")) return &ObserveCenterAvx2;
 #endif

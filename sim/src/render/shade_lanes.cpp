@@ -163,8 +163,8 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 #include <atomic>
-#include <cstdlib>
-#include <cstring>
+
+#include "halfdr/common/simd.h"
 
 namespace halfdr::sim {
 
@@ -173,10 +173,7 @@ HWY_EXPORT(ShadeTexturedHitsImpl);
 namespace {
 
 std::atomic<bool>& Portable() {
-  static std::atomic<bool> portable = [] {
-    const char* simd = std::getenv("HALFDR_SIMD");
-    return simd != nullptr && std::strcmp(simd, "baseline") == 0;
-  }();
+  static std::atomic<bool> portable = SimdBaselineRequested();
   return portable;
 }
 
