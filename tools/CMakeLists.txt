@@ -1,5 +1,5 @@
 add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_command.cpp demo_command.cpp
-  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp
+  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp bench_targets.cpp
   sweep_command.cpp report_command.cpp svg_chart.cpp pipeline_options.cpp import_command.cpp calibrate_command.cpp cli_checks.cpp stop_signals.cpp)
 target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
 # The data: HALFDR_DATA_DIR when set, else the installed share/halfdr beside the binary
@@ -18,4 +18,9 @@ if(HALFDR_BENCHMARKS)
   add_executable(pipeline_bench bench/pipeline_bench.cpp)
   target_link_libraries(pipeline_bench PRIVATE halfdr_sim halfdr_pipeline halfdr_warnings benchmark::benchmark)
   target_compile_definitions(pipeline_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+  # The command line end to end: runs the halfdr binary beside it.
+  add_executable(cli_bench bench/cli_bench.cpp)
+  target_link_libraries(cli_bench PRIVATE halfdr_warnings benchmark::benchmark)
+  target_compile_definitions(cli_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+  add_dependencies(cli_bench halfdr)
 endif()

@@ -1,8 +1,10 @@
 // halfdr bench: runs the benchmark programs built beside this binary (Google Benchmark),
-// passing every further argument on (for example --benchmark_filter=RenderSet).
+// passing every further argument on (for example --benchmark_filter=RenderSet), then prints
+// the table of speed targets (bench_targets.h) from their results.
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +14,7 @@
 
 #include <sys/wait.h>
 
+#include "bench_targets.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
 
@@ -21,7 +24,7 @@ namespace {
 
 // The benchmark programs, in the order they run.
 const std::vector<std::string>& BenchmarkPrograms() {
-  static const std::vector<std::string> programs = {"sim_bench", "pipeline_bench"};
+  static const std::vector<std::string> programs = {"sim_bench", "pipeline_bench", "cli_bench"};
   return programs;
 }
 
@@ -54,7 +57,15 @@ void AddBenchCommand(CLI::App& app) {
   bench->prefix_command();
   bench->callback([bench, arguments] {
     *arguments = bench->remaining();
+    // Each program's results also go to a JSON file of ours, from which the table of
+    // targets is made, unless the caller sends them somewhere of their own.
+    const bool own_out = std::any_of(arguments->begin(), arguments->end(),
+                                     [](const std::string& a) { return a.rfind("--benchmark_out", 0) == 0; });
+    const std::filesystem::path scratch =
+        std::filesystem::temp_directory_path() / ("halfdr_bench_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(scratch);
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
+    BenchmarkTimes times;
     for (const std::string& name : BenchmarkPrograms()) {
       const std::filesystem::path program = self.parent_path() / name;
       if (!std::filesystem::exists(program)) {
@@ -63,9 +74,18 @@ void AddBenchCommand(CLI::App& app) {
                          "(they are not installed)");
       }
       std::printf("== %s\n", name.c_str());
-      const int status = RunProgram(program, *arguments);
+      std::vector<std::string> program_arguments = *arguments;
+      const std::filesystem::path json = scratch / (name + ".json");
+      if (!own_out) program_arguments.push_back("--benchmark_out=" + json.string());
+      const int status = RunProgram(program, program_arguments);
       if (status != 0) throw InputError(program.string() + ": exited with status " + std::to_string(status));
+      // A program none of whose benchmarks matched the filter leaves its file empty.
+      if (!own_out && std::filesystem::exists(json) && std::filesystem::file_size(json) > 0) {
+        ReadBenchmarkTimes(json.string(), &times);
+      }
     }
+    std::filesystem::remove_all(scratch);
+    if (!own_out) std::printf("\n== targets\n%s", FormatTargets(EvaluateTargets(times)).c_str());
   });
 }
 

@@ -308,3 +308,10 @@ halfdr_cli_test(sweep_shard_not_a_number FAIL ARGS "sweep|--grid|absent.yaml|--o
                 EXPECT "--shard \"x\": expected K/N with 0 <= K < N")
 halfdr_cli_test(report_missing_file FAIL ARGS "report|absent.jsonl|--out|rep"
                 EXPECT "absent.jsonl: cannot open the file")
+
+# halfdr bench: the programs' own output, then the table of speed targets made from it; a
+# target whose benchmarks did not run (here all but the arm area's) says so.
+if(HALFDR_BENCHMARKS)
+  halfdr_cli_test(bench_targets ARGS "bench|--benchmark_filter=BM_ArmArea/frame:135|--benchmark_min_time=0.01"
+                  EXPECT "BM_ArmArea/frame:135;== targets;arm area, three views (frame 135);not run")
+endif()

@@ -120,6 +120,24 @@ cv::Vec3b Shader::ShadeComputed(const Surface& surface, unsigned prim, const Eig
   return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, -n.dot(view)) * (light * light_scale_));
 }
 
+void Shader::ShadeTexturedHits(const std::vector<Surface>& surfaces, const Eigen::Vector3f& origin, float fx,
+                               const LaneMask& valid, const RayHitPacket& hits, TexturedPacket* out) const {
+  out->hits.count = 0;
+  const Texture* texture = nullptr;
+  for (int i = 0; i < kPacketSize; ++i) {
+    if (!valid[i] || hits.hit.geomID[i] == kNoGeometry) continue;
+    const Surface& surface = surfaces[hits.hit.geomID[i]];
+    if (!surface.material->texture) continue;
+    const Texture* mine = &*surface.material->texture;
+    if (texture == nullptr) texture = mine;
+    if (mine != texture) continue;  // another texture: shaded one at a time
+    const int k = AppendTexturedHit(surface, hits.hit.primID[i], hits.ray.tfar[i],
+                                    Eigen::Vector3f(hits.ray.dir_x[i], hits.ray.dir_y[i], hits.ray.dir_z[i]), &out->hits);
+    out->slot[static_cast<std::size_t>(i)] = static_cast<std::int8_t>(k);
+  }
+  if (out->hits.count > 0) sim::ShadeTexturedHits(out->hits, LanesConstants(origin, fx, *texture), out->bgr.data());
+}
+
 void Shader::CastShadows(const RayScene& statics, const RayScene& arm, const LaneMask& valid,
                          const RayHitPacket& statics_hits, const RayHitPacket* arm_hits, PacketLights* lit_free,
                          PacketLights* lit_arm) const {

@@ -78,6 +78,14 @@ inline int AppendTexturedHit(const Surface& surface, unsigned prim, float t, con
   return k;
 }
 
+// A packet's static hits on one textured material, shaded lane-parallel: slot[i] is lane
+// i's index in `hits` (-1 for none), and its color is bgr[3 slot[i]] on.
+struct TexturedPacket {
+  TexturedHits hits;
+  std::array<std::int8_t, kPacketSize> slot{};
+  std::array<std::uint8_t, 3 * kPacketSize> bgr{};
+};
+
 // Which of the scene's lights (at most kMaxLights) reach a hit.
 using LitLights = std::array<bool, kMaxLights>;
 using PacketLights = std::array<LitLights, kPacketSize>;
@@ -97,6 +105,12 @@ class Shader {
   ShadeLanesConstants LanesConstants(const Eigen::Vector3f& origin, float fx, const Texture& texture) const {
     return {origin.x(), origin.y(), origin.z(), fx, &texture.mip_table(), srgb32_.data(), kSrgbSteps};
   }
+
+  // Flat lighting: shades the packet's hits (`surfaces` by geometry id) on the first textured
+  // material among them, all lanes at once, and notes which lanes it shaded in `out` (its
+  // slots must be -1 on entry). Hits on other materials are left to Shade.
+  void ShadeTexturedHits(const std::vector<Surface>& surfaces, const Eigen::Vector3f& origin, float fx,
+                         const LaneMask& valid, const RayHitPacket& hits, TexturedPacket* out) const;
 
   // Per-triangle normals, texture maps and (with flat lighting) light and colors.
   void ComputeTriangleTables(Surface* surface, const TriangleMesh& mesh_W) const;

@@ -64,11 +64,7 @@ struct TileScratch {
   PacketLights lit_free{};
   PacketLights lit_arm{};
   PendingPixels pending;
-  // The static hits on a textured material, shaded lane-parallel: slot[i] is lane i's index
-  // in `textured` (-1 for none), and its color is bgr[3 slot[i]] on.
-  TexturedHits textured;
-  std::array<std::int8_t, kPacketSize> slot{};
-  std::array<std::uint8_t, 3 * kPacketSize> bgr{};
+  TexturedPacket textured;  // the static hits on a textured material, shaded lane-parallel
 };
 
 }  // namespace
@@ -100,10 +96,6 @@ struct Simulator::Impl {
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
   // The 4 x 4 pixels of one packet whose first pixel is (u0, v0).
   void TraceTile(const CameraTrace& trace, int u0, int v0, TileScratch* scratch) const;
-  // Shades the packet's static hits on the first textured material among them, all lanes at
-  // once (flat lighting only), and notes which lanes it shaded.
-  void ShadeTexturedStaticHits(const CameraTrace& trace, const LaneMask& valid, const RayHitPacket& hits,
-                               TileScratch* scratch) const;
 
   explicit Impl(const Scene& s)
       : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
@@ -426,8 +418,9 @@ void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileSc
                        &scratch->lit_arm);
   }
 
-  scratch->slot.fill(-1);
-  if (!from_cache && shader.flat_lighting()) ShadeTexturedStaticHits(trace, valid, hits, scratch);
+  TexturedPacket& textured = scratch->textured;
+  textured.slot.fill(-1);
+  if (!from_cache && shader.flat_lighting()) shader.ShadeTexturedHits(static_surfaces, rays.origin, rays.fx, valid, hits, &textured);
 
   // The images through local pointers that alias nothing: a byte store through a member
   // pointer would make the compiler load every pointer again.
@@ -460,8 +453,8 @@ void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileSc
       const Eigen::Vector3f Ng(hits.hit.Ng_x[i], hits.hit.Ng_y[i], hits.hit.Ng_z[i]);
       if (static_hit) {
         const Surface& surface = static_surfaces[hits.hit.geomID[i]];
-        const int slot = scratch->slot[i];
-        color = slot >= 0 ? cv::Vec3b(scratch->bgr[3 * slot], scratch->bgr[3 * slot + 1], scratch->bgr[3 * slot + 2])
+        const int slot = textured.slot[i];
+        color = slot >= 0 ? cv::Vec3b(textured.bgr[3 * slot], textured.bgr[3 * slot + 1], textured.bgr[3 * slot + 2])
                           : shader.Shade(surface, hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx,
                                          scratch->lit_free[i]);
         depth = trace.ToMm(t);
@@ -501,27 +494,6 @@ void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileSc
   if (pending.count > 0) {
     ClassifyHiddenPoints(statics, arm, scene.rig, trace.min_depth_m, trace.max_depth_m, hits, pending,
                          trace.truth + v0 * w + u0, w);
-  }
-}
-
-void Simulator::Impl::ShadeTexturedStaticHits(const CameraTrace& trace, const LaneMask& valid,
-                                              const RayHitPacket& hits, TileScratch* scratch) const {
-  TexturedHits& out = scratch->textured;
-  out.count = 0;
-  const Texture* texture = nullptr;
-  for (int i = 0; i < kPacketSize; ++i) {
-    if (!valid[i] || hits.hit.geomID[i] == kNoGeometry) continue;
-    const Surface& surface = static_surfaces[hits.hit.geomID[i]];
-    if (!surface.material->texture) continue;
-    const Texture* mine = &*surface.material->texture;
-    if (texture == nullptr) texture = mine;
-    if (mine != texture) continue;  // another texture: shaded one at a time
-    const int k = AppendTexturedHit(surface, hits.hit.primID[i], hits.ray.tfar[i],
-                                    Eigen::Vector3f(hits.ray.dir_x[i], hits.ray.dir_y[i], hits.ray.dir_z[i]), &out);
-    scratch->slot[i] = static_cast<std::int8_t>(k);
-  }
-  if (out.count > 0) {
-    ShadeTexturedHits(out, shader.LanesConstants(trace.rays.origin, trace.rays.fx, *texture), scratch->bgr.data());
   }
 }
 

@@ -1,0 +1,168 @@
+#include "bench_targets.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "halfdr/common/error.h"
+
+namespace halfdr::cli {
+
+namespace {
+
+struct Target {
+  const char* name;
+  const char* unit;  // how the figure is printed: "x", "/s", "%", "ms"
+  bool at_least;     // the goal is a minimum (else a maximum)
+  double goal;
+  // The figure from the times, or nothing when a benchmark it needs is missing.
+  std::function<std::optional<double>(const BenchmarkTimes&)> figure;
+};
+
+std::optional<double> Time(const BenchmarkTimes& times, const std::string& name) {
+  const auto found = times.find(name);
+  if (found == times.end() || !(found->second > 0)) return std::nullopt;
+  return found->second;
+}
+
+constexpr char kScratch[] = "BM_RenderSet/reuse_static_views:0/xtion_noise:0/real_time";
+constexpr char kScratchNoisy[] = "BM_RenderSet/reuse_static_views:0/xtion_noise:1/real_time";
+
+const std::vector<Target>& Targets() {
+  static const std::vector<Target> targets = {
+      {"render from scratch: raw Embree's time / the renderer's", "x", true, 0.6,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto raw = Time(t, "BM_RawPacketTracing/real_time");
+         const auto render = Time(t, kScratch);
+         if (!raw || !render) return std::nullopt;
+         return *raw / *render;
+       }},
+      {"render from scratch: sets per second", "/s", true, 60,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto render = Time(t, kScratch);
+         if (!render) return std::nullopt;
+         return 1e3 / *render;
+       }},
+      {"render from scratch with the xtion noise: sets per second", "/s", true, 45,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto render = Time(t, kScratchNoisy);
+         if (!render) return std::nullopt;
+         return 1e3 / *render;
+       }},
+      {"the noise model, share of a full render", "%", false, 20,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto clean = Time(t, kScratch);
+         const auto noisy = Time(t, kScratchNoisy);
+         if (!clean || !noisy) return std::nullopt;
+         return 100 * (*noisy - *clean) / *clean;
+       }},
+      {"arm area, three views (frame 135)", "ms", false, 5,
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ArmArea/frame:135"); }},
+      {"hidden area + fill, zero-crossing (frame 135)", "ms", false, 1.5,
+       [](const BenchmarkTimes& t) { return Time(t, "BM_HiddenAreaFillBlend/paper_mode:0/frame:135"); }},
+      {"paper mode: the literal search's time / its own (frame 135)", "x", true, 10,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto literal = Time(t, "BM_LiteralPaperJ/frame:135");
+         const auto paper = Time(t, "BM_HiddenAreaFillBlend/paper_mode:1/frame:135");
+         if (!literal || !paper) return std::nullopt;
+         return *literal / *paper;
+       }},
+      {"halfdr run --scene (paper scene): frames per second", "/s", true, 60,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto frame = Time(t, "BM_RunFrames/iterations:3/manual_time");
+         if (!frame) return std::nullopt;
+         return 1e3 / *frame;
+       }},
+      {"halfdr eval (paper scene, both modes, every baseline): frames per second", "/s", true, 20,
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto frame = Time(t, "BM_EvaluateFrames/iterations:3/manual_time");
+         if (!frame) return std::nullopt;
+         return 1e3 / *frame;
+       }},
+  };
+  return targets;
+}
+
+std::string Format(double value, const char* unit) {
+  char text[64];
+  const std::string u = unit;
+  if (u == "x") {
+    std::snprintf(text, sizeof text, "%.2fx", value);
+  } else if (u == "%") {
+    std::snprintf(text, sizeof text, "%.0f %%", value);
+  } else if (u == "/s") {
+    std::snprintf(text, sizeof text, "%.1f /s", value);
+  } else {
+    std::snprintf(text, sizeof text, "%.2f %s", value, unit);
+  }
+  return text;
+}
+
+double ToMilliseconds(double value, const std::string& unit) {
+  if (unit == "ns") return value * 1e-6;
+  if (unit == "us") return value * 1e-3;
+  if (unit == "s") return value * 1e3;
+  return value;  // ms
+}
+
+}  // namespace
+
+void ReadBenchmarkTimes(const std::string& json_path, BenchmarkTimes* times) {
+  std::ifstream in(json_path);
+  nlohmann::json doc;
+  try {
+    in >> doc;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(json_path + ": not Google Benchmark's JSON output");
+  }
+  if (!doc.contains("benchmarks") || !doc["benchmarks"].is_array()) {
+    throw InputError(json_path + ": not Google Benchmark's JSON output (no \"benchmarks\" list)");
+  }
+  for (const nlohmann::json& b : doc["benchmarks"]) {
+    // Repetitions' aggregates (mean, median, stddev) are left out; the runs themselves stay.
+    if (b.value("run_type", "iteration") != "iteration") continue;
+    if (!b.contains("name") || !b.contains("real_time")) continue;
+    (*times)[b["name"].get<std::string>()] =
+        ToMilliseconds(b["real_time"].get<double>(), b.value("time_unit", std::string("ns")));
+  }
+}
+
+std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times) {
+  std::vector<TargetResult> results;
+  for (const Target& t : Targets()) {
+    TargetResult r;
+    r.target = t.name;
+    r.goal = std::string(t.at_least ? ">= " : "<= ") + Format(t.goal, t.unit);
+    const std::optional<double> figure = t.figure(times);
+    if (!figure) {
+      r.measured = "not run";
+      r.met = "-";
+    } else {
+      r.measured = Format(*figure, t.unit);
+      r.met = (t.at_least ? *figure >= t.goal : *figure <= t.goal) ? "yes" : "no";
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+std::string FormatTargets(const std::vector<TargetResult>& results) {
+  std::size_t width = 6;
+  for (const TargetResult& r : results) width = std::max(width, r.target.size());
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s  %12s  %12s  %s\n", static_cast<int>(width), "target", "measured", "goal", "met");
+  out += line;
+  for (const TargetResult& r : results) {
+    std::snprintf(line, sizeof line, "%-*s  %12s  %12s  %s\n", static_cast<int>(width), r.target.c_str(),
+                  r.measured.c_str(), r.goal.c_str(), r.met.c_str());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace halfdr::cli
