@@ -77,7 +77,8 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # Bullet's CMake config on Debian points at paths that do not exist; its pkg-config file works.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(embree 3 REQUIRED)
-# Highway: SIMD with the instruction set chosen at run time (the renderer's shading).
+# Highway, its headers only: SIMD compiled for several instruction sets, the one to run
+# chosen by halfdr at run time (halfdr/common/simd.h).
 find_package(hwy REQUIRED)
 
 # An optional back-end: ON by default; when its package is missing, configuring stops and

@@ -49,7 +49,7 @@ target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 target_link_libraries(halfdr_pipeline
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo urdfdom::urdfdom_model assimp::assimp
-          console_bridge::console_bridge PkgConfig::TINYXML TBB::tbb hwy::hwy)
+          console_bridge::console_bridge PkgConfig::TINYXML TBB::tbb)
 
 if(HALFDR_WITH_OSMESA)
   target_sources(halfdr_pipeline PRIVATE src/robot/arm_area_osmesa.cpp)

@@ -31,7 +31,7 @@ target_include_directories(halfdr_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_sim
   PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
-  PRIVATE halfdr_warnings embree hwy::hwy PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
+  PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
 # Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE). No
 # fused multiply-adds there: each lane must round as the scalar shading does.
 target_include_directories(halfdr_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

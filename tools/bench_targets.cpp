@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -113,22 +114,37 @@ double ToMilliseconds(double value, const std::string& unit) {
 
 void ReadBenchmarkTimes(const std::string& json_path, BenchmarkTimes* times) {
   std::ifstream in(json_path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Google Benchmark writes NaN and Infinity bare (a counter's coefficient of variation when
+  // it is 0 every time), which JSON has no word for.
+  for (const char* word : {"-Infinity", "Infinity", "NaN"}) {
+    const std::string bare = std::string(": ") + word;
+    for (std::size_t at = text.find(bare); at != std::string::npos; at = text.find(bare, at)) {
+      text.replace(at, bare.size(), ": null");
+    }
+  }
   nlohmann::json doc;
   try {
-    in >> doc;
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
     throw InputError(json_path + ": not Google Benchmark's JSON output");
   }
   if (!doc.contains("benchmarks") || !doc["benchmarks"].is_array()) {
     throw InputError(json_path + ": not Google Benchmark's JSON output (no \"benchmarks\" list)");
   }
+  // With --benchmark_repetitions, the median of the repetitions (Google Benchmark's
+  // aggregate); else the one run.
+  BenchmarkTimes medians;
   for (const nlohmann::json& b : doc["benchmarks"]) {
-    // Repetitions' aggregates (mean, median, stddev) are left out; the runs themselves stay.
-    if (b.value("run_type", "iteration") != "iteration") continue;
-    if (!b.contains("name") || !b.contains("real_time")) continue;
-    (*times)[b["name"].get<std::string>()] =
-        ToMilliseconds(b["real_time"].get<double>(), b.value("time_unit", std::string("ns")));
+    if (!b.contains("name") || !b.contains("real_time") || !b["real_time"].is_number()) continue;
+    const double ms = ToMilliseconds(b["real_time"].get<double>(), b.value("time_unit", std::string("ns")));
+    if (b.value("run_type", std::string("iteration")) == "iteration") {
+      (*times)[b["name"].get<std::string>()] = ms;
+    } else if (b.value("aggregate_name", std::string()) == "median" && b.contains("run_name")) {
+      medians[b["run_name"].get<std::string>()] = ms;
+    }
   }
+  for (const auto& [name, ms] : medians) (*times)[name] = ms;
 }
 
 std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times) {

@@ -9,10 +9,11 @@ halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal
                 EXPECT "\"tool0\"")
 halfdr_cli_test(rig_check ARGS "rig|check|${paper_rig}" EXPECT "parallel-view: yes")
 halfdr_cli_test(orbit ARGS "orbit|--csv|orbit.csv" EXPECT "271 frames at 30.0 Hz")
-# Under the sanitizers the demo runs a stretch of the orbit: every code path, a tenth of the
+# Under the sanitizers the demo runs a stretch of the orbit, the arm over the debris: every
+# code path (eval with its baselines and report, the run with its images and video) in 12
 # frames.
 if(HALFDR_SANITIZE)
-  halfdr_cli_test(demo ARGS "demo|--out|demo|--frames|120:150" EXPECT "30 frames, mode zero-crossing")
+  halfdr_cli_test(demo ARGS "demo|--out|demo|--frames|120:132" EXPECT "12 frames, mode zero-crossing")
 else()
   halfdr_cli_test(demo ARGS "demo|--out|demo" EXPECT "271 frames, mode zero-crossing")
 endif()

@@ -31,15 +31,15 @@ void NearestQueriesImpl(const std::uint64_t* query_words, int num_queries, int w
       const std::uint64_t* qw = query_words + static_cast<std::size_t>(q) * words_per_descriptor;
       auto distance = hn::Zero(d);
       for (int w = 0; w < words_per_descriptor; ++w) {
-        distance = hn::Add(distance, hn::PopulationCount(hn::Xor(hn::Load(d, train_words[w] + i), hn::Set(d, qw[w]))));
+        distance = hn::Add(distance, hn::PopulationCount(hn::Xor(hn::LoadU(d, train_words[w] + i), hn::Set(d, qw[w]))));
       }
       // Strictly nearer: the first of equal distances stays, as in OpenCV.
       const auto nearer = hn::Lt(distance, best);
       best = hn::IfThenElse(nearer, distance, best);
       best_q = hn::IfThenElse(nearer, hn::Set(d, static_cast<std::uint64_t>(q)), best_q);
     }
-    hn::Store(best, d, best_distance + i);
-    hn::Store(best_q, d, best_query + i);
+    hn::StoreU(best, d, best_distance + i);
+    hn::StoreU(best_q, d, best_query + i);
   }
 }
 
@@ -48,7 +48,6 @@ void NearestQueriesImpl(const std::uint64_t* query_words, int num_queries, int w
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-#include <hwy/aligned_allocator.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -56,8 +55,6 @@ HWY_AFTER_NAMESPACE();
 #include "halfdr/common/simd.h"
 
 namespace halfdr {
-
-HWY_EXPORT(NearestQueriesImpl);
 
 namespace {
 
@@ -72,11 +69,10 @@ void NearestRows(const cv::Mat& from, const cv::Mat& to, std::vector<int>* neare
   const int padded = (num_to + kPad - 1) / kPad * kPad;
   std::vector<std::uint64_t> from_words(static_cast<std::size_t>(num_from) * words);
   for (int r = 0; r < num_from; ++r) std::memcpy(&from_words[static_cast<std::size_t>(r) * words], from.ptr(r), 8 * words);
-  hwy::AlignedFreeUniquePtr<std::uint64_t[]> columns =
-      hwy::AllocateAligned<std::uint64_t>(static_cast<std::size_t>(words) * padded);
+  std::vector<std::uint64_t> columns(static_cast<std::size_t>(words) * padded);
   std::vector<const std::uint64_t*> to_words(static_cast<std::size_t>(words));
   for (int w = 0; w < words; ++w) {
-    std::uint64_t* column = columns.get() + static_cast<std::size_t>(w) * padded;
+    std::uint64_t* column = columns.data() + static_cast<std::size_t>(w) * padded;
     for (int i = 0; i < padded; ++i) {
       std::uint64_t word = 0;
       if (i < num_to) std::memcpy(&word, to.ptr(i) + 8 * w, 8);
@@ -84,19 +80,12 @@ void NearestRows(const cv::Mat& from, const cv::Mat& to, std::vector<int>* neare
     }
     to_words[static_cast<std::size_t>(w)] = column;
   }
-  hwy::AlignedFreeUniquePtr<std::uint64_t[]> best_distance = hwy::AllocateAligned<std::uint64_t>(padded);
-  hwy::AlignedFreeUniquePtr<std::uint64_t[]> best_row = hwy::AllocateAligned<std::uint64_t>(padded);
-  const bool baseline = SimdBaselineRequested();
+  std::vector<std::uint64_t> best_distance(static_cast<std::size_t>(padded)), best_row(static_cast<std::size_t>(padded));
+  const auto nearest_of = HALFDR_CHOOSE_HWY_BUILD(NearestQueriesImpl);
   tbb::parallel_for(tbb::blocked_range<int>(0, padded / kPad), [&](const tbb::blocked_range<int>& blocks) {
     const int begin = blocks.begin() * kPad;
     const int end = blocks.end() * kPad;
-    if (baseline) {
-      HWY_STATIC_DISPATCH(NearestQueriesImpl)(from_words.data(), num_from, words, to_words.data(), begin, end,
-                                              best_distance.get(), best_row.get());
-    } else {
-      HWY_DYNAMIC_DISPATCH(NearestQueriesImpl)(from_words.data(), num_from, words, to_words.data(), begin, end,
-                                               best_distance.get(), best_row.get());
-    }
+    nearest_of(from_words.data(), num_from, words, to_words.data(), begin, end, best_distance.data(), best_row.data());
   });
   nearest->resize(static_cast<std::size_t>(num_to));
   distance->resize(static_cast<std::size_t>(num_to));

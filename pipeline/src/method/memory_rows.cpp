@@ -213,9 +213,8 @@ __attribute__((target("avx2"))) int ObserveCenterAvx2(const Rule& rule, const Ce
 
 RowKernel ChooseRowKernel(const Rule& rule) {
   if (!LanesHoldTheRule(rule)) return nullptr;
-  if (SimdBaselineRequested()) return &ObserveCenterBaseline;
 #if defined(__x86_64__)
-  if (__builtin_cpu_supports("avx2")) return &ObserveCenterAvx2;
+  if (ChosenSimdLevel() >= SimdLevel::kAvx2) return &ObserveCenterAvx2;
 #endif
   return &ObserveCenterBaseline;
 }

@@ -168,8 +168,6 @@ HWY_AFTER_NAMESPACE();
 
 namespace halfdr::sim {
 
-HWY_EXPORT(ShadeTexturedHitsImpl);
-
 namespace {
 
 std::atomic<bool>& Portable() {
@@ -182,18 +180,13 @@ std::atomic<bool>& Portable() {
 void SetShadeLanesPortable(bool portable) { Portable() = portable; }
 
 void ShadeTexturedHits(const TexturedHits& hits, const ShadeLanesConstants& constants, std::uint8_t* bgr) {
-  if (Portable()) {
-    HWY_STATIC_DISPATCH(ShadeTexturedHitsImpl)(hits, constants, bgr);
-  } else {
-    HWY_DYNAMIC_DISPATCH(ShadeTexturedHitsImpl)(hits, constants, bgr);
-  }
+  // Chosen once: the level does not change while the program runs, unless a test says so.
+  static const auto best = HALFDR_CHOOSE_HWY_BUILD(ShadeTexturedHitsImpl);
+  (Portable() ? &HWY_STATIC_DISPATCH(ShadeTexturedHitsImpl) : best)(hits, constants, bgr);
 }
 
 const char* ShadeLanesTarget() {
-  if (Portable()) return hwy::TargetName(HWY_STATIC_TARGET);
-  // The best target the CPU has among those compiled.
-  const std::int64_t targets = hwy::SupportedTargets() & HWY_TARGETS;
-  return hwy::TargetName(targets & -targets);
+  return Portable() ? ToString(SimdLevel::kBaseline) : ToString(ChosenSimdLevel());
 }
 
 }  // namespace halfdr::sim

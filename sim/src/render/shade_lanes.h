@@ -40,7 +40,7 @@ void ShadeTexturedHits(const TexturedHits& hits, const ShadeLanesConstants& cons
 // Which build ShadeTexturedHits runs: the best the CPU has (the default) or the portable one.
 // For tests that compare the two.
 void SetShadeLanesPortable(bool portable);
-// The name of the instruction set ShadeTexturedHits runs with (for benchmarks and logs).
+// The instruction-set level ShadeTexturedHits is allowed (halfdr/common/simd.h), for messages.
 const char* ShadeLanesTarget();
 
 }  // namespace halfdr::sim
