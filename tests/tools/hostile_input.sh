@@ -151,10 +151,11 @@ bad depth_zero "--depth: 0 should be a number in [0.01, 1000]" "$halfdr" rig che
 bad video_directory "--video dir: expected a .avi or .mp4 file to write" \
   "$halfdr" run --scene scene.yaml --frames 0:1 --out o4 --video dir
 # An image that cannot be written (here a directory stands where it goes): the writing
-# thread's error reaches the run, which stops with it.
+# thread's error reaches the run, which stops with it. The dataset's own masks, so that it
+# needs no OSMesa.
 mkdir -p o5/000002_cover.png
 bad run_image_unwritable "o5/000002_cover.png: cannot write the image" \
-  "$halfdr" run --scene scene.yaml --frames 0:6 --out o5
+  "$halfdr" run --input ds --use-masks --out o5
 bad texture_size "--width: 0 should be a whole number in [1, 16384]" "$halfdr" texture brick --out t.png --width 0
 
 echo "== seeds"

@@ -3,8 +3,9 @@
 // Shading of a packet's hits on one textured material under flat lighting, lane-parallel
 // (private to sim/src/render). The same arithmetic as Shader::Shade, in the same order, so
 // the bytes are the same whatever the instruction set (docs/method.md#simulator). Highway
-// compiles it for several x86 instruction sets and picks the best the CPU has at run time;
-// HALFDR_SIMD=baseline, or SetShadeLanesPortable, picks the build for baseline x86-64.
+// compiles it for several x86 instruction sets, and the widest the processor has runs
+// (halfdr/common/simd.h); HALFDR_SIMD=baseline, or SetShadeLanesPortable, picks the build
+// for baseline x86-64.
 
 #include <array>
 #include <cstdint>
