@@ -150,6 +150,18 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
 
+# A sweep on a one-node Slurm cluster started by the test, as the README runs it
+# (tests/tools/slurm_sweep.sh). It needs slurm-wlm and munge (tools/setup installs them) and
+# root for Slurm's daemons, and skips itself without them.
+add_test(NAME slurm.sweep_four_shards
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep.sh $<TARGET_FILE:halfdr> ${HALFDR_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_work)
+set_tests_properties(slurm.sweep_four_shards PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900
+                     ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+if(NOT HALFDR_WITH_OSMESA)
+  set_tests_properties(slurm.sweep_four_shards PROPERTIES DISABLED TRUE)  # the sweep runs the pipeline
+endif()
+
 # The size limit on the project's sources (tests/tools/source_limits.cmake).
 add_test(NAME sources.at_most_500_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=500
