@@ -59,6 +59,7 @@ struct EvalOptions {
   bool use_masks = false;
   bool recompute_classes = false;
   double truth_tolerance_px = 1.0;
+  bool baselines = true;  // off with --no-baselines
   bool progress = true;  // the progress line on stderr
 };
 // Runs the evaluation and returns eval's JSON (README.md, "eval JSON"), without writing it.

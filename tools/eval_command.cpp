@@ -87,6 +87,8 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--truth-tolerance-px", options->truth_tolerance_px,
                    "With --dataset: reprojection tolerance in pixels of disparity, (0, 100]")
       ->capture_default_str();
+  eval->add_flag("--no-baselines{false}", options->baselines,
+                 "Skip the homography and inpainting baselines (most of eval's time); their figures are null");
   eval->callback([options] { RunEval(*options); });
 }
 
@@ -143,6 +145,7 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
   evaluation.params = resolved.params;
   if (resolved.mode_given && options.pipeline.mode != "all") evaluation.modes = {resolved.params.hidden.mode};
   if (!options.pipeline_rig.empty()) evaluation.pipeline_rig = Rig::Load(options.pipeline_rig);
+  evaluation.baselines = options.baselines;
 
   std::optional<Progress> progress;
   if (options.progress) progress.emplace("eval", source->num_frames());
@@ -212,8 +215,13 @@ void RunEval(const EvalOptions& options) {
     std::printf("%-14s %s %s %s   %s\n", mode.c_str(), Fraction(j["precision"], 9).c_str(), Fraction(j["recall"], 7).c_str(),
                 Fraction(j["class_c_detection"], 11).c_str(), Db(j["psnr_db"]["pipeline"]).c_str());
   }
-  std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
-              Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+  if (options.baselines) {
+    std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
+                Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+  } else {
+    std::printf("baselines (cover PSNR dB): past only %s; homography and inpaint not computed (--no-baselines)\n",
+                Db(out["psnr_db"]["past_only"]).c_str());
+  }
   if (out.contains("absent")) {
     for (const auto& [figure, why] : out["absent"].items()) {
       std::printf("absent: %s (%s)\n", figure.c_str(), why.get<std::string>().c_str());

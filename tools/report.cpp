@@ -162,9 +162,12 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
          << "</td></tr>";
   }
   for (const char* baseline : {"past_only", "homography", "inpaint"}) {
+    const double psnr = Get(eval, {"psnr_db", baseline});
+    const std::string key = std::string("psnr_db.") + baseline;
+    const bool absent = eval.contains("absent") && eval["absent"].contains(key);
     html << "<tr><td>baseline: " << baseline << "</td><td></td><td></td><td></td><td>"
-         << (std::isfinite(Get(eval, {"psnr_db", baseline})) ? Fixed(Get(eval, {"psnr_db", baseline}), 1) : "exact")
-         << "</td><td>" << Fixed(Get(eval, {"color_mae", baseline}), 2) << "</td></tr>";
+         << (std::isfinite(psnr) ? Fixed(psnr, 1) : absent ? eval["absent"][key].get<std::string>() : "exact") << "</td><td>"
+         << (absent ? "" : Fixed(Get(eval, {"color_mae", baseline}), 2)) << "</td></tr>";
   }
   html << "</table>";
   html << "<h2>Along the orbit</h2>";

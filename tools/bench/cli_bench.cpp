@@ -6,7 +6,7 @@
 //   frames minus that of frame 100 alone (the start: loading the scene, the past image),
 //   over 30.
 // BM_EvaluateFrames: `halfdr eval` over the same frames, both modes and every baseline,
-//   per frame in the same way.
+//   per frame in the same way; BM_EvaluateFramesNoBaselines the same with --no-baselines.
 
 #include <benchmark/benchmark.h>
 
@@ -92,6 +92,14 @@ void BM_EvaluateFrames(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_EvaluateFrames)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_EvaluateFramesNoBaselines(benchmark::State& state) {
+  PerFrame(state, [](const std::string& frames, const std::string& out) {
+    return std::vector<std::string>{"eval", "--scene", PaperScene(), "--frames", frames, "--json", out + ".json",
+                                    "--no-baselines"};
+  });
+}
+BENCHMARK(BM_EvaluateFramesNoBaselines)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

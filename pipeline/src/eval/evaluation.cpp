@@ -56,7 +56,12 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
     // by side, each on its own state, and are scored in order after.
     Baselines baselines;
     tbb::task_group work;
-    work.run([&] { baselines = ComputeBaselines(triplet, truth, past); });
+    if (options.baselines) {
+      work.run([&] { baselines = ComputeBaselines(triplet, truth, past); });
+    } else {
+      if (!past.empty()) baselines.past_only = past;
+      baselines.not_computed = "the homography and inpainting baselines were not computed";
+    }
     for (std::size_t m = 0; m < options.modes.size(); ++m) {
       work.run([&, m] { pipelines[m]->Process(triplet, past, &results[m]); });
     }

@@ -111,6 +111,7 @@ void Scores::Add(const Scores& o) {
   frames_with_classes += o.frames_with_classes;
   if (classes_absent.empty()) classes_absent = o.classes_absent;
   if (past_absent.empty()) past_absent = o.past_absent;
+  if (baselines_absent.empty()) baselines_absent = o.baselines_absent;
 }
 
 namespace {
@@ -163,6 +164,9 @@ nlohmann::json Scores::ToJson() const {
     }
   }
   if (!past_absent.empty()) out["absent"]["psnr_db.past_only"] = past_absent;
+  if (!baselines_absent.empty()) {
+    for (const char* key : {"psnr_db.homography", "psnr_db.inpaint"}) out["absent"][key] = baselines_absent;
+  }
   if (changed > 0) {
     out["changed"]["pixels"] = changed;
     out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
@@ -208,6 +212,7 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
     s.classes_absent = truth.classes_absent.empty() ? "no true classes" : truth.classes_absent;
   }
   if (baselines.past_only.empty()) s.past_absent = "no past image";
+  s.baselines_absent = baselines.not_computed;
   const cv::Mat& truth_color = truth.arm_free_bgr;
   const cv::Mat& arm_mask = truth.arm_mask.center();
   HALFDR_CHECK(!truth_color.empty() && (classes || !arm_mask.empty()));

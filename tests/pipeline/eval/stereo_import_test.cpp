@@ -118,6 +118,28 @@ TEST(StereoImportTest, WallHiddenBehindTheBoxInTheLeftViewIsClassC) {
   EXPECT_DOUBLE_EQ(s.class_c_detection(), 1.0);
 }
 
+TEST(StereoImportTest, WithoutTheBaselinesThePipelinesFiguresStayAndTheBaselinesAreAbsent) {
+  Pair pair;
+  ImportStereoPair(pair.options);
+  EvaluationOptions options;
+  options.modes = {HiddenAreaMode::kZeroCrossing};
+  DatasetTruthSource with_source(pair.options.out, {true, false, 1.0});
+  const nlohmann::json with = Evaluate(with_source, nullptr, options).ToJson();
+  options.baselines = false;
+  DatasetTruthSource without_source(pair.options.out, {true, false, 1.0});
+  const nlohmann::json without = Evaluate(without_source, nullptr, options).ToJson();
+  ASSERT_TRUE(with["psnr_db"]["inpaint"].is_number());
+  ASSERT_TRUE(with["psnr_db"]["homography"].is_number());
+  EXPECT_FALSE(with.contains("absent") && with["absent"].contains("psnr_db.inpaint"));
+  for (const char* method : {"homography", "inpaint"}) {
+    EXPECT_TRUE(without["psnr_db"][method].is_null()) << method;
+    EXPECT_THAT(without["absent"][std::string("psnr_db.") + method].get<std::string>(), ::testing::HasSubstr("not computed"));
+  }
+  EXPECT_EQ(without["psnr_db"]["past_only"], with["psnr_db"]["past_only"]);
+  for (const char* figure : {"precision", "recall", "class_c_detection"}) EXPECT_EQ(without[figure], with[figure]) << figure;
+  EXPECT_EQ(without["psnr_db"]["pipeline"], with["psnr_db"]["pipeline"]);
+}
+
 TEST(StereoImportTest, ASyntheticArmIsTheSameForTheSameSeed) {
   Pair a;
   a.options.arm_mask.clear();

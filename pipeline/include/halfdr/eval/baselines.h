@@ -4,6 +4,7 @@
 // each a cover image inside the center arm area.
 
 #include <array>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -23,6 +24,8 @@ struct Baselines {
   cv::Mat homography;  // the side views warped into the center by a homography each (feature matches),
                        // averaged; black where none lands
   cv::Mat inpaint;     // OpenCV's inpainting (Telea) of the arm area in the center image
+  // Why the homography and inpainting covers are empty, when they were not computed.
+  std::string not_computed;
 };
 
 // The baselines for a frame: the center arm area is truth.arm_mask.center(); the side

@@ -25,6 +25,10 @@ struct EvaluationOptions {
   // The rig the pipeline is given (a calibration under test); the truth source's own when
   // empty. The images and the truth always come from the truth source's rig.
   std::optional<Rig> pipeline_rig;
+  // Off: only the past-only baseline (a copy of the past image) is made; the homography and
+  // inpainting ones, which take most of an evaluation's time, are left out and their figures
+  // null, with the reason under "absent".
+  bool baselines = true;
 };
 
 // What a frame callback sees: the frame, its truth and baselines, and each mode's result.

@@ -103,6 +103,7 @@ struct Scores {
   int frames_with_classes = 0;
   std::string classes_absent;    // why some frame had no true classes (the first reason)
   std::string past_absent;       // why the past-only baseline is missing, when it is
+  std::string baselines_absent;  // why the homography and inpainting baselines are missing
 
   void Add(const Scores& other);
   double precision() const { return recovered > 0 ? static_cast<double>(correct) / static_cast<double>(recovered) : 0; }
