@@ -40,7 +40,7 @@ add_executable(pipeline_tests
   test_support.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock
-                      opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d)
+                      opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo)
 # pipeline/src: the tests of private parts (hamming_match_test.cpp).
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/pipeline/src)
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
