@@ -5,8 +5,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
+#include "halfdr/method/inpaint.h"
 #include "hamming_match.h"
 
 namespace halfdr {
@@ -66,23 +66,6 @@ bool WarpByHomography(const cv::Mat& side_bgr, const cv::Mat& side_arm, const Fe
 }
 
 }  // namespace
-
-cv::Mat InpaintTelea(const cv::Mat& bgr, const cv::Mat& mask) {
-  // Telea's method reads and writes only the mask and a band of the radius around it; its
-  // gradients look one pixel further. A box that holds the mask with twice the radius and
-  // more on every side gives the same pixels as the whole image, at the cost of the arm.
-  constexpr double kRadius = 5.0;
-  constexpr int kMargin = 2 * static_cast<int>(kRadius) + 4;
-  cv::Mat out = bgr.clone();
-  const cv::Rect arm = cv::boundingRect(mask);
-  if (arm.empty()) return out;
-  const cv::Rect box = cv::Rect(arm.x - kMargin, arm.y - kMargin, arm.width + 2 * kMargin, arm.height + 2 * kMargin) &
-                       cv::Rect(0, 0, bgr.cols, bgr.rows);
-  cv::Mat filled;
-  cv::inpaint(bgr(box), mask(box), filled, kRadius, cv::INPAINT_TELEA);
-  filled.copyTo(out(box));
-  return out;
-}
 
 Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const cv::Mat& past_bgr) {
   Baselines b;

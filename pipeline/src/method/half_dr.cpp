@@ -2,9 +2,8 @@
 
 #include <chrono>
 
-#include <opencv2/photo.hpp>
-
 #include "halfdr/common/error.h"
+#include "halfdr/method/inpaint.h"
 
 namespace halfdr {
 
@@ -124,6 +123,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   input.center_arm_mask = center_area.mask;
   input.center_arm_depth_m = center_area.depth_m;
   input.center_depth_mm = center.depth_mm;
+  input.center_arm_box = ArmBox(center_area);
   input.focal_px = rig_.center().intrinsics().fx;
   input.rectification = &rectification_;
   for (CameraRole role : {CameraRole::kLeft, CameraRole::kRight}) {
@@ -145,7 +145,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   result->times.hidden_area_ms = MillisecondsSince(start);
 
   // Only the arm's pixels are recovered and filled: what follows works inside its box.
-  const cv::Rect arm_box = cv::boundingRect(center_area.mask);
+  const cv::Rect arm_box = result->hidden.box;
 
   // The side cameras' colors mapped to the center's.
   start = std::chrono::steady_clock::now();
@@ -275,21 +275,26 @@ void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::
                   HiddenArea* hidden, cv::Mat* half_dr_bgr, const cv::Mat& known) {
   HALFDR_CHECK(hidden != nullptr && half_dr_bgr != nullptr);
   center_bgr.copyTo(*half_dr_bgr);
+  // The arm's pixels are all in the hidden area's box (zero outside it): only it is worked on.
+  const cv::Rect box = hidden->box;
   // Without a past image, the pixels nobody saw are inpainted (Telea) from what surrounds
   // them: the recovered cover and the center view around the arm.
   cv::Mat inpainted;
   if (past_bgr.empty() || !known.empty()) {
-    cv::Mat deficient = hidden->cover_class == static_cast<int>(CoverClass::kPast);
-    if (!past_bgr.empty()) deficient.setTo(0, known);
+    const cv::Mat past_class = hidden->cover_class(box) == static_cast<int>(CoverClass::kPast);
+    cv::Mat deficient = past_class.clone();
+    if (!past_bgr.empty()) deficient.setTo(0, known(box));
     if (cv::countNonZero(deficient) > 0) {
       cv::Mat around = center_bgr.clone();
-      hidden->cover_bgr.copyTo(around, arm_mask);
-      if (!past_bgr.empty()) past_bgr.copyTo(around, known & (hidden->cover_class == static_cast<int>(CoverClass::kPast)));
-      cv::inpaint(around, deficient, inpainted, 5.0, cv::INPAINT_TELEA);
+      hidden->cover_bgr(box).copyTo(around(box), arm_mask(box));
+      if (!past_bgr.empty()) past_bgr(box).copyTo(around(box), known(box) & past_class);
+      cv::Mat to_fill = cv::Mat::zeros(center_bgr.size(), CV_8UC1);
+      deficient.copyTo(to_fill(box));
+      inpainted = InpaintTelea(around, to_fill);
     }
   }
   const float a = static_cast<float>(alpha);
-  for (int v = 0; v < center_bgr.rows; ++v) {
+  for (int v = box.y; v < box.y + box.height; ++v) {
     const auto* mask = arm_mask.ptr<std::uint8_t>(v);
     const auto* cls = hidden->cover_class.ptr<std::uint8_t>(v);
     const auto* arm = center_bgr.ptr<cv::Vec3b>(v);
@@ -300,7 +305,7 @@ void FillAndBlend(const cv::Mat& center_bgr, const cv::Mat& arm_mask, const cv::
     const auto* painted = inpainted.empty() ? nullptr : inpainted.ptr<cv::Vec3b>(v);
     auto* cover = hidden->cover_bgr.ptr<cv::Vec3b>(v);
     auto* out = half_dr_bgr->ptr<cv::Vec3b>(v);
-    for (int u = 0; u < center_bgr.cols; ++u) {
+    for (int u = box.x; u < box.x + box.width; ++u) {
       if (mask[u] == 0) continue;
       if (cls[u] == static_cast<std::uint8_t>(CoverClass::kPast) && past != nullptr) {
         cover[u] = past_known == nullptr || past_known[u] != 0 || painted == nullptr ? past[u] : painted[u];

@@ -270,7 +270,6 @@ void CheckSide(const SideImages& side, const char* name, const cv::Size& size, b
   if (!(side.baseline_m > 0)) problems->Add(prefix + "baseline (" + FormatNumber(side.baseline_m) + " m) should be positive");
 }
 
-
 CenterRow GridRow(const CenterGrid& grid, int v) {
   CenterRow row;
   row.mask = grid.mask.ptr<std::uint8_t>(v);
@@ -310,7 +309,7 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
   out->disparity.create(grid.mask.size(), CV_32FC1);
   out->match_u.create(grid.mask.size(), CV_32FC1);
   out->color.create(grid.mask.size(), CV_8UC3);
-  const cv::Mat empty_mask = images.arm_mask.empty() ? cv::Mat::zeros(grid.mask.size(), CV_8UC1) : cv::Mat();
+  const std::vector<std::uint8_t> no_arm(images.arm_mask.empty() ? static_cast<std::size_t>(w) : 0, 0);
   RowMatches matches;
   for (int v = 0; v < grid.mask.rows; ++v) {
     const RowArm& row = rows[static_cast<std::size_t>(v)];
@@ -325,7 +324,7 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
     SideRow side;
     side.color = images.color_bgr.ptr<cv::Vec3b>(v);
     side.depth_mm = images.depth_mm.ptr<std::uint16_t>(v);
-    side.arm = (images.arm_mask.empty() ? empty_mask : images.arm_mask).ptr<std::uint8_t>(v);
+    side.arm = images.arm_mask.empty() ? no_arm.data() : images.arm_mask.ptr<std::uint8_t>(v);
     side.fb_mm_px = focal_px * images.baseline_m * 1e3;
     side.sign = sign;
     // No default: a new mode that is not dispatched here is a compile error (-Wswitch).
@@ -351,10 +350,27 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
 
 namespace {
 
+// Makes out's images of the size, zero outside `box` (which becomes out->box): allocated
+// and cleared whole when they are not there, else cleared in the last box and the new one.
+void ClearOutside(cv::Size size, const cv::Rect& box, HiddenArea* out) {
+  std::array<cv::Mat*, 5> images = {&out->cover_class, &out->cover_bgr, &out->source, &out->match_u, &out->depth_m};
+  constexpr std::array<int, 5> kTypes = {CV_8UC1, CV_8UC3, CV_8UC1, CV_32FC1, CV_32FC1};
+  bool reused = !out->box.empty();
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    reused = reused && images[i]->size() == size && images[i]->type() == kTypes[i];
+  }
+  const cv::Rect clear = reused ? (out->box | box) & cv::Rect(0, 0, size.width, size.height) : cv::Rect(0, 0, size.width, size.height);
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    images[i]->create(size, kTypes[i]);
+    (*images[i])(clear).setTo(0);
+  }
+  out->box = box;
+}
+
 // Splits each run of arm pixels in halves; each half prefers its own side's camera.
-void CombineHalves(const cv::Mat& mask_image, const std::array<SideCover, 2>& sides, HiddenArea* out) {
-  const int w = mask_image.cols;
-  for (int v = 0; v < mask_image.rows; ++v) {
+void CombineHalves(const cv::Mat& mask_image, const cv::Rect& box, const std::array<SideCover, 2>& sides, HiddenArea* out) {
+  const int w = box.x + box.width;
+  for (int v = box.y; v < box.y + box.height; ++v) {
     const std::uint8_t* mask = mask_image.ptr<std::uint8_t>(v);
     auto* cover_class = out->cover_class.ptr<std::uint8_t>(v);
     auto* cover = out->cover_bgr.ptr<cv::Vec3b>(v);
@@ -366,7 +382,7 @@ void CombineHalves(const cv::Mat& mask_image, const std::array<SideCover, 2>& si
       if (sides[k].present) disparity[k] = sides[k].matches.disparity.ptr<float>(v);
     }
     const auto found = [&](int k, int u) { return disparity[k] != nullptr && disparity[k][u] > 0; };
-    for (int a = 0; a < w;) {
+    for (int a = box.x; a < w;) {
       if (mask[a] == 0) {
         ++a;
         continue;
@@ -420,16 +436,9 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   CheckSide(input.right, "right", size, rectified, &problems);
   problems.ThrowIfAny();
 
-  out->cover_class.create(size, CV_8UC1);
-  out->cover_bgr.create(size, CV_8UC3);
-  out->source.create(size, CV_8UC1);
-  out->match_u.create(size, CV_32FC1);
-  out->depth_m.create(size, CV_32FC1);
-  out->cover_class.setTo(0);
-  out->cover_bgr.setTo(0);
-  out->source.setTo(0);
-  out->match_u.setTo(0);
-  out->depth_m.setTo(0);
+  const cv::Rect image(0, 0, size.width, size.height);
+  const cv::Rect box = (input.center_arm_box.empty() ? cv::boundingRect(input.center_arm_mask) : input.center_arm_box) & image;
+  ClearOutside(size, box, out);
 
   // The side depths made ready for the search (side_depth.h), kept from frame to frame.
   std::array<const SideImages*, 2> sides = {&input.left, &input.right};
@@ -438,20 +447,28 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
   if (side_depth.enabled()) {
     // As they are, a side's rows are the center's: only the arm's rows are searched.
     cv::Range rows = cv::Range::all();
-    if (!rectified) {
-      const cv::Rect arm = cv::boundingRect(input.center_arm_mask);
-      rows = cv::Range(arm.y, arm.y + arm.height);
-    }
+    if (!rectified) rows = cv::Range(box.y, box.y + box.height);
     for (int k = 0; k < 2; ++k) {
       if (!sides[k]->present()) continue;
       // In the side image as it is, with its own f b to the center.
       const SideRectification* pair = !rectified ? nullptr : k == 0 ? &input.rectification->left : &input.rectification->right;
       const double fb_mm_px = pair != nullptr ? pair->real_side.intrinsics().fx * pair->baseline_m * 1e3
                                               : input.focal_px * sides[k]->baseline_m * 1e3;
-      const cv::Mat kept = prepared[k].depth_mm;  // its buffer
+      cv::Mat kept = prepared[k].depth_mm;  // its buffer
       prepared[k] = *sides[k];
+      const cv::Mat& depth = sides[k]->depth_mm;
+      if (rows == cv::Range::all() || depth.size() != size) {
+        PrepareSideDepth(depth, sides[k]->arm_mask, fb_mm_px, side_depth, rows, &kept);
+      } else {
+        // Only the arm's rows are searched: they, and the smoothing's reach around them,
+        // are all that is prepared; the buffer's other rows are not read.
+        kept.create(depth.size(), CV_16UC1);
+        const cv::Range reach(std::max(0, rows.start - kSideDepthReach), std::min(depth.rows, rows.end + kSideDepthReach));
+        cv::Mat band = kept.rowRange(reach);
+        PrepareSideDepth(depth.rowRange(reach), sides[k]->arm_mask.empty() ? cv::Mat() : sides[k]->arm_mask.rowRange(reach),
+                         fb_mm_px, side_depth, cv::Range(rows.start - reach.start, rows.end - reach.start), &band);
+      }
       prepared[k].depth_mm = kept;
-      PrepareSideDepth(sides[k]->depth_mm, sides[k]->arm_mask, fb_mm_px, side_depth, rows, &prepared[k].depth_mm);
       sides[k] = &prepared[k];
     }
   }
@@ -469,7 +486,7 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
     }
   } else {
     const CenterGrid grid{input.center_arm_mask, input.center_arm_depth_m, input.center_depth_mm};
-    const std::vector<RowArm> rows = RowArms(grid);
+    const std::vector<RowArm> rows = RowArms(grid, box);
     for (int k = 0; k < 2; ++k) {
       if (!sides[k]->present()) continue;
       covers[k].present = true;
@@ -477,7 +494,7 @@ void EstimateHiddenArea(const HiddenAreaInput& input, const HiddenAreaParams& pa
       MatchSide(grid, rows, *sides[k], input.focal_px, k == 0 ? 1 : -1, params, &covers[k].matches);
     }
   }
-  CombineHalves(input.center_arm_mask, covers, out);
+  CombineHalves(input.center_arm_mask, box, covers, out);
 }
 
 }  // namespace halfdr

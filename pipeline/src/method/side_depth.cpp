@@ -1,6 +1,8 @@
 #include "halfdr/method/side_depth.h"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <cmath>
 #include <vector>
 
@@ -18,7 +20,7 @@ constexpr int kSlopePixels = 12;
 // background the arm hides from that camera by a fraction of a pixel.
 constexpr int kArmEdgePixels = 1;
 // The smoothing window: 5 x 5, spatial sigma 2 px.
-constexpr int kSmoothDiameter = 5;
+constexpr int kSmoothDiameter = 2 * kSideDepthReach + 1;
 constexpr double kSmoothSpaceSigma = 2.0;
 
 std::uint16_t DepthOf(double disparity, double fb_mm_px) {
@@ -62,8 +64,15 @@ bool SurfaceSlope(const Row& row, int end, int away, double max_step_px, double*
 // the rows on one surface (each step within max_step_px), read on every kNoiseRowStride-th
 // row. A second difference of independent noise has 6 times its variance; a plane's is 0.
 constexpr int kNoiseRowStride = 4;
+// The thread's buffer of second differences. Not inlined: the compiler would otherwise
+// look the thread-local up again for every element pushed.
+[[gnu::noinline]] std::vector<float>& SecondDifferences() {
+  thread_local std::vector<float> buffer;
+  return buffer;
+}
+
 double DisparityNoise(const cv::Mat& disparity, double max_step_px) {
-  thread_local std::vector<float> second;
+  std::vector<float>& second = SecondDifferences();
   second.clear();
   for (int v = 0; v < disparity.rows; v += kNoiseRowStride) {
     const float* d = disparity.ptr<float>(v);
@@ -79,13 +88,42 @@ double DisparityNoise(const cv::Mat& disparity, double max_step_px) {
   return 1.4826 * *middle / std::sqrt(6.0);
 }
 
+// The disparity of every depth in mm for one f b, float(fb / z) (0 for z = 0), as a table:
+// a look-up instead of a division per pixel. The last two f b (a rig's two sides) are kept.
+const float* DisparityTable(double fb_mm_px) {
+  struct Table {
+    double fb = 0;
+    std::vector<float> disparity;
+  };
+  thread_local std::array<Table, 2> tables;
+  thread_local std::size_t next = 0;
+  for (const Table& t : tables) {
+    if (t.fb == fb_mm_px) return t.disparity.data();
+  }
+  Table& t = tables[next];
+  next = (next + 1) % tables.size();
+  t.fb = fb_mm_px;
+  t.disparity.resize(65536);
+  t.disparity[0] = 0.0f;
+  for (std::size_t z = 1; z < t.disparity.size(); ++z) t.disparity[z] = static_cast<float>(fb_mm_px / static_cast<double>(z));
+  return t.disparity.data();
+}
+
+// Whether one of the four 16-bit lanes of x is zero.
+bool HasZeroLane(std::uint64_t x) {
+  constexpr std::uint64_t kLow = 0x0001000100010001ull;
+  constexpr std::uint64_t kHigh = 0x8000800080008000ull;
+  return ((x - kLow) & ~x & kHigh) != 0;
+}
+
 void Smooth(const cv::Mat& depth_mm, double fb_mm_px, double noise_sigmas, double max_step_px, cv::Mat* out) {
   thread_local cv::Mat disparity, smooth;
   disparity.create(depth_mm.size(), CV_32FC1);
+  const float* table = DisparityTable(fb_mm_px);
   for (int v = 0; v < depth_mm.rows; ++v) {
     const auto* z = depth_mm.ptr<std::uint16_t>(v);
     auto* d = disparity.ptr<float>(v);
-    for (int u = 0; u < depth_mm.cols; ++u) d[u] = z[u] == 0 ? 0.0f : static_cast<float>(fb_mm_px / z[u]);
+    for (int u = 0; u < depth_mm.cols; ++u) d[u] = table[z[u]];
   }
   const double range_sigma_px = noise_sigmas * DisparityNoise(disparity, max_step_px);
   if (!(range_sigma_px > 0)) {
@@ -117,7 +155,7 @@ SideDepthCounts PrepareSideDepth(const cv::Mat& depth_mm, const cv::Mat& arm_mas
   if (!params.enabled() || band.empty()) return counts;
   if (params.smooth > 0) {
     // The band and the window's reach beyond it, so that its edge rows see their neighbours.
-    const int reach = kSmoothDiameter / 2;
+    const int reach = kSideDepthReach;
     const cv::Range with_reach(std::max(0, band.start - reach), std::min(depth_mm.rows, band.end + reach));
     thread_local cv::Mat smoothed;
     smoothed.create(with_reach.size(), depth_mm.cols, CV_16UC1);
@@ -129,6 +167,10 @@ SideDepthCounts PrepareSideDepth(const cv::Mat& depth_mm, const cv::Mat& arm_mas
     // A run of zeros is closed whole or not at all; its ends are pixels with depth.
     const Row row{out->ptr<std::uint16_t>(v), arm_mask.empty() ? nullptr : arm_mask.ptr<std::uint8_t>(v), w, fb_mm_px};
     for (int i = 0; i < w;) {
+      // Four pixels at a time while none of them is without depth.
+      std::uint64_t four = 0;
+      while (i + 4 <= w && (std::memcpy(&four, row.depth + i, sizeof four), !HasZeroLane(four))) i += 4;
+      if (i >= w) break;
       if (row.depth[i] != 0 || row.Arm(i)) {
         ++i;
         continue;

@@ -6,7 +6,6 @@
 #include "halfdr/eval/baselines.h"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/photo.hpp>
 
 #include "test_support.h"
 
@@ -83,28 +82,6 @@ TEST(BaselinesTest, InpaintChangesOnlyTheArmArea) {
   EXPECT_EQ(cv::norm(b.inpaint, center, cv::NORM_INF, outside), 0.0);
   // Inside, the flat gray arm is replaced by something else.
   EXPECT_GT(cv::norm(b.inpaint(kArm), center(kArm), cv::NORM_L1), 0.0);
-}
-
-// The boxed inpainting against OpenCV's over the whole image: masks in the middle, at each
-// border and corner, in two pieces far apart, of one pixel, and empty.
-TEST(BaselinesTest, InpaintInTheArmsBoxIsTheWholeImagesInpainting) {
-  const cv::Mat image = Texture()(cv::Rect(0, 0, kWidth, kHeight)).clone();
-  const std::vector<std::vector<cv::Rect>> masks = {{kArm},
-                                                    {cv::Rect(0, 0, 30, 25)},
-                                                    {cv::Rect(kWidth - 40, kHeight - 12, 40, 12)},
-                                                    {cv::Rect(0, 100, 12, 60), cv::Rect(kWidth - 9, 20, 9, 200)},
-                                                    {cv::Rect(150, 0, 3, kHeight)},
-                                                    {cv::Rect(60, 60, 1, 1)}};
-  for (std::size_t i = 0; i < masks.size(); ++i) {
-    cv::Mat mask = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
-    for (const cv::Rect& r : masks[i]) mask(r).setTo(255);
-    cv::circle(mask, cv::Point(kWidth / 2, kHeight / 2), i == 0 ? 0 : 7, cv::Scalar(i == 0 ? 0 : 255), -1);
-    cv::Mat whole;
-    cv::inpaint(image, mask, whole, 5.0, cv::INPAINT_TELEA);
-    const cv::Mat boxed = InpaintTelea(image, mask);
-    EXPECT_EQ(cv::norm(boxed, whole, cv::NORM_INF), 0.0) << "mask " << i;
-  }
-  EXPECT_EQ(cv::norm(InpaintTelea(image, cv::Mat::zeros(kHeight, kWidth, CV_8UC1)), image, cv::NORM_INF), 0.0);
 }
 
 TEST(BaselinesTest, InpaintFillsAFlatImagesArmAreaWithItsColor) {

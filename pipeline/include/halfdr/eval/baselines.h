@@ -32,8 +32,4 @@ struct Baselines {
 // views (those present) with their true arm masks (none known: the whole view is usable).
 Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const cv::Mat& past_bgr);
 
-// OpenCV's Telea inpainting (radius 5 px) of the mask's pixels, run over the mask's box and
-// a band around it only: the same pixels as cv::inpaint over the whole image.
-cv::Mat InpaintTelea(const cv::Mat& bgr, const cv::Mat& mask);
-
 }  // namespace halfdr

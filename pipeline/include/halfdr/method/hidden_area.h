@@ -113,6 +113,9 @@ struct HiddenAreaInput {
   cv::Mat center_arm_depth_m;  // CV_32FC1, 0 outside the arm; may be empty
   cv::Mat center_depth_mm;     // CV_16UC1, the center view; stands in for the arm's depth
                                // where center_arm_depth_m has none (given masks); may be empty
+  // The box that holds every arm pixel of center_arm_mask (ArmArea::box); found from the
+  // mask when empty. The work is done in its rows and columns only.
+  cv::Rect center_arm_box;
   double focal_px = 570.0;     // fx of the rig (the same for all three cameras)
   SideImages left;
   SideImages right;
@@ -124,12 +127,18 @@ struct HiddenAreaInput {
 };
 
 // Per center pixel. Pixels that are not arm pixels are left zero.
+//
+// The images are reused from call to call when they have the size: only `box` (the last
+// call's) and the new arm box are cleared, so that the time follows the arm's size, not
+// the image's. Whoever writes into them outside `box` must clear `box` (an empty box with
+// images: everything is cleared).
 struct HiddenArea {
   cv::Mat cover_class;  // CV_8UC1, CoverClass (kPast for arm pixels nobody found)
   cv::Mat cover_bgr;    // CV_8UC3, the recovered background color (0 where not found)
   cv::Mat source;       // CV_8UC1, 1 left camera, 2 right camera, 0 none
   cv::Mat match_u;      // CV_32FC1, the side column of the match (sub-pixel in kZeroCrossing)
   cv::Mat depth_m;      // CV_32FC1, the recovered depth b f / disparity, 0 where not found
+  cv::Rect box;         // every image is zero outside it
 };
 
 // Throws InputError when the images do not fit together (sizes, types).

@@ -34,6 +34,11 @@ struct SideDepthParams {
   bool enabled() const { return smooth > 0 || gap_px > 0 || shadow_px > 0; }
 };
 
+// How many rows beyond [rows.start, rows.end) PrepareSideDepth reads: the smoothing
+// window's reach. A band of rows and this many around it give the band's rows as the whole
+// image does.
+inline constexpr int kSideDepthReach = 2;
+
 struct SideDepthCounts {
   std::int64_t gap_pixels = 0;     // filled between two ends
   std::int64_t shadow_pixels = 0;  // filled beside the arm
