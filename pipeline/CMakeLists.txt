@@ -29,6 +29,8 @@ add_library(halfdr_pipeline SHARED
   src/method/side_depth.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
+  src/method/hidden_area_names.cpp
+  src/method/landing_scan.cpp
   src/method/inpaint.cpp
   src/method/rectified_search.cpp
   src/method/params.cpp

@@ -33,6 +33,7 @@ add_executable(pipeline_tests
   pipeline/method/params_test.cpp
   pipeline/method/side_depth_test.cpp
   pipeline/method/inpaint_test.cpp
+  pipeline/method/landing_scan_test.cpp
   pipeline/robot/arm_area_test.cpp
   pipeline/robot/joint_state_test.cpp
   pipeline/robot/robot_model_test.cpp

@@ -11,65 +11,10 @@
 #include "halfdr/geometry/camera.h"
 #include "halfdr/common/error.h"
 #include "halfdr/method/side_depth.h"
+#include "landing_scan.h"
 #include "side_search.h"
 
 namespace halfdr {
-
-const char* ToString(HiddenAreaMode mode) {
-  switch (mode) {
-    case HiddenAreaMode::kPaper:
-      return "paper";
-    case HiddenAreaMode::kZeroCrossing:
-      return "zero-crossing";
-  }
-  return "?";
-}
-
-HiddenAreaMode ParseHiddenAreaMode(const std::string& name) {
-  if (name == "paper") return HiddenAreaMode::kPaper;
-  if (name == "zero-crossing") return HiddenAreaMode::kZeroCrossing;
-  throw InputError("mode \"" + name + "\": expected paper or zero-crossing");
-}
-
-const char* ToString(CoverClass c) {
-  switch (c) {
-    case CoverClass::kNotArm:
-      return "not_arm";
-    case CoverClass::kOwnSide:
-      return "green_own_side";
-    case CoverClass::kLeftFromRight:
-      return "red_left_half_from_right";
-    case CoverClass::kRightFromLeft:
-      return "blue_right_half_from_left";
-    case CoverClass::kPast:
-      return "yellow_past_image";
-    case CoverClass::kForeground:
-      return "magenta_foreground_kept";
-    case CoverClass::kStale:
-      return "orange_stale_memory";
-  }
-  return "?";
-}
-
-cv::Vec3b DisplayColor(CoverClass c) {
-  switch (c) {
-    case CoverClass::kNotArm:
-      return {0, 0, 0};
-    case CoverClass::kOwnSide:
-      return {0, 200, 0};
-    case CoverClass::kLeftFromRight:
-      return {0, 0, 230};
-    case CoverClass::kRightFromLeft:
-      return {230, 60, 0};
-    case CoverClass::kPast:
-      return {0, 220, 240};
-    case CoverClass::kForeground:
-      return {230, 0, 230};
-    case CoverClass::kStale:
-      return {0, 120, 255};
-  }
-  return {0, 0, 0};
-}
 
 namespace {
 
@@ -80,6 +25,7 @@ struct RowMatches {
   std::vector<float> disparity;  // px; 0 = none
   std::vector<float> match_u;
   std::vector<cv::Vec3b> color;
+  std::vector<float> landing;  // the paper mode's (landing_scan.h)
   void Reset(int width, int first, int last) {
     disparity.resize(static_cast<std::size_t>(width));
     match_u.resize(static_cast<std::size_t>(width));
@@ -196,13 +142,27 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
 }
 
 void PaperRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
-              RowMatches* out) {
+              FirstLandingFn first_landing, RowMatches* out) {
   const double far_disparity = FarDisparity(side, params);
   const std::vector<float>& inverse = InverseDepthTable();
   const float fb = static_cast<float>(side.fb_mm_px);
   const bool in_mm = params.max_e_mm > 0;
   const double max_e = in_mm ? params.max_e_mm : params.max_e_px;
   const double max_e_prime = in_mm ? params.max_e_prime_mm : params.max_e_prime_px;
+  // In pixels, where each side pixel lands in the center row (landing_scan.h), in the order
+  // the search visits them: k = w - 1 - i on the left (i falls as delta does), k = i on the right.
+  std::vector<float>& landing = out->landing;
+  if (!in_mm) {
+    landing.assign(static_cast<std::size_t>(width + kLandingPad), kNoLanding);
+    for (int i = 0; i < width; ++i) {
+      if (!side.Valid(i)) continue;
+      const double d = fb * inverse[side.depth_mm[i]];
+      landing[static_cast<std::size_t>(side.sign > 0 ? width - 1 - i : i)] = static_cast<float>(i - side.sign * d);
+    }
+  }
+  // The search judges each candidate by its exact J below; the scan, in floats, only skips
+  // those far from fitting (a float's rounding here is below 1e-4 px).
+  const float scan_bound = static_cast<float>(max_e + 1e-3);
   for (int u = 0; u < width; ++u) {
     if (center.mask[u] == 0) continue;
     const double arm_mm = center.ArmDepthMm(u);
@@ -218,23 +178,28 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     };
     // The nearest surface that fits: scanning from the arm's disparity down, the first J
     // below the threshold, then down to the local minimum of J on that surface (its
-    // neighbours fit too, a pixel of disparity off). Failing that, the minimum of J.
+    // neighbours fit too, a pixel of disparity off). None fits: the pixel is dead.
     int best = -1;
-    double best_j = kInfinity;
-    for (int delta = hi; delta >= lo; --delta) {
-      const double j = J(delta);
-      if (j <= max_e) {
-        best = delta;
-        best_j = j;
-        while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
-        break;
+    if (in_mm) {
+      for (int delta = hi; delta >= lo && best < 0; --delta) {
+        if (J(delta) <= max_e) best = delta;
       }
-      if (j < best_j) {
-        best_j = j;
-        best = delta;
+    } else if (hi >= lo) {
+      const auto k_of = [&](int i) { return side.sign > 0 ? width - 1 - i : i; };
+      const int k_end = std::min(width - 1, k_of(u + side.sign * lo));
+      for (int k = std::max(0, k_of(u + side.sign * hi)); k <= k_end; ++k) {
+        k = first_landing(landing.data(), k, k_end, static_cast<float>(u), scan_bound);
+        if (k < 0) break;
+        const int delta = side.sign * (k_of(k) - u);  // k_of is its own inverse
+        if (J(delta) <= max_e) {
+          best = delta;
+          break;
+        }
       }
     }
-    if (best < 0 || !(best_j <= max_e)) continue;
+    if (best < 0) continue;
+    double best_j = J(best);
+    while (best - 1 >= lo && J(best - 1) < best_j) best_j = J(--best);
     // Eq. 6: how sharply J rises around the minimum, from the measured neighbours.
     const double before = J(best - 1);
     const double after = J(best + 1);
@@ -311,6 +276,7 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
   out->color.create(grid.mask.size(), CV_8UC3);
   const std::vector<std::uint8_t> no_arm(images.arm_mask.empty() ? static_cast<std::size_t>(w) : 0, 0);
   RowMatches matches;
+  const FirstLandingFn first_landing = ChooseFirstLanding();
   for (int v = 0; v < grid.mask.rows; ++v) {
     const RowArm& row = rows[static_cast<std::size_t>(v)];
     if (row.last < 0) continue;
@@ -330,7 +296,7 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
     // No default: a new mode that is not dispatched here is a compile error (-Wswitch).
     switch (params.mode) {
       case HiddenAreaMode::kPaper:
-        PaperRow(center, side, w, params, &matches);
+        PaperRow(center, side, w, params, first_landing, &matches);
         break;
       case HiddenAreaMode::kZeroCrossing:
         ZeroCrossingRow(center, side, w, params, span, &matches);

@@ -1,6 +1,7 @@
 #include "halfdr/sim/sensor/sensor_noise.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -139,9 +140,12 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
     const std::uint16_t* below = depth.ptr<std::uint16_t>(std::min(v + 1, h - 1));
     std::uint8_t* f = flags->ptr<std::uint8_t>(v);
     if (mark_edges) {
-      // Branch-free over the row's interior, so that the compiler can vectorize it.
+      // Branch-free over the row's interior, so that the compiler can vectorize it. The
+      // bound is a copy: the byte stores could alias the captured one, which would be
+      // read again at every pixel.
       const auto apart = [jump](int a, int b) { return (b == 0) | (std::abs(a - b) > jump); };
-      for (int u = 1; u + 1 < w; ++u) {
+      const int width = w;
+      for (int u = 1; u + 1 < width; ++u) {
         const int z = d[u];
         f[u] = static_cast<std::uint8_t>(
             ((z != 0) & (apart(z, d[u - 1]) | apart(z, d[u + 1]) | apart(z, above[u]) | apart(z, below[u]))) * kEdge);
@@ -361,11 +365,16 @@ void NoisyColor(const SensorNoise& noise, std::uint64_t seed, int frame, CameraR
   tbb::parallel_for(0, color_bgr->rows, [&](int v) {
     std::uint8_t* c = color_bgr->ptr<std::uint8_t>(v);
     Random random(color_key, static_cast<std::uint64_t>(v));
-    for (int u = 0; u < w; ++u) {
+    // Copies of what the loop reads: the byte stores could alias the captured ones.
+    const int width = w;
+    const bool drawn = draw;
+    const std::array<const std::int32_t*, 3> levels = {gained[0].data(), gained[1].data(), gained[2].data()};
+    const std::int32_t* const noise_of = noise16.data();
+    for (int u = 0; u < width; ++u) {
       // One 64-bit draw gives the three channels' noise, 12 bits each.
-      const std::uint64_t bits = draw ? random.Next() : 0;
+      const std::uint64_t bits = drawn ? random.Next() : 0;
       for (int ch = 0; ch < 3; ++ch) {
-        const std::int32_t value = gained[static_cast<std::size_t>(ch)][c[3 * u + ch]] + noise16[(bits >> (12 * ch)) & 0xFFF];
+        const std::int32_t value = levels[static_cast<std::size_t>(ch)][c[3 * u + ch]] + noise_of[(bits >> (12 * ch)) & 0xFFF];
         c[3 * u + ch] = static_cast<std::uint8_t>(std::clamp((value + 8) >> 4, 0, 255));
       }
     }
