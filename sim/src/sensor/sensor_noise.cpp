@@ -11,6 +11,7 @@
 #include "halfdr/common/random.h"
 #include "halfdr/common/rounding.h"
 #include "halfdr/geometry/pose.h"
+#include "sensor/noisy_depth.h"
 
 namespace halfdr::sim {
 
@@ -82,7 +83,6 @@ const std::vector<float>& CoarseNormalQuantiles() {
 
 // Axial sigma in mm per whole millimetre of depth to 16 m: Khoshelham's, Nguyen's without
 // its angle term, and Nguyen's angle factor 0.0001 / sqrt(z).
-constexpr int kDepthTableMm = 16384;
 struct AxialTables {
   std::vector<float> khoshelham_mm, nguyen_mm, nguyen_angle_mm;
 };
@@ -103,31 +103,28 @@ const AxialTables& Axial() {
   return tables;
 }
 
-// Depth quantized by disparity, d = f b / z rounded to `step` px, per whole millimetre.
-std::uint16_t QuantizedMm(float fb, float step, float z_mm) {
-  // Disparities are positive: truncating d + 1/2 rounds them.
-  const float disparity = static_cast<float>(static_cast<int>(fb / (z_mm * step) + 0.5f)) * step;
-  const float z = disparity > 0 ? fb / disparity : 0.0f;
-  return (z >= 0.5f && z < 65535.5f) ? static_cast<std::uint16_t>(z + 0.5f) : kNoDepth;
-}
-
 // What the per-pixel loop reads of a view, computed from its perfect depth:
 //   flags   per pixel: kShadowed where the projector does not light the point, kEdge
 //           beside a depth jump or a pixel without return
 //   lost    per 4 x 4 window: lit by another sensor's projector and lost to interference
 //   ratio   per 4 x 4 window: Nguyen's angle ratio theta / (pi/2 - theta) at its center
-constexpr int kWindow = 4;
-constexpr std::uint8_t kShadowed = 1;
-constexpr std::uint8_t kEdge = 2;
 struct DepthMaps {
   cv::Mat flags, lost, ratio;
 };
+
+// A continuous image with kGatherPadBytes readable bytes after its last pixel, for the
+// row noise's 4-byte gathers (noisy_depth.h).
+cv::Mat PaddedImage(cv::Size size, int type) {
+  const std::size_t row_bytes = static_cast<std::size_t>(size.width) * CV_ELEM_SIZE(type);
+  const int extra_rows = static_cast<int>((kGatherPadBytes + row_bytes - 1) / std::max<std::size_t>(row_bytes, 1));
+  return cv::Mat(size.height + extra_rows, size.width, type).rowRange(0, size.height);
+}
 
 // With the projector at +x its column is u_p = u - f b / z; scanning a row from the
 // projector's side, a point whose u_p is not left of every u_p already seen is hidden
 // from it (mirrored for a projector at -x).
 void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& depth, cv::Mat* flags) {
-  flags->create(depth.size(), CV_8UC1);
+  *flags = PaddedImage(depth.size(), CV_8UC1);
   const int w = depth.cols;
   const int h = depth.rows;
   const float fb = static_cast<float>(fx * std::abs(noise.projector_offset_m) * 1000.0);  // px mm
@@ -180,7 +177,7 @@ void MarkInterference(double dropout, std::uint64_t key, const PerCamera<const P
                       CameraRole role, const PerCamera<const cv::Mat*>& perfect, cv::Mat* lost) {
   const PinholeCamera& camera = *cameras[role];
   const cv::Mat& depth = *perfect[role];
-  lost->create((depth.rows + kWindow - 1) / kWindow, (depth.cols + kWindow - 1) / kWindow, CV_8UC1);
+  *lost = PaddedImage(cv::Size((depth.cols + kWindow - 1) / kWindow, (depth.rows + kWindow - 1) / kWindow), CV_8UC1);
   lost->setTo(0);
   // Per other sensor: p_O = R p_C + t (mm) from this camera's frame, and its intrinsics.
   struct Other {
@@ -268,73 +265,55 @@ void AngleRatios(const PinholeCamera& camera, double jump_m, const cv::Mat& dept
   });
 }
 
-// The depth of one view from its perfect depth (see the header for the parts).
+// The depth of one view from its perfect depth (see the header for the parts): per row,
+// one draw of 64 bits for each pixel with a return, in order, then the row's noise many
+// pixels at a time (noisy_depth.h).
 void NoisyDepth(const SensorNoise& noise, std::uint64_t key, const PinholeCamera& camera, const cv::Mat& perfect,
                 const DepthMaps& maps, cv::Mat* out) {
+  HALFDR_CHECK(perfect.isContinuous() && out->data != perfect.data);
   const int w = perfect.cols;
   const int h = perfect.rows;
-  const auto fb = static_cast<float>(camera.intrinsics().fx * noise.disparity_baseline_m * 1000.0);  // px mm
-  const auto step = static_cast<float>(noise.disparity_step_px);
-  const auto edge_threshold = static_cast<std::uint64_t>(std::lround(noise.edge_dropout * 65536.0));
-  const auto sigma_scale = static_cast<float>(noise.sigma_scale);
-  const std::vector<float>& normal = CoarseNormalQuantiles();
+  NoisyDepthInputs in;
+  in.width = w;
+  in.height = h;
+  in.perfect = perfect.ptr<std::uint16_t>();
+  in.fb = static_cast<float>(camera.intrinsics().fx * noise.disparity_baseline_m * 1000.0);  // px mm
+  in.step = static_cast<float>(noise.disparity_step_px);
+  in.edge_threshold = static_cast<std::uint32_t>(std::lround(noise.edge_dropout * 65536.0));
+  in.sigma_scale = static_cast<float>(noise.sigma_scale);
+  in.jitter = noise.lateral_jitter;
+  in.normal = CoarseNormalQuantiles().data();
   const AxialTables& axial = Axial();
-  const std::vector<float>* sigma_of = noise.axial == AxialNoise::kKhoshelham ? &axial.khoshelham_mm
-                                       : noise.axial == AxialNoise::kNguyen   ? &axial.nguyen_mm
-                                                                              : nullptr;
-  const bool angle_term = noise.axial == AxialNoise::kNguyen;
+  in.sigma_mm = noise.axial == AxialNoise::kKhoshelham ? axial.khoshelham_mm.data()
+                : noise.axial == AxialNoise::kNguyen   ? axial.nguyen_mm.data()
+                                                       : nullptr;
+  if (noise.axial == AxialNoise::kNguyen) in.angle_mm = axial.nguyen_angle_mm.data();
   // The quantized depth of every whole millimetre the table covers.
-  std::vector<std::uint16_t> quantized;
-  if (step > 0) {
-    quantized.resize(kDepthTableMm);
-    for (int mm = 1; mm < kDepthTableMm; ++mm) quantized[static_cast<std::size_t>(mm)] = QuantizedMm(fb, step, static_cast<float>(mm));
+  std::vector<std::int32_t> quantized;
+  if (in.step > 0) {
+    quantized.assign(kDepthTableMm, 0);
+    for (int mm = 1; mm < kDepthTableMm; ++mm) quantized[static_cast<std::size_t>(mm)] = QuantizedMm(in.fb, in.step, static_cast<float>(mm));
+    in.quantized = quantized.data();
   }
-  // cv::Mat::empty() is not inlined: asked once.
-  const bool have_flags = !maps.flags.empty();
-  const bool have_lost = !maps.lost.empty();
-  const bool have_ratio = !maps.ratio.empty();
+  if (!maps.flags.empty()) {
+    HALFDR_CHECK(maps.flags.isContinuous() && maps.flags.size() == perfect.size());
+    in.flags = maps.flags.ptr<std::uint8_t>();
+  }
+  if (!maps.lost.empty()) {
+    in.lost = maps.lost.ptr<std::uint8_t>();
+    in.lost_stride = static_cast<int>(maps.lost.step1());
+  }
+  if (!maps.ratio.empty()) {
+    in.ratio = maps.ratio.ptr<float>();
+    in.ratio_stride = static_cast<int>(maps.ratio.step1());
+  }
+  const NoisyDepthRowFn noisy_row = ChooseNoisyDepthRow();
   tbb::parallel_for(0, h, [&](int v) {
     Random random(key, static_cast<std::uint64_t>(v));
-    std::uint16_t* d = out->ptr<std::uint16_t>(v);
     const std::uint16_t* row = perfect.ptr<std::uint16_t>(v);
-    const float* ratio_row = have_ratio ? maps.ratio.ptr<float>(v / kWindow) : nullptr;
-    for (int u = 0; u < w; ++u) {
-      if (row[u] == 0) {  // no return stays no return
-        d[u] = kNoDepth;
-        continue;
-      }
-      const std::uint64_t bits = random.Next();
-      const float angle_ratio = ratio_row != nullptr ? ratio_row[u / kWindow] : 0.0f;
-      // Lateral jitter: read the perfect depth a rounded Gaussian shift away.
-      int su = u, sv = v;
-      if (noise.lateral_jitter) {
-        const float sigma_l = sigma_scale * (0.8f + 0.035f * angle_ratio);
-        su = std::clamp(u + FloorToInt(sigma_l * normal[(bits >> 12) & 0xFFF] + 0.5f), 0, w - 1);
-        sv = std::clamp(v + FloorToInt(sigma_l * normal[(bits >> 24) & 0xFFF] + 0.5f), 0, h - 1);
-      }
-      float z = perfect.ptr<std::uint16_t>(sv)[su];
-      if (have_flags) {
-        const std::uint8_t f = maps.flags.ptr<std::uint8_t>(sv)[su];
-        if ((f & kShadowed) != 0 || ((f & kEdge) != 0 && (bits >> 48) < edge_threshold)) z = 0;  // bits 48-63
-      }
-      if (have_lost && maps.lost.ptr<std::uint8_t>(sv / kWindow)[su / kWindow] != 0) z = 0;
-      if (z == 0) {
-        d[u] = kNoDepth;
-        continue;
-      }
-      if (sigma_of != nullptr) {
-        const auto mm = static_cast<std::size_t>(std::min(z, static_cast<float>(kDepthTableMm - 1)));
-        float sigma_mm = (*sigma_of)[mm];
-        if (angle_term) sigma_mm += axial.nguyen_angle_mm[mm] * angle_ratio * angle_ratio;
-        z += sigma_scale * sigma_mm * normal[bits & 0xFFF];  // bits 0-11
-      }
-      if (step > 0) {
-        const int mm = static_cast<int>(z + 0.5f);
-        d[u] = mm <= 0 ? kNoDepth : mm < kDepthTableMm ? quantized[static_cast<std::size_t>(mm)] : QuantizedMm(fb, step, z);
-      } else {
-        d[u] = (z >= 0.5f && z < 65535.5f) ? static_cast<std::uint16_t>(z + 0.5f) : kNoDepth;
-      }
-    }
+    std::vector<std::uint64_t> bits(static_cast<std::size_t>(w));
+    for (int u = 0; u < w; ++u) bits[static_cast<std::size_t>(u)] = row[u] != 0 ? random.Next() : 0;  // no return draws nothing
+    noisy_row(in, v, bits.data(), out->ptr<std::uint16_t>(v));
   });
 }
 
@@ -440,7 +419,8 @@ void ApplySensorNoise(const SensorNoise& noise, std::uint64_t seed, int frame, c
     if (images.depth_mm[role] == nullptr) continue;
     HALFDR_CHECK(images.depth_mm[role]->type() == CV_16UC1 && images.camera[role] != nullptr);
     if (noise.any_depth()) {
-      perfect[role] = images.depth_mm[role]->clone();
+      perfect[role] = PaddedImage(images.depth_mm[role]->size(), CV_16UC1);
+      images.depth_mm[role]->copyTo(perfect[role]);
       perfect_of[role] = &perfect[role];
     }
   }

@@ -1,0 +1,123 @@
+// A row of the depth noise many pixels at a time (noisy_depth.h), compiled once per
+// Highway target, with no fused multiply-adds (sim/CMakeLists.txt): each lane computes
+// NoisyDepthPixel's arithmetic in its order and rounding.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "sensor/noisy_depth_lanes.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <cstdint>
+
+#include "sensor/noisy_depth.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace halfdr::sim {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* bits, std::uint16_t* out) {
+  const hn::ScalableTag<std::int32_t> di;
+  const hn::Rebind<float, decltype(di)> df;
+  const hn::Rebind<std::uint16_t, decltype(di)> du16;
+  const int lanes = static_cast<int>(hn::Lanes(di));
+  const int w = in.width;
+  const std::uint16_t* row = in.perfect + static_cast<std::ptrdiff_t>(v) * w;
+  // The images are gathered 4 bytes at a time at their elements' byte offsets.
+  const auto* perfect_words = reinterpret_cast<const std::int32_t*>(in.perfect);
+  const auto* flag_words = reinterpret_cast<const std::int32_t*>(in.flags);
+  const auto* lost_words = reinterpret_cast<const std::int32_t*>(in.lost);
+  const float* ratio_row = in.ratio != nullptr ? in.ratio + static_cast<std::ptrdiff_t>(v / kWindow) * in.ratio_stride : nullptr;
+  const auto half = hn::Set(df, 0.5f);
+  const auto sigma_scale = hn::Set(df, in.sigma_scale);
+  const auto zero = hn::Zero(di);
+  const auto low16 = hn::Set(di, 0xFFFF);
+  const auto low8 = hn::Set(di, 0xFF);
+  HWY_ALIGN std::int32_t axial_index[hn::MaxLanes(di)], jitter_u[hn::MaxLanes(di)], jitter_v[hn::MaxLanes(di)],
+      edge_bits[hn::MaxLanes(di)];
+  HWY_ALIGN float noisy[hn::MaxLanes(di)];
+  HWY_ALIGN std::int32_t depth[hn::MaxLanes(di)], lane_beyond[hn::MaxLanes(di)];
+  int u0 = 0;
+  for (; u0 + lanes <= w; u0 += lanes) {
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint64_t b = bits[u0 + l];
+      axial_index[l] = static_cast<std::int32_t>(b & 0xFFF);
+      jitter_u[l] = static_cast<std::int32_t>((b >> 12) & 0xFFF);
+      jitter_v[l] = static_cast<std::int32_t>((b >> 24) & 0xFFF);
+      edge_bits[l] = static_cast<std::int32_t>(b >> 48);
+    }
+    const auto u = hn::Iota(di, u0);
+    const auto has_return = hn::Ne(hn::PromoteTo(di, hn::LoadU(du16, row + u0)), zero);
+    const auto angle_ratio = ratio_row != nullptr ? hn::GatherIndex(df, ratio_row, hn::ShiftRight<2>(u)) : hn::Zero(df);
+    auto su = u;
+    auto sv = hn::Set(di, v);
+    if (in.jitter) {
+      const auto sigma_l = hn::Mul(sigma_scale, hn::Add(hn::Set(df, 0.8f), hn::Mul(hn::Set(df, 0.035f), angle_ratio)));
+      const auto shift_u = hn::Add(hn::Mul(sigma_l, hn::GatherIndex(df, in.normal, hn::Load(di, jitter_u))), half);
+      const auto shift_v = hn::Add(hn::Mul(sigma_l, hn::GatherIndex(df, in.normal, hn::Load(di, jitter_v))), half);
+      su = hn::Min(hn::Max(hn::Add(u, hn::ConvertTo(di, hn::Floor(shift_u))), zero), hn::Set(di, w - 1));
+      sv = hn::Min(hn::Max(hn::Add(sv, hn::ConvertTo(di, hn::Floor(shift_v))), zero), hn::Set(di, in.height - 1));
+    }
+    const auto at = hn::Add(hn::Mul(sv, hn::Set(di, w)), su);
+    const auto z_mm = hn::And(hn::GatherOffset(di, perfect_words, hn::ShiftLeft<1>(at)), low16);
+    auto dead = hn::Or(hn::Not(has_return), hn::Eq(z_mm, zero));
+    if (in.flags != nullptr) {
+      const auto f = hn::And(hn::GatherOffset(di, flag_words, at), low8);
+      const auto shadowed = hn::Ne(hn::And(f, hn::Set(di, kShadowed)), zero);
+      const auto edge = hn::Ne(hn::And(f, hn::Set(di, kEdge)), zero);
+      const auto dropped = hn::Lt(hn::Load(di, edge_bits), hn::Set(di, static_cast<std::int32_t>(in.edge_threshold)));
+      dead = hn::Or(dead, hn::Or(shadowed, hn::And(edge, dropped)));
+    }
+    if (in.lost != nullptr) {
+      const auto window = hn::Add(hn::Mul(hn::ShiftRight<2>(sv), hn::Set(di, in.lost_stride)), hn::ShiftRight<2>(su));
+      dead = hn::Or(dead, hn::Ne(hn::And(hn::GatherOffset(di, lost_words, window), low8), zero));
+    }
+    auto z = hn::ConvertTo(df, z_mm);
+    if (in.sigma_mm != nullptr) {
+      const auto mm = hn::ConvertTo(di, hn::Min(z, hn::Set(df, static_cast<float>(kDepthTableMm - 1))));
+      auto sigma = hn::GatherIndex(df, in.sigma_mm, mm);
+      if (in.angle_mm != nullptr) sigma = hn::Add(sigma, hn::Mul(hn::Mul(hn::GatherIndex(df, in.angle_mm, mm), angle_ratio), angle_ratio));
+      z = hn::Add(z, hn::Mul(hn::Mul(sigma_scale, sigma), hn::GatherIndex(df, in.normal, hn::Load(di, axial_index))));
+    }
+    hn::Vec<decltype(di)> result;
+    if (in.quantized != nullptr) {
+      const auto mm = hn::ConvertTo(di, hn::Add(z, half));
+      const auto positive = hn::Gt(mm, zero);
+      const auto far = hn::And(positive, hn::Gt(mm, hn::Set(di, kDepthTableMm - 1)));
+      const auto tabled = hn::AndNot(far, positive);
+      result = hn::IfThenElseZero(tabled, hn::GatherIndex(di, in.quantized, hn::IfThenElseZero(tabled, mm)));
+      result = hn::IfThenZeroElse(dead, result);
+      const auto beyond = hn::AndNot(dead, far);
+      if (!hn::AllFalse(di, beyond)) {
+        // Beyond the table (16 m and more): as NoisyDepthPixel does, one lane at a time.
+        hn::Store(z, df, noisy);
+        hn::Store(result, di, depth);
+        hn::Store(hn::VecFromMask(di, beyond), di, lane_beyond);
+        for (int l = 0; l < lanes; ++l) {
+          if (lane_beyond[l] != 0) depth[l] = QuantizedMm(in.fb, in.step, noisy[l]);
+        }
+        result = hn::Load(di, depth);
+      }
+    } else {
+      const auto in_range = hn::And(hn::Ge(z, half), hn::Lt(z, hn::Set(df, 65535.5f)));
+      result = hn::IfThenZeroElse(dead, hn::IfThenElseZero(hn::RebindMask(di, in_range), hn::ConvertTo(di, hn::Add(z, half))));
+    }
+    hn::StoreU(hn::DemoteTo(du16, result), du16, out + u0);
+  }
+  // The last pixels of a row that is not a whole number of vectors.
+  for (int u = u0; u < w; ++u) out[u] = row[u] == 0 ? kNoDepth : NoisyDepthPixel(in, u, v, bits[u]);
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace halfdr::sim
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "halfdr/common/simd.h"
+
+namespace halfdr::sim {
+
+NoisyDepthRowFn ChooseNoisyDepthRow() { return HALFDR_CHOOSE_HWY_BUILD(NoisyDepthRowImpl); }
+
+}  // namespace halfdr::sim
+#endif  // HWY_ONCE
