@@ -20,7 +20,7 @@ add_library(halfdr_sim SHARED
   src/scene/texture.cpp
   src/sensor/sensor_model.cpp
   src/sensor/sensor_noise.cpp
-  src/sensor/noisy_depth_lanes.cpp
+  src/sensor/noise_lanes.cpp
   src/truth/simulator_truth_source.cpp
   src/truth/simulated_dataset.cpp
   src/truth/sweep.cpp
@@ -36,7 +36,7 @@ target_link_libraries(halfdr_sim
 # Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE). No
 # fused multiply-adds there: each lane must round as the scalar shading and noise do.
 target_include_directories(halfdr_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_source_files_properties(src/render/shade_lanes.cpp src/sensor/noisy_depth_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(src/render/shade_lanes.cpp src/sensor/noise_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 halfdr_install_rpath(halfdr_sim ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS halfdr_sim EXPORT halfdrTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -53,7 +53,7 @@ gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(sim_tests
   sim/physics/physics_test.cpp
   sim/render/shade_lanes_test.cpp
-  sim/sensor/noisy_depth_test.cpp
+  sim/sensor/noise_lanes_test.cpp
   sim/render/simulator_frame_source_test.cpp
   sim/render/simulator_test.cpp
   sim/scene/scene_generator_test.cpp

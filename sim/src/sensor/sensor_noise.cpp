@@ -11,7 +11,7 @@
 #include "halfdr/common/random.h"
 #include "halfdr/common/rounding.h"
 #include "halfdr/geometry/pose.h"
-#include "sensor/noisy_depth.h"
+#include "sensor/noise_lanes.h"
 
 namespace halfdr::sim {
 
@@ -113,11 +113,24 @@ struct DepthMaps {
 };
 
 // A continuous image with kGatherPadBytes readable bytes after its last pixel, for the
-// row noise's 4-byte gathers (noisy_depth.h).
+// row noise's 4-byte gathers (noise_lanes.h).
 cv::Mat PaddedImage(cv::Size size, int type) {
   const std::size_t row_bytes = static_cast<std::size_t>(size.width) * CV_ELEM_SIZE(type);
   const int extra_rows = static_cast<int>((kGatherPadBytes + row_bytes - 1) / std::max<std::size_t>(row_bytes, 1));
   return cv::Mat(size.height + extra_rows, size.width, type).rowRange(0, size.height);
+}
+
+// fb / z in floats for every depth z in mm (z = 0: 0), kept for the last f b: the shadow
+// scan's column offsets, a look-up instead of a division per pixel.
+const float* ProjectorOffsets(float fb) {
+  thread_local float table_fb = 0;
+  thread_local std::vector<float> table;
+  if (table.empty() || table_fb != fb) {
+    table.assign(65536, 0.0f);
+    for (std::size_t z = 1; z < table.size(); ++z) table[z] = fb / static_cast<float>(z);
+    table_fb = fb;
+  }
+  return table.data();
 }
 
 // With the projector at +x its column is u_p = u - f b / z; scanning a row from the
@@ -131,6 +144,7 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
   const bool projector_right = noise.projector_offset_m > 0;
   const auto jump = static_cast<int>(std::lround(noise.edge_jump_m * 1000.0));
   const bool mark_edges = noise.edge_dropout > 0;
+  const float* offset = noise.projector_shadows ? ProjectorOffsets(fb) : nullptr;
   tbb::parallel_for(0, h, [&](int v) {
     const std::uint16_t* d = depth.ptr<std::uint16_t>(v);
     const std::uint16_t* above = depth.ptr<std::uint16_t>(std::max(v - 1, 0));
@@ -160,7 +174,7 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
     for (int k = 0; k < w; ++k) {
       const int u = projector_right ? w - 1 - k : k;
       if (d[u] == 0) continue;
-      const float column = (projector_right ? static_cast<float>(u) : -static_cast<float>(u)) - fb / d[u];
+      const float column = (projector_right ? static_cast<float>(u) : -static_cast<float>(u)) - offset[d[u]];
       if (column >= seen) {
         f[u] |= kShadowed;
       } else {
@@ -267,7 +281,7 @@ void AngleRatios(const PinholeCamera& camera, double jump_m, const cv::Mat& dept
 
 // The depth of one view from its perfect depth (see the header for the parts): per row,
 // one draw of 64 bits for each pixel with a return, in order, then the row's noise many
-// pixels at a time (noisy_depth.h).
+// pixels at a time (noise_lanes.h).
 void NoisyDepth(const SensorNoise& noise, std::uint64_t key, const PinholeCamera& camera, const cv::Mat& perfect,
                 const DepthMaps& maps, cv::Mat* out) {
   HALFDR_CHECK(perfect.isContinuous() && out->data != perfect.data);
@@ -341,22 +355,18 @@ void NoisyColor(const SensorNoise& noise, std::uint64_t seed, int frame, CameraR
   const std::uint64_t color_key = Key(seed, frame, role, kColorBits);
   const bool draw = noise.color_noise_sigma > 0;
   const int w = color_bgr->cols;
+  NoisyColorInputs in;
+  for (int ch = 0; ch < 3; ++ch) in.gained[ch] = gained[static_cast<std::size_t>(ch)].data();
+  in.noise16 = noise16.data();
+  const NoisyColorRowFn noisy_row = ChooseNoisyColorRow();
   tbb::parallel_for(0, color_bgr->rows, [&](int v) {
-    std::uint8_t* c = color_bgr->ptr<std::uint8_t>(v);
-    Random random(color_key, static_cast<std::uint64_t>(v));
-    // Copies of what the loop reads: the byte stores could alias the captured ones.
-    const int width = w;
-    const bool drawn = draw;
-    const std::array<const std::int32_t*, 3> levels = {gained[0].data(), gained[1].data(), gained[2].data()};
-    const std::int32_t* const noise_of = noise16.data();
-    for (int u = 0; u < width; ++u) {
-      // One 64-bit draw gives the three channels' noise, 12 bits each.
-      const std::uint64_t bits = drawn ? random.Next() : 0;
-      for (int ch = 0; ch < 3; ++ch) {
-        const std::int32_t value = levels[static_cast<std::size_t>(ch)][c[3 * u + ch]] + noise_of[(bits >> (12 * ch)) & 0xFFF];
-        c[3 * u + ch] = static_cast<std::uint8_t>(std::clamp((value + 8) >> 4, 0, 255));
-      }
+    // One 64-bit draw per pixel gives the three channels' noise, 12 bits each.
+    std::vector<std::uint64_t> bits(static_cast<std::size_t>(w), 0);
+    if (draw) {
+      Random random(color_key, static_cast<std::uint64_t>(v));
+      for (std::uint64_t& b : bits) b = random.Next();
     }
+    noisy_row(in, w, bits.data(), color_bgr->ptr<std::uint8_t>(v));
   });
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 
-// The depth part of the sensor noise, per pixel (private to sim/src/sensor;
-// docs/method.md#sensor-noise). NoisyDepthPixel is the definition; NoisyDepthRow computes a
-// row of it many pixels at a time (Highway, noisy_depth_lanes.cpp), with the same
-// arithmetic in the same order, so the bytes are the same whatever the instruction set.
+// The sensor noise's depth and color parts, per pixel (private to sim/src/sensor;
+// docs/method.md#sensor-noise). NoisyDepthPixel and NoisyColorPixel are the definitions;
+// the row functions compute a row of them many pixels at a time (Highway,
+// noise_lanes.cpp), with the same arithmetic in the same order, so the bytes are the same
+// whatever the instruction set.
 
 #include <algorithm>
 #include <cstddef>
@@ -91,5 +92,24 @@ using NoisyDepthRowFn = void (*)(const NoisyDepthInputs& in, int v, const std::u
 
 // The widest build of the row that ChosenSimdLevel allows (halfdr/common/simd.h).
 NoisyDepthRowFn ChooseNoisyDepthRow();
+
+// The color noise's tables, in 1/16 of a level: the gained value of each 8-bit level per
+// channel (BGR), and the noise of each of the kNormalSteps quantiles.
+struct NoisyColorInputs {
+  const std::int32_t* gained[3] = {nullptr, nullptr, nullptr};
+  const std::int32_t* noise16 = nullptr;
+};
+
+// A BGR pixel's gains and noise, 12 bits of its draw per channel.
+inline void NoisyColorPixel(const NoisyColorInputs& in, std::uint64_t bits, std::uint8_t* bgr) {
+  for (int ch = 0; ch < 3; ++ch) {
+    const std::int32_t value = in.gained[ch][bgr[ch]] + in.noise16[(bits >> (12 * ch)) & 0xFFF];
+    bgr[ch] = static_cast<std::uint8_t>(std::clamp((value + 8) >> 4, 0, 255));
+  }
+}
+
+// A row of `width` BGR pixels: NoisyColorPixel(in, bits[u], bgr + 3 u) for every u.
+using NoisyColorRowFn = void (*)(const NoisyColorInputs& in, int width, const std::uint64_t* bits, std::uint8_t* bgr);
+NoisyColorRowFn ChooseNoisyColorRow();
 
 }  // namespace halfdr::sim

@@ -1,8 +1,9 @@
-// The depth noise's row, many pixels at a time (sim/src/sensor/noisy_depth_lanes.cpp),
-// against its per-pixel definition NoisyDepthPixel (noisy_depth.h), in the widest build the
+// The sensor noise's rows, many pixels at a time (sim/src/sensor/noise_lanes.cpp),
+// against its per-pixel definition NoisyDepthPixel (noise_lanes.h), in the widest build the
 // processor runs and in the baseline build: random depths (holes, far depths beyond the
-// tables, steps), flags, lost windows, angle ratios and bits, with each part on and off.
-#include "sensor/noisy_depth.h"
+// tables, steps), flags, lost windows, angle ratios and bits, with each part on and off;
+// and the color noise's row against NoisyColorPixel.
+#include "sensor/noise_lanes.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -109,6 +110,37 @@ TEST(NoisyDepthTest, TheRowIsThePixelsDefinitionInEveryBuild) {
   ::unsetenv("HALFDR_SIMD");
   EXPECT_EQ(checked, 2 * 64 * kWidth * kHeight);
   EXPECT_GT(far, 100);  // depths beyond the tables were computed, not only looked up
+}
+
+TEST(NoisyColorTest, TheRowIsThePixelsDefinitionInEveryBuild) {
+  Random random(8);
+  std::vector<std::int32_t> gained[3], noise16(kNormalSteps);
+  for (auto& table : gained) {
+    table.resize(256);
+    for (int level = 0; level < 256; ++level) table[static_cast<std::size_t>(level)] = static_cast<std::int32_t>(random.Uniform(0.8, 1.25) * 16 * level);
+  }
+  for (std::int32_t& n : noise16) n = static_cast<std::int32_t>(random.Uniform(-200, 200));
+  NoisyColorInputs in;
+  for (int ch = 0; ch < 3; ++ch) in.gained[ch] = gained[ch].data();
+  in.noise16 = noise16.data();
+  std::vector<std::uint8_t> image(3 * kWidth);
+  std::vector<std::uint64_t> bits(kWidth);
+  for (std::uint8_t& c : image) c = static_cast<std::uint8_t>(random.Next());
+  for (std::uint64_t& b : bits) b = random.Next();
+  int clipped = 0;
+  for (const char* simd : {"", "baseline"}) {
+    SCOPED_TRACE(std::string("HALFDR_SIMD=") + simd);
+    ::setenv("HALFDR_SIMD", simd, 1);
+    std::vector<std::uint8_t> row = image, expected = image;
+    ChooseNoisyColorRow()(in, kWidth, bits.data(), row.data());
+    for (int u = 0; u < kWidth; ++u) NoisyColorPixel(in, bits[static_cast<std::size_t>(u)], expected.data() + 3 * u);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      ASSERT_EQ(row[i], expected[i]) << "byte " << i;
+      clipped += expected[i] == 0 || expected[i] == 255;
+    }
+  }
+  ::unsetenv("HALFDR_SIMD");
+  EXPECT_GT(clipped, 4);  // the clamp at both ends was exercised
 }
 
 }  // namespace

@@ -1,15 +1,15 @@
-// A row of the depth noise many pixels at a time (noisy_depth.h), compiled once per
+// Rows of the depth and color noise many pixels at a time (noise_lanes.h), compiled once per
 // Highway target, with no fused multiply-adds (sim/CMakeLists.txt): each lane computes
 // NoisyDepthPixel's arithmetic in its order and rounding.
 
 #undef HWY_TARGET_INCLUDE
-#define HWY_TARGET_INCLUDE "sensor/noisy_depth_lanes.cpp"
+#define HWY_TARGET_INCLUDE "sensor/noise_lanes.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
 #include <cstdint>
 
-#include "sensor/noisy_depth.h"
+#include "sensor/noise_lanes.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace halfdr::sim {
@@ -108,6 +108,34 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
   for (int u = u0; u < w; ++u) out[u] = row[u] == 0 ? kNoDepth : NoisyDepthPixel(in, u, v, bits[u]);
 }
 
+void NoisyColorRowImpl(const NoisyColorInputs& in, int width, const std::uint64_t* bits, std::uint8_t* bgr) {
+  const hn::ScalableTag<std::int32_t> di;
+  const hn::Rebind<std::uint8_t, decltype(di)> d8;
+  const int lanes = static_cast<int>(hn::Lanes(di));
+  HWY_ALIGN std::int32_t noise_index[3][hn::MaxLanes(di)];
+  const auto round = hn::Set(di, 8);
+  const auto zero = hn::Zero(di);
+  const auto top = hn::Set(di, 255);
+  int u0 = 0;
+  for (; u0 + lanes <= width; u0 += lanes) {
+    for (int l = 0; l < lanes; ++l) {
+      const std::uint64_t b = bits[u0 + l];
+      for (int ch = 0; ch < 3; ++ch) noise_index[ch][l] = static_cast<std::int32_t>((b >> (12 * ch)) & 0xFFF);
+    }
+    std::uint8_t* pixels = bgr + 3 * static_cast<std::ptrdiff_t>(u0);
+    hn::Vec<decltype(d8)> channel[3];
+    hn::LoadInterleaved3(d8, pixels, channel[0], channel[1], channel[2]);
+    for (int ch = 0; ch < 3; ++ch) {
+      const auto level = hn::PromoteTo(di, channel[ch]);
+      const auto value = hn::Add(hn::GatherIndex(di, in.gained[ch], level),
+                                 hn::GatherIndex(di, in.noise16, hn::Load(di, noise_index[ch])));
+      channel[ch] = hn::DemoteTo(d8, hn::Min(hn::Max(hn::ShiftRight<4>(hn::Add(value, round)), zero), top));
+    }
+    hn::StoreInterleaved3(channel[0], channel[1], channel[2], d8, pixels);
+  }
+  for (int u = u0; u < width; ++u) NoisyColorPixel(in, bits[u], bgr + 3 * static_cast<std::ptrdiff_t>(u));
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace halfdr::sim
 HWY_AFTER_NAMESPACE();
@@ -118,6 +146,7 @@ HWY_AFTER_NAMESPACE();
 namespace halfdr::sim {
 
 NoisyDepthRowFn ChooseNoisyDepthRow() { return HALFDR_CHOOSE_HWY_BUILD(NoisyDepthRowImpl); }
+NoisyColorRowFn ChooseNoisyColorRow() { return HALFDR_CHOOSE_HWY_BUILD(NoisyColorRowImpl); }
 
 }  // namespace halfdr::sim
 #endif  // HWY_ONCE
