@@ -108,6 +108,33 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
   for (int u = u0; u < w; ++u) out[u] = row[u] == 0 ? kNoDepth : NoisyDepthPixel(in, u, v, bits[u]);
 }
 
+void EdgeRowImpl(const std::uint16_t* above, const std::uint16_t* row, const std::uint16_t* below, int width, int jump_mm,
+                 std::uint8_t* flags) {
+  int u = 1;
+  if (jump_mm >= 0 && jump_mm <= 0xFFFF) {
+    // In 16-bit lanes: |a - b| as the larger of the two saturated differences.
+    const hn::ScalableTag<std::uint16_t> d;
+    const hn::Rebind<std::uint8_t, decltype(d)> d8;
+    const hn::RebindToSigned<decltype(d)> di;
+    const int lanes = static_cast<int>(hn::Lanes(d));
+    const auto zero = hn::Zero(d);
+    const auto jump = hn::Set(d, static_cast<std::uint16_t>(jump_mm));
+    const auto edge = hn::Set(di, static_cast<std::int16_t>(kEdge));
+    const auto apart = [&](hn::Vec<decltype(d)> a, hn::Vec<decltype(d)> b) {
+      const auto difference = hn::Or(hn::SaturatedSub(a, b), hn::SaturatedSub(b, a));
+      return hn::Or(hn::Eq(b, zero), hn::Gt(difference, jump));
+    };
+    for (; u + lanes <= width - 1; u += lanes) {
+      const auto z = hn::LoadU(d, row + u);
+      const auto near = hn::Or(hn::Or(apart(z, hn::LoadU(d, row + u - 1)), apart(z, hn::LoadU(d, row + u + 1))),
+                               hn::Or(apart(z, hn::LoadU(d, above + u)), apart(z, hn::LoadU(d, below + u))));
+      const auto marked = hn::AndNot(hn::Eq(z, zero), near);
+      hn::StoreU(hn::DemoteTo(d8, hn::IfThenElseZero(hn::RebindMask(di, marked), edge)), d8, flags + u);
+    }
+  }
+  for (; u + 1 < width; ++u) flags[u] = EdgeFlag(above, row, below, u, u - 1, u + 1, jump_mm);
+}
+
 void NoisyColorRowImpl(const NoisyColorInputs& in, int width, const std::uint64_t* bits, std::uint8_t* bgr) {
   const hn::ScalableTag<std::int32_t> di;
   const hn::Rebind<std::uint8_t, decltype(di)> d8;
@@ -146,6 +173,7 @@ HWY_AFTER_NAMESPACE();
 namespace halfdr::sim {
 
 NoisyDepthRowFn ChooseNoisyDepthRow() { return HALFDR_CHOOSE_HWY_BUILD(NoisyDepthRowImpl); }
+EdgeRowFn ChooseEdgeRow() { return HALFDR_CHOOSE_HWY_BUILD(EdgeRowImpl); }
 NoisyColorRowFn ChooseNoisyColorRow() { return HALFDR_CHOOSE_HWY_BUILD(NoisyColorRowImpl); }
 
 }  // namespace halfdr::sim

@@ -7,6 +7,7 @@
 // whatever the instruction set.
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 
@@ -92,6 +93,21 @@ using NoisyDepthRowFn = void (*)(const NoisyDepthInputs& in, int v, const std::u
 
 // The widest build of the row that ChosenSimdLevel allows (halfdr/common/simd.h).
 NoisyDepthRowFn ChooseNoisyDepthRow();
+
+// Whether pixel u of a row (with the rows above and below, and its neighbours u - 1 and
+// u + 1) is beside a depth jump of more than jump_mm or a pixel without return: kEdge or 0.
+inline std::uint8_t EdgeFlag(const std::uint16_t* above, const std::uint16_t* row, const std::uint16_t* below, int u,
+                             int before, int after, int jump_mm) {
+  const auto apart = [jump_mm](int a, int b) { return (b == 0) | (std::abs(a - b) > jump_mm); };
+  const int z = row[u];
+  return static_cast<std::uint8_t>(
+      ((z != 0) & (apart(z, row[before]) | apart(z, row[after]) | apart(z, above[u]) | apart(z, below[u]))) * kEdge);
+}
+
+// flags[u] = EdgeFlag(above, row, below, u, u - 1, u + 1, jump_mm) for 0 < u < width - 1.
+using EdgeRowFn = void (*)(const std::uint16_t* above, const std::uint16_t* row, const std::uint16_t* below, int width,
+                           int jump_mm, std::uint8_t* flags);
+EdgeRowFn ChooseEdgeRow();
 
 // The color noise's tables, in 1/16 of a level: the gained value of each 8-bit level per
 // channel (BGR), and the noise of each of the kNormalSteps quantiles.

@@ -145,27 +145,15 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
   const auto jump = static_cast<int>(std::lround(noise.edge_jump_m * 1000.0));
   const bool mark_edges = noise.edge_dropout > 0;
   const float* offset = noise.projector_shadows ? ProjectorOffsets(fb) : nullptr;
+  const EdgeRowFn edge_row = ChooseEdgeRow();
   tbb::parallel_for(0, h, [&](int v) {
     const std::uint16_t* d = depth.ptr<std::uint16_t>(v);
     const std::uint16_t* above = depth.ptr<std::uint16_t>(std::max(v - 1, 0));
     const std::uint16_t* below = depth.ptr<std::uint16_t>(std::min(v + 1, h - 1));
     std::uint8_t* f = flags->ptr<std::uint8_t>(v);
     if (mark_edges) {
-      // Branch-free over the row's interior, so that the compiler can vectorize it. The
-      // bound is a copy: the byte stores could alias the captured one, which would be
-      // read again at every pixel.
-      const auto apart = [jump](int a, int b) { return (b == 0) | (std::abs(a - b) > jump); };
-      const int width = w;
-      for (int u = 1; u + 1 < width; ++u) {
-        const int z = d[u];
-        f[u] = static_cast<std::uint8_t>(
-            ((z != 0) & (apart(z, d[u - 1]) | apart(z, d[u + 1]) | apart(z, above[u]) | apart(z, below[u]))) * kEdge);
-      }
-      for (int u : {0, w - 1}) {
-        const int z = d[u];
-        f[u] = static_cast<std::uint8_t>(((z != 0) & (apart(z, d[std::max(u - 1, 0)]) | apart(z, d[std::min(u + 1, w - 1)]) |
-                                                      apart(z, above[u]) | apart(z, below[u]))) * kEdge);
-      }
+      edge_row(above, d, below, w, jump, f);  // the row's interior, many pixels at a time
+      for (int u : {0, w - 1}) f[u] = EdgeFlag(above, d, below, u, std::max(u - 1, 0), std::min(u + 1, w - 1), jump);
     } else {
       std::fill(f, f + w, std::uint8_t{0});
     }

@@ -2,7 +2,7 @@
 // against its per-pixel definition NoisyDepthPixel (noise_lanes.h), in the widest build the
 // processor runs and in the baseline build: random depths (holes, far depths beyond the
 // tables, steps), flags, lost windows, angle ratios and bits, with each part on and off;
-// and the color noise's row against NoisyColorPixel.
+// the edge row against EdgeFlag; and the color noise's row against NoisyColorPixel.
 #include "sensor/noise_lanes.h"
 
 #include <cmath>
@@ -110,6 +110,32 @@ TEST(NoisyDepthTest, TheRowIsThePixelsDefinitionInEveryBuild) {
   ::unsetenv("HALFDR_SIMD");
   EXPECT_EQ(checked, 2 * 64 * kWidth * kHeight);
   EXPECT_GT(far, 100);  // depths beyond the tables were computed, not only looked up
+}
+
+TEST(EdgeRowTest, TheRowIsThePixelsDefinitionInEveryBuild) {
+  Random random(12);
+  // Three rows of depths with holes, small steps and jumps, around the threshold.
+  std::vector<std::uint16_t> rows(3 * kWidth);
+  for (std::uint16_t& z : rows) z = random.Uniform() < 0.1 ? 0 : static_cast<std::uint16_t>(1000 + random.Uniform(0, 60));
+  rows[5] = 65535;
+  int edges = 0;
+  for (const char* simd : {"", "baseline"}) {
+    SCOPED_TRACE(std::string("HALFDR_SIMD=") + simd);
+    ::setenv("HALFDR_SIMD", simd, 1);
+    for (int jump : {0, 25, 40, 70000, -1}) {
+      std::vector<std::uint8_t> flags(kWidth, 9);
+      ChooseEdgeRow()(rows.data(), rows.data() + kWidth, rows.data() + 2 * kWidth, kWidth, jump, flags.data());
+      for (int u = 1; u + 1 < kWidth; ++u) {
+        const std::uint8_t expected = EdgeFlag(rows.data(), rows.data() + kWidth, rows.data() + 2 * kWidth, u, u - 1, u + 1, jump);
+        ASSERT_EQ(flags[static_cast<std::size_t>(u)], expected) << "jump " << jump << ", pixel " << u;
+        edges += expected != 0;
+      }
+      EXPECT_EQ(flags[0], 9);  // the ends are the caller's
+      EXPECT_EQ(flags[kWidth - 1], 9);
+    }
+  }
+  ::unsetenv("HALFDR_SIMD");
+  EXPECT_GT(edges, 50);
 }
 
 TEST(NoisyColorTest, TheRowIsThePixelsDefinitionInEveryBuild) {
