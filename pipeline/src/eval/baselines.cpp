@@ -1,6 +1,9 @@
 #include "halfdr/eval/baselines.h"
 
+#include <array>
 #include <vector>
+
+#include <tbb/task_group.h>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
@@ -73,34 +76,47 @@ Baselines ComputeBaselines(const Triplet& frame, const TruthFrame& truth, const 
   const cv::Mat& arm_mask = truth.arm_mask.center();
   if (!past_bgr.empty()) b.past_only = past_bgr.clone();
 
+  // The inpainting, and each side's features, matches and warp, are independent of each
+  // other: they run side by side (each is deterministic: OpenCV's RANSAC seeds its own
+  // generator), and the sides are summed in their order after.
+  tbb::task_group work;
+  work.run([&] { b.inpaint = InpaintTelea(center, arm_mask); });
   const Features center_features = OrbFeatures(center, arm_mask);
+  std::array<cv::Mat, 2> warped, valid;
+  std::array<bool, 2> warped_ok{};
+  for (std::size_t k = 0; k < kSideRoles.size(); ++k) {
+    const RgbdView& view = frame.views[kSideRoles[k]];
+    if (!view.present()) continue;
+    work.run([&, k] {
+      const cv::Mat& own_arm = truth.arm_mask[kSideRoles[k]];
+      const cv::Mat side_arm = own_arm.empty() ? cv::Mat(cv::Mat::zeros(view.color_bgr.size(), CV_8UC1)) : own_arm;
+      warped_ok[k] = WarpByHomography(view.color_bgr, side_arm, center_features, center.size(), &warped[k], &valid[k]);
+    });
+  }
+  work.wait();
   cv::Mat sum = cv::Mat::zeros(center.size(), CV_32FC3);
   cv::Mat count = cv::Mat::zeros(center.size(), CV_32FC1);
-  for (CameraRole side : kSideRoles) {
-    const RgbdView& view = frame.views[side];
-    if (!view.present()) continue;
-    const cv::Mat side_arm =
-        truth.arm_mask[side].empty() ? cv::Mat(cv::Mat::zeros(view.color_bgr.size(), CV_8UC1)) : truth.arm_mask[side];
-    cv::Mat warped, valid;
-    if (!WarpByHomography(view.color_bgr, side_arm, center_features, center.size(), &warped, &valid)) continue;
+  for (std::size_t k = 0; k < kSideRoles.size(); ++k) {
+    if (!warped_ok[k]) continue;
     cv::Mat warped_f;
-    warped.convertTo(warped_f, CV_32FC3);
-    cv::add(sum, warped_f, sum, valid);
-    cv::add(count, 1.0, count, valid);
+    warped[k].convertTo(warped_f, CV_32FC3);
+    cv::add(sum, warped_f, sum, valid[k]);
+    cv::add(count, 1.0, count, valid[k]);
   }
   b.homography = cv::Mat::zeros(center.size(), CV_8UC3);
   for (int v = 0; v < center.rows; ++v) {
+    const float* n_row = count.ptr<float>(v);
+    const cv::Vec3f* sum_row = sum.ptr<cv::Vec3f>(v);
+    cv::Vec3b* out = b.homography.ptr<cv::Vec3b>(v);
     for (int u = 0; u < center.cols; ++u) {
-      const float n = count.at<float>(v, u);
+      const float n = n_row[u];
       if (n > 0) {
-        const cv::Vec3f s = sum.at<cv::Vec3f>(v, u) / n;
-        b.homography.at<cv::Vec3b>(v, u) = cv::Vec3b(cv::saturate_cast<std::uint8_t>(s[0]),
-                                                     cv::saturate_cast<std::uint8_t>(s[1]),
-                                                     cv::saturate_cast<std::uint8_t>(s[2]));
+        const cv::Vec3f s = sum_row[u] / n;
+        out[u] = cv::Vec3b(cv::saturate_cast<std::uint8_t>(s[0]), cv::saturate_cast<std::uint8_t>(s[1]),
+                           cv::saturate_cast<std::uint8_t>(s[2]));
       }
     }
   }
-  b.inpaint = InpaintTelea(center, arm_mask);
   return b;
 }
 
