@@ -10,6 +10,7 @@
 
 #include "halfdr/geometry/camera.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/rounding.h"
 #include "halfdr/method/side_depth.h"
 #include "landing_scan.h"
 #include "side_search.h"
@@ -107,8 +108,8 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
   // pixel before a depth edge or a hole takes (no pair brackets them).
   const auto offer_end = [&](int i, double d) {
     const double c = i - side.sign * d;
-    const int first = std::max(span.first, static_cast<int>(std::ceil(c - params.edge_reach_px)));
-    const int last = std::min(span.last, static_cast<int>(std::floor(c + params.edge_reach_px)));
+    const int first = std::max(span.first, CeilToInt(c - params.edge_reach_px));
+    const int last = std::min(span.last, FloorToInt(c + params.edge_reach_px));
     for (int u = first; u <= last; ++u) offer(u, d, i, side.color[i]);
   };
   bool previous_pair = false;  // whether (i - 1, i) was one surface
@@ -126,8 +127,8 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
     // Where the two side pixels land in the center row.
     const double c0 = i - side.sign * d0;
     const double c1 = i + 1 - side.sign * d1;
-    const int first = std::max(span.first, static_cast<int>(std::ceil(std::min(c0, c1))));
-    const int last = std::min(span.last, static_cast<int>(std::floor(std::max(c0, c1))));
+    const int first = std::max(span.first, CeilToInt(std::min(c0, c1)));
+    const int last = std::min(span.last, FloorToInt(std::max(c0, c1)));
     for (int u = first; u <= last; ++u) {
       const double t = c1 == c0 ? 0.0 : (u - c0) / (c1 - c0);
       const cv::Vec3b& a = side.color[i];
@@ -168,8 +169,8 @@ void PaperRow(const CenterRow& center, const SideRow& side, int width, const Hid
     const double arm_mm = center.ArmDepthMm(u);
     const double arm_disparity = arm_mm > 0 ? side.fb_mm_px / arm_mm : width;
     // Candidate disparities strictly between the far limit and the arm.
-    const int lo = static_cast<int>(std::floor(far_disparity)) + 1;
-    const int hi = static_cast<int>(std::ceil(arm_disparity)) - 1;
+    const int lo = FloorToInt(far_disparity) + 1;
+    const int hi = CeilToInt(arm_disparity) - 1;
     const auto J = [&](int delta) -> double {
       const int i = u + side.sign * delta;
       if (delta < lo || delta > hi || i < 0 || i >= width || !side.Valid(i)) return kInfinity;
@@ -302,15 +303,11 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
         ZeroCrossingRow(center, side, w, params, span, &matches);
         break;
     }
-    auto* d = out->disparity.ptr<float>(v);
-    auto* m = out->match_u.ptr<float>(v);
-    auto* c = out->color.ptr<cv::Vec3b>(v);
-    for (int u = span.first; u <= span.last; ++u) {
-      const auto i = static_cast<std::size_t>(u);
-      d[u] = matches.disparity[i];
-      m[u] = matches.match_u[i];
-      c[u] = matches.color[i];
-    }
+    const auto first = static_cast<std::size_t>(span.first);
+    const auto end = static_cast<std::size_t>(span.last) + 1;
+    std::copy(matches.disparity.begin() + first, matches.disparity.begin() + end, out->disparity.ptr<float>(v) + first);
+    std::copy(matches.match_u.begin() + first, matches.match_u.begin() + end, out->match_u.ptr<float>(v) + first);
+    std::copy(matches.color.begin() + first, matches.color.begin() + end, out->color.ptr<cv::Vec3b>(v) + first);
   }
 }
 
@@ -343,9 +340,14 @@ void CombineHalves(const cv::Mat& mask_image, const cv::Rect& box, const std::ar
     auto* source = out->source.ptr<std::uint8_t>(v);
     auto* match_u = out->match_u.ptr<float>(v);
     auto* depth = out->depth_m.ptr<float>(v);
-    std::array<const float*, 2> disparity{};
+    std::array<const float*, 2> disparity{}, side_match_u{}, side_depth{};
+    std::array<const cv::Vec3b*, 2> side_color{};
     for (int k = 0; k < 2; ++k) {
-      if (sides[k].present) disparity[k] = sides[k].matches.disparity.ptr<float>(v);
+      if (!sides[k].present) continue;
+      disparity[k] = sides[k].matches.disparity.ptr<float>(v);
+      side_match_u[k] = sides[k].matches.match_u.ptr<float>(v);
+      side_color[k] = sides[k].matches.color.ptr<cv::Vec3b>(v);
+      if (!sides[k].depth_m.empty()) side_depth[k] = sides[k].depth_m.ptr<float>(v);
     }
     const auto found = [&](int k, int u) { return disparity[k] != nullptr && disparity[k][u] > 0; };
     for (int a = box.x; a < w;) {
@@ -370,12 +372,11 @@ void CombineHalves(const cv::Mat& mask_image, const cv::Rect& box, const std::ar
         }
         cover_class[u] = static_cast<std::uint8_t>(cls);
         if (used < 0) continue;
-        const SideCover& side = sides[used];
-        cover[u] = side.matches.color.at<cv::Vec3b>(v, u);
+        cover[u] = side_color[used][u];
         source[u] = static_cast<std::uint8_t>(used + 1);
-        match_u[u] = side.matches.match_u.at<float>(v, u);
-        depth[u] = side.depth_m.empty() ? static_cast<float>(side.fb_m_px / disparity[used][u])
-                                        : side.depth_m.at<float>(v, u);
+        match_u[u] = side_match_u[used][u];
+        depth[u] = side_depth[used] == nullptr ? static_cast<float>(sides[used].fb_m_px / disparity[used][u])
+                                               : side_depth[used][u];
       }
       a = b + 1;
     }

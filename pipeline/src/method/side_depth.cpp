@@ -73,18 +73,21 @@ constexpr int kNoiseRowStride = 4;
 
 double DisparityNoise(const cv::Mat& disparity, double max_step_px) {
   std::vector<float>& second = SecondDifferences();
-  second.clear();
+  const int rows = (disparity.rows + kNoiseRowStride - 1) / kNoiseRowStride;
+  second.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(std::max(disparity.cols, 0)));
+  float* out = second.data();
+  std::size_t n = 0;
   for (int v = 0; v < disparity.rows; v += kNoiseRowStride) {
     const float* d = disparity.ptr<float>(v);
     for (int u = 1; u + 1 < disparity.cols; ++u) {
       if (d[u - 1] == 0 || d[u] == 0 || d[u + 1] == 0) continue;
       if (std::abs(d[u] - d[u - 1]) > max_step_px || std::abs(d[u + 1] - d[u]) > max_step_px) continue;
-      second.push_back(std::abs(d[u - 1] - 2 * d[u] + d[u + 1]));
+      out[n++] = std::abs(d[u - 1] - 2 * d[u] + d[u + 1]);
     }
   }
-  if (second.empty()) return 0.0;
-  const auto middle = second.begin() + static_cast<std::ptrdiff_t>(second.size() / 2);
-  std::nth_element(second.begin(), middle, second.end());
+  if (n == 0) return 0.0;
+  const auto middle = second.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(second.begin(), middle, second.begin() + static_cast<std::ptrdiff_t>(n));
   return 1.4826 * *middle / std::sqrt(6.0);
 }
 
@@ -120,15 +123,20 @@ void Smooth(const cv::Mat& depth_mm, double fb_mm_px, double noise_sigmas, doubl
   thread_local cv::Mat disparity, smooth;
   disparity.create(depth_mm.size(), CV_32FC1);
   const float* table = DisparityTable(fb_mm_px);
-  for (int v = 0; v < depth_mm.rows; ++v) {
+  const auto convert_row = [&](int v) {
     const auto* z = depth_mm.ptr<std::uint16_t>(v);
     auto* d = disparity.ptr<float>(v);
     for (int u = 0; u < depth_mm.cols; ++u) d[u] = table[z[u]];
-  }
+  };
+  // The noise reads every kNoiseRowStride-th row; the others are needed only to smooth.
+  for (int v = 0; v < depth_mm.rows; v += kNoiseRowStride) convert_row(v);
   const double range_sigma_px = noise_sigmas * DisparityNoise(disparity, max_step_px);
   if (!(range_sigma_px > 0)) {
     depth_mm.copyTo(*out);
     return;
+  }
+  for (int v = 0; v < depth_mm.rows; ++v) {
+    if (v % kNoiseRowStride != 0) convert_row(v);
   }
   // Without noise (a perfect sensor, depth rounded to whole millimetres), nothing to do.
   // A pixel without depth (0) is tens of pixels of disparity from any surface: its weight
