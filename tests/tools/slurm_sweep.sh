@@ -31,8 +31,12 @@ done
 [ "$(id -u)" -eq 0 ] || { echo "SKIP: Slurm's daemons need root"; exit 77; }
 
 rm -rf "$work"
-mkdir -p "$work"/munge "$work"/state "$work"/spool "$work"/log "$work"/job
-chmod 700 "$work"/munge
+mkdir -p "$work"/state "$work"/log "$work"/job
+# munged's socket and slurmd's step sockets are Unix sockets, whose paths have a limit of
+# 107 bytes: they go in a short directory of their own, whatever the build tree's path.
+sockets=$(mktemp -d /tmp/halfdr-slurm.XXXXXX) || fail "mktemp failed"
+mkdir -p "$sockets"/munge "$sockets"/spool
+chmod 700 "$sockets"/munge
 cd "$work" || exit 1
 
 # free_port FROM: the first port from FROM on that nothing listens on.
@@ -45,15 +49,16 @@ free_port() {
 stop_cluster() {
   [ -f "$work/slurmd.pid" ] && kill "$(cat "$work/slurmd.pid")" 2>/dev/null
   [ -f "$work/slurmctld.pid" ] && kill "$(cat "$work/slurmctld.pid")" 2>/dev/null
-  munged --stop --socket="$work/munge/socket" >/dev/null 2>&1
+  munged --stop --socket="$sockets/munge/socket" >/dev/null 2>&1
   sleep 0.5
+  rm -rf "$sockets"
 }
 trap stop_cluster EXIT
 
-mungekey --create --keyfile="$work/munge/munge.key" || fail "mungekey could not create a key"
-munged --force --key-file="$work/munge/munge.key" --socket="$work/munge/socket" \
-  --pid-file="$work/munge/munged.pid" --log-file="$work/log/munged.log" \
-  --seed-file="$work/munge/seed" || fail "munged did not start"
+mungekey --create --keyfile="$sockets/munge/munge.key" || fail "mungekey could not create a key"
+munged --force --key-file="$sockets/munge/munge.key" --socket="$sockets/munge/socket" \
+  --pid-file="$sockets/munge/munged.pid" --log-file="$work/log/munged.log" \
+  --seed-file="$sockets/munge/seed" || fail "munged did not start"
 
 node=$(hostname -s)
 ctld_port=$(free_port 26817)
@@ -67,10 +72,10 @@ SlurmdUser=root
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 AuthType=auth/munge
-AuthInfo=socket=$work/munge/socket
+AuthInfo=socket=$sockets/munge/socket
 CredType=cred/munge
 StateSaveLocation=$work/state
-SlurmdSpoolDir=$work/spool
+SlurmdSpoolDir=$sockets/spool
 SlurmctldPidFile=$work/slurmctld.pid
 SlurmdPidFile=$work/slurmd.pid
 SlurmctldLogFile=$work/log/slurmctld.log
