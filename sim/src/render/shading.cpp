@@ -101,8 +101,7 @@ cv::Vec3b Shader::ShadeComputed(const Surface& surface, unsigned prim, const Eig
                                 const LitLights& lit) const {
   if (flat_lighting_) {
     const float facing = surface.normals[prim].dot(dir);
-    const int side = facing < 0 ? 0 : 1;
-    if (!surface.material->texture) return surface.color[prim][side];
+    const int side = facing < 0 ? 0 : 1;  // textured: Shade returns the untextured ones' table colors itself
     const float cos_incidence = std::abs(facing) / dir.norm();
     return ToBgr8(Albedo(surface, prim, p_W, depth_m, fx, cos_incidence) * surface.light[prim][side]);
   }
