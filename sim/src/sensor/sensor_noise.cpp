@@ -346,14 +346,24 @@ void NoisyColor(const SensorNoise& noise, std::uint64_t seed, int frame, CameraR
   NoisyColorInputs in;
   for (int ch = 0; ch < 3; ++ch) in.gained[ch] = gained[static_cast<std::size_t>(ch)].data();
   in.noise16 = noise16.data();
+  if (!draw) {
+    // Nothing drawn: every pixel's noise is that of index 0, and each channel's new level a
+    // function of its old one alone, NoisyColorPixel's for bits 0, applied as a table.
+    cv::Mat table(1, 256, CV_8UC3);
+    for (int level = 0; level < 256; ++level) {
+      std::uint8_t bgr[3] = {static_cast<std::uint8_t>(level), static_cast<std::uint8_t>(level), static_cast<std::uint8_t>(level)};
+      NoisyColorPixel(in, 0, bgr);
+      table.at<cv::Vec3b>(0, level) = cv::Vec3b(bgr[0], bgr[1], bgr[2]);
+    }
+    cv::LUT(*color_bgr, table, *color_bgr);
+    return;
+  }
   const NoisyColorRowFn noisy_row = ChooseNoisyColorRow();
   tbb::parallel_for(0, color_bgr->rows, [&](int v) {
     // One 64-bit draw per pixel gives the three channels' noise, 12 bits each.
-    std::vector<std::uint64_t> bits(static_cast<std::size_t>(w), 0);
-    if (draw) {
-      Random random(color_key, static_cast<std::uint64_t>(v));
-      for (std::uint64_t& b : bits) b = random.Next();
-    }
+    std::vector<std::uint64_t> bits(static_cast<std::size_t>(w));
+    Random random(color_key, static_cast<std::uint64_t>(v));
+    for (std::uint64_t& b : bits) b = random.Next();
     noisy_row(in, w, bits.data(), color_bgr->ptr<std::uint8_t>(v));
   });
 }
