@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "halfdr/common/depth_table.h"
 #include "halfdr/common/error.h"
 
 namespace halfdr {
@@ -91,27 +92,6 @@ double DisparityNoise(const cv::Mat& disparity, double max_step_px) {
   return 1.4826 * *middle / std::sqrt(6.0);
 }
 
-// The disparity of every depth in mm for one f b, float(fb / z) (0 for z = 0), as a table:
-// a look-up instead of a division per pixel. The last two f b (a rig's two sides) are kept.
-const float* DisparityTable(double fb_mm_px) {
-  struct Table {
-    double fb = 0;
-    std::vector<float> disparity;
-  };
-  thread_local std::array<Table, 2> tables;
-  thread_local std::size_t next = 0;
-  for (const Table& t : tables) {
-    if (t.fb == fb_mm_px) return t.disparity.data();
-  }
-  Table& t = tables[next];
-  next = (next + 1) % tables.size();
-  t.fb = fb_mm_px;
-  t.disparity.resize(65536);
-  t.disparity[0] = 0.0f;
-  for (std::size_t z = 1; z < t.disparity.size(); ++z) t.disparity[z] = static_cast<float>(fb_mm_px / static_cast<double>(z));
-  return t.disparity.data();
-}
-
 // Whether one of the four 16-bit lanes of x is zero.
 bool HasZeroLane(std::uint64_t x) {
   constexpr std::uint64_t kLow = 0x0001000100010001ull;
@@ -122,7 +102,9 @@ bool HasZeroLane(std::uint64_t x) {
 void Smooth(const cv::Mat& depth_mm, double fb_mm_px, double noise_sigmas, double max_step_px, cv::Mat* out) {
   thread_local cv::Mat disparity, smooth;
   disparity.create(depth_mm.size(), CV_32FC1);
-  const float* table = DisparityTable(fb_mm_px);
+  // float(fb / z) per depth in mm.
+  const float* table =
+      DepthTable(fb_mm_px, [](double fb, std::uint16_t z) { return static_cast<float>(fb / static_cast<double>(z)); });
   const auto convert_row = [&](int v) {
     const auto* z = depth_mm.ptr<std::uint16_t>(v);
     auto* d = disparity.ptr<float>(v);

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "halfdr/common/depth_table.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/random.h"
 #include "halfdr/common/rounding.h"
@@ -120,19 +121,6 @@ cv::Mat PaddedImage(cv::Size size, int type) {
   return cv::Mat(size.height + extra_rows, size.width, type).rowRange(0, size.height);
 }
 
-// fb / z in floats for every depth z in mm (z = 0: 0), kept for the last f b: the shadow
-// scan's column offsets, a look-up instead of a division per pixel.
-const float* ProjectorOffsets(float fb) {
-  thread_local float table_fb = 0;
-  thread_local std::vector<float> table;
-  if (table.empty() || table_fb != fb) {
-    table.assign(65536, 0.0f);
-    for (std::size_t z = 1; z < table.size(); ++z) table[z] = fb / static_cast<float>(z);
-    table_fb = fb;
-  }
-  return table.data();
-}
-
 // With the projector at +x its column is u_p = u - f b / z; scanning a row from the
 // projector's side, a point whose u_p is not left of every u_p already seen is hidden
 // from it (mirrored for a projector at -x).
@@ -144,7 +132,11 @@ void MarkShadowsAndEdges(const SensorNoise& noise, double fx, const cv::Mat& dep
   const bool projector_right = noise.projector_offset_m > 0;
   const auto jump = static_cast<int>(std::lround(noise.edge_jump_m * 1000.0));
   const bool mark_edges = noise.edge_dropout > 0;
-  const float* offset = noise.projector_shadows ? ProjectorOffsets(fb) : nullptr;
+  // The shadow scan's column offsets fb / z, in floats, per depth in mm.
+  const float* offset = noise.projector_shadows ? DepthTable(fb, [](double key, std::uint16_t z) {
+    return static_cast<float>(key) / static_cast<float>(z);
+  })
+                                                : nullptr;
   const EdgeRowFn edge_row = ChooseEdgeRow();
   tbb::parallel_for(0, h, [&](int v) {
     const std::uint16_t* d = depth.ptr<std::uint16_t>(v);
