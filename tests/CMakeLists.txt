@@ -49,6 +49,21 @@ target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SO
                                                   HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
+# The arm area's tests again, in a program that links GLVND's libOpenGL ahead of
+# halfdr_pipeline, as a program linking OpenCV's highgui first does.
+if(HALFDR_WITH_OSMESA)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+  add_executable(arm_area_opengl_first_tests pipeline/robot/arm_area_opengl_first_test.cpp
+                 pipeline/robot/arm_area_test.cpp test_main.cpp test_support.cpp)
+  target_link_libraries(arm_area_opengl_first_tests PRIVATE OpenGL::OpenGL halfdr_pipeline halfdr_warnings
+                        GTest::gtest GTest::gmock opencv_imgproc)
+  target_include_directories(arm_area_opengl_first_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(arm_area_opengl_first_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                                                 HALFDR_TEST_WITH_OSMESA=1)
+  gtest_discover_tests(arm_area_opengl_first_tests TEST_PREFIX opengl_first. DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+endif()
+
 # Unit tests of sim/.
 add_executable(sim_tests
   sim/physics/physics_test.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "halfdr/robot/arm_area.h"
@@ -14,6 +15,39 @@
 namespace halfdr {
 
 namespace {
+
+// OpenGL's entry points as OSMesa implements them. Called by name, a gl* function binds to
+// the first library of the process that exports it; in a program that loads GLVND's
+// libOpenGL ahead of OSMesa (OpenCV's highgui brings it, and a program linking highgui
+// before halfdr loads it first) that is GLVND's dispatcher, which has no current context
+// here and silently draws nothing. OSMesaGetProcAddress gives OSMesa's own, whatever the
+// order of the libraries.
+struct OsMesaGl {
+  template <typename F>
+  static F Get(const char* name) {
+    const OSMESAproc address = OSMesaGetProcAddress(name);
+    if (address == nullptr) throw InputError(std::string("OSMesa: it has no ") + name);
+    return reinterpret_cast<F>(address);
+  }
+  decltype(&glViewport) Viewport = Get<decltype(&glViewport)>("glViewport");
+  decltype(&glEnable) Enable = Get<decltype(&glEnable)>("glEnable");
+  decltype(&glDisable) Disable = Get<decltype(&glDisable)>("glDisable");
+  decltype(&glScissor) Scissor = Get<decltype(&glScissor)>("glScissor");
+  decltype(&glColorMask) ColorMask = Get<decltype(&glColorMask)>("glColorMask");
+  decltype(&glDepthFunc) DepthFunc = Get<decltype(&glDepthFunc)>("glDepthFunc");
+  decltype(&glClearDepth) ClearDepth = Get<decltype(&glClearDepth)>("glClearDepth");
+  decltype(&glClear) Clear = Get<decltype(&glClear)>("glClear");
+  decltype(&glMatrixMode) MatrixMode = Get<decltype(&glMatrixMode)>("glMatrixMode");
+  decltype(&glLoadMatrixd) LoadMatrixd = Get<decltype(&glLoadMatrixd)>("glLoadMatrixd");
+  decltype(&glLoadIdentity) LoadIdentity = Get<decltype(&glLoadIdentity)>("glLoadIdentity");
+  decltype(&glEnableClientState) EnableClientState = Get<decltype(&glEnableClientState)>("glEnableClientState");
+  decltype(&glDisableClientState) DisableClientState = Get<decltype(&glDisableClientState)>("glDisableClientState");
+  decltype(&glVertexPointer) VertexPointer = Get<decltype(&glVertexPointer)>("glVertexPointer");
+  decltype(&glDrawElements) DrawElements = Get<decltype(&glDrawElements)>("glDrawElements");
+  decltype(&glPixelStorei) PixelStorei = Get<decltype(&glPixelStorei)>("glPixelStorei");
+  decltype(&glReadPixels) ReadPixels = Get<decltype(&glReadPixels)>("glReadPixels");
+  decltype(&glFinish) Finish = Get<decltype(&glFinish)>("glFinish");
+};
 
 // Depth range of the rasterizer: arm surfaces nearer or farther are clipped away.
 constexpr double kNear_m = 0.05;
@@ -118,16 +152,16 @@ class OsMesaRasterizer final : public ArmRasterizer {
     area->depth_m.setTo(0.0f);
     area->box = box;
     if (box.empty()) return;
-    glViewport(0, 0, w, h);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(box.x, box.y, box.width, box.height);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // depth alone is read
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_LIGHTING);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    gl_.Viewport(0, 0, w, h);
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(box.x, box.y, box.width, box.height);
+    gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);  // depth alone is read
+    gl_.Disable(GL_CULL_FACE);
+    gl_.Disable(GL_LIGHTING);
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.ClearDepth(1.0);
+    gl_.Clear(GL_DEPTH_BUFFER_BIT);
 
     // Projection from K for points in the optical frame (x right, y down, z forward),
     // with pixel centers at integer (u, v): u + 0.5 is the window x of a pixel center.
@@ -139,27 +173,27 @@ class OsMesaRasterizer final : public ArmRasterizer {
                                      0, 2 * k.fy / h, 0, 0,
                                      (2 * k.cx + 1) / w - 1, (2 * k.cy + 1) / h - 1, A, 1,
                                      0, 0, B, 0};
-    glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(projection);
-    glMatrixMode(GL_MODELVIEW);
-    glEnableClientState(GL_VERTEX_ARRAY);
+    gl_.MatrixMode(GL_PROJECTION);
+    gl_.LoadMatrixd(projection);
+    gl_.MatrixMode(GL_MODELVIEW);
+    gl_.EnableClientState(GL_VERTEX_ARRAY);
     if (k.distorted()) {
-      glLoadIdentity();
-      glVertexPointer(3, GL_FLOAT, 0, vertices_C_.data());
+      gl_.LoadIdentity();
+      gl_.VertexPointer(3, GL_FLOAT, 0, vertices_C_.data());
     } else {
       // OpenGL moves the vertices itself (vertices_C_ only bounds the box).
       const Eigen::Matrix4d X_CW = camera.X_CW().matrix();
-      glLoadMatrixd(X_CW.data());
-      glVertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
+      gl_.LoadMatrixd(X_CW.data());
+      gl_.VertexPointer(3, GL_FLOAT, 0, mesh_W.vertices.data());
     }
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * mesh_W.triangles.size()), GL_UNSIGNED_INT,
+    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * mesh_W.triangles.size()), GL_UNSIGNED_INT,
                    mesh_W.triangles.data());
-    glDisableClientState(GL_VERTEX_ARRAY);
+    gl_.DisableClientState(GL_VERTEX_ARRAY);
 
     depth_.create(box.height, box.width, CV_32FC1);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(box.x, box.y, box.width, box.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
-    glFinish();
+    gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl_.ReadPixels(box.x, box.y, box.width, box.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
+    gl_.Finish();
     for (int r = 0; r < box.height; ++r) {
       const float* window_z = depth_.ptr<float>(r);
       std::uint8_t* mask = area->mask.ptr<std::uint8_t>(box.y + r) + box.x;
@@ -176,6 +210,7 @@ class OsMesaRasterizer final : public ArmRasterizer {
 
  private:
   OSMesaContext context_ = nullptr;
+  OsMesaGl gl_;  // OSMesa's entry points (looked up by name; no context is needed for it)
   std::vector<std::uint8_t> color_;
   std::vector<Eigen::Vector3f> vertices_C_;  // the mesh's vertices as drawn, camera frame
   cv::Mat depth_;
