@@ -72,6 +72,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(console_bridge REQUIRED)
+# Boost.Beast and Asio (headers only): halfdr serve's HTTP and WebSocket server.
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
 # urdfdom parses with TinyXML; halfdr uses it directly only to locate XML syntax errors.
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 # Bullet's CMake config on Debian points at paths that do not exist; its pkg-config file works.

@@ -50,6 +50,7 @@ int Run(int argc, char** argv) {
   halfdr::cli::AddDemoCommand(app);
   halfdr::cli::AddRenderCommand(app);
   halfdr::cli::AddRunCommand(app);
+  halfdr::cli::AddServeCommand(app);
   halfdr::cli::AddRecordCommand(app);
   halfdr::cli::AddEvalCommand(app);
   halfdr::cli::AddSweepCommand(app);

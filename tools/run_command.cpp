@@ -20,10 +20,9 @@
 #include "halfdr/eval/metrics.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/params.h"
-#include "halfdr/sim/render/simulator_frame_source.h"
-#include "frame_range.h"
 #include "image_writer.h"
 #include "live_view.h"
+#include "run_input.h"
 #include "progress.h"
 #include "stop_signals.h"
 
@@ -32,17 +31,9 @@ namespace halfdr::cli {
 void AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand("run", "Run the half-DR pipeline over a dataset, a scene simulated in-process, or live sensors (--driver)");
-  auto* input = run->add_option("--input", options->input, "Dataset directory (written by halfdr render)");
-  auto* scene = run->add_option("--scene", options->scene, "Scene file, simulated in-process instead of --input");
-  input->excludes(scene);
-  AddLiveInputOptions(run, &options->live);
-  run->get_option("--driver")->excludes(input)->excludes(scene);
+  AddRunInputOptions(run, options.get());
   run->add_flag("--view", options->view, "Show the half-DR image in a window (keys: + - alpha, c class map, q quit)");
-  run->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
   run->add_option("--out", options->out, "Output directory")->required();
-  AddPipelineOptions(run, &options->pipeline, "Hidden-area mode: paper or zero-crossing (default zero-crossing)");
-  run->add_option("--past", options->past, "Past image (center camera, no arm); default the dataset's");
-  run->add_flag("--use-masks", options->use_masks, "Take the arm masks from the dataset instead of the robot model");
   run->add_option("--video", options->video, "Also write the half-DR images as a video (.avi or .mp4)");
   run->callback([options] { RunHalfDr(*options); });
 }
@@ -57,24 +48,10 @@ void CheckVideoPath(const std::string& path) {
   }
 }
 
-void CheckRunOptions(const RunOptions& opts) {
-  const RunOptions* options = &opts;
-  const bool live = options->live.live();
-  if (!live && options->input.empty() == options->scene.empty()) {
-    throw InputError("run: give --input DATASET, --scene FILE or --driver openni2|oni");
-  }
-  if (!live && (!options->live.rig.empty() || !options->live.joints.empty() || !options->live.robot.empty() ||
-                !options->live.uris.empty() || !options->live.files.empty())) {
-    throw InputError("run: --rig, --robot, --joints, --uris and --files go with --driver openni2|oni");
-  }
-  if (live && options->live.joints.empty()) {
-    throw InputError("--driver " + options->live.driver +
-                     ": give the arm's joint states with --joints ORBIT_FILE, or --joints - for lines on standard input");
-  }
-  if (!options->frames.empty() && options->scene.empty()) throw InputError("--frames: only with --scene");
-  if (live && options->use_masks) throw InputError("--use-masks: only with --input (live sensors bring no arm masks)");
-  CheckOutputDirectory(options->out, "--out");
-  CheckVideoPath(options->video);
+void CheckRunOptions(const RunOptions& options) {
+  CheckRunInputOptions(options, "run");
+  CheckOutputDirectory(options.out, "--out");
+  CheckVideoPath(options.video);
 }
 
 // The recovered depth (metres, 0 where none) as a 16-bit millimetre image, 0 = none.
@@ -200,39 +177,12 @@ void RunHalfDr(const RunOptions& opts) {
   // From the start, so that a signal while the input opens stops the run too.
   const StopOnSignals stop_early;
   const RunOptions* options = &opts;
-  const bool live = options->live.live();
   CheckRunOptions(opts);
-  if (options->pipeline.mode == "all") throw InputError("run: --mode all: expected paper or zero-crossing (all is for eval)");
   const HalfDrParams params = ResolvePipelineParams(options->pipeline).params;
-
-  cv::Mat past = ReadPastImageOption(options->past);
-  std::unique_ptr<FrameSource> source;
-  std::unique_ptr<sim::Scene> simulated;
-  std::unique_ptr<RobotModel> robot;
-  LiveFrameSource* live_source = nullptr;
-  if (live) {
-    robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(options->live)));
-    auto opened = OpenLiveInput(options->live, robot.get(), past);
-    live_source = opened.get();
-    source = std::move(opened);
-  } else if (!options->input.empty()) {
-    auto dataset = std::make_unique<DatasetFrameSource>(options->input, options->use_masks);
-    for (const std::string& warning : dataset->reader().warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-    source = std::move(dataset);
-  } else {
-    simulated = std::make_unique<sim::Scene>(sim::Scene::Load(options->scene));
-    const FrameRange range = ParseFrames(options->frames, simulated->orbit.num_frames());
-    source = std::make_unique<sim::SimulatorFrameSource>(*simulated, range.begin, range.end);
-  }
-  if (!robot && !options->use_masks) {
-    if (source->urdf_path().empty()) {
-      throw InputError(options->input + ": the dataset has no robot (no robot: section in dataset.yaml); run it with "
-                       "--use-masks, on its CAMERA_arm_mask images");
-    }
-    robot = std::make_unique<RobotModel>(RobotModel::Load(source->urdf_path()));
-  }
-  // Without a past image the pixels no side camera sees stay black (the pipeline notes it).
-  if (past.empty() && !live) past = source->PastImage();
+  RunInput in = OpenRunInput(opts);
+  FrameSource* source = in.source.get();
+  LiveFrameSource* live_source = in.live;
+  const cv::Mat& past = in.past;
   // A signal stops the run after the frame being written; the summary covers the frames done.
   const StopOnSignals stop_live(live_source);
   std::optional<LiveView> view;
@@ -241,7 +191,7 @@ void RunHalfDr(const RunOptions& opts) {
     if (live_source == nullptr) return;
     for (const std::string& m : live_source->TakeMessages()) std::fprintf(stderr, "halfdr: %s\n", m.c_str());
   };
-  HalfDrPipeline pipeline(source->rig(), robot.get(), source->X_WBase(), params);
+  HalfDrPipeline pipeline(source->rig(), in.robot.get(), source->X_WBase(), params);
   for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
 
   MakeOutputDirectory(options->out, "--out");

@@ -83,6 +83,8 @@ class HalfDrPipeline {
   const HalfDrParams& params() const { return params_; }
   // Changes the arm's opacity between frames (a live view's keys); clamped to [0, 1].
   void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
+  // The hidden-area mode of the frames to come (halfdr serve's control).
+  void set_mode(HiddenAreaMode mode) { params_.hidden.mode = mode; }
 
   // Throws InputError when the frame does not fit the rig or the robot (image sizes and
   // types, joint angles) or the center view is missing. Frames come in time order: the

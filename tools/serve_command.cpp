@@ -1,0 +1,245 @@
+// halfdr serve: the half-DR stream in a web browser, from any input `halfdr run` takes.
+// The server is stream_server.h; the page is serve_page.html, embedded at build time.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include <boost/asio/ip/address.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "commands.h"
+#include "frame_range.h"
+#include "halfdr/common/error.h"
+#include "halfdr/method/half_dr.h"
+#include "halfdr/sim/render/simulator_frame_source.h"
+#include "pipeline_options.h"
+#include "run_input.h"
+#include "stop_signals.h"
+#include "stream_server.h"
+
+namespace halfdr::cli {
+
+extern const char kServePage[];  // serve_page.html (generated serve_page.cpp)
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct ServeOptions {
+  RunOptions run;
+  StreamServerOptions server;
+  bool loop = false;
+  int quality = 85;
+  std::string port_file;
+};
+
+// 128 random bits from the system's entropy source, as hexadecimal.
+std::string RandomToken() {
+  std::random_device entropy;
+  std::string token;
+  for (int i = 0; i < 4; ++i) {
+    char word[9];
+    std::snprintf(word, sizeof word, "%08x", static_cast<unsigned>(entropy()));
+    token += word;
+  }
+  return token;
+}
+
+bool IsLoopback(const std::string& bind) {
+  boost::system::error_code ec;
+  const auto address = boost::asio::ip::make_address(bind, ec);
+  return !ec && address.is_loopback();
+}
+
+std::string Jpeg(const cv::Mat& bgr, int quality) {
+  std::vector<unsigned char> bytes;
+  cv::imencode(".jpg", bgr, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// Opens the dataset or the scene from its first frame again (--loop).
+std::unique_ptr<FrameSource> Reopen(const RunOptions& options, const RunInput& in) {
+  if (in.scene) {
+    const FrameRange range = ParseFrames(options.frames, in.scene->orbit.num_frames());
+    return std::make_unique<sim::SimulatorFrameSource>(*in.scene, range.begin, range.end);
+  }
+  return std::make_unique<DatasetFrameSource>(options.input, options.use_masks);
+}
+
+// The page with the class map's legend in the pipeline's display colors.
+std::string Page() {
+  const std::pair<CoverClass, const char*> classes[] = {
+      {CoverClass::kOwnSide, "found by its own half's camera"},
+      {CoverClass::kLeftFromRight, "left half, found by the right camera"},
+      {CoverClass::kRightFromLeft, "right half, found by the left camera"},
+      {CoverClass::kPast, "filled from the memory or the past image"},
+      {CoverClass::kStale, "filled from the memory, older than its limit"},
+      {CoverClass::kForeground, "in front of the arm, kept live"}};
+  std::string legend;
+  for (const auto& [c, text] : classes) {
+    const cv::Vec3b bgr = DisplayColor(c);
+    char row[160];
+    std::snprintf(row, sizeof row, "<div><span class=\"swatch\" style=\"background:#%02x%02x%02x\"></span>%s</div>\n",
+                  bgr[2], bgr[1], bgr[0], text);
+    legend += row;
+  }
+  std::string page = kServePage;
+  const std::string placeholder = "<!--LEGEND-->";
+  page.replace(page.find(placeholder), placeholder.size(), legend);
+  return page;
+}
+
+// The status message of one frame: what the page shows beside the image.
+std::string Status(const Triplet& triplet, const HalfDrResult& result, const HalfDrPipeline& pipeline,
+                   const LiveFrameSource* live, double fps, const std::vector<std::string>& messages) {
+  nlohmann::json sensors = nlohmann::json::object();
+  for (CameraRole role : kCameraRoles) {
+    const bool present = !triplet.views[role].color_bgr.empty();
+    const bool active = live == nullptr || live->active()[role];
+    sensors[ToString(role)] = !active ? "lost" : present ? "ok" : "absent";
+  }
+  const StageTimes& t = result.times;
+  nlohmann::json status = {
+      {"frame", triplet.index},
+      {"t_s", static_cast<double>(triplet.timestamp_us) / 1e6},
+      {"fps", fps},
+      {"alpha", pipeline.params().alpha},
+      {"mode", ToString(pipeline.params().hidden.mode)},
+      {"sensors", sensors},
+      {"ms", {{"arm_area", t.arm_area_ms}, {"hidden_area", t.hidden_area_ms}, {"fill_blend", t.fill_blend_ms},
+              {"class_image", t.class_image_ms}, {"memory", t.memory_ms}, {"color_transfer", t.color_ms},
+              {"total", t.total_ms()}}},
+      {"notes", result.notes},
+      {"messages", messages}};
+  return status.dump();
+}
+
+void Serve(ServeOptions& options) {
+  const StopOnSignals stop_early;
+  CheckRunInputOptions(options.run, "serve");
+  if (options.quality < 1 || options.quality > 100) {
+    throw InputError("--quality " + std::to_string(options.quality) + ": expected a JPEG quality from 1 to 100");
+  }
+  if (!IsLoopback(options.server.bind) && options.server.token.empty()) options.server.token = RandomToken();
+  const HalfDrParams params = ResolvePipelineParams(options.run.pipeline).params;
+  RunInput in = OpenRunInput(options.run);
+  HalfDrPipeline pipeline(in.source->rig(), in.robot.get(), in.source->X_WBase(), params);
+  for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+
+  StreamServer server(options.server, Page());
+  std::printf("halfdr serve: open %s in a browser (Ctrl-C stops)\n", server.Url().c_str());
+  if (!IsLoopback(options.server.bind)) {
+    std::printf("halfdr serve: listening beyond this machine; requests without the token are refused\n");
+  }
+  std::fflush(stdout);
+  if (!options.port_file.empty()) {
+    std::ofstream file(options.port_file);
+    file << server.port() << "\n";
+    if (!file) throw InputError("--port-file " + options.port_file + ": cannot write it");
+  }
+
+  const StopOnSignals stop_live(in.live);
+  Triplet triplet;
+  HalfDrResult result;
+  std::deque<Clock::time_point> recent;  // publish times of the last second, for the rate
+  std::vector<std::string> messages;     // what the live input said, kept for the page
+  std::int64_t sequence = 0;
+  // A dataset or a scene plays at its own rate: each frame is handed on at its timestamp,
+  // and a loop starts again one frame period after its last frame.
+  std::optional<Clock::time_point> origin;  // when the frame with timestamp origin_us is due
+  std::int64_t origin_us = 0, last_us = 0;
+  Clock::time_point last_due;
+  std::int64_t period_us = in.scene ? std::llround(1e6 / in.scene->orbit.rate_hz()) : 33333;
+  bool restarted = false;
+  bool ended = false;
+  bool class_sent = false;  // whether the last frame went out with its class map
+  while (!StopOnSignals::stopped()) {
+    if (!ended && !in.source->Next(&triplet)) {
+      if (options.loop && in.live == nullptr) {
+        in.source = Reopen(options.run, in);
+        restarted = true;
+        continue;
+      }
+      ended = true;
+      if (sequence == 0) throw InputError("serve: the input holds no frames");
+      std::printf("halfdr serve: the input ended after frame %d; its image stays on the page until Ctrl-C\n",
+                  triplet.index);
+      std::fflush(stdout);
+    }
+    std::vector<StreamControl> controls;
+    if (ended) {
+      // The last frame is shown again when a control changes what it should look like.
+      controls = server.TakeControls();
+      if (controls.empty() && server.AnyClientShowsClassMap() == class_sent) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        continue;
+      }
+    } else if (in.live == nullptr) {
+      if (!origin || restarted) {
+        origin = restarted ? last_due + std::chrono::microseconds(period_us) : Clock::now();
+        origin_us = triplet.timestamp_us;
+      } else if (triplet.timestamp_us > last_us) {
+        period_us = triplet.timestamp_us - last_us;
+      }
+      restarted = false;
+      last_us = triplet.timestamp_us;
+      last_due = *origin + std::chrono::microseconds(triplet.timestamp_us - origin_us);
+      std::this_thread::sleep_until(last_due);
+    } else {
+      for (std::string& m : in.live->TakeMessages()) {
+        std::fprintf(stderr, "halfdr: %s\n", m.c_str());
+        messages.push_back(std::move(m));
+      }
+    }
+    auto frame = std::make_shared<StreamFrame>();
+    frame->arrived = Clock::now();
+    for (StreamControl& control : server.TakeControls()) controls.push_back(std::move(control));
+    for (const StreamControl& control : controls) {
+      if (control.key == "alpha") pipeline.set_alpha(std::stod(control.value));
+      if (control.key == "mode") pipeline.set_mode(ParseHiddenAreaMode(control.value));
+    }
+    pipeline.Process(triplet, in.past, &result);
+    recent.push_back(Clock::now());
+    while (recent.front() < recent.back() - std::chrono::seconds(1)) recent.pop_front();
+    const double span_s = std::chrono::duration<double>(recent.back() - recent.front()).count();
+    const double fps = recent.size() > 1 && span_s > 0 ? static_cast<double>(recent.size() - 1) / span_s : 0.0;
+    frame->sequence = ++sequence;
+    frame->status_json = Status(triplet, result, pipeline, in.live, fps, messages);
+    frame->half_dr_jpeg = Jpeg(result.half_dr_bgr, options.quality);
+    class_sent = server.AnyClientShowsClassMap();
+    if (class_sent) frame->class_jpeg = Jpeg(result.class_bgr, options.quality);
+    server.Publish(std::move(frame));
+  }
+  if (in.live != nullptr) std::fprintf(stderr, "%s", in.live->Report().c_str());
+  std::printf("halfdr serve: stopped after %lld frames, %lld deliveries\n", static_cast<long long>(sequence),
+              static_cast<long long>(server.frames_delivered()));
+}
+
+}  // namespace
+
+void AddServeCommand(CLI::App& app) {
+  auto options = std::make_shared<ServeOptions>();
+  CLI::App* serve = app.add_subcommand(
+      "serve", "Stream the half-DR image to a web browser, from any input halfdr run takes");
+  AddRunInputOptions(serve, &options->run);
+  serve->add_option("--bind", options->server.bind,
+                    "Address to listen on (default 127.0.0.1: this machine only; any other needs the token)");
+  serve->add_option("--port", options->server.port, "TCP port (default 8080; 0: any free one, printed at start)");
+  serve->add_option("--max-clients", options->server.max_clients, "Browsers watching at once (default 4)");
+  serve->add_option("--token", options->server.token,
+                    "The token every request must carry (default: none on loopback, a random one printed at start otherwise)");
+  serve->add_flag("--loop", options->loop, "Start a dataset or a scene again at its end");
+  serve->add_option("--quality", options->quality, "JPEG quality of the stream, 1 to 100 (default 85)");
+  serve->add_option("--port-file", options->port_file, "Write the port to this file once listening (for scripts)");
+  serve->callback([options] { Serve(*options); });
+}
+
+}  // namespace halfdr::cli
