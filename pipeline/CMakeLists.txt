@@ -1,5 +1,6 @@
 # halfdr_pipeline: what runs with real sensors. No Embree, no Bullet.
 add_library(halfdr_pipeline SHARED
+  src/common/data_path.cpp
   src/common/error.cpp
   src/common/files.cpp
   src/common/format.cpp
@@ -19,6 +20,7 @@ add_library(halfdr_pipeline SHARED
   src/geometry/pose.cpp
   src/geometry/rectification.cpp
   src/geometry/rig.cpp
+  src/geometry/rig_formats.cpp
   src/input/dataset.cpp
   src/input/device_uri.cpp
   src/input/frame_source.cpp
@@ -46,6 +48,8 @@ target_include_directories(halfdr_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 # The matcher's popcount has an instruction of its own on AVX-512 processors with VPOPCNTDQ
 # (Highway's AVX3_DL target, which it builds only when asked).
 set_source_files_properties(src/eval/hamming_match.cpp PROPERTIES COMPILE_DEFINITIONS HWY_WANT_AVX3_DL)
+# The shipped data when nothing else says where it is (halfdr/common/data_path.h).
+set_source_files_properties(src/common/data_path.cpp PROPERTIES COMPILE_DEFINITIONS HALFDR_BUILD_DATA_DIR="${HALFDR_SOURCE_DIR}")
 set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
 target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -23,6 +23,7 @@ add_executable(pipeline_tests
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rectification_test.cpp
   pipeline/geometry/rig_test.cpp
+  pipeline/geometry/rig_formats_test.cpp
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp
   pipeline/input/triplet_assembler_test.cpp
@@ -168,6 +169,11 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
 
+# halfdr serve's server: what it serves and what it refuses (tests/tools/stream_server_test.cpp).
+add_executable(stream_server_tests tools/stream_server_test.cpp test_main.cpp)
+target_link_libraries(stream_server_tests PRIVATE halfdr_stream_server halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock)
+gtest_discover_tests(stream_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
 # halfdr serve in headless Chromium (tests/tools/serve_browser.cpp); skipped without it.
 add_executable(serve_browser tools/serve_browser.cpp)
 target_link_libraries(serve_browser PRIVATE halfdr_warnings nlohmann_json::nlohmann_json)
@@ -184,11 +190,6 @@ endif()
 if(NOT HALFDR_WITH_OPENNI2)
   set_tests_properties(serve.browser_sensor_lost PROPERTIES DISABLED TRUE)  # the simulated sensors
 endif()
-# Known failure, under investigation: in the halfdr binary, the same frame processed again
-# (and frames 136 on of the paper scene, where the arm stands still) shows the arm instead
-# of the background in part of the arm area; the same calls from a program of their own give
-# the right image. The test is right; it stays off until the pipeline is.
-set_tests_properties(serve.browser_controls PROPERTIES DISABLED TRUE)
 
 # A sweep on a one-node Slurm cluster started by the test, as the README runs it
 # (tests/tools/slurm_sweep.sh). It needs slurm-wlm and munge (tools/setup installs them) and

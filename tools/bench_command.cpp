@@ -24,7 +24,7 @@ namespace {
 
 // The benchmark programs, in the order they run.
 const std::vector<std::string>& BenchmarkPrograms() {
-  static const std::vector<std::string> programs = {"sim_bench", "pipeline_bench", "cli_bench"};
+  static const std::vector<std::string> programs = {"sim_bench", "pipeline_bench", "cli_bench", "serve_bench"};
   return programs;
 }
 

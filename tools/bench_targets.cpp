@@ -84,6 +84,10 @@ const std::vector<Target>& Targets() {
          if (!frame) return std::nullopt;
          return 1e3 / *frame;
        }},
+      {"halfdr serve: a frame's arrival to its delivery, 1 client", "ms", false, 1e3 / 30,
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:1/pipeline:1/real_time"); }},
+      {"halfdr serve: a frame's arrival to its delivery, 4 clients", "ms", false, 1e3 / 30,
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:4/pipeline:1/real_time"); }},
   };
   return targets;
 }

@@ -31,7 +31,7 @@ void AddDemoCommand(CLI::App& app) {
     MakeOutputDirectory(options->out, "--out");
     RunEval(eval);
     RunOptions run = *options;
-    run.video = options->out + "/half_dr.avi";
+    run.video = options->out + "/half_dr.mp4";
     RunHalfDr(run);
     std::printf("the report is %s/index.html; the half-DR video is %s\n", eval.report.c_str(), run.video.c_str());
   });

@@ -11,6 +11,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "stop_signals.h"
+#include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/worker_threads.h"
 
@@ -19,18 +20,19 @@ namespace halfdr::cli {
 // The shipped data: HALFDR_DATA_DIR when set; else, for an installed halfdr, the data
 // installed beside it (<prefix>/bin/halfdr -> <prefix>/share/halfdr, HALFDR_DATA_FROM_BIN)
 // when that directory exists; else the source tree this binary was built from.
-std::filesystem::path DataPath(const std::string& relative) {
-  if (const char* dir = std::getenv("HALFDR_DATA_DIR"); dir != nullptr && *dir != '\0') {
-    return std::filesystem::path(dir) / relative;
-  }
-  static const std::filesystem::path installed = [] {
-    std::error_code error;
-    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (error) return std::filesystem::path();
+std::filesystem::path DataPath(const std::string& relative) { return halfdr::DataDirectory() / relative; }
+
+// The shipped data for this binary: the installed share/halfdr beside its bin/
+// (HALFDR_DATA_FROM_BIN, relative to its directory) when it exists, else the source tree
+// it was built from; HALFDR_DATA_DIR, when set, goes before both (data_path.h).
+std::filesystem::path BinaryDataDirectory() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
     const std::filesystem::path data = (self.parent_path() / HALFDR_DATA_FROM_BIN).lexically_normal();
-    return std::filesystem::is_directory(data, error) ? data : std::filesystem::path();
-  }();
-  return (installed.empty() ? std::filesystem::path(HALFDR_SOURCE_DIR) : installed) / relative;
+    if (std::filesystem::is_directory(data, error)) return data;
+  }
+  return HALFDR_SOURCE_DIR;
 }
 
 }  // namespace halfdr::cli
@@ -38,10 +40,12 @@ std::filesystem::path DataPath(const std::string& relative) {
 namespace {
 
 int Run(int argc, char** argv) {
+  halfdr::SetDataDirectory(halfdr::cli::BinaryDataDirectory());
   CLI::App app{
       "halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.\n"
       "Draws the robot arm translucent over the background it hides, recovered from the\n"
       "left and right sensors' depth and color, and simulates the rig to validate it."};
+  app.name("halfdr");
   app.require_subcommand(1);
   app.set_version_flag("--version", "halfdr 0.1.0");
   halfdr::cli::AddRobotCommand(app);
@@ -61,6 +65,11 @@ int Run(int argc, char** argv) {
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);
   halfdr::cli::RejectNonFiniteNumbers(app);
+  // Bare `halfdr`: what it does and its commands, as --help gives them.
+  if (argc == 1) {
+    std::cout << app.help();
+    return 0;
+  }
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;
     bool found = false;

@@ -67,7 +67,7 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
   if (!options.joints.empty()) {
     HALFDR_CHECK(robot != nullptr);
     if (options.joints == "-") {
-      joints = std::make_unique<StreamJointSource>(std::cin, "standard input", static_cast<int>(robot->num_positions()));
+      joints = std::make_unique<StreamJointSource>(std::cin, "standard input", robot->position_names());
     } else {
       joints = std::make_unique<TrajectoryJointSource>(JointTrajectory::Load(options.joints), *robot, options.joints);
     }

@@ -1,6 +1,8 @@
 #pragma once
 
-// A progress bar on stderr when it is a terminal; silent otherwise (CI logs, pipes).
+// A progress bar on stderr when it is a terminal; silent otherwise (CI logs, pipes). Each
+// update rewrites the whole line (ANSI "erase to the end of the line"), and Finish()
+// erases it, so that what is printed next starts on a clean line.
 
 #include <chrono>
 #include <cstdio>
@@ -25,13 +27,13 @@ class Progress {
     const double rate = seconds > 0 ? done / seconds : 0;
     const int width = 30;
     const int filled = done * width / total_;
-    std::fprintf(stderr, "\r%s [%s%s] %d/%d %.1f/s", what_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
+    std::fprintf(stderr, "\r\033[K%s [%s%s] %d/%d %.1f/s", what_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
                  std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total_, rate);
-    if (rate > 0 && done < total_) std::fprintf(stderr, ", %.0f s left ", (total_ - done) / rate);
+    if (rate > 0 && done < total_) std::fprintf(stderr, ", %.0f s left", (total_ - done) / rate);
     std::fflush(stderr);
   }
   void Finish() {
-    if (enabled_ && !finished_) std::fprintf(stderr, "\n");
+    if (enabled_ && !finished_) std::fprintf(stderr, "\r\033[K");
     finished_ = true;
   }
   double Elapsed() const {

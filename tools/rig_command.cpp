@@ -1,7 +1,9 @@
 // halfdr rig check: a rig file's cameras, baselines, distance from parallel-view, and how
-// the pipeline serves it (as it is, or rectified).
+// the pipeline serves it (as it is, or rectified). halfdr rig export and import: the rig in
+// OpenCV's and ROS's formats (halfdr/geometry/rig_formats.h).
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "cli_checks.h"
@@ -10,11 +12,13 @@
 #include "halfdr/geometry/pose.h"
 #include "halfdr/geometry/rectification.h"
 #include "halfdr/geometry/rig.h"
+#include "halfdr/geometry/rig_formats.h"
 
 namespace halfdr::cli {
 
 void AddRigCommand(CLI::App& app) {
-  CLI::App* rig_app = app.add_subcommand("rig", "Inspect a rig file (the center RGB-D camera and one or two side cameras)");
+  CLI::App* rig_app = app.add_subcommand(
+      "rig", "Inspect a rig file (the center RGB-D camera and one or two side cameras), or convert it for other tools");
   rig_app->require_subcommand(1);
   struct Options {
     std::string file = DataPath("scenes/rigs/paper_rig.yaml").string();
@@ -58,6 +62,49 @@ void AddRigCommand(CLI::App& app) {
     if (options->strict && !report.parallel()) {
       throw InputError(options->file + ": the rig is not parallel-view (see above)");
     }
+  });
+
+  struct Conversion {
+    std::string from = DataPath("scenes/rigs/paper_rig.yaml").string();
+    std::string format;
+    std::string out;
+    bool overwrite = false;
+  };
+  auto exported = std::make_shared<Conversion>();
+  CLI::App* export_app = rig_app->add_subcommand(
+      "export", "Write the rig for other tools: OpenCV FileStorage YAML (K, D, R, T per camera) or ROS camera_info files "
+                "and static transforms");
+  export_app->add_option("file", exported->from, "Rig file")->capture_default_str();
+  export_app->add_option("--format", exported->format, "opencv (one .yaml file) or ros (a directory)")
+      ->required()->check(CLI::IsMember({"opencv", "ros"}));
+  export_app->add_option("--out", exported->out, "The file (opencv) or directory (ros) to write")->required();
+  export_app->add_flag("--overwrite", exported->overwrite, "Replace what is there");
+  export_app->callback([exported] {
+    const Rig rig = Rig::Load(exported->from);
+    if (std::filesystem::exists(exported->out) && !exported->overwrite) {
+      throw InputError("--out " + exported->out + ": exists (give --overwrite to replace it)");
+    }
+    if (exported->format == "opencv") {
+      WriteRigOpenCv(rig, exported->out);
+    } else {
+      WriteRigRos(rig, exported->out);
+    }
+    std::printf("wrote %s\n", exported->out.c_str());
+  });
+
+  auto imported = std::make_shared<Conversion>();
+  CLI::App* import_app = rig_app->add_subcommand("import", "Make a rig file from what rig export writes (OpenCV or ROS)");
+  import_app->add_option("from", imported->from, "The OpenCV .yaml file or the ROS directory")->required();
+  import_app->add_option("--format", imported->format, "opencv or ros")->required()->check(CLI::IsMember({"opencv", "ros"}));
+  import_app->add_option("--out", imported->out, "Rig file to write")->required();
+  import_app->add_flag("--overwrite", imported->overwrite, "Replace the rig file if it exists");
+  import_app->callback([imported] {
+    if (std::filesystem::exists(imported->out) && !imported->overwrite) {
+      throw InputError("--out " + imported->out + ": exists (give --overwrite to replace it)");
+    }
+    const Rig rig = imported->format == "opencv" ? ReadRigOpenCv(imported->from) : ReadRigRos(imported->from);
+    rig.Save(imported->out);
+    std::printf("wrote %s\n", imported->out.c_str());
   });
 }
 

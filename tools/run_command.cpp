@@ -12,7 +12,6 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "cli_checks.h"
 #include "commands.h"
@@ -23,6 +22,7 @@
 #include "image_writer.h"
 #include "live_view.h"
 #include "run_input.h"
+#include "video_out.h"
 #include "progress.h"
 #include "stop_signals.h"
 
@@ -34,24 +34,17 @@ void AddRunCommand(CLI::App& app) {
   AddRunInputOptions(run, options.get());
   run->add_flag("--view", options->view, "Show the half-DR image in a window (keys: + - alpha, c class map, q quit)");
   run->add_option("--out", options->out, "Output directory")->required();
-  run->add_option("--video", options->video, "Also write the half-DR images as a video (.avi or .mp4)");
+  run->add_option("--video", options->video,
+                  "Also write the half-DR images as a video at the data's frame rate: .mp4 (H.264, which "
+                  "browsers play) or .avi (Motion JPEG)");
   run->callback([options] { RunHalfDr(*options); });
 }
 
 // The combinations of options `halfdr run` refuses.
-// --video FILE names a .avi or .mp4 file (not a directory).
-void CheckVideoPath(const std::string& path) {
-  if (path.empty()) return;
-  const std::string extension = std::filesystem::path(path).extension().string();
-  if (std::filesystem::is_directory(path) || (extension != ".avi" && extension != ".mp4")) {
-    throw InputError("--video " + path + ": expected a .avi or .mp4 file to write");
-  }
-}
-
 void CheckRunOptions(const RunOptions& options) {
   CheckRunInputOptions(options, "run");
   CheckOutputDirectory(options.out, "--out");
-  CheckVideoPath(options.video);
+  if (!options.video.empty()) VideoOut::CheckPath(options.video, "--video");
 }
 
 // The recovered depth (metres, 0 where none) as a 16-bit millimetre image, 0 = none.
@@ -64,19 +57,6 @@ void RecoveredDepthMm(const cv::Mat& depth_m, cv::Mat* depth_mm) {
   }
 }
 
-// --video FILE: the half-DR images as an MJPG (.avi) or MPEG-4 (.mp4) video.
-void OpenVideo(const std::string& path, const PinholeCamera& center, cv::VideoWriter* video) {
-  if (path.empty()) return;
-  CheckVideoPath(path);
-  const std::string extension = std::filesystem::path(path).extension().string();
-  const int fourcc =
-      extension == ".mp4" ? cv::VideoWriter::fourcc('m', 'p', '4', 'v') : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-  const double rate = 30.0;
-  if (!video->open(path, fourcc, rate, cv::Size(center.width(), center.height()))) {
-    throw InputError(path + ": cannot write a video (expected a .avi or .mp4 file in a writable directory)");
-  }
-}
-
 // What summary.json and the last lines of `halfdr run` say: class shares, the age of the
 // filled pixels and stage times.
 struct RunTally {
@@ -86,6 +66,7 @@ struct RunTally {
   int frames = 0;
   std::vector<std::string> notes_seen;
   nlohmann::json per_frame = nlohmann::json::array();
+  nlohmann::json video;  // the --video file and its frame rate, null without one
 
   static std::int64_t ArmPixels(const std::array<std::int64_t, 7>& counts) {
     return counts[1] + counts[2] + counts[3] + counts[4] + counts[6];
@@ -141,6 +122,7 @@ struct RunTally {
                           {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)},
                           {"memory", mean(total.memory_ms)}, {"color_transfer", mean(total.color_ms)},
                           {"total", mean(total.total_ms())}}},
+        {"video", video},
         {"per_frame", per_frame}};
     const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
     std::ofstream(summary_path) << summary.dump(2) << "\n";
@@ -195,8 +177,10 @@ void RunHalfDr(const RunOptions& opts) {
   for (const std::string& warning : pipeline.warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
 
   MakeOutputDirectory(options->out, "--out");
-  cv::VideoWriter video;
-  OpenVideo(options->video, source->rig().center(), &video);
+  std::optional<VideoOut> video;
+  if (!options->video.empty()) {
+    video.emplace(options->video, "--video", cv::Size(source->rig().center().width(), source->rig().center().height()));
+  }
 
   const int total_frames = source->num_frames();
   Progress progress("run", total_frames);
@@ -226,12 +210,14 @@ void RunHalfDr(const RunOptions& opts) {
                                         {"_age.png", &age_ms}}) {
       writer.Write(base.string() + suffix, *image);
     }
-    if (video.isOpened()) video.write(result.half_dr_bgr);
+    if (video) video->Write(result.half_dr_bgr, triplet.timestamp_us);
     tally.Add(triplet, result);
     progress.Update(tally.frames);
   }
   writer.Finish();
   progress.Finish();
+  // The rate to 0.01 frames per second: timestamps in microseconds give 3.000003 for 3.
+  if (video) tally.video = {{"file", options->video}, {"frames_per_s", std::round(100 * video->Finish()) / 100}};
   print_messages();
   if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());
   tally.WriteSummary(params, options->out);

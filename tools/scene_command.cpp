@@ -61,10 +61,11 @@ void AddSceneCommand(CLI::App& app) {
   generate->callback([generate_options] {
     const GenerateOptions& o = *generate_options;
     sim::SceneAssets assets;
-    assets.rig = DataPath("scenes/rigs/paper_rig.yaml");
-    assets.urdf = DataPath("robots/hp3j/hp3j.urdf");
-    assets.orbit = DataPath("robots/hp3j/debris_removal_orbit.yaml");
-    assets.texture = DataPath("scenes/textures/brick_wall.png");
+    // Named in the shipped data, so that the scene keeps working wherever it is copied.
+    assets.rig = "halfdr://scenes/rigs/paper_rig.yaml";
+    assets.urdf = "halfdr://robots/hp3j/hp3j.urdf";
+    assets.orbit = "halfdr://robots/hp3j/debris_removal_orbit.yaml";
+    assets.texture = "halfdr://scenes/textures/brick_wall.png";
     const auto written = sim::GenerateScene(o.kind, o.seed, o.out, assets);
     // Loading it settles the debris and checks every path in it; a scene that does not load
     // is not left behind.

@@ -11,7 +11,6 @@
 #include <random>
 #include <thread>
 
-#include <boost/asio/ip/address.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -53,11 +52,6 @@ std::string RandomToken() {
   return token;
 }
 
-bool IsLoopback(const std::string& bind) {
-  boost::system::error_code ec;
-  const auto address = boost::asio::ip::make_address(bind, ec);
-  return !ec && address.is_loopback();
-}
 
 std::string Jpeg(const cv::Mat& bgr, int quality) {
   std::vector<unsigned char> bytes;
@@ -125,6 +119,7 @@ std::string Status(const Triplet& triplet, const HalfDrResult& result, const Hal
 void Serve(ServeOptions& options) {
   const StopOnSignals stop_early;
   CheckRunInputOptions(options.run, "serve");
+  CheckStreamServerOptions(options.server);
   if (options.quality < 1 || options.quality > 100) {
     throw InputError("--quality " + std::to_string(options.quality) + ": expected a JPEG quality from 1 to 100");
   }

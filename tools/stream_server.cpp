@@ -76,6 +76,24 @@ Response Reply(const Request& request, http::status status, std::string body,
 
 }  // namespace
 
+void CheckStreamServerOptions(const StreamServerOptions& options) {
+  beast::error_code ec;
+  asio::ip::make_address(options.bind, ec);
+  if (ec) throw InputError("--bind " + options.bind + ": expected an IP address (127.0.0.1, ::1, 0.0.0.0, ...)");
+  if (options.port < 0 || options.port > 65535) {
+    throw InputError("--port " + std::to_string(options.port) + ": expected 0 (any free port) to 65535");
+  }
+  if (options.max_clients < 1) {
+    throw InputError("--max-clients " + std::to_string(options.max_clients) + ": expected at least 1");
+  }
+}
+
+bool IsLoopback(const std::string& bind) {
+  beast::error_code ec;
+  const asio::ip::address address = asio::ip::make_address(bind, ec);
+  return !ec && address.is_loopback();
+}
+
 struct StreamServer::Impl {
   asio::io_context io;
   tcp::acceptor acceptor{io};
@@ -99,15 +117,9 @@ struct StreamServer::Impl {
 
 StreamServer::StreamServer(const StreamServerOptions& options, std::string page_html)
     : options_(options), page_(std::move(page_html)), impl_(std::make_unique<Impl>()) {
+  CheckStreamServerOptions(options);
   beast::error_code ec;
   const asio::ip::address address = asio::ip::make_address(options.bind, ec);
-  if (ec) throw InputError("--bind " + options.bind + ": expected an IP address (127.0.0.1, ::1, 0.0.0.0, ...)");
-  if (options.port < 0 || options.port > 65535) {
-    throw InputError("--port " + std::to_string(options.port) + ": expected 0 (any free port) to 65535");
-  }
-  if (options.max_clients < 1) {
-    throw InputError("--max-clients " + std::to_string(options.max_clients) + ": expected at least 1");
-  }
   const tcp::endpoint endpoint(address, static_cast<unsigned short>(options.port));
   tcp::acceptor& acceptor = impl_->acceptor;
   acceptor.open(endpoint.protocol(), ec);
@@ -193,6 +205,10 @@ void StreamServer::Impl::Watchdog(StreamServer& s) {
 
 void StreamServer::Impl::Session(StreamServer& s, tcp::socket socket) {
   const int fd = socket.native_handle();
+  // A frame is two messages, the status and the image: sent at once, not held back for
+  // the acknowledgement of the first (Nagle's algorithm).
+  beast::error_code no_delay;
+  socket.set_option(tcp::no_delay(true), no_delay);
   bool stopping = false;
   {
     std::lock_guard<std::mutex> lock(s.mutex_);
@@ -222,10 +238,9 @@ void StreamServer::Impl::Session(StreamServer& s, tcp::socket socket) {
   beast::error_code ignored;
   socket.shutdown(tcp::socket::shutdown_both, ignored);
   socket.close(ignored);
-  {
-    std::lock_guard<std::mutex> lock(s.mutex_);
-    --s.connections_;
-  }
+  // The last touch of the server: its destructor may go on as soon as the lock is free.
+  std::lock_guard<std::mutex> lock(s.mutex_);
+  --s.connections_;
   s.sessions_done_.notify_all();
 }
 

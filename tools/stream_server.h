@@ -30,6 +30,12 @@ struct StreamServerOptions {
   std::string token;      // when not empty, required of every request
 };
 
+// Throws InputError naming the option for a bind address that is not an IP address, a
+// port outside 0 to 65535 and fewer than one client.
+void CheckStreamServerOptions(const StreamServerOptions& options);
+// Whether the address is a loopback one (127.0.0.0/8, ::1).
+bool IsLoopback(const std::string& bind);
+
 // One frame as it goes out.
 struct StreamFrame {
   std::int64_t sequence = 0;  // increasing; clients skip to the newest

@@ -3,15 +3,15 @@
 scene:
   name: block_falls
   seed: 21
-  rig: ../rigs/paper_rig.yaml
+  rig: halfdr://scenes/rigs/paper_rig.yaml
   robot:
-    urdf: ../../robots/hp3j/hp3j.urdf
+    urdf: halfdr://robots/hp3j/hp3j.urdf
     base: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}
-    orbit: ../../robots/hp3j/debris_removal_orbit.yaml
+    orbit: halfdr://robots/hp3j/debris_removal_orbit.yaml
     material: motoman_blue
   materials:
     motoman_blue: {rgb: [0.10, 0.25, 0.60]}
-    brick_picture: {texture: ../textures/brick_wall.png}
+    brick_picture: {texture: halfdr://scenes/textures/brick_wall.png}
     concrete: {rgb: [0.45, 0.45, 0.43]}
     debris: {rgb: [0.70, 0.66, 0.58]}
   floor: {material: concrete, half_size_m: 3.0}

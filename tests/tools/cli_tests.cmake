@@ -3,6 +3,7 @@ set(hp3j ${HALFDR_SOURCE_DIR}/robots/hp3j)
 set(paper_rig ${HALFDR_SOURCE_DIR}/scenes/rigs/paper_rig.yaml)
 
 halfdr_cli_test(help ARGS "--help" EXPECT "robot")
+halfdr_cli_test(bare ARGS "" EXPECT "serve")
 halfdr_cli_test(robot_check ARGS "robot|check" EXPECT "6 movable")
 halfdr_cli_test(robot_pose ARGS "robot|pose|--q-deg|0,90,90,0,0,0" EXPECT "0.5320    0.0000    0.2920")
 halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal_orbit.yaml|--t|4.5|--json"
@@ -69,6 +70,14 @@ halfdr_cli_test(run_bad_alpha FAIL ARGS "run|--scene|${paper_scene}|--out|out|--
 halfdr_cli_test(eval_bad_param FAIL ARGS "eval|--scene|${paper_scene}|--max-e-px|nan|--json|e.json"
                 EXPECT "--max-e-px: nan should be a finite number")
 halfdr_cli_test(run_no_input FAIL ARGS "run|--out|out" EXPECT "run: give --input DATASET, --scene FILE or --driver openni2|oni")
+halfdr_cli_test(serve_no_input FAIL ARGS "serve" EXPECT "serve: give --input DATASET, --scene FILE or --driver openni2|oni")
+halfdr_cli_test(serve_bad_bind FAIL ARGS "serve|--scene|${paper_scene}|--bind|nowhere"
+                EXPECT "--bind nowhere: expected an IP address (127.0.0.1, ::1, 0.0.0.0, ...)")
+halfdr_cli_test(serve_bad_port FAIL ARGS "serve|--scene|${paper_scene}|--port|70000"
+                EXPECT "--port 70000: expected 0 (any free port) to 65535")
+halfdr_cli_test(serve_no_clients FAIL ARGS "serve|--scene|${paper_scene}|--max-clients|0" EXPECT "--max-clients 0: expected at least 1")
+halfdr_cli_test(serve_bad_quality FAIL ARGS "serve|--scene|${paper_scene}|--quality|0"
+                EXPECT "--quality 0: expected a JPEG quality from 1 to 100")
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
 # The zero-crossing mode's gates are the goals of the validation issue (measured 0.9953

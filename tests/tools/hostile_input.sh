@@ -43,7 +43,7 @@ bad() {
 # Files made from the shipped ones, with one thing wrong each.
 rig=$src/scenes/rigs/paper_rig.yaml
 orbit=$src/robots/hp3j/debris_removal_orbit.yaml
-sed -e "s#rigs/paper_rig.yaml#$rig#" -e "s#\.\./robots#$src/robots#g" -e "s#textures/#$src/scenes/textures/#" \
+sed -e "s#halfdr://scenes/rigs/paper_rig.yaml#$rig#" -e "s#halfdr://robots#$src/robots#g" -e "s#halfdr://scenes/textures/#$src/scenes/textures/#" \
   "$src/scenes/paper_debris.yaml" >scene.yaml
 mkdir -p hp3j dir
 ln -s "$src/robots/hp3j/meshes" hp3j/meshes
@@ -148,7 +148,7 @@ bad pose_t_nan "--t: nan should be a finite number" "$halfdr" robot pose --orbit
 bad pose_t_off_orbit "--t: 100 s is not on the orbit $orbit; expected a time in [0, 9] s" \
   "$halfdr" robot pose --orbit "$orbit" --t 100
 bad depth_zero "--depth: 0 should be a number in [0.01, 1000]" "$halfdr" rig check "$rig" --depth 0
-bad video_directory "--video dir: expected a .avi or .mp4 file to write" \
+bad video_directory "--video dir: expected a .mp4 (H.264, which browsers play) or .avi (Motion JPEG) file to write" \
   "$halfdr" run --scene scene.yaml --frames 0:1 --out o4 --video dir
 # An image that cannot be written (here a directory stands where it goes): the writing
 # thread's error reaches the run, which stops with it. The dataset's own masks, so that it

@@ -48,6 +48,9 @@ class Child {
     pid_ = fork();
     if (pid_ < 0) throw Failure("fork failed");
     if (pid_ == 0) {
+      // A process group of its own, ended whole: Debian's chromium-headless-shell is a
+      // script that starts the browser as its child.
+      setpgid(0, 0);
       // The DevTools pipe: the browser reads on 3 and writes on 4.
       if (to_child >= 0) {
         dup2(to_child, 3);
@@ -64,22 +67,25 @@ class Child {
       execvp(args[0], args.data());
       _exit(127);
     }
+    setpgid(pid_, pid_);  // also here, so that it holds before the child gets to it
   }
   ~Child() { Stop(); }
-  // SIGINT, as Ctrl-C; the exit status (or -1 when it had to be killed).
+  // SIGINT to its process group, as Ctrl-C; the exit status (or -1 when it had to be
+  // killed). The group's other processes are killed after it has ended.
   int Stop() {
     if (pid_ <= 0) return status_;
-    kill(pid_, SIGINT);
+    kill(-pid_, SIGINT);
     for (int i = 0; i < 100; ++i) {
       int status = 0;
       if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        kill(-pid_, SIGKILL);
         pid_ = 0;
         status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         return status_;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    kill(pid_, SIGKILL);
+    kill(-pid_, SIGKILL);
     waitpid(pid_, nullptr, 0);
     pid_ = 0;
     status_ = -1;
@@ -164,7 +170,7 @@ class Page {
     session_ = tools_->Call("Target.attachToTarget", {{"targetId", target["targetId"]}, {"flatten", true}})["sessionId"];
     tools_->Call("Page.enable", json::object(), session_);
     tools_->Call("Emulation.setDeviceMetricsOverride",
-                 {{"width", 1000}, {"height", 560}, {"deviceScaleFactor", 1}, {"mobile", false}}, session_);
+                 {{"width", 1000}, {"height", 600}, {"deviceScaleFactor", 1}, {"mobile", false}}, session_);
     tools_->Call("Page.navigate", {{"url", url}}, session_);
   }
 

@@ -1,11 +1,13 @@
 #include "halfdr/robot/joint_state.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -43,17 +45,30 @@ struct StreamJointSource::Shared {
 
 namespace {
 
-void ReadJointStates(std::istream& in, const std::string& name, int num_joints, StreamJointSource::Shared& shared);
+void ReadJointStates(std::istream& in, const std::string& name, const std::vector<std::string>& joint_names,
+                     StreamJointSource::Shared& shared);
+
+std::vector<std::string> NumberedJoints(int num_joints) {
+  std::vector<std::string> names;
+  for (int j = 0; j < num_joints; ++j) names.push_back("");
+  return names;
+}
 
 }  // namespace
 
 StreamJointSource::StreamJointSource(std::istream& in, std::string name, int num_joints, double wait_s)
-    : name_(std::move(name)), num_joints_(num_joints), wait_s_(wait_s), shared_(std::make_shared<Shared>()) {
+    : StreamJointSource(in, std::move(name), NumberedJoints(num_joints), wait_s) {}
+
+StreamJointSource::StreamJointSource(std::istream& in, std::string name, std::vector<std::string> joint_names,
+                                     double wait_s)
+    : name_(std::move(name)), num_joints_(static_cast<int>(joint_names.size())), wait_s_(wait_s),
+      shared_(std::make_shared<Shared>()) {
   // The reader blocks in getline until the stream has a line or ends; a controller stream
   // that never ends must not hold the process at exit, so the thread runs detached and
   // shares ownership of what it fills.
-  std::thread([&in, name = name_, num_joints, shared = shared_] { ReadJointStates(in, name, num_joints, *shared); })
-      .detach();
+  std::thread([&in, name = name_, names = std::move(joint_names), shared = shared_] {
+    ReadJointStates(in, name, names, *shared);
+  }).detach();
 }
 
 StreamJointSource::~StreamJointSource() = default;
@@ -63,27 +78,110 @@ namespace {
 // Timestamps are microseconds in 64 bits.
 constexpr double kMaxStreamSeconds = 9.2e12;
 
-void ReadJointStates(std::istream& in, const std::string& name, int num_joints, StreamJointSource::Shared& shared) {
+// The columns a header line names: which holds t_s, and per robot joint its column and
+// the factor to radians (metres for prismatic joints).
+struct Columns {
+  std::size_t count = 0;
+  std::size_t t = 0;
+  std::vector<std::size_t> joint;
+  std::vector<double> to_si;
+};
+
+// A header: "frame,t_s,joint_s_deg,..." as `halfdr orbit --csv` writes it, or any order of
+// t_s and NAME_deg, NAME_rad or NAME_m for every joint (a ROS JointState's names and
+// radians); an empty string on success, else what is wrong.
+std::string ReadHeader(const std::vector<std::string>& fields, const std::vector<std::string>& joint_names,
+                       Columns* columns) {
+  std::string expected;
+  for (const std::string& n : joint_names) expected += (expected.empty() ? "" : ", ") + n;
+  if (joint_names.empty() || joint_names.front().empty()) return "a header line needs the robot's joint names";
+  columns->count = fields.size();
+  columns->joint.assign(joint_names.size(), fields.size());
+  columns->to_si.assign(joint_names.size(), 1.0);
+  bool has_t = false;
+  for (std::size_t c = 0; c < fields.size(); ++c) {
+    const std::string& f = fields[c];
+    if (f == "frame") continue;
+    if (f == "t_s") {
+      has_t = true;
+      columns->t = c;
+      continue;
+    }
+    double factor = 0;
+    std::string joint;
+    for (const auto& [suffix, to_si] : {std::pair<std::string, double>{"_deg", DegToRad(1.0)}, {"_rad", 1.0}, {"_m", 1.0}}) {
+      if (f.size() > suffix.size() && f.compare(f.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        joint = f.substr(0, f.size() - suffix.size());
+        factor = to_si;
+      }
+    }
+    const auto at = std::find(joint_names.begin(), joint_names.end(), joint);
+    if (factor == 0 || at == joint_names.end()) {
+      return "column \"" + f + "\": expected frame, t_s, or a joint's name with _deg, _rad or _m (joints: " +
+             expected + ")";
+    }
+    const auto j = static_cast<std::size_t>(at - joint_names.begin());
+    columns->joint[j] = c;
+    columns->to_si[j] = factor;
+  }
+  if (!has_t) return "no t_s column";
+  for (std::size_t j = 0; j < joint_names.size(); ++j) {
+    if (columns->joint[j] == fields.size()) return "no column for joint " + joint_names[j];
+  }
+  return "";
+}
+
+void ReadJointStates(std::istream& in, const std::string& name, const std::vector<std::string>& joint_names,
+                     StreamJointSource::Shared& shared) {
+  const int num_joints = static_cast<int>(joint_names.size());
   std::string line;
   int number = 0;
+  std::optional<Columns> header;
+  bool first = true;
   while (std::getline(in, line)) {
     ++number;
     const std::size_t hash = line.find('#');
     if (hash != std::string::npos) line.resize(hash);
-    std::istringstream fields(line);
+    std::replace(line.begin(), line.end(), ',', ' ');  // CSV as well as spaces
+    std::istringstream split(line);
+    std::vector<std::string> fields;
+    for (std::string field; split >> field;) fields.push_back(field);
+    if (fields.empty()) continue;
     std::vector<double> values;
     bool clean = true;
-    for (std::string field; clean && fields >> field;) {
+    for (const std::string& field : fields) {
       double value = 0;
-      clean = ParseFiniteNumber(field, &value);  // the whole field: "2.5.5" is not 2.5
+      clean = clean && ParseFiniteNumber(field, &value);  // the whole field: "2.5.5" is not 2.5
       values.push_back(value);
     }
-    if (values.empty()) continue;
     const std::string where = name + " line " + std::to_string(number) + ": ";
+    if (first && std::isalpha(static_cast<unsigned char>(fields.front().front())) != 0 &&
+        !ParseFiniteNumber(fields.front(), &values.front())) {
+      // The first line names its columns (a name begins with a letter; "nan" is a number).
+      first = false;
+      header.emplace();
+      const std::string problem = ReadHeader(fields, joint_names, &*header);
+      if (problem.empty()) continue;
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      shared.error = where + problem;
+      break;
+    }
+    first = false;
+    if (header && clean && values.size() == header->count) {
+      std::vector<double> ordered{values[header->t]};
+      for (int j = 0; j < num_joints; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        ordered.push_back(RadToDeg(values[header->joint[k]] * header->to_si[k]));  // to radians again below
+      }
+      values = ordered;
+    }
     std::lock_guard<std::mutex> lock(shared.mutex);
     if (!clean || static_cast<int>(values.size()) != num_joints + 1) {
-      shared.error = where + "expected " + std::to_string(num_joints + 1) + " numbers (t_s, then " +
-                     std::to_string(num_joints) + " joint positions in degrees), got \"" + line + "\"";
+      shared.error = where + "expected " +
+                     (header ? std::to_string(header->count) + " numbers, one per column of the header"
+                             : std::to_string(num_joints + 1) + " numbers (t_s, then " + std::to_string(num_joints) +
+                                   " joint positions in degrees)") +
+                     ", got \"" + line + "\"";
       break;
     }
     if (!(std::abs(values[0]) <= kMaxStreamSeconds)) {

@@ -1,5 +1,6 @@
 #include "halfdr/sim/scene/scene.h"
 
+#include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
@@ -12,8 +13,12 @@ namespace fs = std::filesystem;
 fs::path RelativePath(yaml::MapReader& map, const std::string& key, const fs::path& base, bool required) {
   const std::string text = required ? map.String(key) : map.String(key, "");
   if (text.empty()) return {};
-  const fs::path path(text);
-  return path.is_absolute() ? path : base / path;
+  try {
+    return ResolvePath(text, base);
+  } catch (const InputError& e) {
+    map.Problem(key, e.what());
+    return {};
+  }
 }
 
 namespace {

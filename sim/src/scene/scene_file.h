@@ -19,8 +19,8 @@
 
 namespace halfdr::sim {
 
-// Reads `key` as a path relative to the scene file's directory `base`; empty when absent
-// and optional.
+// Reads `key` as a path relative to the scene file's directory `base`, or in the shipped
+// data when it begins halfdr:// (halfdr/common/data_path.h); empty when absent and optional.
 std::filesystem::path RelativePath(yaml::MapReader& map, const std::string& key, const std::filesystem::path& base,
                                    bool required);
 

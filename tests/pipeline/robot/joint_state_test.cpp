@@ -42,6 +42,39 @@ TEST(StreamJointSourceTest, HoldsTheLatestLineAtOrBeforeTheTimestamp) {
   EXPECT_NEAR(source.At(5000000)[0], DegToRad(20), 1e-12);  // after the last: the last
 }
 
+TEST(StreamJointSourceTest, AHeaderNamesTheColumnsInAnyOrderAndUnit) {
+  const std::vector<std::string> names = Hp3j().position_names();
+  ASSERT_EQ(names.size(), 6u);
+  // As `halfdr orbit --csv` writes it: frame, t_s, then each joint in degrees.
+  std::string csv = "frame,t_s";
+  for (const std::string& n : names) csv += "," + n + "_deg";
+  csv += "\n0,0.5,10,20,30,0,-45,0\n";
+  std::istringstream csv_in(csv);
+  StreamJointSource from_csv(csv_in, "stdin", names);
+  EXPECT_NEAR(from_csv.At(500000)[0], DegToRad(10), 1e-12);
+  EXPECT_NEAR(from_csv.At(500000)[4], DegToRad(-45), 1e-12);
+  // A ROS JointState's names and radians, the joints in another order.
+  std::string ros = "t_s";
+  for (auto n = names.rbegin(); n != names.rend(); ++n) ros += " " + *n + "_rad";
+  ros += "\n1.0 0.6 0.5 0.4 0.3 0.2 0.1\n";
+  std::istringstream ros_in(ros);
+  StreamJointSource from_ros(ros_in, "stdin", names);
+  const Eigen::VectorXd q = from_ros.At(1000000);
+  EXPECT_DOUBLE_EQ(q[0], 0.1);
+  EXPECT_DOUBLE_EQ(q[5], 0.6);
+  // A column that is no joint, and a joint without a column.
+  std::istringstream unknown("t_s elbow_rad\n");
+  StreamJointSource bad(unknown, "stdin", names);
+  EXPECT_INPUT_ERROR(bad.At(0), "stdin line 1: column \"elbow_rad\": expected frame, t_s, or a joint's name");
+  std::istringstream partial("t_s " + names[0] + "_deg\n0 1\n");
+  StreamJointSource missing(partial, "stdin", names);
+  EXPECT_INPUT_ERROR(missing.At(0), "stdin line 1: no column for joint " + names[1]);
+  // Lines after a header have its number of columns.
+  std::istringstream short_line(csv + "1,0.6,10\n");
+  StreamJointSource short_source(short_line, "stdin", names);
+  EXPECT_INPUT_ERROR(short_source.At(600000), "stdin line 3: expected 8 numbers, one per column of the header");
+}
+
 TEST(StreamJointSourceTest, AMalformedLineIsAnErrorNamingIt) {
   std::istringstream in("0.0 0 0 0 0 -45 0\n0.1 1 2 three 0 -45 0\n");
   StreamJointSource source(in, "standard input", 6);

@@ -1,6 +1,8 @@
 #include "halfdr/sim/scene/scene.h"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "halfdr/common/error.h"
 #include "test_support.h"
@@ -63,6 +65,25 @@ TEST(SceneTest, ThePaperSceneLoads) {
       EXPECT_GT((p - scene.rig.camera(role).p_WCo()).norm(), 0.8) << block.name;
     }
   }
+}
+
+TEST(SceneTest, ACopiedShippedSceneFindsTheShippedDataByName) {
+  // scenes/paper_debris.yaml names its rig, robot, orbit and texture halfdr://...: copied
+  // elsewhere, it loads the same.
+  const ScratchDir dir;
+  std::ifstream shipped(SourcePath("scenes/paper_debris.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+  ASSERT_NE(text.find("urdf: halfdr://robots/hp3j/hp3j.urdf"), std::string::npos);
+  const Scene copied = Scene::Load(dir.Write("copied.yaml", text));
+  const Scene original = Scene::Load(SourcePath("scenes/paper_debris.yaml"));
+  EXPECT_EQ(copied.rig_file, original.rig_file);
+  EXPECT_EQ(copied.robot.urdf_path(), original.robot.urdf_path());
+  EXPECT_EQ(copied.robot.num_positions(), 6);
+  // A name that leaves the shipped data, and one that names nothing.
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("out.yaml", Replace(text, "halfdr://robots/hp3j/hp3j.urdf", "halfdr://../etc/x.urdf"))),
+                     "expected halfdr:// followed by a path inside the shipped data");
+  EXPECT_INPUT_ERROR(Scene::Load(dir.Write("none.yaml", Replace(text, "halfdr://robots/hp3j/hp3j.urdf", "halfdr://robots/none.urdf"))),
+                     "robots/none.urdf");
 }
 
 TEST(SceneTest, InlineParts) {

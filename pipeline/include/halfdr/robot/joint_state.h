@@ -12,11 +12,17 @@
 //                          the sensors' clock and degrees (metres for prismatic joints) in
 //                          the robot's joint order; '#' starts a comment. A timestamp takes
 //                          the latest line at or before it (the first line before any).
+//                          Fields may be separated by commas. A first line of names
+//                          instead (t_s, an optional frame, and NAME_deg, NAME_rad or
+//                          NAME_m for every joint, in any order: what `halfdr orbit --csv`
+//                          writes, or a ROS JointState's names and radians) says what each
+//                          column of the lines after it holds.
 
 #include <cstdint>
 #include <istream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -50,6 +56,8 @@ class StreamJointSource final : public JointStateSource {
   // At waits until a later line arrives, the stream ends, or `wait_s` passes (a controller
   // that has fallen behind), then takes the latest line.
   StreamJointSource(std::istream& in, std::string name, int num_joints, double wait_s = 0.5);
+  // The same, with the robot's joint names, which a header line may use.
+  StreamJointSource(std::istream& in, std::string name, std::vector<std::string> joint_names, double wait_s = 0.5);
   ~StreamJointSource() override;
   Eigen::VectorXd At(std::int64_t timestamp_us) override;
 

@@ -16,6 +16,7 @@
 namespace halfdr::sim {
 
 // The files a generated scene refers to, at their real locations.
+// Paths, or halfdr:// names written as they are (halfdr/common/data_path.h).
 struct SceneAssets {
   std::filesystem::path rig;      // scenes/rigs/paper_rig.yaml
   std::filesystem::path urdf;     // robots/hp3j/hp3j.urdf
