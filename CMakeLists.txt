@@ -74,6 +74,10 @@ find_package(TBB REQUIRED)
 find_package(console_bridge REQUIRED)
 # Boost.Beast and Asio (headers only): halfdr serve's HTTP and WebSocket server.
 find_package(Boost 1.74 REQUIRED)
+# GCC, with the sanitizers, warns inside Boost.Beast's HTTP parser that a boost::optional
+# "may be used uninitialized" (a false positive in Boost's headers, not in our code): off
+# for the targets that compile the parser.
+set(HALFDR_BEAST_WARNINGS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 find_package(Threads REQUIRED)
 # urdfdom parses with TinyXML; halfdr uses it directly only to locate XML syntax errors.
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)

@@ -172,6 +172,7 @@ endif()
 # halfdr serve's server: what it serves and what it refuses (tests/tools/stream_server_test.cpp).
 add_executable(stream_server_tests tools/stream_server_test.cpp test_main.cpp)
 target_link_libraries(stream_server_tests PRIVATE halfdr_stream_server halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock)
+target_compile_options(stream_server_tests PRIVATE ${HALFDR_BEAST_WARNINGS})
 gtest_discover_tests(stream_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # halfdr serve in headless Chromium (tests/tools/serve_browser.cpp); skipped without it.

@@ -12,6 +12,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp
 add_library(halfdr_stream_server STATIC stream_server.cpp)
 target_link_libraries(halfdr_stream_server PUBLIC Boost::headers Threads::Threads PRIVATE halfdr_pipeline halfdr_warnings nlohmann_json::nlohmann_json)
 target_include_directories(halfdr_stream_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(halfdr_stream_server PRIVATE ${HALFDR_BEAST_WARNINGS})
 target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_stream_server halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
 # The data: HALFDR_DATA_DIR when set, else the installed share/halfdr beside the binary
 # (HALFDR_DATA_FROM_BIN, relative to its directory) when it exists, else the source tree.
@@ -39,4 +40,5 @@ if(HALFDR_BENCHMARKS)
   target_link_libraries(serve_bench PRIVATE halfdr_stream_server halfdr_sim halfdr_pipeline halfdr_warnings
                         benchmark::benchmark opencv_imgcodecs)
   target_compile_definitions(serve_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+  target_compile_options(serve_bench PRIVATE ${HALFDR_BEAST_WARNINGS})
 endif()
