@@ -190,7 +190,7 @@ add_subdirectory(tools)
 # The shipped robot and scenes (not the README's pictures); the installed halfdr finds them
 # relative to itself.
 install(DIRECTORY robots scenes DESTINATION ${HALFDR_INSTALL_DATADIR}
-        PATTERN paper_debris_frame135.png EXCLUDE PATTERN hard_scenes.png EXCLUDE PATTERN xtion_depth.png EXCLUDE)
+        PATTERN paper_debris_frame135.png EXCLUDE PATTERN paper_debris_frame135_truth.png EXCLUDE PATTERN hard_scenes.png EXCLUDE PATTERN xtion_depth.png EXCLUDE)
 
 # find_package(halfdr): the targets halfdr::pipeline and halfdr::sim, and halfdr_DATA_DIR.
 include(CMakePackageConfigHelpers)

@@ -3,6 +3,7 @@ add_library(halfdr_pipeline SHARED
   src/common/data_path.cpp
   src/common/error.cpp
   src/common/files.cpp
+  src/common/version.cpp
   src/common/format.cpp
   src/common/simd.cpp
   src/common/worker_threads.cpp
@@ -10,6 +11,7 @@ add_library(halfdr_pipeline SHARED
   src/eval/baselines.cpp
   src/eval/dataset_truth.cpp
   src/eval/evaluation.cpp
+  src/eval/figure_text.cpp
   src/eval/hamming_match.cpp
   src/eval/metrics.cpp
   src/eval/reprojection.cpp
@@ -31,6 +33,9 @@ add_library(halfdr_pipeline SHARED
   src/method/side_depth.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
+  src/display/colorize.cpp
+  src/display/palette.cpp
+  src/display/ticks.cpp
   src/method/hidden_area_names.cpp
   src/method/landing_scan.cpp
   src/method/inpaint.cpp
@@ -50,6 +55,7 @@ target_include_directories(halfdr_pipeline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/s
 set_source_files_properties(src/eval/hamming_match.cpp PROPERTIES COMPILE_DEFINITIONS HWY_WANT_AVX3_DL)
 # The shipped data when nothing else says where it is (halfdr/common/data_path.h).
 set_source_files_properties(src/common/data_path.cpp PROPERTIES COMPILE_DEFINITIONS HALFDR_BUILD_DATA_DIR="${HALFDR_SOURCE_DIR}")
+set_source_files_properties(src/common/version.cpp PROPERTIES COMPILE_DEFINITIONS HALFDR_VERSION="${PROJECT_VERSION}")
 set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
 target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -14,8 +14,12 @@ add_executable(pipeline_tests
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
+  pipeline/display/colorize_test.cpp
+  pipeline/display/palette_test.cpp
+  pipeline/display/ticks_test.cpp
   pipeline/eval/baselines_test.cpp
   pipeline/eval/evaluation_test.cpp
+  pipeline/eval/figure_text_test.cpp
   pipeline/eval/hamming_match_test.cpp
   pipeline/eval/metrics_test.cpp
   pipeline/eval/reprojection_test.cpp
@@ -168,6 +172,16 @@ set_tests_properties(cli.stop_on_signal PROPERTIES RUN_SERIAL TRUE ENVIRONMENT "
 if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
+
+# The report pages' parts (tests/tools/report_test.cpp, svg_chart_test.cpp), built from the
+# command line's sources.
+add_executable(tools_tests tools/report_test.cpp tools/svg_chart_test.cpp ${HALFDR_SOURCE_DIR}/tools/report.cpp
+               ${HALFDR_SOURCE_DIR}/tools/svg_chart.cpp test_main.cpp test_support.cpp)
+target_link_libraries(tools_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
+                      opencv_imgproc)
+target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/tools)
+target_compile_definitions(tools_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # halfdr serve's server: what it serves and what it refuses (tests/tools/stream_server_test.cpp).
 add_executable(stream_server_tests tools/stream_server_test.cpp test_main.cpp)

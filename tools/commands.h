@@ -74,6 +74,7 @@ void AddDemoCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
+void AddViewCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -16,44 +18,29 @@
 #include "halfdr/common/error.h"
 #include "halfdr/eval/dataset_truth.h"
 #include "halfdr/eval/evaluation.h"
+#include "halfdr/eval/figure_text.h"
 #include "halfdr/sim/truth/simulator_truth_source.h"
 #include "progress.h"
 #include "stop_signals.h"
 #include "report.h"
+#include "video_out.h"
 
 namespace halfdr::cli {
 
 namespace {
 
-std::string Db(const nlohmann::json& value) {
-  if (value.is_null()) return "  n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, "%5.1f", value.get<double>());
+// The report's video, in its directory.
+constexpr const char* kReportVideo = "half_dr.mp4";
+
+// A figure of the console table, right-aligned: "exact" or "n/a" without a value.
+std::string Shown(const nlohmann::json& figures, const std::string& path, int digits, int width) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%*s", width, TableText(LookUpFigure(figures, path), digits).c_str());
   return text;
 }
 
-std::string Fraction(const nlohmann::json& value, int width) {
-  char text[32];
-  if (value.is_null()) {
-    std::snprintf(text, sizeof text, "%*s", width, "absent");
-  } else {
-    std::snprintf(text, sizeof text, "%*.4f", width, value.get<double>());
-  }
-  return text;
-}
-
-// The truth classes in colors over the dimmed center view.
-cv::Mat TrueClassImage(const TruthFrame& truth, const cv::Mat& center_bgr) {
-  const cv::Vec3b palette[6] = {{0, 0, 0}, {0, 200, 0}, {230, 60, 0}, {220, 200, 0}, {0, 0, 230}, {128, 128, 128}};
-  cv::Mat out(center_bgr.size(), CV_8UC3);
-  for (int v = 0; v < out.rows; ++v) {
-    for (int u = 0; u < out.cols; ++u) {
-      const int c = truth.truth_class.empty() ? 0 : truth.truth_class.at<std::uint8_t>(v, u);
-      out.at<cv::Vec3b>(v, u) = c != 0 ? palette[std::min(c, 5)] : center_bgr.at<cv::Vec3b>(v, u) / 3;
-    }
-  }
-  return out;
-}
+// A camera image in the report: no key.
+ColoredMap Picture(const cv::Mat& bgr) { return {bgr.clone(), {}}; }
 
 }  // namespace
 
@@ -124,8 +111,10 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
                                                       range.begin, range.end, options.every);
 }
 
-// The evaluation, and the frames the report shows.
-nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFrame>* report_frames) {
+// The evaluation, the frames the report shows and the half-DR video (of the first mode,
+// when video_path is given).
+nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFrame>* report_frames,
+                              const std::string& video_path) {
   std::unique_ptr<TruthSource> source = OpenTruthSource(options);
   std::unique_ptr<RobotModel> loaded;
   const RobotModel* robot = nullptr;
@@ -151,8 +140,13 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
   if (options.progress) progress.emplace("eval", source->num_frames());
   int seen = 0;
   const int report_every = std::max(1, source->num_frames() / options.report_frames);
+  std::optional<VideoOut> video;
   const auto on_frame = [&](const EvaluatedFrame& f) {
     if (f.mode != evaluation.modes[0]) return;
+    if (!video_path.empty()) {
+      if (!video) video.emplace(video_path, "--report", f.result.half_dr_bgr.size());
+      video->Write(f.result.half_dr_bgr, f.triplet.timestamp_us);
+    }
     const int k = seen++;
     if (report_frames == nullptr || k % report_every != report_every / 2 ||
         static_cast<int>(report_frames->size()) >= options.report_frames) {
@@ -164,20 +158,15 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
     const cv::Mat& center = f.triplet.views.center().color_bgr;
     for (CameraRole role : kCameraRoles) {
       if (f.triplet.views[role].present()) {
-        shown.images.emplace_back(std::string(ToString(role)) + " input", f.triplet.views[role].color_bgr.clone());
+        shown.images.emplace_back(std::string(ToString(role)) + " input", Picture(f.triplet.views[role].color_bgr));
       }
     }
-    shown.images.emplace_back("half-DR (" + std::string(ToString(f.mode)) + ")", f.result.half_dr_bgr.clone());
-    shown.images.emplace_back("pipeline classes", f.result.class_bgr.clone());
-    if (!f.truth.truth_class.empty()) {
-      shown.images.emplace_back("true classes: a green, b blue, both cyan, c red", TrueClassImage(f.truth, center));
-    }
-    shown.images.emplace_back("cover error |cover - arm-free| (x4)",
-                              ErrorHeatMap(f.result.cover_bgr, f.truth.arm_free_bgr, f.result.class_map != 0));
-    if (!f.result.age_s.empty()) {
-      shown.images.emplace_back("age of the cover: 0 s purple to 5 s and more yellow, the past image white",
-                                AgeMap(f.result.age_s));
-    }
+    shown.images.emplace_back("half-DR (" + std::string(ToString(f.mode)) + ")", Picture(f.result.half_dr_bgr));
+    shown.images.emplace_back("pipeline classes", ColorizeCoverClasses(f.result.class_map, center));
+    if (!f.truth.truth_class.empty()) shown.images.emplace_back("true classes", ColorizeTruthClasses(f.truth.truth_class, center));
+    shown.images.emplace_back("cover error |cover - arm-free|",
+                              ColorizeError(f.result.cover_bgr, f.truth.arm_free_bgr, f.result.class_map != 0));
+    if (!f.result.age_s.empty()) shown.images.emplace_back("age of the filled cover", ColorizeAge(f.result.age_s));
     report_frames->push_back(std::move(shown));
   };
   // A signal stops the evaluation after the frame in hand; nothing is written then.
@@ -188,17 +177,34 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
     if (done < frames) ThrowIfStopped(std::to_string(done) + " of " + std::to_string(frames) + " frames evaluated; nothing written");
   });
   if (progress) progress->Finish();
+  if (video) video->Finish();
   for (const std::string& warning : result.warnings) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
   return result.ToJson();
 }
 
 }  // namespace
 
-nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, nullptr); }
+nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, nullptr, ""); }
 
 void RunEval(const EvalOptions& options) {
   std::vector<ReportFrame> report_frames;
-  nlohmann::json out = EvaluateFrames(options, options.report.empty() ? nullptr : &report_frames);
+  // The report's video is written as the frames come; a stopped evaluation removes it.
+  const std::string video = options.report.empty() ? "" : (std::filesystem::path(options.report) / kReportVideo).string();
+  if (!video.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.report, error);
+    if (error) throw InputError(options.report + ": cannot create the report directory: " + error.message());
+  }
+  nlohmann::json out;
+  try {
+    out = EvaluateFrames(options, options.report.empty() ? nullptr : &report_frames, video);
+  } catch (...) {
+    if (!video.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(video, ignored);
+    }
+    throw;
+  }
   std::ofstream file(options.json);
   if (!file) throw InputError(options.json + ": cannot open the file for writing");
   file << out.dump(2) << "\n";
@@ -212,30 +218,33 @@ void RunEval(const EvalOptions& options) {
   }
   for (const std::string& mode : order) {
     const nlohmann::json& j = out["modes"][mode];
-    std::printf("%-14s %s %s %s   %s\n", mode.c_str(), Fraction(j["precision"], 9).c_str(), Fraction(j["recall"], 7).c_str(),
-                Fraction(j["class_c_detection"], 11).c_str(), Db(j["psnr_db"]["pipeline"]).c_str());
+    std::printf("%-14s %s %s %s   %s\n", mode.c_str(), Shown(j, "precision", 4, 9).c_str(), Shown(j, "recall", 4, 7).c_str(),
+                Shown(j, "class_c_detection", 4, 11).c_str(), Shown(j, "psnr_db.pipeline", 1, 5).c_str());
   }
   if (options.baselines) {
-    std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n", Db(out["psnr_db"]["past_only"]).c_str(),
-                Db(out["psnr_db"]["homography"]).c_str(), Db(out["psnr_db"]["inpaint"]).c_str());
+    std::printf("baselines (cover PSNR dB): past only %s, homography %s, inpaint %s\n",
+                Shown(out, "psnr_db.past_only", 1, 5).c_str(), Shown(out, "psnr_db.homography", 1, 5).c_str(),
+                Shown(out, "psnr_db.inpaint", 1, 5).c_str());
   } else {
     std::printf("baselines (cover PSNR dB): past only %s; homography and inpaint not computed (--no-baselines)\n",
-                Db(out["psnr_db"]["past_only"]).c_str());
+                Shown(out, "psnr_db.past_only", 1, 5).c_str());
   }
-  if (out.contains("absent")) {
-    for (const auto& [figure, why] : out["absent"].items()) {
-      std::printf("absent: %s (%s)\n", figure.c_str(), why.get<std::string>().c_str());
+  // Why the figures shown as n/a have none (all of them are in the JSON's "absent").
+  for (const char* figure : {"precision", "recall", "class_c_detection", "psnr_db.past_only", "psnr_db.homography", "psnr_db.inpaint"}) {
+    const FigureValue value = LookUpFigure(out, figure);
+    if (!value.defined() && !value.exact && out.contains("absent") && out["absent"].contains(figure)) {
+      std::printf("n/a: %s (%s)\n", figure, out["absent"][figure].get<std::string>().c_str());
     }
   }
   if (out.contains("changed")) {
     const nlohmann::json& c = out["changed"];
     std::printf("changed since the past image: %lld arm pixels; cover PSNR dB pipeline %s, past only %s; pipeline filled %.1f %% of them from the past image\n",
-                static_cast<long long>(c["pixels"].get<std::int64_t>()), Db(c["psnr_db"]["pipeline"]).c_str(),
-                Db(c["psnr_db"]["past_only"]).c_str(), 100 * c["pipeline_from_past"].get<double>());
+                static_cast<long long>(c["pixels"].get<std::int64_t>()), Shown(out, "changed.psnr_db.pipeline", 1, 0).c_str(),
+                Shown(out, "changed.psnr_db.past_only", 1, 0).c_str(), 100 * c["pipeline_from_past"].get<double>());
   }
   std::printf("wrote %s\n", options.json.c_str());
   if (!options.report.empty()) {
-    WriteReport(options.report, out, report_frames);
+    WriteReport(options.report, out, report_frames, kReportVideo);
     std::printf("wrote %s/index.html\n", options.report.c_str());
   }
 }

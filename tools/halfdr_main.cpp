@@ -13,6 +13,7 @@
 #include "stop_signals.h"
 #include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/common/worker_threads.h"
 
 namespace halfdr::cli {
@@ -47,7 +48,7 @@ int Run(int argc, char** argv) {
       "left and right sensors' depth and color, and simulates the rig to validate it."};
   app.name("halfdr");
   app.require_subcommand(1);
-  app.set_version_flag("--version", "halfdr 0.1.0");
+  app.set_version_flag("--version", std::string("halfdr ") + halfdr::Version());
   halfdr::cli::AddRobotCommand(app);
   halfdr::cli::AddRigCommand(app);
   halfdr::cli::AddOrbitCommand(app);
@@ -55,6 +56,7 @@ int Run(int argc, char** argv) {
   halfdr::cli::AddRenderCommand(app);
   halfdr::cli::AddRunCommand(app);
   halfdr::cli::AddServeCommand(app);
+  halfdr::cli::AddViewCommand(app);
   halfdr::cli::AddRecordCommand(app);
   halfdr::cli::AddEvalCommand(app);
   halfdr::cli::AddSweepCommand(app);

@@ -37,9 +37,11 @@ using sim::Mean;
 using sim::MeanOf;
 using sim::Result;
 
-// A figure as the tables show it: fractions to 4 digits, dB to 1.
-std::string Shown(const Figure& f, double v) {
-  if (!std::isfinite(v)) return "n/a";
+// A figure as the tables show it: fractions to 4 digits, dB to 1; "exact" or "n/a"
+// without a value (figure_text.h).
+std::string Shown(const Figure& f, const FigureValue& figure) {
+  if (!figure.defined()) return TableText(figure, 0);
+  const double v = figure.value;
   char text[32];
   const bool db = f.column.find("psnr") != std::string::npos;
   const bool fraction = !db && std::abs(v) <= 1;
@@ -72,8 +74,8 @@ void AxisSection(const std::vector<Result>& results, const std::vector<Figure>& 
     html << "<tr><td>" << Html(value) << "</td><td>" << MeanOf(results, figures[0], a, value).runs << "</td>";
     for (const Figure& f : figures) {
       const Mean mean = MeanOf(results, f, a, value);
-      by << "," << CsvNumber(mean.value());
-      html << "<td>" << Shown(f, mean.value()) << "</td>";
+      by << "," << CsvText(mean.figure());
+      html << "<td>" << Shown(f, mean.figure()) << "</td>";
     }
     by << "\n";
     html << "</tr>";
@@ -100,7 +102,7 @@ void AxisSection(const std::vector<Result>& results, const std::vector<Figure>& 
     const std::vector<std::string> groups = group ? values[*group] : std::vector<std::string>{"all runs"};
     bool any = false;
     for (const std::string& g : groups) {
-      ChartSeries s{group ? std::string(kAxes[*group].key) + " " + g : g, {}, {}};
+      ChartSeries s{group ? std::string(kAxes[*group].key) + " " + g : g, {}, {}, {}};
       for (const std::string& value : values[a]) {
         s.values.push_back(group ? MeanOf(results, f, a, value, group, g).value() : MeanOf(results, f, a, value).value());
         any = any || std::isfinite(s.values.back());
@@ -126,7 +128,7 @@ void AllRunsTable(const std::vector<Result>& results, const std::vector<Figure>&
     html << "<tr><td>" << Html(r.run) << "</td>";
     for (const std::string& value : r.axis) html << "<td>" << Html(value) << "</td>";
     html << "<td>" << Html(r.frames) << "</td><td>" << Html(r.every) << "</td>";
-    for (const Figure& f : figures) html << "<td>" << Shown(f, At(r.figures, f.path)) << "</td>";
+    for (const Figure& f : figures) html << "<td>" << Shown(f, sim::FigureOf(r.figures, f.path)) << "</td>";
     html << "</tr>";
   }
   html << "</table>";

@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "frame_range.h"
 #include "halfdr/common/error.h"
+#include "halfdr/display/palette.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "pipeline_options.h"
@@ -68,22 +69,12 @@ std::unique_ptr<FrameSource> Reopen(const RunOptions& options, const RunInput& i
   return std::make_unique<DatasetFrameSource>(options.input, options.use_masks);
 }
 
-// The page with the class map's legend in the pipeline's display colors.
+// The page with the class map's legend in the palette's colors.
 std::string Page() {
-  const std::pair<CoverClass, const char*> classes[] = {
-      {CoverClass::kOwnSide, "found by its own half's camera"},
-      {CoverClass::kLeftFromRight, "left half, found by the right camera"},
-      {CoverClass::kRightFromLeft, "right half, found by the left camera"},
-      {CoverClass::kPast, "filled from the memory or the past image"},
-      {CoverClass::kStale, "filled from the memory, older than its limit"},
-      {CoverClass::kForeground, "in front of the arm, kept live"}};
   std::string legend;
-  for (const auto& [c, text] : classes) {
-    const cv::Vec3b bgr = DisplayColor(c);
-    char row[160];
-    std::snprintf(row, sizeof row, "<div><span class=\"swatch\" style=\"background:#%02x%02x%02x\"></span>%s</div>\n",
-                  bgr[2], bgr[1], bgr[0], text);
-    legend += row;
+  for (const Swatch& s : CoverClassSwatches()) {
+    legend += "<div><span class=\"swatch\" style=\"background:" + HexColor(s.bgr) + "\"></span>" + s.name + ": " + s.meaning +
+              "</div>\n";
   }
   std::string page = kServePage;
   const std::string placeholder = "<!--LEGEND-->";

@@ -7,44 +7,43 @@
 #include <sstream>
 
 #include "halfdr/common/format.h"
+#include "halfdr/display/ticks.h"
 
 namespace halfdr::cli {
 
 namespace {
 
-constexpr const char* kPalette[] = {"#1a9a1a", "#d62020", "#2050d6", "#8a2be2", "#d6b400", "#777", "#e67e22", "#16a085"};
+// Series without a color of their own are drawn in black and grey, told apart by their
+// dashes and marker shapes: the bright colors belong to the palette's classes
+// (halfdr/display/palette.h) and mean the same thing on every page.
+constexpr const char* kLineColors[] = {"#222222", "#8c8c8c"};
+constexpr const char* kDashes[] = {"", "6 3", "2 3", "8 3 2 3"};
 
-// A round step near range / 4: 1, 2 or 5 times a power of ten.
-double NiceStep(double range) {
-  const double raw = range / 4;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * power >= raw * (1 - 1e-9)) return m * power;
+// A marker of shape 0 (circle), 1 (square), 2 (triangle) or 3 (diamond) centred at (x, y),
+// the rest of its attributes and its contents given.
+std::string Marker(int shape, double x, double y, const std::string& attributes, const std::string& contents) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(1);
+  constexpr double r = 3.5;
+  switch (shape % 4) {
+    case 0:
+      out << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << r << "\"";
+      break;
+    case 1:
+      out << "<rect x=\"" << x - r << "\" y=\"" << y - r << "\" width=\"" << 2 * r << "\" height=\"" << 2 * r << "\"";
+      break;
+    case 2:
+      out << "<polygon points=\"" << x << "," << y - r * 1.2 << " " << x - r * 1.1 << "," << y + r * 0.9 << " " << x + r * 1.1
+          << "," << y + r * 0.9 << "\"";
+      break;
+    default:
+      out << "<polygon points=\"" << x << "," << y - r * 1.3 << " " << x + r * 1.1 << "," << y << " " << x << "," << y + r * 1.3
+          << " " << x - r * 1.1 << "," << y << "\"";
   }
-  return 10 * power;
+  out << " " << attributes << ">" << contents << (shape % 4 == 0 ? "</circle>" : shape % 4 == 1 ? "</rect>" : "</polygon>");
+  return out.str();
 }
-
-// [lo, hi] widened to whole steps; a flat range gets a little room.
-struct Ticks {
-  double min = 0;
-  double max = 1;
-  double step = 0.25;
-};
-
-Ticks RoundTicks(double lo, double hi, bool widen) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) lo = 0, hi = 1;
-  if (hi - lo < 1e-9 * std::max(1.0, std::abs(hi))) {
-    const double pad = std::abs(hi) > 0 ? std::abs(hi) * 0.01 : 0.01;
-    lo -= pad, hi += pad;
-  }
-  Ticks ticks;
-  ticks.step = NiceStep(hi - lo);
-  ticks.min = widen ? std::floor(lo / ticks.step) * ticks.step : lo;
-  ticks.max = widen ? std::ceil(hi / ticks.step) * ticks.step : hi;
-  return ticks;
-}
-
-std::string Label(double v, double step) { return FormatNumber(std::abs(v) < step * 1e-6 ? 0.0 : v, 6); }
 
 }  // namespace
 
@@ -66,8 +65,14 @@ std::string ChartSvg(const Chart& chart) {
   const bool to_scale = !chart.x.empty();
   const std::size_t n = to_scale ? chart.x.size() : chart.x_text.size();
   const bool rotate = !to_scale && n > 3;
-  const double width = 640, height = rotate ? 280 : 260, left = 56, right = 170, top = 28, bottom = rotate ? 56 : 36;
-  const double plot_w = width - left - right, plot_h = height - top - bottom;
+  // The legend beside the plot is as wide as its longest name (about 6.3 px a character at
+  // 11 px), and the plot as tall as the legend's lines.
+  std::size_t longest = 0;
+  for (const ChartSeries& s : chart.series) longest = std::max(longest, s.name.size());
+  const double right = 44 + 6.3 * static_cast<double>(longest);
+  const double plot_w = 414, left = 56, top = 28, bottom = rotate ? 56 : 36;
+  const double plot_h = std::max(196.0, 16.0 * static_cast<double>(chart.series.size()) + 8);
+  const double width = left + plot_w + right, height = top + plot_h + bottom;
 
   double lo = INFINITY, hi = -INFINITY;
   for (const ChartSeries& s : chart.series) {
@@ -75,9 +80,11 @@ std::string ChartSvg(const Chart& chart) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     }
   }
-  const bool fixed = chart.y_min && chart.y_max;
-  const Ticks y = fixed ? RoundTicks(*chart.y_min, *chart.y_max, false) : RoundTicks(lo, hi, true);
-  const auto Y = [&](double v) { return top + (1 - (std::clamp(v, y.min, y.max) - y.min) / (y.max - y.min)) * plot_h; };
+  // A given range is widened to the values outside it: nothing is drawn off scale.
+  const bool fixed = chart.y_min && chart.y_max && lo >= *chart.y_min && hi <= *chart.y_max;
+  const Ticks y = fixed ? RoundTicks(*chart.y_min, *chart.y_max, false)
+                        : RoundTicks(chart.y_min ? std::min(lo, *chart.y_min) : lo, chart.y_max ? std::max(hi, *chart.y_max) : hi, true);
+  const auto Y = [&](double v) { return top + (1 - (v - y.min) / (y.max - y.min)) * plot_h; };
 
   const double x_lo = to_scale ? chart.x.front() : 0;
   const double x_hi = to_scale && chart.x.back() > x_lo ? chart.x.back() : x_lo + 1;
@@ -101,7 +108,7 @@ std::string ChartSvg(const Chart& chart) {
   svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << plot_h
       << "\" fill=\"none\" stroke=\"#999\"/>";
   for (double v = y.min; v <= y.max + y.step * 1e-6; v += y.step) {
-    svg << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << Label(v, y.step) << "</text>";
+    svg << "<text x=\"" << left - 6 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">" << TickLabel(v, y.step) << "</text>";
     svg << "<line x1=\"" << left << "\" x2=\"" << left + plot_w << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
         << "\" stroke=\"#eee\"/>";
   }
@@ -110,7 +117,7 @@ std::string ChartSvg(const Chart& chart) {
     const Ticks xt = RoundTicks(x_lo, x_hi, false);
     for (double v = std::ceil(xt.min / xt.step - 1e-9) * xt.step; v <= xt.max + xt.step * 1e-6; v += xt.step) {
       const double xc = left + 12 + (v - x_lo) / (x_hi - x_lo) * (plot_w - 24);
-      svg << "<text x=\"" << xc << "\" y=\"" << label_y << "\" text-anchor=\"middle\">" << Label(v, xt.step) << "</text>";
+      svg << "<text x=\"" << xc << "\" y=\"" << label_y << "\" text-anchor=\"middle\">" << TickLabel(v, xt.step) << "</text>";
     }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
@@ -131,30 +138,36 @@ std::string ChartSvg(const Chart& chart) {
 
   for (std::size_t s = 0; s < num_series; ++s) {
     const ChartSeries& series = chart.series[s];
-    const std::string color = series.color.empty() ? kPalette[s % std::size(kPalette)] : series.color;
+    const bool own = !series.color.empty();
+    const std::string color = own ? series.color : kLineColors[s % std::size(kLineColors)];
+    const std::string dash_array = own ? series.dash : kDashes[(s / std::size(kLineColors)) % std::size(kDashes)];
+    const int shape = own ? 0 : static_cast<int>(s / std::size(kLineColors));
     const std::size_t count = std::min(n, series.values.size());
+    const std::string dash = dash_array.empty() ? "" : " stroke-dasharray=\"" + dash_array + "\"";
     if (to_scale) {
-      svg << "<polyline fill=\"none\" stroke-width=\"1.8\" stroke=\"" << color << "\" points=\"";
-      for (std::size_t i = 0; i < count; ++i) {
-        if (std::isfinite(series.values[i])) svg << X(i, s) << "," << Y(series.values[i]) << " ";
+      // One line per run of values; a missing value leaves a gap.
+      for (std::size_t i = 0; i < count;) {
+        while (i < count && !std::isfinite(series.values[i])) ++i;
+        if (i == count) break;
+        svg << "<polyline fill=\"none\" stroke-width=\"1.8\" stroke=\"" << color << "\"" << dash << " points=\"";
+        for (; i < count && std::isfinite(series.values[i]); ++i) svg << X(i, s) << "," << Y(series.values[i]) << " ";
+        svg << "\"/>";
       }
-      svg << "\"/>";
     }
     if (chart.markers || !to_scale) {
       for (std::size_t i = 0; i < count; ++i) {
         if (!std::isfinite(series.values[i])) continue;
         const std::string at = i < chart.x_text.size() ? chart.x_text[i] : FormatNumber(chart.x[i]);
-        svg << "<circle cx=\"" << X(i, s) << "\" cy=\"" << Y(series.values[i]) << "\" r=\"3.5\" fill=\"" << color
-            << "\"><title>" << Html(series.name) << ", " << Html(at) << ": " << FormatNumber(series.values[i])
-            << "</title></circle>";
+        svg << Marker(shape, X(i, s), Y(series.values[i]), "fill=\"" + color + "\"",
+                      "<title>" + Html(series.name) + ", " + Html(at) + ": " + FormatNumber(series.values[i]) + "</title>");
       }
     }
     const double ly = top + 12 + 16.0 * static_cast<double>(s);
     if (chart.markers || !to_scale) {
-      svg << "<circle cx=\"" << left + plot_w + 19 << "\" cy=\"" << ly << "\" r=\"3.5\" fill=\"" << color << "\"/>";
+      svg << Marker(shape, left + plot_w + 19, ly, "fill=\"" + color + "\"", "");
     } else {
       svg << "<line x1=\"" << left + plot_w + 10 << "\" x2=\"" << left + plot_w + 28 << "\" y1=\"" << ly << "\" y2=\""
-          << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\"/>";
+          << ly << "\" stroke=\"" << color << "\" stroke-width=\"2\"" << dash << "/>";
     }
     svg << "<text x=\"" << left + plot_w + 32 << "\" y=\"" << ly + 4 << "\">" << Html(series.name) << "</text>";
   }

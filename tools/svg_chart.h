@@ -14,6 +14,7 @@ struct ChartSeries {
   std::string name;
   std::vector<double> values;  // one per x value; NaN for none
   std::string color;           // empty: the next color of the chart's palette
+  std::string dash;            // SVG stroke-dasharray ("6 3"); empty: solid
 };
 
 struct Chart {
@@ -23,15 +24,15 @@ struct Chart {
   std::vector<double> x;            // to scale: the x values; empty: categories
   std::vector<std::string> x_text;  // categories' labels (and, to scale, the points' tooltips)
   bool markers = false;             // a dot with a tooltip at every value
-  std::optional<double> y_min;      // both unset: a round range around the values
-  std::optional<double> y_max;
+  std::optional<double> y_min;      // unset: a round range around the values; set: the range,
+  std::optional<double> y_max;      // widened to round values around any value outside it
   std::vector<ChartSeries> series;
 };
 
 // Text escaped for HTML and SVG (& < > ").
 std::string Html(const std::string& text);
 
-// The chart as an <svg> element. Values outside a fixed y range are drawn at its edge.
+// The chart as an <svg> element.
 std::string ChartSvg(const Chart& chart);
 
 }  // namespace halfdr::cli

@@ -17,7 +17,7 @@
 #include "commands.h"
 #include "stop_signals.h"
 #include "halfdr/common/error.h"
-#include "halfdr/common/format.h"
+#include "halfdr/eval/figure_text.h"
 #include "halfdr/sim/truth/sweep.h"
 
 namespace halfdr::cli {
@@ -29,8 +29,9 @@ using sim::Grid;
 using sim::Run;
 using sim::Shard;
 
-std::string Fixed(const nlohmann::json& value, int digits) {
-  return value.is_number() ? FormatFixed(value.get<double>(), digits) : "n/a";
+// A run's figure as the tables write it: "exact" or "n/a" without a value.
+std::string Shown(const nlohmann::json& figures, const std::string& path, int digits) {
+  return TableText(LookUpFigure(figures, path), digits);
 }
 
 std::string Runs(std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); }
@@ -115,10 +116,9 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
     out.flush();
     if (!out) throw InputError(out_file + ": cannot write the file (disk full?)");
     ++count;
-    const nlohmann::json psnr = figures.contains("psnr_db") ? figures["psnr_db"].value("pipeline", nlohmann::json()) : nlohmann::json();
     std::printf("run %d/%zu %s: precision %s recall %s PSNR %s dB\n", count, todo.size(), run->id.c_str(),
-                Fixed(figures.value("precision", nlohmann::json()), 4).c_str(),
-                Fixed(figures.value("recall", nlohmann::json()), 4).c_str(), Fixed(psnr, 1).c_str());
+                Shown(figures, "precision", 4).c_str(), Shown(figures, "recall", 4).c_str(),
+                Shown(figures, "psnr_db.pipeline", 1).c_str());
     std::fflush(stdout);
   }
   std::printf("sweep done: %s made, %d skipped; %s holds all %s of %s\n", Runs(static_cast<std::size_t>(count)).c_str(),

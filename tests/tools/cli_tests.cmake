@@ -287,6 +287,12 @@ halfdr_cli_test(scene_generate_bad_kind FAIL ARGS "scene|generate|--kind|maze|--
 halfdr_cli_test(eval_sensor_on_dataset FAIL ARGS "eval|--dataset|absent|--sensor|xtion|--json|e.json"
                 EXPECT "--sensor, --noise-level, --seed and --rig change a simulated scene")
 
+# halfdr view on every kind of image, and the eval report's pictures (tests/tools/pictures.cmake).
+add_test(NAME cli.pictures
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DVERSION=${PROJECT_VERSION}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/pictures.cmake)
+set_tests_properties(cli.pictures PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 300)
+
 # Validation.
 halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|--mode|zero-crossing|--json|e.json|--report|rep"
                 EXPECT "wrote rep/index.html")

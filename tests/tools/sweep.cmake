@@ -189,8 +189,8 @@ elseif(SCENARIO STREQUAL "report")
   endif()
   list(GET rows 1 perfect)
   list(GET rows 2 xtion)
-  # The perfect sensor's past image is exact: its past-only PSNR is undefined (empty).
-  if(NOT perfect MATCHES "^perfect,1,0\\.9[0-9]*,0\\.9[0-9]*,0\\.9[0-9]*,[2-9][0-9.]*,,[0-9.]+,[0-9.]+$" OR
+  # The perfect sensor's past image is exact: its past-only PSNR is "inf".
+  if(NOT perfect MATCHES "^perfect,1,0\\.9[0-9]*,0\\.9[0-9]*,0\\.9[0-9]*,[2-9][0-9.]*,inf,[0-9.]+,[0-9.]+$" OR
      NOT xtion MATCHES "^xtion,2,0\\.9[0-9]*,0\\.[0-9]+,0\\.9[0-9]*,[2-9][0-9.]*,[0-9.]+,[0-9.]+,[0-9.]+$")
     message(FATAL_ERROR "by_sensor.csv rows:\n${perfect}\n${xtion}")
   endif()
@@ -226,7 +226,7 @@ elseif(SCENARIO STREQUAL "report")
   expect_file_text("${WORK}/made_up/by_noise_level.csv"
                    "noise_level,runs,${header}\n0.5,2,0.95,0.6,0.75,35,25,20,18,100,28\n2,1,0.8,0.6,0.25,20,15,10,8,300,18\n")
   expect_file_text("${WORK}/made_up/by_sensor.csv"
-                   "sensor,runs,${header}\nxtion,2,0.85,0.65,0.375,25,20,15,13,200,23\nperfect,1,1,0.5,1,40,,20,18,,\n")
+                   "sensor,runs,${header}\nxtion,2,0.85,0.65,0.375,25,20,15,13,200,23\nperfect,1,1,0.5,1,40,n/a,20,18,n/a,n/a\n")
   file(READ "${WORK}/made_up/index.html" html)
   foreach(text "precision by noise_level</text>" "<polyline" "changed.psnr_db.pipeline by noise_level</text>")
     string(FIND "${html}" "${text}" found)

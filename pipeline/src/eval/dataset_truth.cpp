@@ -45,9 +45,19 @@ std::string DatasetTruthSource::name() const {
 }
 
 nlohmann::json DatasetTruthSource::Describe() const {
-  return {{"dataset", frames_.reader().dir().string()},
-          {"recompute_classes", options_.recompute_classes},
-          {"truth_tolerance_px", options_.tolerance_px}};
+  nlohmann::json out = {{"dataset", frames_.reader().dir().string()},
+                        {"recompute_classes", options_.recompute_classes},
+                        {"truth_tolerance_px", options_.tolerance_px}};
+  // What made the frames, as far as dataset.yaml says.
+  const DatasetSource& source = frames_.reader().info().source;
+  const std::string unknown = "the dataset does not say (no source: in its dataset.yaml)";
+  out["sensor"] = source.sensor.empty() ? nlohmann::json(nullptr) : nlohmann::json(source.sensor);
+  out["noise_level"] = source.noise_level ? nlohmann::json(*source.noise_level) : nlohmann::json(nullptr);
+  out["seed"] = source.seed ? nlohmann::json(*source.seed) : nlohmann::json(nullptr);
+  for (const char* key : {"sensor", "noise_level", "seed"}) {
+    if (out[key].is_null()) out["absent"][key] = unknown;
+  }
+  return out;
 }
 
 bool DatasetTruthSource::Next(Triplet* triplet, TruthFrame* truth) {

@@ -7,6 +7,7 @@
 #include <tbb/task_group.h>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/method/params.h"
 
 namespace halfdr {
@@ -181,12 +182,23 @@ nlohmann::json EvaluationResult::ToJson() const {
   out["mode"] = ToString(modes[0]);
   for (std::size_t m = 0; m < modes.size(); ++m) {
     const nlohmann::json figures = totals[m].ToJson();
-    out["psnr_db"][std::string("pipeline_") + ToString(modes[m])] = figures["psnr_db"]["pipeline"];
+    const std::string key = std::string("pipeline_") + ToString(modes[m]);
+    out["psnr_db"][key] = figures["psnr_db"]["pipeline"];
+    if (figures.contains("absent") && figures["absent"].contains("psnr_db.pipeline")) {
+      out["absent"]["psnr_db." + key] = figures["absent"]["psnr_db.pipeline"];
+    }
     out["modes"][ToString(modes[m])] = figures;
   }
   out["params"] = ParamsToJson(params);
   out["params"].erase("mode");  // each mode is listed under "modes"
-  for (const auto& [key, value] : described.items()) out[key] = value;
+  out["halfdr_version"] = Version();
+  for (const auto& [key, value] : described.items()) {
+    if (key == "absent") {
+      for (const auto& [figure, why] : value.items()) out["absent"][figure] = why;
+    } else {
+      out[key] = value;
+    }
+  }
   out["per_frame"] = per_frame;
   return out;
 }

@@ -66,6 +66,7 @@ nlohmann::json AgeHistogram::ToJson() const {
                         {"mean_s", finite > 0 ? nlohmann::json(finite_sum_s / static_cast<double>(finite)) : nlohmann::json(nullptr)},
                         {"past_image", share(counts[6])},
                         {"inpainted", share(counts[7])}};
+  if (finite == 0) out["absent"]["mean_s"] = "no filled pixel has a known age (all came from the past image or inpainting)";
   for (std::size_t k = 0; k < kEdges_s.size(); ++k) {
     const std::string upper = k + 1 < kEdges_s.size() ? FormatNumber(kEdges_s[k + 1]) : "inf";
     out["bins"][FormatNumber(kEdges_s[k]) + "-" + upper + " s"] = share(counts[k]);
@@ -116,37 +117,83 @@ void Scores::Add(const Scores& o) {
 
 namespace {
 
-// JSON has no infinity or NaN: a perfect PSNR is written as null (its color_mae is 0), no
-// pixels as null.
-nlohmann::json Number(double value) {
-  if (!std::isfinite(value)) return nullptr;
-  return value;
+// JSON has no infinity or NaN: a figure without a value is null, and its reason is written
+// under "absent" beside it, keyed by its path ("psnr_db.past_only"): kExact for a PSNR
+// with no error at all (infinite), else why there is none.
+class Figures {
+ public:
+  explicit Figures(nlohmann::json* out) : out_(out) {}
+
+  void Set(const std::string& path, double value, const std::string& why) {
+    nlohmann::json* node = out_;
+    for (std::size_t begin = 0, end = 0; end != std::string::npos; begin = end + 1) {
+      end = path.find('.', begin);
+      node = &(*node)[path.substr(begin, end == std::string::npos ? std::string::npos : end - begin)];
+    }
+    nlohmann::json& at = *node;
+    if (std::isfinite(value)) {
+      at = value;
+    } else {
+      at = nullptr;
+      (*out_)["absent"][path] = why;
+    }
+  }
+  void Psnr(const std::string& path, const ColorError& e, const std::string& pixels) {
+    Set(path, e.psnr_db(), e.pixels > 0 ? kExact : "no " + pixels);
+  }
+  void Mae(const std::string& path, const ColorError& e, const std::string& pixels) { Set(path, e.mae(), "no " + pixels); }
+
+ private:
+  nlohmann::json* out_;
+};
+
+double Ratio(std::int64_t part, std::int64_t whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : NAN;
 }
 
 }  // namespace
 
 nlohmann::json Scores::ToJson() const {
   nlohmann::json out;
+  Figures figures(&out);
   const bool classes = frames_with_classes > 0;
   // Figures over part of the frames only would mislead: the class figures need every frame's classes.
   const bool all_classes = classes && frames_with_classes == frames;
   out["frames"] = frames;
-  out["precision"] = all_classes ? nlohmann::json(precision()) : nlohmann::json(nullptr);
-  out["recall"] = all_classes ? nlohmann::json(recall()) : nlohmann::json(nullptr);
-  out["class_c_detection"] = all_classes ? nlohmann::json(class_c_detection()) : nlohmann::json(nullptr);
+  const std::string no_classes = classes ? "true classes for only " + std::to_string(frames_with_classes) + " of " +
+                                               std::to_string(frames) + " frames (" + classes_absent + ")"
+                                         : classes_absent;
+  figures.Set("precision", all_classes ? precision() : NAN, no_classes);
+  figures.Set("recall", all_classes ? recall() : NAN, no_classes);
+  figures.Set("class_c_detection", all_classes ? class_c_detection() : NAN, no_classes);
   out["recovered_pixels"] = recovered;
   out["correct_pixels"] = correct;
   out["recoverable_pixels"] = recoverable;
   out["class_c_pixels"] = class_c;
   for (CoverMethod m : kCoverMethods) {
+    const std::string method = ToString(m);
     const ColorError& e = color[static_cast<int>(m)];
-    out["psnr_db"][ToString(m)] = Number(e.psnr_db());
-    out["color_mae"][ToString(m)] = Number(e.mae());
+    const bool missing = (m == CoverMethod::kPastOnly && !past_absent.empty()) ||
+                         ((m == CoverMethod::kHomography || m == CoverMethod::kInpaint) && !baselines_absent.empty());
+    const std::string why_missing = m == CoverMethod::kPastOnly ? past_absent : baselines_absent;
+    if (missing) {
+      figures.Set("psnr_db." + method, NAN, why_missing);
+      figures.Set("color_mae." + method, NAN, why_missing);
+    } else {
+      figures.Psnr("psnr_db." + method, e, "arm pixels");
+      figures.Mae("color_mae." + method, e, "arm pixels");
+    }
     if (!all_classes) continue;
     for (OcclusionClass c : kTrueClasses) {
       const ColorError& ec = color_by_class[static_cast<int>(m)][static_cast<int>(c)];
-      out["psnr_db_by_true_class"][ToString(m)][ToString(c)] = Number(ec.psnr_db());
-      out["color_mae_by_true_class"][ToString(m)][ToString(c)] = Number(ec.mae());
+      const std::string at = method + "." + ToString(c);
+      if (missing) {
+        figures.Set("psnr_db_by_true_class." + at, NAN, why_missing);
+        figures.Set("color_mae_by_true_class." + at, NAN, why_missing);
+      } else {
+        figures.Psnr("psnr_db_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
+        figures.Mae("color_mae_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
+      }
     }
   }
   if (all_classes) {
@@ -156,39 +203,37 @@ nlohmann::json Scores::ToJson() const {
       }
     }
   } else {
-    const std::string why = classes ? "true classes for only " + std::to_string(frames_with_classes) + " of " +
-                                          std::to_string(frames) + " frames (" + classes_absent + ")"
-                                    : classes_absent;
-    for (const char* key : {"precision", "recall", "class_c_detection", "psnr_db_by_true_class", "confusion"}) {
-      out["absent"][key] = why;
+    for (const char* key : {"psnr_db_by_true_class", "color_mae_by_true_class", "confusion"}) {
+      out[key] = nullptr;
+      out["absent"][key] = no_classes;
     }
-  }
-  if (!past_absent.empty()) out["absent"]["psnr_db.past_only"] = past_absent;
-  if (!baselines_absent.empty()) {
-    for (const char* key : {"psnr_db.homography", "psnr_db.inpaint"}) out["absent"][key] = baselines_absent;
   }
   if (changed > 0) {
     out["changed"]["pixels"] = changed;
-    out["changed"]["pipeline_from_past"] = static_cast<double>(changed_from_past) / static_cast<double>(changed);
-    out["changed"]["pipeline_from_stale"] = static_cast<double>(changed_from_stale) / static_cast<double>(changed);
-    out["changed"]["unseen_since_change"] = static_cast<double>(changed_unseen) / static_cast<double>(changed);
-    for (CoverMethod m : kCoverMethods) out["changed"]["psnr_db"][ToString(m)] = Number(color_changed[static_cast<int>(m)].psnr_db());
+    out["changed"]["pipeline_from_past"] = Ratio(changed_from_past, changed);
+    out["changed"]["pipeline_from_stale"] = Ratio(changed_from_stale, changed);
+    out["changed"]["unseen_since_change"] = Ratio(changed_unseen, changed);
+    for (CoverMethod m : kCoverMethods) {
+      figures.Psnr(std::string("changed.psnr_db.") + ToString(m), color_changed[static_cast<int>(m)], "changed arm pixels");
+    }
   }
   if (arm_true + arm_pipeline > 0) {
     out["arm_area"] = {{"iou", arm_iou()},
                        {"true_pixels", arm_true},
                        {"pipeline_pixels", arm_pipeline},
                        {"hidden_by_foreground_pixels", arm_hidden},
-                       {"foreground_kept_pixels", arm_hidden_kept},
-                       {"foreground_kept", Number(arm_hidden > 0 ? static_cast<double>(arm_hidden_kept) / static_cast<double>(arm_hidden) : NAN)}};
+                       {"foreground_kept_pixels", arm_hidden_kept}};
+    figures.Set("arm_area.foreground_kept", Ratio(arm_hidden_kept, arm_hidden), "no arm pixel is hidden by a foreground");
   }
   const std::int64_t wrong = recovered - correct;
   if (filled_age.total() > 0) out["filled_age"] = filled_age.ToJson();
   if (flicker_pixels > 0) {
     out["flicker"] = {{"levels", flicker_absolute / (3.0 * static_cast<double>(flicker_pixels))}, {"pixels", flicker_pixels}};
   }
-  out["depth_error_mm"] = {{"correct", Number(correct > 0 ? depth_error_correct_mm / static_cast<double>(correct) : NAN)},
-                           {"wrong", Number(wrong > 0 ? depth_error_wrong_mm / static_cast<double>(wrong) : NAN)}};
+  figures.Set("depth_error_mm.correct", correct > 0 ? depth_error_correct_mm / static_cast<double>(correct) : NAN,
+              "no correct recovered pixels");
+  figures.Set("depth_error_mm.wrong", wrong > 0 ? depth_error_wrong_mm / static_cast<double>(wrong) : NAN,
+              "no wrong recovered pixels");
   const double n = frames > 0 ? frames : 1;
   out["ms_per_frame"] = {{"arm_area", times.arm_area_ms / n},
                          {"hidden_area", times.hidden_area_ms / n},

@@ -441,17 +441,9 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
   } else {
     report.world_from = "none given: the center camera's optical frame is the world (give --keep-world RIG or --world-view)";
   }
-  PerCamera<Eigen::Isometry3d> X_WB = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
-  for (CameraRole role : kCameraRoles) {
-    Eigen::Isometry3d X_WC = X_WCc * X_CcK[role];
-    X_WB[role] = X_WC;
-    X_WB[role].linear() = X_WC.linear() * OpticalInBody().transpose();
-    if (!present[role]) intrinsics[role] = intrinsics.center();
-  }
-  Rig rig(intrinsics, X_WB);
-  for (CameraRole role : kSideRoles) {
-    if (!present[role]) rig = rig.WithoutSide(role);
-  }
+  PerCamera<Eigen::Isometry3d> X_WC;
+  for (CameraRole role : kCameraRoles) X_WC[role] = X_WCc * X_CcK[role];
+  const Rig rig = Rig::FromOptical(intrinsics, X_WC, present);
   report.rig = rig;
   return report;
 }

@@ -116,6 +116,22 @@ Rig Rig::WithoutSide(CameraRole side) const {
   return out;
 }
 
+Rig Rig::FromOptical(PerCamera<CameraIntrinsics> intrinsics, const PerCamera<Eigen::Isometry3d>& X_WC,
+                     const PerCamera<bool>& present) {
+  PerCamera<Eigen::Isometry3d> X_WB;
+  for (CameraRole role : kCameraRoles) {
+    const Eigen::Isometry3d& X = present[role] ? X_WC[role] : X_WC.center();
+    X_WB[role] = X;
+    X_WB[role].linear() = X.linear() * OpticalInBody().transpose();  // X_WC = X_WB R_BC
+    if (!present[role]) intrinsics[role] = intrinsics.center();
+  }
+  Rig rig(intrinsics, X_WB);
+  for (CameraRole role : kSideRoles) {
+    if (!present[role]) rig = rig.WithoutSide(role);
+  }
+  return rig;
+}
+
 Rig Rig::Load(const std::filesystem::path& path) {
   const YAML::Node root = yaml::LoadFile(path);
   ProblemList problems;

@@ -20,28 +20,6 @@ Eigen::Isometry3d FromCenter(const Rig& rig, CameraRole role) {
   return rig.camera(role).X_WC().inverse() * rig.center().X_WC();
 }
 
-// A sensor body pose from its optical frame's (rig.h: X_WC = X_WB R_BC).
-Eigen::Isometry3d BodyPose(const Eigen::Isometry3d& X_WC) {
-  Eigen::Isometry3d X_WB = X_WC;
-  X_WB.linear() = X_WC.linear() * OpticalInBody().transpose();
-  return X_WB;
-}
-
-// A rig from each present camera's intrinsics and optical pose in the world.
-Rig MakeRig(PerCamera<CameraIntrinsics> intrinsics, const PerCamera<Eigen::Isometry3d>& X_WC,
-            const PerCamera<bool>& present) {
-  PerCamera<Eigen::Isometry3d> X_WB;
-  for (CameraRole role : kCameraRoles) {
-    if (!present[role]) intrinsics[role] = intrinsics.center();
-    X_WB[role] = BodyPose(present[role] ? X_WC[role] : X_WC.center());
-  }
-  Rig rig(intrinsics, X_WB);
-  for (CameraRole role : kSideRoles) {
-    if (!present[role]) rig = rig.WithoutSide(role);
-  }
-  return rig;
-}
-
 // Re-orthonormalized: a rotation read from text is one only to its digits.
 Eigen::Matrix3d Orthonormal(const Eigen::Matrix3d& R) {
   return Eigen::Quaterniond(R).normalized().toRotationMatrix();
@@ -197,7 +175,7 @@ Rig ReadRigOpenCv(const std::filesystem::path& path) {
     X_WC[role] = X_WCc * X_KC.inverse();
     for (const std::string& problem : k.Problems()) throw InputError(file + ": " + name + ": " + problem);
   }
-  return MakeRig(intrinsics, X_WC, present);
+  return Rig::FromOptical(intrinsics, X_WC, present);
 }
 
 void WriteRigRos(const Rig& rig, const std::filesystem::path& dir) {
@@ -287,7 +265,7 @@ Rig ReadRigRos(const std::filesystem::path& dir) {
     }
     if (!found) throw InputError(transforms_path.string() + ": no transform to " + Name(role) + "_optical");
   }
-  return MakeRig(intrinsics, X_WC, present);
+  return Rig::FromOptical(intrinsics, X_WC, present);
 }
 
 }  // namespace halfdr

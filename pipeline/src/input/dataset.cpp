@@ -120,6 +120,15 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   out << YAML::Key << "scene" << YAML::Value << info_.scene;
   out << YAML::Key << "rate_hz" << YAML::Value << FormatNumber(info_.rate_hz);
   out << YAML::Key << "rig" << YAML::Value << "rig.yaml";
+  const DatasetSource& source = info_.source;
+  if (!source.sensor.empty() || source.noise_level || source.seed || !source.halfdr_version.empty()) {
+    out << YAML::Key << "source" << YAML::Value << YAML::BeginMap;
+    if (!source.sensor.empty()) out << YAML::Key << "sensor" << YAML::Value << source.sensor;
+    if (source.noise_level) out << YAML::Key << "noise_level" << YAML::Value << FormatNumber(*source.noise_level);
+    if (source.seed) out << YAML::Key << "seed" << YAML::Value << *source.seed;
+    if (!source.halfdr_version.empty()) out << YAML::Key << "halfdr_version" << YAML::Value << source.halfdr_version;
+    out << YAML::EndMap;
+  }
   if (!info_.urdf.empty()) {  // data with arm masks and no robot model has no robot section
     out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "urdf" << YAML::Value << info_.urdf.string();
@@ -203,6 +212,14 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
                              FormatNumber(limits::kMaxRateHz));
   }
   const std::string rig_file = d.String("rig", "rig.yaml");
+  if (d.Has("source")) {
+    yaml::MapReader source = d.Map("source", "dataset source");
+    info_.source.sensor = source.String("sensor", "");
+    if (source.Has("noise_level")) info_.source.noise_level = source.Number("noise_level");
+    if (source.Has("seed")) info_.source.seed = source.Seed("seed", 0);
+    info_.source.halfdr_version = source.String("halfdr_version", "");
+    source.RejectUnknownKeys();
+  }
   // A dataset without a robot (e.g. recorded or imported data with arm masks) has no
   // joint angles; it runs with its masks (--use-masks).
   if (d.Has("robot")) {

@@ -1,4 +1,4 @@
-// The names and display colors of the hidden area's modes and cover classes (hidden_area.h).
+// The names of the hidden area's modes and cover classes (hidden_area.h).
 
 #include <string>
 
@@ -41,26 +41,6 @@ const char* ToString(CoverClass c) {
       return "orange_stale_memory";
   }
   return "?";
-}
-
-cv::Vec3b DisplayColor(CoverClass c) {
-  switch (c) {
-    case CoverClass::kNotArm:
-      return {0, 0, 0};
-    case CoverClass::kOwnSide:
-      return {0, 200, 0};
-    case CoverClass::kLeftFromRight:
-      return {0, 0, 230};
-    case CoverClass::kRightFromLeft:
-      return {230, 60, 0};
-    case CoverClass::kPast:
-      return {0, 220, 240};
-    case CoverClass::kForeground:
-      return {230, 0, 230};
-    case CoverClass::kStale:
-      return {0, 120, 255};
-  }
-  return {0, 0, 0};
 }
 
 }  // namespace halfdr

@@ -167,11 +167,15 @@ void ReadJointStates(std::istream& in, const std::string& name, const std::vecto
       break;
     }
     first = false;
+    // Whether each joint's value is in degrees (else radians or metres, as a header says):
+    // degrees without a header.
+    std::vector<bool> degrees(static_cast<std::size_t>(num_joints), true);
     if (header && clean && values.size() == header->count) {
       std::vector<double> ordered{values[header->t]};
       for (int j = 0; j < num_joints; ++j) {
         const auto k = static_cast<std::size_t>(j);
-        ordered.push_back(RadToDeg(values[header->joint[k]] * header->to_si[k]));  // to radians again below
+        ordered.push_back(values[header->joint[k]]);
+        degrees[k] = header->to_si[k] != 1.0;
       }
       values = ordered;
     }
@@ -191,11 +195,12 @@ void ReadJointStates(std::istream& in, const std::string& name, const std::vecto
     }
     StreamJointSource::Shared::Sample sample{std::llround(values[0] * 1e6), Eigen::VectorXd(num_joints)};
     for (int j = 0; j < num_joints && shared.error.empty(); ++j) {
-      const double degrees = values[static_cast<std::size_t>(j) + 1];
-      sample.q[j] = DegToRad(degrees);
+      const auto k = static_cast<std::size_t>(j);
+      const double given = values[k + 1];
+      sample.q[j] = degrees[k] ? DegToRad(given) : given;
       if (!std::isfinite(sample.q[j])) {
-        shared.error = where + "joint position " + std::to_string(j + 1) + " (" + FormatNumber(degrees) +
-                       " degrees) is too large: not a finite number of radians";
+        shared.error = where + "joint position " + std::to_string(j + 1) + " (" + FormatNumber(given) +
+                       (degrees[k] ? " degrees" : "") + ") is too large: not a finite number of radians";
       }
     }
     if (!shared.error.empty()) break;

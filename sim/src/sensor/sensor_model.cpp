@@ -80,6 +80,7 @@ SensorModel SensorModel::Read(yaml::MapReader& sensor) {
     sensor.Problem("noise_level", "noise_level (" + FormatNumber(level) + ") should be in [0, 100] (1: the preset's)");
   } else {
     ScaleNoise(level, &model.noise);
+    model.noise_level = level;
   }
   if (!(model.min_depth_m >= 0 && model.max_depth_m > model.min_depth_m)) {
     sensor.Problem("expected 0 <= min_depth_m < max_depth_m");

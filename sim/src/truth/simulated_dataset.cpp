@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/version.h"
+
 namespace halfdr::sim {
 
 namespace {
@@ -36,6 +38,7 @@ DatasetInfo SimulatedDatasetInfo(const Simulator& simulator) {
   const Scene& scene = simulator.scene();
   DatasetInfo info;
   info.scene = scene.name;
+  info.source = {scene.sensor.name, scene.sensor.noise_level, scene.seed, Version()};
   info.rate_hz = scene.orbit.rate_hz();
   info.joint_names = scene.robot.position_names();
   info.X_WBase = scene.X_WBase;

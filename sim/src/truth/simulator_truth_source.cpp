@@ -8,7 +8,10 @@ namespace {
 
 Scene Varied(Scene scene, const SceneVariation& variation) {
   if (!variation.sensor.empty()) scene.sensor = SensorPreset(variation.sensor);
-  if (variation.noise_level) ScaleNoise(*variation.noise_level, &scene.sensor.noise);
+  if (variation.noise_level) {
+    ScaleNoise(*variation.noise_level, &scene.sensor.noise);
+    scene.sensor.noise_level *= *variation.noise_level;
+  }
   if (variation.seed) scene.seed = *variation.seed;
   return scene;
 }
@@ -18,11 +21,10 @@ Scene Varied(Scene scene, const SceneVariation& variation) {
 SimulatorTruthSource::SimulatorTruthSource(Scene scene, const SceneVariation& variation, int begin, int end,
                                            int every)
     : scene_(Varied(std::move(scene), variation)),
-      noise_level_(variation.noise_level.value_or(1.0)),
       frames_(scene_, begin, end, every) {}
 
 nlohmann::json SimulatorTruthSource::Describe() const {
-  return {{"sensor", scene_.sensor.name}, {"seed", scene_.seed}, {"noise_level", noise_level_}};
+  return {{"sensor", scene_.sensor.name}, {"seed", scene_.seed}, {"noise_level", scene_.sensor.noise_level}};
 }
 
 TruthFrame ToTruthFrame(const SimulatedFrame& frame) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "halfdr/common/format.h"
+#include "halfdr/eval/figure_text.h"
 
 namespace halfdr::sim {
 
@@ -32,6 +33,15 @@ void Leaves(const nlohmann::json& j, std::vector<std::string>* path, std::vector
   } else if (j.is_number() || j.is_null()) {
     out->push_back(*path);
   }
+}
+
+FigureValue FigureOf(const nlohmann::json& figures, const std::vector<std::string>& path) {
+  std::string dotted;
+  for (const std::string& key : path) {
+    if (!dotted.empty()) dotted += '.';
+    dotted += key;
+  }
+  return LookUpFigure(figures, dotted);
 }
 
 double At(const nlohmann::json& j, const std::vector<std::string>& path) {
@@ -139,6 +149,8 @@ Mean MeanOf(const std::vector<Result>& results, const Figure& f, std::size_t a, 
     if (std::isfinite(v)) {
       mean.sum += v;
       ++mean.defined;
+    } else if (FigureOf(r.figures, f.path).exact) {
+      ++mean.exact;
     }
   }
   return mean;
@@ -151,12 +163,7 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string CsvNumber(double v) {
-  if (!std::isfinite(v)) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
+std::string CsvNumber(double v) { return CsvText(v); }
 
 std::vector<Result> ReadAllResults(const std::vector<std::string>& files, const Notify& notify) {
   std::vector<Result> results;
@@ -217,7 +224,7 @@ std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Fig
     csv << CsvField(r.run);
     for (const std::string& value : r.axis) csv << "," << CsvField(value);
     csv << "," << CsvField(r.frames) << "," << CsvField(r.every);
-    for (const Figure& f : figures) csv << "," << CsvNumber(At(r.figures, f.path));
+    for (const Figure& f : figures) csv << "," << CsvText(FigureOf(r.figures, f.path));
     csv << "\n";
   }
   return csv.str();

@@ -6,8 +6,11 @@
 // without true classes; Scores::Add and ToJson's absent figures; the changed region.
 #include "halfdr/eval/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "test_support.h"
 
@@ -19,6 +22,36 @@ using PC = CoverClass;
 
 // 20 log10(255) - 10 log10(mse): the PSNR of a mean squared error, peak 255.
 double Psnr(double mse) { return 10.0 * std::log10(255.0 * 255.0 / mse); }
+
+// Every null of the figures has its reason under an "absent" beside it (in its object or
+// an enclosing one, keyed by the dotted path from there), and every reason names a null.
+void Walk(const nlohmann::json& j, const std::string& path, std::vector<std::string>* nulls,
+          std::vector<std::string>* reasons) {
+  const auto join = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (j.is_null()) nulls->push_back(path);
+  if (!j.is_object()) return;
+  for (const auto& [key, value] : j.items()) {
+    if (key != "absent") {
+      Walk(value, join(key), nulls, reasons);
+      continue;
+    }
+    for (const auto& [figure, why] : value.items()) {
+      EXPECT_TRUE(why.is_string() && !why.get<std::string>().empty()) << join(figure);
+      reasons->push_back(join(figure));
+    }
+  }
+}
+
+void ExpectEveryNullHasAReason(const nlohmann::json& j) {
+  std::vector<std::string> nulls, reasons;
+  Walk(j, "", &nulls, &reasons);
+  for (const std::string& path : nulls) {
+    EXPECT_NE(std::find(reasons.begin(), reasons.end(), path), reasons.end()) << path << " is null without a reason";
+  }
+  for (const std::string& path : reasons) {
+    EXPECT_NE(std::find(nulls.begin(), nulls.end(), path), nulls.end()) << path << " has a reason but is not null";
+  }
+}
 
 TEST(ColorErrorTest, OnePixelOffByTenInOneChannel) {
   // Four pixels, one channel of one pixel off by 10: squared 100, absolute 10 over
@@ -270,8 +303,29 @@ TEST(ScoreFrameTest, JsonHasTheFiguresAndTheMeanDepthErrors) {
   EXPECT_NEAR(j["depth_error_mm"]["correct"].get<double>(), 7.9 / 4.0, 1e-3);
   EXPECT_NEAR(j["depth_error_mm"]["wrong"].get<double>(), 25.1 / 3.0, 1e-3);
   EXPECT_DOUBLE_EQ(j["ms_per_frame"]["arm_area"].get<double>(), 4.0);
-  EXPECT_FALSE(j.contains("absent"));
+  // The only nulls: the class without pixels and the exact PSNRs (class both's, and the
+  // test's baselines that equal the truth), each with its reason.
+  ExpectEveryNullHasAReason(j);
+  EXPECT_EQ(j["absent"]["psnr_db_by_true_class.pipeline.both"], kExact);
+  for (const auto& [path, why] : j["absent"].items()) {
+    if (why == kExact) {
+      EXPECT_EQ(path.rfind("psnr_db", 0), 0u) << path;
+    } else {
+      EXPECT_NE(path.find("by_true_class"), std::string::npos) << path;
+      EXPECT_EQ(why, "no pixels of true class no_background") << path;
+    }
+  }
   EXPECT_FALSE(j.contains("changed"));
+}
+
+TEST(ScoreFrameTest, APsnrWithoutErrorIsNullWithTheReasonExact) {
+  Frame f = MakeFrame(MainLayout());
+  f.baselines.past_only = f.truth.arm_free_bgr.clone();  // the past image is the truth
+  const nlohmann::json j = Score(f).ToJson();
+  EXPECT_TRUE(j["psnr_db"]["past_only"].is_null());
+  EXPECT_EQ(j["absent"]["psnr_db.past_only"], kExact);
+  EXPECT_DOUBLE_EQ(j["color_mae"]["past_only"].get<double>(), 0.0);
+  ExpectEveryNullHasAReason(j);
 }
 
 TEST(ScoreFrameTest, TheToleranceIsTheSourceCamerasHalfPixel) {
@@ -340,8 +394,10 @@ TEST(ScoreFrameTest, WithoutTrueClassesColorsAreOverTheArmMaskAndTheClassFigures
   }
   EXPECT_EQ(j["absent"]["confusion"], "no truth_class image");
   EXPECT_EQ(j["absent"]["psnr_db_by_true_class"], "no truth_class image");
-  EXPECT_FALSE(j.contains("confusion"));
-  EXPECT_FALSE(j.contains("psnr_db_by_true_class"));
+  EXPECT_TRUE(j["confusion"].is_null());
+  EXPECT_TRUE(j["psnr_db_by_true_class"].is_null());
+  EXPECT_EQ(j["absent"]["depth_error_mm.correct"], "no correct recovered pixels");
+  ExpectEveryNullHasAReason(j);
   EXPECT_NEAR(j["psnr_db"]["pipeline"].get<double>(), Psnr(100.0 / 12.0), 1e-9);
   EXPECT_TRUE(j["psnr_db"]["past_only"].is_null());
   EXPECT_TRUE(j["color_mae"]["past_only"].is_null());
@@ -391,7 +447,8 @@ TEST(ScoresTest, AddSumsCountsAndPartlyClassedFramesMakeClassFiguresAbsent) {
     EXPECT_TRUE(j[key].is_null()) << key;
     EXPECT_EQ(j["absent"][key], why) << key;
   }
-  EXPECT_FALSE(j.contains("confusion"));
+  EXPECT_TRUE(j["confusion"].is_null());
+  ExpectEveryNullHasAReason(j);
   EXPECT_EQ(j["absent"]["psnr_db.past_only"], "no past image");
 }
 

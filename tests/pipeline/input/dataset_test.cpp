@@ -107,6 +107,31 @@ TEST(DatasetTest, ADatasetWithoutARobotReads) {
   EXPECT_EQ(reader.record(0).q.size(), 0);
 }
 
+TEST(DatasetTest, WhatMadeTheFramesReadsBackAndMayBeLeftOut) {
+  const ScratchDir dir;
+  const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));
+  DatasetInfo info = Info();
+  info.source = {"xtion", 2.5, 18446744073709551615ull, "9.8.7"};
+  {
+    DatasetWriter writer(dir.path() / "made", rig, SourcePath("robots/hp3j/hp3j.urdf"), info, false);
+    writer.WriteFrame({0, 0, Eigen::Vector2d(0, 0)}, Images(1).Named());
+    DatasetWriter plain(dir.path() / "plain", rig, SourcePath("robots/hp3j/hp3j.urdf"), Info(), false);
+    plain.WriteFrame({0, 0, Eigen::Vector2d(0, 0)}, Images(1).Named());
+  }
+  const DatasetSource made = DatasetReader(dir.path() / "made").info().source;
+  EXPECT_EQ(made.sensor, "xtion");
+  EXPECT_EQ(made.noise_level, 2.5);
+  EXPECT_EQ(made.seed, 18446744073709551615ull);
+  EXPECT_EQ(made.halfdr_version, "9.8.7");
+  const DatasetSource plain = DatasetReader(dir.path() / "plain").info().source;
+  EXPECT_TRUE(plain.sensor.empty());
+  EXPECT_FALSE(plain.noise_level);
+  EXPECT_FALSE(plain.seed);
+  std::ifstream in(dir.path() / "plain" / "dataset.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("source:"), std::string::npos);
+}
+
 TEST(DatasetTest, AnInterruptedDatasetKeepsItsCompleteFrames) {
   const ScratchDir dir;
   const Rig rig = Rig::Load(SourcePath("scenes/rigs/paper_rig.yaml"));

@@ -2,8 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/geometry/pose.h"
 #include "test_support.h"
 
@@ -52,6 +57,27 @@ TEST(RobotModelTest, ZeroPose) {
   EXPECT_NEAR((Origin(X_WL, "link_b") - (p_U + Eigen::Vector3d(kUpperArm, 0, 0))).norm(), 0.0, kTolerance);
   EXPECT_NEAR((Origin(X_WL, "link_t") - (p_U + Eigen::Vector3d(kUpperArm + kWristToFlange, 0, 0))).norm(),
               0.0, kTolerance);
+}
+
+TEST(RobotModelTest, ThePackageXmlNamesThePackageTheUrdfReferences) {
+  const auto read = [](const std::string& relative) {
+    std::ifstream in(testing::SourcePath(relative));
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string package = read("robots/hp3j/package.xml");
+  const std::string urdf = read("robots/hp3j/hp3j.urdf");
+  std::smatch name;
+  ASSERT_TRUE(std::regex_search(package, name, std::regex("<name>([a-z0-9_]+)</name>")));
+  EXPECT_EQ(name[1], "hp3j");
+  EXPECT_NE(package.find(std::string("<version>") + Version() + "</version>"), std::string::npos);
+  EXPECT_NE(package.find("<license>BSD-3-Clause</license>"), std::string::npos);
+  EXPECT_NE(package.find("<package format=\"3\">"), std::string::npos);
+  const std::regex mesh("filename=\"([^\"]*)\"");
+  int meshes = 0;
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), mesh); it != std::sregex_iterator(); ++it, ++meshes) {
+    EXPECT_EQ((*it)[1].str().rfind("package://" + name[1].str() + "/meshes/", 0), 0u) << (*it)[1];
+  }
+  EXPECT_GE(meshes, 7);
 }
 
 TEST(RobotModelTest, HorizontalReachIs532mm) {

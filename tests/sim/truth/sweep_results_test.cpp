@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "halfdr/common/error.h"
+#include "halfdr/eval/metrics.h"
 #include "test_support.h"
 
 namespace halfdr::sim {
@@ -57,6 +58,13 @@ TEST(SweepResultsTest, MeansAreOverTheRunsWithTheValueAndSkipUndefinedFigures) {
   EXPECT_EQ(half.defined, 1);
   EXPECT_DOUBLE_EQ(half.value(), 25);
   EXPECT_TRUE(std::isnan(MeanOf(results, PastOnly(), kSensor, "perfect").value()));
+  EXPECT_FALSE(MeanOf(results, PastOnly(), kSensor, "perfect").figure().exact);  // null without a reason
+  // Exact in every run: the mean is exact; in some runs only: the mean of the others.
+  std::vector<Result> exact = results;
+  exact[1].figures["absent"]["psnr_db.past_only"] = kExact;
+  EXPECT_TRUE(MeanOf(exact, PastOnly(), kSensor, "perfect").figure().exact);
+  EXPECT_EQ(TableText(MeanOf(exact, PastOnly(), kSensor, "perfect").figure(), 1), "exact");
+  EXPECT_FALSE(MeanOf(exact, PastOnly(), kNoiseLevel, "0.5").figure().exact);
   // Within a group of another axis.
   const Mean grouped = MeanOf(results, Precision(), kNoiseLevel, "0.5", kSensor, "xtion");
   EXPECT_EQ(grouped.runs, 2);
@@ -98,13 +106,19 @@ TEST(SweepResultsTest, TheReportsFiguresAreTheFixedOnesThenTheChangedOnes) {
 }
 
 TEST(SweepResultsTest, ResultsCsvHasARowPerRun) {
-  std::vector<Result> results = {Made("xtion", 0.5, 1, {{"precision", 0.25}, {"psnr_db", {{"past_only", nullptr}}}})};
+  // An undefined figure is n/a, an exact PSNR (null with the reason kExact) inf.
+  std::vector<Result> results = {Made("xtion", 0.5, 1, {{"precision", 0.25}, {"psnr_db", {{"past_only", nullptr}}}}),
+                                 Made("xtion", 1, 1,
+                                      {{"precision", nullptr},
+                                       {"psnr_db", {{"past_only", nullptr}}},
+                                       {"absent", {{"psnr_db.past_only", kExact}}}})};
   results[0].axis[kScene] = "a,\"b\".yaml";  // quoted as CSV
   results[0].frames = "0:10";
   results[0].every = "2";
   EXPECT_EQ(ResultsCsv(results, {Precision(), PastOnly()}),
             "run,scene,sensor,noise_level,mode,seed,frames,every,precision,psnr_past_only_db\n"
-            "s.yaml|xtion|0.5|paper|1,\"a,\"\"b\"\".yaml\",xtion,0.5,paper,1,0:10,2,0.25,\n");
+            "s.yaml|xtion|0.5|paper|1,\"a,\"\"b\"\".yaml\",xtion,0.5,paper,1,0:10,2,0.25,n/a\n"
+            "s.yaml|xtion|1|paper|1,s.yaml,xtion,1,paper,1,,,n/a,inf\n");
   EXPECT_EQ(CsvNumber(1.0 / 3), "0.3333333333");
   EXPECT_EQ(CsvField("plain"), "plain");
 }

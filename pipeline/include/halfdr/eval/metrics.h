@@ -115,9 +115,14 @@ struct Scores {
   double class_c_detection() const {
     return class_c > 0 ? static_cast<double>(class_c_to_past) / static_cast<double>(class_c) : 1.0;
   }
-  // Absent figures are null, with their reason under "absent".
+  // Figures without a value are null, with their reason under "absent" beside them, keyed
+  // by their path: kExact for a PSNR without any error.
   nlohmann::json ToJson() const;
 };
+
+// The reason of a null PSNR whose cover equals the truth (the PSNR is infinite). Tables
+// print it "exact" and any other null "n/a".
+inline constexpr const char* kExact = "exact: the cover equals the truth (infinite PSNR)";
 
 // The half-pixel tolerance of a correct match uses the disparity of the camera that
 // found it: side_fb_mm_px[K] = f b_K of the left (0) and right (1) camera in mm px.

@@ -90,6 +90,11 @@ class Rig {
   bool has(CameraRole role) const { return present_[role]; }
   // The rig without that side camera. Throws InputError for the center or the last side.
   Rig WithoutSide(CameraRole side) const;
+  // The rig of the present cameras from their intrinsics and the poses of their optical
+  // frames in the world (X_WC, as calibration and other tools' formats give them); the
+  // absent sides are left out, whatever their entries hold.
+  static Rig FromOptical(PerCamera<CameraIntrinsics> intrinsics, const PerCamera<Eigen::Isometry3d>& X_WC,
+                         const PerCamera<bool>& present);
 
   // A missing camera's intrinsics and pose are meaningless; check has() first.
   const PinholeCamera& camera(CameraRole role) const { return cameras_[role]; }

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,8 +33,18 @@
 
 namespace halfdr {
 
+// What made a dataset's frames, when halfdr simulated them (dataset.yaml's source:);
+// empty and unset for data from elsewhere.
+struct DatasetSource {
+  std::string sensor;                  // the sensor model: perfect, xtion
+  std::optional<double> noise_level;   // the scale of its noise's random parts
+  std::optional<std::uint64_t> seed;   // the scene's seed
+  std::string halfdr_version;          // of the halfdr that wrote it
+};
+
 struct DatasetInfo {
   std::string scene;  // a name for people
+  DatasetSource source;
   double rate_hz = 30;
   std::vector<std::string> joint_names;
   std::filesystem::path urdf;  // relative to the dataset directory once written

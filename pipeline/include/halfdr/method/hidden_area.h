@@ -96,8 +96,6 @@ enum class CoverClass : std::uint8_t {
 // kPast or kStale: filled from what was seen before, not recovered this frame.
 inline bool IsFilled(CoverClass c) { return c == CoverClass::kPast || c == CoverClass::kStale; }
 const char* ToString(CoverClass c);
-// The class map's display colors (BGR): green, red, blue, yellow, magenta, orange.
-cv::Vec3b DisplayColor(CoverClass c);
 
 // One side camera's images; empty images mean the camera is missing.
 struct SideImages {

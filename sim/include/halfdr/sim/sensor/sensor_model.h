@@ -22,6 +22,7 @@ struct SensorModel {
   double min_depth_m = 0.0;   // nearer returns are 0 (no return)
   double max_depth_m = 65.535;
   SensorNoise noise;          // sensor_noise.h
+  double noise_level = 1.0;   // the scale applied to the preset's random parts (ScaleNoise)
   // Timing: each sensor's frame is taken this long after the frame's time (the center's
   // is the reference the joint angles belong to). Unsynchronized sensors draw the side
   // sensors' offsets from the scene seed, uniform within half a frame period either way.

@@ -38,7 +38,6 @@ class SimulatorTruthSource final : public TruthSource {
 
  private:
   Scene scene_;
-  double noise_level_;
   SimulatorFrameSource frames_;
 };
 

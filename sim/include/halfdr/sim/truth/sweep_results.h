@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/eval/figure_text.h"
 #include "halfdr/sim/truth/sweep.h"
 
 namespace halfdr::sim {
@@ -48,6 +49,8 @@ void Leaves(const nlohmann::json& j, std::vector<std::string>* path, std::vector
 // The value at path; NaN when absent, null (undefined, e.g. PSNR of an exact cover) or not
 // a number.
 double At(const nlohmann::json& j, const std::vector<std::string>& path);
+// The figure at a path with its undefined kind (figure_text.h): "exact" or "n/a".
+FigureValue FigureOf(const nlohmann::json& figures, const std::vector<std::string>& path);
 
 // One run as a result line says it.
 struct Result {
@@ -82,9 +85,12 @@ std::vector<std::string> AxisValues(const std::vector<Result>& results, std::siz
 struct Mean {
   int runs = 0;     // runs with this value
   int defined = 0;  // of them, runs where the figure is defined
+  int exact = 0;    // of them, runs where it is a PSNR without error (null, reason kExact)
   double sum = 0;
   // The mean over the runs where the figure is defined; NaN when it is defined in none.
   double value() const { return defined > 0 ? sum / defined : NAN; }
+  // The mean as tables show it (figure_text.h): "exact" when every run was exact.
+  FigureValue figure() const { return {value(), defined == 0 && exact > 0 && exact == runs}; }
 };
 
 // The mean of figure f over the runs whose axis a has `value` (and axis b `group`, when
@@ -95,7 +101,7 @@ Mean MeanOf(const std::vector<Result>& results, const Figure& f, std::size_t a, 
 // A CSV field: quoted, with its quotes doubled, when it holds a comma, quote or newline.
 std::string CsvField(const std::string& text);
 
-// A number as a CSV field, to 10 significant digits; empty when not finite (undefined).
+// A number as a CSV field (figure_text.h): to 10 significant digits, "n/a" when undefined.
 std::string CsvNumber(double v);
 
 // results.csv: a header, then one row per run: its id, axes, frames, every and figures.

@@ -1,0 +1,39 @@
+#pragma once
+
+// The one palette of every picture halfdr draws for people: the class map of `run` and
+// `serve`, the true classes of `eval`'s report and of `halfdr view`, the report's class
+// chart and the README's figures. Each color has one meaning wherever it appears
+// (docs/method.md, "Pictures"); the continuous maps (depth, age, error) use color maps
+// with a color bar instead.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "halfdr/eval/truth.h"
+#include "halfdr/method/hidden_area.h"
+
+namespace halfdr {
+
+// One color of the palette and what it means.
+struct Swatch {
+  std::string name;     // short, for legends: "own side"
+  std::string meaning;  // one sentence, for people
+  cv::Vec3b bgr;
+};
+
+// The class map's colors (BGR): green, red, blue, yellow, magenta, orange; black for not arm.
+cv::Vec3b DisplayColor(CoverClass c);
+// The true classes' colors (BGR): a cyan, b purple, both white, c brown, no background grey;
+// black for not arm. None of them is a cover class's color.
+cv::Vec3b DisplayColor(OcclusionClass c);
+
+// The legends: every class but "not arm", in code order.
+std::vector<Swatch> CoverClassSwatches();
+std::vector<Swatch> TruthClassSwatches();
+
+// "#rrggbb" for HTML and SVG.
+std::string HexColor(const cv::Vec3b& bgr);
+
+}  // namespace halfdr
