@@ -125,8 +125,11 @@ set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cl
 if(NOT HALFDR_WITH_OSMESA)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   list(FILTER all_tests INCLUDE REGEX "^accuracy\\.")
-  set_tests_properties(${all_tests} cli.demo cli.paper_scene_digests cli.eval_report cli.sweep_grid cli.report_sweep
+  set_tests_properties(${all_tests} cli.paper_scene_digests cli.eval_report cli.sweep_grid cli.report_sweep
                        PROPERTIES DISABLED TRUE)
+  if(TEST cli.demo)
+    set_tests_properties(cli.demo PROPERTIES DISABLED TRUE)
+  endif()
   halfdr_cli_test(run_without_osmesa FAIL ARGS "run|--scene|${paper_scene}|--frames|130|--out|out"
                   EXPECT "the arm area needs OSMesa, and this halfdr was built without it: install libosmesa6-dev")
 endif()
@@ -173,12 +176,13 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
 
-# The report pages' parts (tests/tools/report_test.cpp, svg_chart_test.cpp), built from the
-# command line's sources.
-add_executable(tools_tests tools/report_test.cpp tools/svg_chart_test.cpp ${HALFDR_SOURCE_DIR}/tools/report.cpp
-               ${HALFDR_SOURCE_DIR}/tools/svg_chart.cpp test_main.cpp test_support.cpp)
+# The report pages' parts and the video (tests/tools/report_test.cpp, svg_chart_test.cpp,
+# video_out_test.cpp), built from the command line's sources.
+add_executable(tools_tests tools/report_test.cpp tools/svg_chart_test.cpp tools/video_out_test.cpp
+               ${HALFDR_SOURCE_DIR}/tools/report.cpp ${HALFDR_SOURCE_DIR}/tools/svg_chart.cpp
+               ${HALFDR_SOURCE_DIR}/tools/video_out.cpp test_main.cpp test_support.cpp)
 target_link_libraries(tools_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
-                      opencv_imgproc)
+                      opencv_imgproc opencv_videoio)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/tools)
 target_compile_definitions(tools_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
 gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")

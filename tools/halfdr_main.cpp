@@ -49,6 +49,11 @@ int Run(int argc, char** argv) {
   app.name("halfdr");
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("halfdr ") + halfdr::Version());
+  // Before any command runs: the limit holds for all its parallel loops.
+  app.add_option_function<int>("--threads", [](int threads) { halfdr::LimitWorkerThreads(threads); },
+                               "At most N threads for the parallel loops (0: one per processor, the default); "
+                               "the results are the same for any N")
+      ->check(halfdr::cli::InRange(0, 1024, true));
   halfdr::cli::AddRobotCommand(app);
   halfdr::cli::AddRigCommand(app);
   halfdr::cli::AddOrbitCommand(app);

@@ -217,7 +217,10 @@ void RunHalfDr(const RunOptions& opts) {
   writer.Finish();
   progress.Finish();
   // The rate to 0.01 frames per second: timestamps in microseconds give 3.000003 for 3.
-  if (video) tally.video = {{"file", options->video}, {"frames_per_s", std::round(100 * video->Finish()) / 100}};
+  if (video) {
+    const double rate_hz = video->Finish();
+    tally.video = {{"file", options->video}, {"frames", video->frames()}, {"frames_per_s", std::round(100 * rate_hz) / 100}};
+  }
   print_messages();
   if (live_source != nullptr) std::fprintf(stderr, "%s", live_source->Report().c_str());
   tally.WriteSummary(params, options->out);

@@ -36,7 +36,7 @@ std::string Shown(const nlohmann::json& figures, const std::string& path, int di
 
 std::string Runs(std::size_t n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); }
 
-void RunSweep(const std::string& grid_file, const std::string& out_file, const std::string& shard_text) {
+void RunSweep(const std::string& grid_file, const std::string& out_file, const std::string& shard_text, bool list) {
   const Shard shard = shard_text.empty() ? Shard{} : sim::ParseShard(shard_text);
   const Grid grid = sim::LoadGrid(grid_file);
   const std::vector<Run> all = sim::ListRuns(grid);
@@ -44,6 +44,12 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
   for (const Run& run : all) {
     if (shard.Holds(run)) mine.push_back(&run);
   }
+  if (list) {  // the grid and its scenes are read and checked; nothing runs
+    for (const Run* run : mine) std::printf("run %d: %s\n", run->index, run->id.c_str());
+    std::printf("%s: %s of %s\n", grid_file.c_str(), Runs(mine.size()).c_str(), Runs(all.size()).c_str());
+    return;
+  }
+  if (out_file.empty()) throw InputError("sweep: give --out RESULTS.jsonl (or --list to list the runs only)");
 
   const std::map<std::string, DoneLine> done =
       sim::ReadDone(out_file, [](const std::string& message) { std::printf("%s\n", message.c_str()); });
@@ -132,19 +138,19 @@ void AddSweepCommand(CLI::App& app) {
     std::string grid;
     std::string out;
     std::string shard;
+    bool list = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "Run halfdr eval over a grid of scenes, sensors, noise levels, modes and seeds; one JSON line per run");
   sweep->add_option("--grid", options->grid, "Grid file (YAML, a sweep: mapping)")->required();
-  sweep->add_option("--out", options->out,
-                    "Results file (JSON lines), appended to; runs already in it are skipped")
-      ->required();
+  sweep->add_option("--out", options->out, "Results file (JSON lines), appended to; runs already in it are skipped");
   sweep->add_option("--shard", options->shard,
                     "K/N: only the runs whose index i in the grid has i % N == K; give each shard its own --out "
                     "(one task of a cluster array job per shard)");
-  sweep->callback([options] { RunSweep(options->grid, options->out, options->shard); });
+  sweep->add_flag("--list", options->list, "Read the grid and its scenes, list the runs (of the shard) and stop");
+  sweep->callback([options] { RunSweep(options->grid, options->out, options->shard, options->list); });
 }
 
 }  // namespace halfdr::cli

@@ -49,6 +49,7 @@ void VideoOut::Open(double rate_hz) {
 }
 
 void VideoOut::Write(const cv::Mat& bgr, std::int64_t timestamp_us) {
+  ++frames_;
   if (writer_.isOpened()) {
     writer_.write(bgr);
     return;

@@ -28,6 +28,9 @@ class VideoOut {
   // frames per second it was written at, 0 when no frame came.
   double Finish();
 
+  // The frames given to Write.
+  int frames() const { return frames_; }
+
   static void CheckPath(const std::string& path, const std::string& option);
 
  private:
@@ -39,6 +42,7 @@ class VideoOut {
   cv::Mat first_;
   std::int64_t first_us_ = 0;
   double rate_hz_ = 0;
+  int frames_ = 0;
   bool finished_ = false;
 };
 

@@ -10,13 +10,15 @@ halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal
                 EXPECT "\"tool0\"")
 halfdr_cli_test(rig_check ARGS "rig|check|${paper_rig}" EXPECT "parallel-view: yes")
 halfdr_cli_test(orbit ARGS "orbit|--csv|orbit.csv" EXPECT "271 frames at 30.0 Hz")
-# Under the sanitizers the demo runs a stretch of the orbit, the arm over the debris: every
-# code path (eval with its baselines and report, the run with its images and video) in 12
-# frames.
+# The demo (tests/tools/demo.cmake). Under the sanitizers a stretch of the orbit, the arm
+# over the debris: every code path (eval with its baselines and report, the run with its
+# images and video) in 12 frames. In the plain build the whole orbit, which is also the
+# paper scene's accuracy gate (accuracy.paper_scene_perfect_sensors, below).
 if(HALFDR_SANITIZE)
-  halfdr_cli_test(demo ARGS "demo|--out|demo|--frames|120:132" EXPECT "12 frames, mode zero-crossing")
-else()
-  halfdr_cli_test(demo ARGS "demo|--out|demo" EXPECT "271 frames, mode zero-crossing")
+  add_test(NAME cli.demo
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DFRAMES=120:132 -DCOUNT=12
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo.cmake)
+  set_tests_properties(cli.demo PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 900)
 endif()
 
 halfdr_cli_test(unknown_command FAIL ARGS "fly" EXPECT "unknown command \"fly\"; expected one of: robot, rig, orbit, demo")
@@ -79,15 +81,16 @@ halfdr_cli_test(serve_no_clients FAIL ARGS "serve|--scene|${paper_scene}|--max-c
 halfdr_cli_test(serve_bad_quality FAIL ARGS "serve|--scene|${paper_scene}|--quality|0"
                 EXPECT "--quality 0: expected a JPEG quality from 1 to 100")
 
-# Accuracy gates (label accuracy): the paper scene with perfect sensors, every 10th frame.
-# The zero-crossing mode's gates are the goals of the validation issue (measured 0.9953
-# precision, 0.9940 recall, 0.9917 class-c detection, 40.0 dB); the paper mode is gated
-# just below what it reaches with its pixel thresholds (0.9935, 0.9934, 0.9884, 38.6 dB).
+# Accuracy gates (label accuracy): the paper scene with perfect sensors, all 271 frames:
+# the demo's evaluation, its outputs read back as in cli.demo.
+# The zero-crossing mode's gates are the goals of the validation issue; the paper mode is
+# gated just below what it reaches with its pixel thresholds. The README ("Validation")
+# gives what each reaches and its margin.
 add_test(NAME accuracy.paper_scene_perfect_sensors
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DCOUNT=271
                  "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.99|paper:recall:0.99|paper:class_c_detection:0.985|paper:psnr_db:38.5|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo.cmake)
 set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
 
 # Calibrated rigs (docs/method.md#calibrated-rigs): the paper scene, every frame, on rigs
@@ -196,8 +199,13 @@ set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS a
 # the static scene's background up to its noise (41.9 dB), as it is exact with perfect
 # sensors: on a static scene neither test asks the pipeline to beat it; the changing
 # scenes' tests do (changed:beats:past_only).
+# Every frame; under the sanitizers every 10th.
+set(xtion_every 1)
+if(HALFDR_SANITIZE)
+  set(xtion_every 10)
+endif()
 add_test(NAME accuracy.paper_scene_xtion_sensors
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DARGS=--sensor|xtion
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${xtion_every} -DARGS=--sensor|xtion
                  "-DGATES=zero-crossing:precision:0.97|zero-crossing:recall:0.93|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:35|zero-crossing:flicker.levels:<=1.0|paper:precision:0.97|paper:recall:0.93|paper:class_c_detection:0.99|paper:psnr_db:35|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
@@ -286,6 +294,27 @@ halfdr_cli_test(scene_generate_bad_kind FAIL ARGS "scene|generate|--kind|maze|--
                 EXPECT "scene kind \"maze\": expected one of u_channel, bin")
 halfdr_cli_test(eval_sensor_on_dataset FAIL ARGS "eval|--dataset|absent|--sensor|xtion|--json|e.json"
                 EXPECT "--sensor, --noise-level, --seed and --rig change a simulated scene")
+
+# Behaviours no other test runs (tests/tools/behaviours.cmake).
+add_test(NAME cli.behaviours
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DSOURCE=${HALFDR_SOURCE_DIR}
+                 -DOSMESA=${HALFDR_WITH_OSMESA} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/behaviours -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/behaviours.cmake)
+set_tests_properties(cli.behaviours PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+
+# The same bytes with 1, 2 and all threads (tests/tools/threads.cmake).
+add_test(NAME cli.same_bytes_any_thread_count
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/threads -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/threads.cmake)
+set_tests_properties(cli.same_bytes_any_thread_count PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+if(NOT HALFDR_WITH_OSMESA)
+  set_tests_properties(cli.same_bytes_any_thread_count PROPERTIES DISABLED TRUE)  # run and eval use the robot model
+endif()
+
+# Every shipped scene and sweep grid (tests/tools/shipped_scenes.cmake).
+add_test(NAME cli.shipped_scenes
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/shipped_scenes -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shipped_scenes.cmake)
+set_tests_properties(cli.shipped_scenes PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 # halfdr view on every kind of image, and the eval report's pictures (tests/tools/pictures.cmake).
 add_test(NAME cli.pictures

@@ -189,16 +189,24 @@ case "$scenario" in
     # Joint states as lines on standard input, with --view falling back to headless: the
     # orbit's samples piped straight from halfdr orbit --csv - (a header line of names,
     # commas), then as plain "t_s q1 ... q6" lines.
-    HALFDR_SIM_SCENE= "$halfdr" orbit "$orbit" --csv - 2>/dev/null | HALFDR_SIM_FRAMES=100:106 "$halfdr" run \
-      --driver openni2 --uris $uris --rig "$rig" --joints - --view --out run >out.txt 2>err.txt \
-      || { cat err.txt; fail "halfdr orbit --csv - | halfdr run --joints -"; }
+    # Both give the images of the in-process run.
+    past
+    HALFDR_SIM_SCENE= "$halfdr" run --scene "$scene" --frames 100:106 --past past/past_center_color.png --out inproc \
+      >/dev/null || fail "in-process run"
+    HALFDR_SIM_SCENE= "$halfdr" orbit "$orbit" --csv - 2>/dev/null | HALFDR_SIM_FRAMES=100:106 HALFDR_SIM_FPS=5 "$halfdr" run \
+      --driver openni2 --uris $uris --rig "$rig" --joints - --past past/past_center_color.png --view --out run \
+      >out.txt 2>err.txt || { cat err.txt; fail "halfdr orbit --csv - | halfdr run --joints -"; }
     grep -q "no display" err.txt || fail "--view did not say it has no display"
     [ "$(ls run/*_half_dr.png | wc -l)" -ge 4 ] || fail "too few frames with --joints - from orbit --csv -"
+    n=$(same_pngs run inproc) || { echo "$n"; exit 1; }
     HALFDR_SIM_SCENE= "$halfdr" orbit "$orbit" --csv orbit.csv >/dev/null || fail "orbit --csv"
     tail -n +2 orbit.csv | cut -d, -f2- | tr ',' ' ' >states.txt
-    HALFDR_SIM_FRAMES=100:106 "$halfdr" run --driver openni2 --uris $uris --rig "$rig" --joints - \
-      --out plain <states.txt >out.txt 2>err.txt || { cat err.txt; fail "run with --joints - (plain lines)"; }
+    HALFDR_SIM_FRAMES=100:106 HALFDR_SIM_FPS=5 "$halfdr" run --driver openni2 --uris $uris --rig "$rig" --joints - \
+      --past past/past_center_color.png --out plain <states.txt >out.txt 2>err.txt \
+      || { cat err.txt; fail "run with --joints - (plain lines)"; }
     [ "$(ls plain/*_half_dr.png | wc -l)" -ge 4 ] || fail "too few frames with plain lines on --joints -"
+    m=$(same_pngs plain inproc) || { echo "$m"; exit 1; }
+    echo "ok: $n and $m images identical to the in-process run's"
     echo "bad line" | expect_error "standard input line 1: column \"bad\"" env HALFDR_SIM_FRAMES=100:103 \
       "$halfdr" run --driver openni2 --uris $uris --rig "$rig" --joints - --out o
     printf '0 0 0 0 0 -45 0\n1 2\n' | expect_error "standard input line 2: expected 7 numbers" \

@@ -3,7 +3,7 @@
 #include "svg_chart.h"
 
 #include <cmath>
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,18 +12,22 @@
 namespace halfdr::cli {
 namespace {
 
-// The y coordinates of a polyline's points.
+// The y coordinates of the polylines' points ("x,y x,y ...").
 std::vector<double> PointYs(const std::string& svg) {
   std::vector<double> ys;
-  const std::regex points("points=\"([^\"]*)\"");
-  const std::regex pair("[-0-9.]+,([-0-9.]+)");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), points); it != std::sregex_iterator(); ++it) {
-    const std::string list = (*it)[1];
-    for (auto p = std::sregex_iterator(list.begin(), list.end(), pair); p != std::sregex_iterator(); ++p) {
-      ys.push_back(std::stod((*p)[1]));
-    }
+  const std::string key = "points=\"";
+  for (std::size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    std::istringstream points(svg.substr(at + key.size(), svg.find('"', at + key.size()) - at - key.size()));
+    std::string pair;
+    while (points >> pair) ys.push_back(std::stod(pair.substr(pair.find(',') + 1)));
   }
   return ys;
+}
+
+// The number in the attribute of the first element that has it.
+double Attribute(const std::string& svg, const std::string& name) {
+  const std::size_t at = svg.find(" " + name + "=\"");
+  return std::stod(svg.substr(at + name.size() + 3));
 }
 
 Chart Precision(std::optional<double> lo, std::optional<double> hi) {
@@ -61,13 +65,8 @@ TEST(SvgChartTest, AMissingValueBreaksTheLineAndTheLegendFitsItsNames) {
   std::size_t lines = 0;
   for (std::size_t at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++lines;
   EXPECT_EQ(lines, 2u);  // one before the gap, one after
-  const std::smatch width = [&] {
-    std::smatch m;
-    std::regex_search(svg, m, std::regex("<svg[^>]*width=\"([0-9.]+)\""));
-    return m;
-  }();
   // 48 characters at about 6.3 px beside a 414 px plot.
-  EXPECT_GT(std::stod(width[1]), 56 + 414 + 48 * 6.0);
+  EXPECT_GT(Attribute(svg, "width"), 56 + 414 + 48 * 6.0);
 }
 
 TEST(SvgChartTest, SeriesWithoutAColorAreBlackAndGreyWithDashes) {

@@ -147,9 +147,6 @@ class Figures {
   nlohmann::json* out_;
 };
 
-double Ratio(std::int64_t part, std::int64_t whole) {
-  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : NAN;
-}
 
 }  // namespace
 
@@ -163,9 +160,12 @@ nlohmann::json Scores::ToJson() const {
   const std::string no_classes = classes ? "true classes for only " + std::to_string(frames_with_classes) + " of " +
                                                std::to_string(frames) + " frames (" + classes_absent + ")"
                                          : classes_absent;
-  figures.Set("precision", all_classes ? precision() : NAN, no_classes);
-  figures.Set("recall", all_classes ? recall() : NAN, no_classes);
-  figures.Set("class_c_detection", all_classes ? class_c_detection() : NAN, no_classes);
+  figures.Set("precision", all_classes ? precision() : NAN,
+              all_classes ? "nothing recovered: no arm pixel's background was found by a side camera" : no_classes);
+  figures.Set("recall", all_classes ? recall() : NAN,
+              all_classes ? "nothing to recover: no side camera sees the background of any arm pixel" : no_classes);
+  figures.Set("class_c_detection", all_classes ? class_c_detection() : NAN,
+              all_classes ? "no class-c pixels: a side camera sees the background of every arm pixel" : no_classes);
   out["recovered_pixels"] = recovered;
   out["correct_pixels"] = correct;
   out["recoverable_pixels"] = recoverable;
@@ -210,9 +210,9 @@ nlohmann::json Scores::ToJson() const {
   }
   if (changed > 0) {
     out["changed"]["pixels"] = changed;
-    out["changed"]["pipeline_from_past"] = Ratio(changed_from_past, changed);
-    out["changed"]["pipeline_from_stale"] = Ratio(changed_from_stale, changed);
-    out["changed"]["unseen_since_change"] = Ratio(changed_unseen, changed);
+    out["changed"]["pipeline_from_past"] = Scores::Ratio(changed_from_past, changed);
+    out["changed"]["pipeline_from_stale"] = Scores::Ratio(changed_from_stale, changed);
+    out["changed"]["unseen_since_change"] = Scores::Ratio(changed_unseen, changed);
     for (CoverMethod m : kCoverMethods) {
       figures.Psnr(std::string("changed.psnr_db.") + ToString(m), color_changed[static_cast<int>(m)], "changed arm pixels");
     }
@@ -223,7 +223,7 @@ nlohmann::json Scores::ToJson() const {
                        {"pipeline_pixels", arm_pipeline},
                        {"hidden_by_foreground_pixels", arm_hidden},
                        {"foreground_kept_pixels", arm_hidden_kept}};
-    figures.Set("arm_area.foreground_kept", Ratio(arm_hidden_kept, arm_hidden), "no arm pixel is hidden by a foreground");
+    figures.Set("arm_area.foreground_kept", Scores::Ratio(arm_hidden_kept, arm_hidden), "no arm pixel is hidden by a foreground");
   }
   const std::int64_t wrong = recovered - correct;
   if (filled_age.total() > 0) out["filled_age"] = filled_age.ToJson();

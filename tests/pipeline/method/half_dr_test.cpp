@@ -68,6 +68,36 @@ TEST(HalfDrPipelineTest, RunsOnAFakeSourceWithGivenMasks) {
   EXPECT_TRUE(result.notes.empty());
 }
 
+TEST(HalfDrPipelineTest, AlphaWeightsTheArmAndOneMinusAlphaTheBackground) {
+  // Eq. 7 on an arm that is not the wall's color: I_out = alpha I_arm + (1 - alpha) I_cover.
+  Triplet frame = WallFrame();
+  const cv::Vec3b arm(200, 40, 10), wall(60, 90, 120);
+  frame.views.center().color_bgr(cv::Rect(28, 0, 8, 48)).setTo(cv::Scalar(arm[0], arm[1], arm[2]));
+  const struct {
+    double alpha;
+    cv::Vec3b expected;
+  } cases[] = {{0.0, wall},
+               {0.3, {102, 75, 87}},  // 0.3 * 200 + 0.7 * 60 = 102, 12 + 63 = 75, 3 + 84 = 87
+               {1.0, arm}};
+  for (const auto& c : cases) {
+    HalfDrParams params;
+    params.alpha = c.alpha;
+    HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), params);
+    HalfDrResult result;
+    pipeline.Process(frame, cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), &result);
+    ASSERT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 31), wall) << c.alpha;
+    EXPECT_EQ(result.half_dr_bgr.at<cv::Vec3b>(10, 31), c.expected) << "alpha " << c.alpha;
+    // Outside the arm area the center image, whatever alpha.
+    EXPECT_EQ(result.half_dr_bgr.at<cv::Vec3b>(10, 5), wall) << c.alpha;
+    // set_alpha between frames gives the same blend.
+    HalfDrPipeline other(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
+    other.set_alpha(c.alpha);
+    HalfDrResult again;
+    other.Process(frame, cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), &again);
+    EXPECT_EQ(again.half_dr_bgr.at<cv::Vec3b>(10, 31), c.expected) << "set_alpha " << c.alpha;
+  }
+}
+
 TEST(HalfDrPipelineTest, AMissingCameraAPastImageAndEmptyDepthAreSaid) {
   HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
   Triplet frame = WallFrame();

@@ -21,8 +21,9 @@ constexpr double kCx = (kWidth - 1) / 2.0;
 constexpr double kBaseline = 0.2;
 
 struct Surface {
-  double z;       // depth of a fronto-parallel piece
+  double z;       // depth of the piece at x0
   double x0, x1;  // its extent in x
+  double dz_dx = 0;  // its slope: 0 for a fronto-parallel piece
 };
 
 // The background texture: smooth stripes, so that interpolation has something to do.
@@ -41,8 +42,10 @@ struct Layout {
     const double slope = (u - kCx) / kFocal;  // x = camera_x + slope z
     std::optional<std::pair<double, double>> best;
     auto consider = [&](const Surface& s) {
-      const double x = camera_x + slope * s.z;
-      if (x >= s.x0 && x < s.x1 && (!best || s.z < best->first)) best = std::make_pair(s.z, x);
+      // z = s.z + dz_dx (x - x0) on the piece, x = camera_x + slope z on the ray.
+      const double z = (s.z + s.dz_dx * (camera_x - s.x0)) / (1 - s.dz_dx * slope);
+      const double x = camera_x + slope * z;
+      if (z > 0 && x >= s.x0 && x < s.x1 && (!best || z < best->first)) best = std::make_pair(z, x);
     };
     if (with_arm) consider(arm);
     for (const Surface& s : background) consider(s);
@@ -229,17 +232,30 @@ TEST(HiddenAreaTest, TheDeadAreaThresholdsSeparateFitsFromMisfits) {
   }
   EXPECT_EQ(found, 0);
   // Zero-crossing mode: neighbours further apart in disparity than max_step_px are a depth
-  // edge; a wall sloping by more than that per pixel is not matched.
+  // edge. On a fronto-parallel wall neighbours have the same disparity, so even a tiny
+  // bound keeps every match; on a wall that slopes away, every pair of neighbours differs,
+  // and the tiny bound rejects them all.
+  const auto count_found = [&](const Layout& scene, const HiddenAreaParams& params) {
+    EstimateHiddenArea(scene.Input(), params, &out);
+    int n = 0;
+    for (int u = 0; u < kWidth; ++u) {
+      const int cls = out.cover_class.at<std::uint8_t>(0, u);
+      n += cls != 0 && cls != static_cast<int>(CoverClass::kPast);
+    }
+    return n;
+  };
   HiddenAreaParams flat;
   flat.max_step_px = 1e-4;
-  const Layout sloped{{1.0, -0.06, 0.06}, {{1.5, -10, 10}}};
-  EstimateHiddenArea(sloped.Input(), flat, &out);  // the fronto-parallel wall still fits
-  found = 0;
-  for (int u = 0; u < kWidth; ++u) {
-    const int cls = out.cover_class.at<std::uint8_t>(0, u);
-    found += cls != 0 && cls != static_cast<int>(CoverClass::kPast);
-  }
-  EXPECT_GT(found, 40);
+  flat.edge_reach_px = 0;  // no reach past an edge either
+  const int fronto = count_found(WallBehindBar(), flat);
+  EXPECT_GT(fronto, 40);
+  EXPECT_EQ(fronto, count_found(WallBehindBar(), HiddenAreaParams{}));
+  const Layout sloped{{1.0, -0.06, 0.06}, {{1.2, -1, 1, 0.6}}};
+  const int sloped_default = count_found(sloped, HiddenAreaParams{});
+  const int sloped_strict = count_found(sloped, flat);
+  EXPECT_GT(sloped_default, 40);
+  EXPECT_LT(sloped_strict, sloped_default / 4) << "default " << sloped_default;
+  RecordProperty("sloped_found", std::to_string(sloped_default) + " default, " + std::to_string(sloped_strict) + " strict");
 }
 
 TEST(HiddenAreaTest, WithOneSideCameraMissingItsHalfUsesTheOther) {

@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
 
 #include "halfdr/common/error.h"
@@ -66,16 +65,22 @@ TEST(RobotModelTest, ThePackageXmlNamesThePackageTheUrdfReferences) {
   };
   const std::string package = read("robots/hp3j/package.xml");
   const std::string urdf = read("robots/hp3j/hp3j.urdf");
-  std::smatch name;
-  ASSERT_TRUE(std::regex_search(package, name, std::regex("<name>([a-z0-9_]+)</name>")));
-  EXPECT_EQ(name[1], "hp3j");
+  // Between an opening and a closing text.
+  const auto between = [](const std::string& text, std::size_t from, const std::string& open, const std::string& close) {
+    const std::size_t begin = text.find(open, from);
+    if (begin == std::string::npos) return std::pair<std::string, std::size_t>{"", std::string::npos};
+    const std::size_t end = text.find(close, begin + open.size());
+    return std::pair<std::string, std::size_t>{text.substr(begin + open.size(), end - begin - open.size()), end};
+  };
+  const std::string name = between(package, 0, "<name>", "</name>").first;
+  EXPECT_EQ(name, "hp3j");
   EXPECT_NE(package.find(std::string("<version>") + Version() + "</version>"), std::string::npos);
   EXPECT_NE(package.find("<license>BSD-3-Clause</license>"), std::string::npos);
   EXPECT_NE(package.find("<package format=\"3\">"), std::string::npos);
-  const std::regex mesh("filename=\"([^\"]*)\"");
   int meshes = 0;
-  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), mesh); it != std::sregex_iterator(); ++it, ++meshes) {
-    EXPECT_EQ((*it)[1].str().rfind("package://" + name[1].str() + "/meshes/", 0), 0u) << (*it)[1];
+  for (auto at = between(urdf, 0, "filename=\"", "\""); at.second != std::string::npos;
+       at = between(urdf, at.second + 1, "filename=\"", "\""), ++meshes) {
+    EXPECT_EQ(at.first.rfind("package://" + name + "/meshes/", 0), 0u) << at.first;
   }
   EXPECT_GE(meshes, 7);
 }

@@ -14,4 +14,9 @@ namespace halfdr {
 // parallel loops still run, OpenCV's serially until cv::setNumThreads is called again.
 bool JoinWorkerThreads();
 
+// At most `threads` threads (the calling one included) for every parallel loop from now on,
+// oneTBB's and OpenCV's; 0 lifts the limit (the processor count). The results are the
+// same for any count (a test holds it), only the time differs.
+void LimitWorkerThreads(int threads);
+
 }  // namespace halfdr

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -106,15 +107,18 @@ struct Scores {
   std::string baselines_absent;  // why the homography and inpainting baselines are missing
 
   void Add(const Scores& other);
-  double precision() const { return recovered > 0 ? static_cast<double>(correct) / static_cast<double>(recovered) : 0; }
-  double recall() const { return recoverable > 0 ? static_cast<double>(correct) / static_cast<double>(recoverable) : 0; }
+  static double Ratio(std::int64_t part, std::int64_t whole) {
+    return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : std::numeric_limits<double>::quiet_NaN();
+  }
+  // NaN when there is nothing to count (nothing recovered, nothing recoverable, no class-c
+  // pixel): undefined, never perfect; the JSON writes it null with the reason.
+  double precision() const { return Ratio(correct, recovered); }
+  double recall() const { return Ratio(correct, recoverable); }
   double arm_iou() const {
     const std::int64_t either = arm_true + arm_pipeline - arm_both;
     return either > 0 ? static_cast<double>(arm_both) / static_cast<double>(either) : 1.0;
   }
-  double class_c_detection() const {
-    return class_c > 0 ? static_cast<double>(class_c_to_past) / static_cast<double>(class_c) : 1.0;
-  }
+  double class_c_detection() const { return Ratio(class_c_to_past, class_c); }
   // Figures without a value are null, with their reason under "absent" beside them, keyed
   // by their path: kExact for a PSNR without any error.
   nlohmann::json ToJson() const;
