@@ -116,7 +116,6 @@ add_test(NAME robots.hp3j_meshes_reproducible
 # The tests added with add_test above and in tools/cli_tests.cmake that are not
 # halfdr_cli_test calls.
 set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cli.paper_scene_digests cli.render_then_run
-                     accuracy.paper_scene_perfect_sensors
                      PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Without OSMesa there is no arm rasterizer: the command-line tests that run the pipeline

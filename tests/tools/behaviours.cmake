@@ -1,4 +1,4 @@
-# Behaviours the README promises that no other test runs: render --overwrite, the arm's
+# Behaviours the README promises that no other test runs: the help, render --overwrite, the arm's
 # contact warnings, HALFDR_DATA_DIR, rig check --strict, and the sweep's refusals of a level
 # listed twice and of results made with other frames.
 #   EXE, SCENE (the paper scene), SOURCE (the source tree), WORK
@@ -6,6 +6,17 @@
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+
+# --help and bare halfdr list every command, each with its line.
+foreach(args "--help" "")
+  halfdr(${args})
+  expect_success()
+  foreach(command robot rig orbit demo render run serve record eval sweep report import calibrate texture scene view bench)
+    if(NOT out MATCHES "\n  ${command} +[A-Z]")
+      message(FATAL_ERROR "halfdr ${args} does not list the command ${command} with its description")
+    endif()
+  endforeach()
+endforeach()
 
 # render into a dataset: refused, then replaced with --overwrite.
 halfdr(render --scene "${SCENE}" --frames 130:133 --out ds)

@@ -86,12 +86,16 @@ halfdr_cli_test(serve_bad_quality FAIL ARGS "serve|--scene|${paper_scene}|--qual
 # The zero-crossing mode's gates are the goals of the validation issue; the paper mode is
 # gated just below what it reaches with its pixel thresholds. The README ("Validation")
 # gives what each reaches and its margin.
-add_test(NAME accuracy.paper_scene_perfect_sensors
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DCOUNT=271
-                 "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.99|paper:recall:0.99|paper:class_c_detection:0.985|paper:psnr_db:38.5|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo.cmake)
-set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
+# Under the sanitizers cli.demo runs the same code on 12 frames; the gates run here.
+if(NOT HALFDR_SANITIZE)
+  add_test(NAME accuracy.paper_scene_perfect_sensors
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DCOUNT=271
+                   "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.99|paper:recall:0.99|paper:class_c_detection:0.985|paper:psnr_db:38.5|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo.cmake)
+  set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
+  set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+endif()
 
 # Calibrated rigs (docs/method.md#calibrated-rigs): the paper scene, every frame, on rigs
 # the pipeline serves rectified: side sensors misaligned (yawed 0.6 deg, rolled 0.4 deg),
@@ -311,8 +315,12 @@ if(NOT HALFDR_WITH_OSMESA)
 endif()
 
 # Every shipped scene and sweep grid (tests/tools/shipped_scenes.cmake).
+set(shipped_frames 130:132)
+if(HALFDR_SANITIZE)
+  set(shipped_frames 130:131)  # one frame each under the sanitizers
+endif()
 add_test(NAME cli.shipped_scenes
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR}
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR} -DFRAMES=${shipped_frames}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/shipped_scenes -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shipped_scenes.cmake)
 set_tests_properties(cli.shipped_scenes PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
 

@@ -1,7 +1,7 @@
 # Every shipped scene loads and runs: scene check, two rendered frames run through the
 # pipeline; the generated hard scenes are what `halfdr scene generate` writes for their
 # kind and seed; every shipped sweep grid reads (with its scenes) and lists its runs.
-#   EXE, SOURCE (the source tree), WORK
+#   EXE, SOURCE (the source tree), WORK, FRAMES (the orbit frames rendered and run, A:B)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -16,11 +16,11 @@ foreach(scene ${scenes})
   string(REPLACE ".yaml" "" dir "${dir}")
   halfdr(scene check "${scene}")
   expect_success("scene \"")
-  halfdr(render --scene "${scene}" --frames 130:132 --out "${dir}/ds")
+  halfdr(render --scene "${scene}" --frames ${FRAMES} --out "${dir}/ds")
   expect_success()
   halfdr(run --input "${dir}/ds" --use-masks --out "${dir}/run")
   expect_success("wrote ${dir}/run/summary.json")
-  foreach(image 000130_half_dr.png 000131_class_codes.png)
+  foreach(image 000130_half_dr.png 000130_class_codes.png)
     if(NOT EXISTS "${WORK}/${dir}/run/${image}")
       message(FATAL_ERROR "${name}: run wrote no ${image}")
     endif()
