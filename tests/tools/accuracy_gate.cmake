@@ -42,8 +42,10 @@ set(failed "")
 # "undefined"; `why` gets the reason of a null.
 function(figure out why_out scope)
   string(JSON value GET "${json}" ${scope} ${ARGN})
+  # CMake reads a JSON null as an empty string: ask its type.
+  string(JSON type TYPE "${json}" ${scope} ${ARGN})
   set(reason "")
-  if(value STREQUAL "null")
+  if(type STREQUAL "NULL")
     string(REPLACE ";" "." dotted "${ARGN}")
     string(JSON reason ERROR_VARIABLE no_reason GET "${json}" ${scope} absent "${dotted}")
     if(no_reason)

@@ -97,6 +97,11 @@ if(NOT HALFDR_SANITIZE)
   set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 endif()
 
+# How the gates read an undefined figure (tests/tools/gate_semantics.cmake).
+add_test(NAME cli.gate_semantics
+         COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/gate_semantics
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/gate_semantics.cmake)
+
 # Calibrated rigs (docs/method.md#calibrated-rigs): the paper scene, every frame, on rigs
 # the pipeline serves rectified: side sensors misaligned (yawed 0.6 deg, rolled 0.4 deg),
 # toed in 10 deg and raised 30 mm, and lenses with k1 = -0.1, k2 = 0.05. The gates are the
