@@ -3,6 +3,7 @@ add_library(halfdr_pipeline SHARED
   src/common/data_path.cpp
   src/common/error.cpp
   src/common/files.cpp
+  src/common/markup.cpp
   src/common/version.cpp
   src/common/format.cpp
   src/common/simd.cpp
@@ -12,6 +13,7 @@ add_library(halfdr_pipeline SHARED
   src/eval/dataset_truth.cpp
   src/eval/evaluation.cpp
   src/eval/figure_text.cpp
+  src/eval/gates.cpp
   src/eval/hamming_match.cpp
   src/eval/metrics.cpp
   src/eval/reprojection.cpp

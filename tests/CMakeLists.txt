@@ -20,6 +20,7 @@ add_executable(pipeline_tests
   pipeline/eval/baselines_test.cpp
   pipeline/eval/evaluation_test.cpp
   pipeline/eval/figure_text_test.cpp
+  pipeline/eval/gates_test.cpp
   pipeline/eval/hamming_match_test.cpp
   pipeline/eval/metrics_test.cpp
   pipeline/eval/reprojection_test.cpp

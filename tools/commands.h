@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gate_output.h"
 #include "live_input.h"
 #include "pipeline_options.h"
 
@@ -60,6 +61,7 @@ struct EvalOptions {
   bool recompute_classes = false;
   double truth_tolerance_px = 1.0;
   bool baselines = true;  // off with --no-baselines
+  GateOptions gates;      // --gate, --baseline, --junit, --summary
   bool progress = true;  // the progress line on stderr
 };
 // Runs the evaluation and returns eval's JSON (README.md, "eval JSON"), without writing it.
@@ -75,6 +77,9 @@ void AddRenderCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
+void AddGateCommand(CLI::App& app);
+// What a finished evaluation was (its JSON), for the checks of its gates.
+RunFacts FactsOf(const nlohmann::json& eval);
 void AddRecordCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);

@@ -76,6 +76,7 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--no-baselines{false}", options->baselines,
                  "Skip the homography and inpainting baselines (most of eval's time); their figures are null");
+  AddGateOptions(eval, &options->gates, false);
   eval->callback([options] { RunEval(*options); });
 }
 
@@ -187,6 +188,23 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
 nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, nullptr, ""); }
 
 void RunEval(const EvalOptions& options) {
+  // The gates are read and fitted to the run before it starts.
+  std::optional<LoadedGates> gates;
+  if (!options.gates.gate.empty()) {
+    RunFacts run;
+    const std::unique_ptr<TruthSource> source = OpenTruthSource(options);
+    run.scene = source->name();
+    const nlohmann::json described = source->Describe();
+    run.sensor = described.contains("sensor") && described["sensor"].is_string() ? described["sensor"].get<std::string>() : "";
+    run.frames = source->num_frames();
+    const ResolvedParams resolved = ResolvePipelineParams(options.pipeline);
+    if (resolved.mode_given && options.pipeline.mode != "all") {
+      run.modes = {ToString(resolved.params.hidden.mode)};
+    } else {
+      run.modes = {"paper", "zero-crossing"};
+    }
+    gates = LoadGates(options.gates, run);
+  }
   std::vector<ReportFrame> report_frames;
   // The report's video is written as the frames come; a stopped evaluation removes it.
   const std::string video = options.report.empty() ? "" : (std::filesystem::path(options.report) / kReportVideo).string();
@@ -247,6 +265,7 @@ void RunEval(const EvalOptions& options) {
     WriteReport(options.report, out, report_frames, kReportVideo);
     std::printf("wrote %s/index.html\n", options.report.c_str());
   }
+  if (gates) ApplyGates(*gates, options.gates, out);
 }
 
 }  // namespace halfdr::cli

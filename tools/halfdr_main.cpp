@@ -10,6 +10,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "gate_output.h"
 #include "stop_signals.h"
 #include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
@@ -62,6 +63,7 @@ int Run(int argc, char** argv) {
   halfdr::cli::AddRunCommand(app);
   halfdr::cli::AddServeCommand(app);
   halfdr::cli::AddViewCommand(app);
+  halfdr::cli::AddGateCommand(app);
   halfdr::cli::AddRecordCommand(app);
   halfdr::cli::AddEvalCommand(app);
   halfdr::cli::AddSweepCommand(app);
@@ -113,6 +115,9 @@ int Run(int argc, char** argv) {
     }
     std::cerr << "halfdr: error: " << e.what() << " (see " << command << " --help)\n";
     return 2;
+  } catch (const halfdr::cli::GatesFailed& e) {
+    std::cerr << "halfdr: " << e.what() << "\n";
+    return halfdr::kGateFailedStatus;
   } catch (const halfdr::cli::Interrupted& e) {
     std::cerr << "halfdr: " << e.what() << "\n";
     return 128 + e.signal_number();

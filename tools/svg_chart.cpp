@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "halfdr/common/format.h"
+#include "halfdr/common/markup.h"
 #include "halfdr/display/ticks.h"
 
 namespace halfdr::cli {
@@ -47,19 +48,7 @@ std::string Marker(int shape, double x, double y, const std::string& attributes,
 
 }  // namespace
 
-std::string Html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Html(const std::string& text) { return EscapeMarkup(text); }
 
 std::string ChartSvg(const Chart& chart) {
   const bool to_scale = !chart.x.empty();

@@ -97,9 +97,19 @@ if(NOT HALFDR_SANITIZE)
   set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 endif()
 
+# Accuracy gates as a user's CI runs them (tests/tools/gates.cmake).
+find_program(HALFDR_PYTHON3 python3)
+add_test(NAME cli.gates
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} "-DPYTHON=${HALFDR_PYTHON3}"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/gates -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/gates.cmake)
+set_tests_properties(cli.gates PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+if(NOT HALFDR_WITH_OSMESA)
+  set_tests_properties(cli.gates PROPERTIES DISABLED TRUE)  # eval runs the pipeline on the robot model
+endif()
+
 # How the gates read an undefined figure (tests/tools/gate_semantics.cmake).
 add_test(NAME cli.gate_semantics
-         COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/gate_semantics
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/gate_semantics
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/gate_semantics.cmake)
 
 # Calibrated rigs (docs/method.md#calibrated-rigs): the paper scene, every frame, on rigs

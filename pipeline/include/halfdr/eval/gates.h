@@ -1,0 +1,80 @@
+#pragma once
+
+// Accuracy gates for a user's CI: a YAML file of thresholds on the evaluation's figures,
+// checked on eval's JSON, optionally against a baseline run; the results as lines, JUnit
+// XML and a Markdown table. README.md, "Accuracy gates".
+//
+//   gates:
+//     - {figure: precision, mode: zero-crossing, min: 0.995}
+//     - {figure: psnr_db_by_true_class.pipeline.a_left_only, min: 27.5}
+//     - {figure: psnr_db, beats: inpaint, by: 10}        # dB above the baseline method
+//     - {figure: recall, max_drop: 0.005}                # with a baseline run
+//     - {figure: flicker.levels, max: 1.0, scene: paper_debris}
+//     - {figure: class_c_detection, min: 0.95, undefined_ok: "no class c in this scene"}
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "halfdr/eval/figure_text.h"
+
+namespace halfdr {
+
+struct Gate {
+  std::string where;   // "gates.yaml:4", for messages
+  std::string figure;  // a dotted path into a mode's figures; "psnr_db" is "psnr_db.pipeline"
+  std::string mode;    // empty: every mode evaluated
+  std::string scene;   // empty: any scene
+  std::optional<double> min, max;
+  std::string beats;  // a baseline method (past_only, homography, inpaint): the figure, a PSNR,
+  double by = 0;      // at least `by` above that method's
+  std::optional<double> max_drop, max_drop_relative;  // against the baseline run
+  std::string undefined_ok;  // why the figure may be undefined; empty: an undefined figure fails
+};
+
+struct GateFile {
+  std::string file;
+  std::vector<Gate> gates;
+  // Throws InputError listing every problem with file and line: an unknown key, figure,
+  // mode or baseline method, a gate with nothing to check, max_drop without a baseline.
+  static GateFile Load(const std::filesystem::path& path);
+};
+
+// What a run is, for the checks before it starts.
+struct RunFacts {
+  std::string scene;
+  std::vector<std::string> modes;  // the modes that will run
+  bool changes = true;             // whether a changed region can exist (false: a static scene)
+  std::string sensor;              // "" when unknown
+  int frames = 0;                  // 0 when unknown
+};
+
+// The problems before a run: a gate on a mode that will not run or on the changed region of
+// a static scene; a baseline (its JSON) from another scene, sensor or frame count; a
+// max_drop gate without a baseline. Throws InputError listing them.
+void CheckGatesFit(const GateFile& gates, const RunFacts& run, const nlohmann::json* baseline);
+
+struct GateResult {
+  std::string name;         // "zero-crossing precision >= 0.995"
+  std::string where;        // the gate's file and line
+  FigureValue value;
+  std::optional<FigureValue> reference;  // the baseline's value or the beaten method's
+  bool passed = false;
+  std::string message;      // one line: figure, value, threshold, margin (or why it failed)
+};
+
+// Checks every gate that applies to the evaluation's scene (eval's JSON, with its "modes").
+std::vector<GateResult> CheckGates(const GateFile& gates, const nlohmann::json& eval, const nlohmann::json* baseline);
+
+// JUnit XML: one test suite, one test case per gate, a <failure> for each failed one.
+std::string GatesJUnitXml(const std::vector<GateResult>& results, const std::string& suite);
+// A Markdown table: gate, value, threshold, margin, result.
+std::string GatesMarkdown(const std::vector<GateResult>& results, const std::string& title);
+
+// The exit status of `halfdr eval --gate` when a gate fails (1 is bad input, 2 a usage error).
+inline constexpr int kGateFailedStatus = 3;
+
+}  // namespace halfdr

@@ -1,0 +1,289 @@
+// Accuracy gates (gates.h; README.md, "Accuracy gates").
+
+#include "halfdr/eval/gates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "halfdr/common/error.h"
+#include "halfdr/common/format.h"
+#include "halfdr/common/markup.h"
+#include "halfdr/common/yaml_fields.h"
+
+namespace halfdr {
+
+namespace {
+
+const std::vector<std::string> kMethods = {"pipeline", "past_only", "homography", "inpaint"};
+const std::vector<std::string> kClasses = {"a_left_only", "b_right_only", "both", "c_neither", "no_background"};
+
+bool In(const std::vector<std::string>& list, const std::string& s) { return std::find(list.begin(), list.end(), s) != list.end(); }
+
+std::vector<std::string> Split(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream in(path);
+  for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// The figure's full path ("psnr_db" is the pipeline's), or "" when no such figure exists.
+std::string Normalized(const std::string& figure) {
+  if (figure == "psnr_db" || figure == "changed.psnr_db") return figure + ".pipeline";
+  const std::vector<std::string> p = Split(figure);
+  const auto is = [&](std::size_t n, const char* first) { return p.size() == n && p[0] == first; };
+  if (p.size() == 1 && (p[0] == "precision" || p[0] == "recall" || p[0] == "class_c_detection")) return figure;
+  if ((is(2, "psnr_db") || is(2, "color_mae")) && In(kMethods, p[1])) return figure;
+  if ((is(3, "psnr_db_by_true_class") || is(3, "color_mae_by_true_class")) && In(kMethods, p[1]) && In(kClasses, p[2])) {
+    return figure;
+  }
+  if (is(3, "changed") && p[1] == "psnr_db" && In(kMethods, p[2])) return figure;
+  if (is(2, "changed") && (p[1] == "pipeline_from_past" || p[1] == "pipeline_from_stale" || p[1] == "unseen_since_change")) {
+    return figure;
+  }
+  if (is(2, "arm_area") && (p[1] == "iou" || p[1] == "foreground_kept")) return figure;
+  if (figure == "flicker.levels" || figure == "filled_age.mean_s") return figure;
+  if (is(2, "depth_error_mm") && (p[1] == "correct" || p[1] == "wrong")) return figure;
+  return "";
+}
+
+std::string Number(double v) { return FormatNumber(v, 6); }
+
+std::string Shown(const FigureValue& v) {
+  if (v.exact) return "exact";
+  return v.defined() ? Number(v.value) : "n/a";
+}
+
+std::string Xml(const std::string& text) { return EscapeMarkup(text); }
+
+// The reason of an undefined figure, from its "absent".
+std::string WhyUndefined(const nlohmann::json& figures, const std::string& path) {
+  if (figures.contains("absent") && figures["absent"].contains(path) && figures["absent"][path].is_string()) {
+    return figures["absent"][path].get<std::string>();
+  }
+  return figures.contains(Split(path)[0]) ? "null without a reason" : "not in the results";
+}
+
+}  // namespace
+
+GateFile GateFile::Load(const std::filesystem::path& path) {
+  const YAML::Node root = yaml::LoadFile(path);
+  ProblemList problems;
+  GateFile out;
+  out.file = path.string();
+  yaml::MapReader top(root, out.file, "", &problems);
+  const YAML::Node list = top.Child("gates");
+  if (!list.IsDefined() || !list.IsSequence() || list.size() == 0) {
+    top.Problem("gates", "gates should be a list of gates (figure: and min:, max:, beats: or max_drop:)");
+  } else {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string context = "gate " + std::to_string(i + 1);
+      yaml::MapReader g(list[i], out.file, context, &problems);
+      if (!g.valid()) continue;
+      Gate gate;
+      gate.where = yaml::Where(out.file, list[i]);
+      gate.figure = g.String("figure");
+      gate.mode = g.String("mode", "");
+      gate.scene = g.String("scene", "");
+      if (g.Has("min")) gate.min = g.Number("min");
+      if (g.Has("max")) gate.max = g.Number("max");
+      gate.beats = g.String("beats", "");
+      gate.by = g.Number("by", 0.0);
+      if (g.Has("max_drop")) gate.max_drop = g.Number("max_drop");
+      if (g.Has("max_drop_relative")) gate.max_drop_relative = g.Number("max_drop_relative");
+      gate.undefined_ok = g.String("undefined_ok", "");
+      g.RejectUnknownKeys();
+      if (!g.valid() || gate.figure.empty()) continue;
+      const std::string normalized = Normalized(gate.figure);
+      if (normalized.empty()) {
+        g.Problem("figure", "figure \"" + gate.figure +
+                                "\": expected precision, recall, class_c_detection, psnr_db[.METHOD], color_mae.METHOD, "
+                                "psnr_db_by_true_class.METHOD.CLASS, changed.psnr_db[.METHOD], arm_area.iou, "
+                                "flicker.levels, ... (README.md, \"Accuracy gates\")");
+      }
+      gate.figure = normalized;
+      if (!gate.mode.empty() && gate.mode != "paper" && gate.mode != "zero-crossing") {
+        g.Problem("mode", "mode \"" + gate.mode + "\": expected paper or zero-crossing");
+      }
+      if (!gate.beats.empty() && (!In(kMethods, gate.beats) || gate.beats == "pipeline")) {
+        g.Problem("beats", "beats \"" + gate.beats + "\": expected past_only, homography or inpaint");
+      }
+      const std::vector<std::string> parts = Split(normalized);
+      const bool pipeline_psnr = !normalized.empty() && std::find(parts.begin(), parts.end(), "pipeline") != parts.end() &&
+                                 normalized.find("psnr_db") != std::string::npos;
+      if (!gate.beats.empty() && !normalized.empty() && !pipeline_psnr) {
+        g.Problem("beats", "beats goes with a PSNR of the pipeline (psnr_db, psnr_db_by_true_class.pipeline.CLASS, "
+                           "changed.psnr_db)");
+      }
+      if (!gate.min && !gate.max && gate.beats.empty() && !gate.max_drop && !gate.max_drop_relative) {
+        g.Problem("gate " + std::to_string(i + 1) + " checks nothing: give min, max, beats or max_drop");
+      }
+      out.gates.push_back(gate);
+    }
+  }
+  top.RejectUnknownKeys();
+  problems.ThrowIfAny();
+  return out;
+}
+
+void CheckGatesFit(const GateFile& file, const RunFacts& run, const nlohmann::json* baseline) {
+  ProblemList problems;
+  for (const Gate& g : file.gates) {
+    if (!g.scene.empty() && g.scene != run.scene) continue;
+    if (!g.mode.empty() && std::find(run.modes.begin(), run.modes.end(), g.mode) == run.modes.end()) {
+      problems.Add(g.where + ": the gate is on mode " + g.mode + ", which this run does not evaluate (give --mode " +
+                   g.mode + " or all)");
+    }
+    if (g.figure.rfind("changed.", 0) == 0 && !run.changes) {
+      problems.Add(g.where + ": " + g.figure + " can never be evaluated: scene \"" + run.scene +
+                   "\" does not change after the past image");
+    }
+    if ((g.max_drop || g.max_drop_relative) && baseline == nullptr) {
+      problems.Add(g.where + ": max_drop compares with a baseline run; give --baseline EVAL.json");
+    }
+  }
+  if (baseline != nullptr) {
+    const std::string scene = baseline->value("scene", "");
+    if (scene != run.scene) problems.Add("--baseline: a run of scene \"" + scene + "\"; this run is of \"" + run.scene + "\"");
+    const std::string sensor = baseline->contains("sensor") && (*baseline)["sensor"].is_string() ? (*baseline)["sensor"].get<std::string>() : "";
+    if (!run.sensor.empty() && !sensor.empty() && sensor != run.sensor) {
+      problems.Add("--baseline: made with the " + sensor + " sensor; this run uses " + run.sensor);
+    }
+    const int frames = baseline->value("frames", 0);
+    if (run.frames > 0 && frames != run.frames) {
+      problems.Add("--baseline: " + std::to_string(frames) + " frames; this run evaluates " + std::to_string(run.frames));
+    }
+  }
+  problems.ThrowIfAny();
+}
+
+std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& eval, const nlohmann::json* baseline) {
+  std::vector<GateResult> out;
+  const std::string scene = eval.value("scene", "");
+  for (const Gate& g : file.gates) {
+    if (!g.scene.empty() && g.scene != scene) continue;
+    std::vector<std::string> modes;
+    if (!g.mode.empty()) {
+      modes.push_back(g.mode);
+    } else if (eval.contains("modes")) {
+      for (const auto& [name, figures] : eval["modes"].items()) modes.push_back(name);
+    }
+    for (const std::string& mode : modes) {
+      const nlohmann::json none = nlohmann::json::object();
+      const nlohmann::json& figures = eval.contains("modes") && eval["modes"].contains(mode) ? eval["modes"][mode] : none;
+      const FigureValue value = LookUpFigure(figures, g.figure);
+      const std::string what = mode + " " + g.figure;
+      const auto add = [&](const std::string& check, bool passed, const std::string& detail,
+                           std::optional<FigureValue> reference = std::nullopt) {
+        GateResult r;
+        r.name = what + " " + check;
+        r.where = g.where;
+        r.value = value;
+        r.reference = reference;
+        r.passed = passed;
+        r.message = what + " = " + Shown(value) + " (gate " + check + (detail.empty() ? "" : ", " + detail) + "): " +
+                    (passed ? "passed" : "FAILED");
+        out.push_back(r);
+      };
+      const bool undefined = !value.defined() && !value.exact;
+      const std::string why = undefined ? WhyUndefined(figures, g.figure) : "";
+      const auto undefined_result = [&](const std::string& check) {
+        add(check, !g.undefined_ok.empty(),
+            "undefined: " + why + (g.undefined_ok.empty() ? "" : "; allowed: " + g.undefined_ok));
+      };
+      const double v = value.exact ? INFINITY : value.value;
+      if (g.min) {
+        const std::string check = ">= " + Number(*g.min);
+        if (undefined) {
+          undefined_result(check);
+        } else {
+          add(check, v >= *g.min, value.exact ? "margin infinite" : "margin " + Number(v - *g.min));
+        }
+      }
+      if (g.max) {
+        const std::string check = "<= " + Number(*g.max);
+        if (undefined) {
+          undefined_result(check);
+        } else {
+          add(check, v <= *g.max, value.exact ? "infinite" : "margin " + Number(*g.max - v));
+        }
+      }
+      if (!g.beats.empty()) {
+        std::vector<std::string> parts = Split(g.figure);
+        std::replace(parts.begin(), parts.end(), std::string("pipeline"), g.beats);
+        std::string other_path;
+        for (const std::string& p : parts) other_path += (other_path.empty() ? "" : ".") + p;
+        const FigureValue other = LookUpFigure(figures, other_path);
+        const std::string check = "beats " + g.beats + " by " + Number(g.by);
+        if (undefined || (!other.defined() && !other.exact)) {
+          add(check, false, "undefined: " + (undefined ? why : g.beats + " " + WhyUndefined(figures, other_path)), other);
+        } else if (other.exact) {
+          add(check, false, g.beats + " is exact", other);
+        } else {
+          add(check, v - other.value >= g.by, g.beats + " " + Number(other.value) +
+                                                  (value.exact ? "" : ", margin " + Number(v - other.value - g.by)),
+              other);
+        }
+      }
+      if ((g.max_drop || g.max_drop_relative) && baseline != nullptr) {
+        const nlohmann::json& base_figures =
+            baseline->contains("modes") && (*baseline)["modes"].contains(mode) ? (*baseline)["modes"][mode] : none;
+        const FigureValue base = LookUpFigure(base_figures, g.figure);
+        const auto drop_check = [&](const std::string& check, double allowed, bool relative) {
+          if (undefined || (!base.defined() && !base.exact)) {
+            add(check, false, undefined ? "undefined: " + why : "the baseline has no value", base);
+            return;
+          }
+          if (base.exact) {
+            add(check, value.exact, "the baseline is exact", base);
+            return;
+          }
+          const double drop = value.exact ? -INFINITY : base.value - v;
+          const double measure = relative ? drop / std::abs(base.value) : drop;
+          add(check, measure <= allowed, "baseline " + Number(base.value) + ", drop " + Number(measure), base);
+        };
+        if (g.max_drop) drop_check("drops at most " + Number(*g.max_drop) + " from the baseline", *g.max_drop, false);
+        if (g.max_drop_relative) {
+          drop_check("drops at most " + Number(100 * *g.max_drop_relative) + " % from the baseline", *g.max_drop_relative,
+                     true);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::string GatesJUnitXml(const std::vector<GateResult>& results, const std::string& suite) {
+  const auto failures = std::count_if(results.begin(), results.end(), [](const GateResult& r) { return !r.passed; });
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" << Xml(suite) << "\" tests=\""
+      << results.size() << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"0\">\n";
+  for (const GateResult& r : results) {
+    xml << "    <testcase classname=\"halfdr.gates\" name=\"" << Xml(r.name) << "\" file=\"" << Xml(r.where) << "\"";
+    if (r.passed) {
+      xml << "><system-out>" << Xml(r.message) << "</system-out></testcase>\n";
+    } else {
+      xml << "><failure message=\"" << Xml(r.message) << "\">" << Xml(r.where + ": " + r.message) << "</failure></testcase>\n";
+    }
+  }
+  xml << "  </testsuite>\n</testsuites>\n";
+  return xml.str();
+}
+
+std::string GatesMarkdown(const std::vector<GateResult>& results, const std::string& title) {
+  const auto failures = std::count_if(results.begin(), results.end(), [](const GateResult& r) { return !r.passed; });
+  std::ostringstream md;
+  md << "### " << title << ": " << (failures == 0 ? "every gate holds" : std::to_string(failures) + " of " +
+                                                                             std::to_string(results.size()) + " gates failed")
+     << "\n\n| gate | value | result | detail |\n|---|---|---|---|\n";
+  for (const GateResult& r : results) {
+    std::string detail = r.message.substr(r.message.find('(') + 1);
+    detail = detail.substr(0, detail.rfind(')'));
+    md << "| " << r.name << " | " << Shown(r.value) << " | " << (r.passed ? "passed" : "**FAILED**") << " | " << detail
+       << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace halfdr

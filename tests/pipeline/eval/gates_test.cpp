@@ -1,0 +1,126 @@
+// Accuracy gates: what a gate file says, how each check reads a figure, and the reports.
+
+#include "halfdr/eval/gates.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "halfdr/eval/metrics.h"
+#include "test_support.h"
+
+namespace halfdr {
+namespace {
+
+using ::halfdr::testing::InputErrorOf;
+using ::halfdr::testing::ScratchDir;
+
+GateFile Parse(const ScratchDir& dir, const std::string& text) {
+  const auto path = dir.path() / "gates.yaml";
+  std::ofstream(path) << text;
+  return GateFile::Load(path);
+}
+
+nlohmann::json Eval(double recall, const nlohmann::json& past_only) {
+  nlohmann::json figures = {{"precision", 0.996},
+                            {"recall", recall},
+                            {"class_c_detection", nullptr},
+                            {"psnr_db", {{"pipeline", 40.0}, {"past_only", past_only}, {"inpaint", 19.0}}},
+                            {"psnr_db_by_true_class", {{"pipeline", {{"a_left_only", 28.5}}}, {"inpaint", {{"a_left_only", 16.0}}}}},
+                            {"absent", {{"class_c_detection", "no class-c pixels"}}}};
+  if (past_only.is_null()) figures["absent"]["psnr_db.past_only"] = kExact;
+  return {{"scene", "probe"}, {"frames", 10}, {"sensor", "xtion"}, {"modes", {{"zero-crossing", figures}}}};
+}
+
+TEST(GatesTest, EachCheckReadsItsFigure) {
+  const ScratchDir dir;
+  const GateFile file = Parse(dir, R"(gates:
+  - {figure: precision, min: 0.995}
+  - {figure: recall, min: 0.99, max_drop: 0.002}
+  - {figure: psnr_db, beats: inpaint, by: 20}
+  - {figure: psnr_db_by_true_class.pipeline.a_left_only, beats: inpaint, by: 12}
+  - {figure: psnr_db.past_only, min: 30}
+  - {figure: class_c_detection, min: 0.95}
+  - {figure: class_c_detection, min: 0.95, undefined_ok: "no class c here"}
+  - {figure: precision, max: 0.99, scene: probe}
+  - {figure: precision, min: 2, scene: elsewhere}
+)");
+  const nlohmann::json baseline = Eval(0.993, nullptr);
+  const std::vector<GateResult> r = CheckGates(file, Eval(0.990, nullptr), &baseline);
+  ASSERT_EQ(r.size(), 9u);  // the gate on another scene does not apply; recall has two checks
+  EXPECT_TRUE(r[0].passed) << r[0].message;
+  EXPECT_EQ(r[0].message, "zero-crossing precision = 0.996 (gate >= 0.995, margin 0.001): passed");
+  EXPECT_TRUE(r[1].passed) << r[1].message;   // 0.990 >= 0.99
+  EXPECT_FALSE(r[2].passed) << r[2].message;  // dropped 0.003 from 0.993, more than 0.002
+  EXPECT_TRUE(r[3].passed) << r[3].message;   // 40 - 19 = 21 >= 20
+  EXPECT_TRUE(r[4].passed) << r[4].message;   // 28.5 - 16 = 12.5 >= 12
+  EXPECT_TRUE(r[5].passed) << r[5].message;   // exact: infinite
+  EXPECT_FALSE(r[6].passed) << r[6].message;  // undefined, and the gate does not allow it
+  EXPECT_NE(r[6].message.find("undefined: no class-c pixels"), std::string::npos) << r[6].message;
+  EXPECT_TRUE(r[7].passed) << r[7].message;   // the gate says why it may be undefined
+  EXPECT_FALSE(r[8].passed) << r[8].message;  // 0.996 > 0.99
+  // Relative drops, and a beaten method that is exact.
+  const GateFile relative = Parse(dir, "gates:\n  - {figure: recall, max_drop_relative: 0.005}\n"
+                                       "  - {figure: psnr_db, beats: past_only}\n");
+  const std::vector<GateResult> r2 = CheckGates(relative, Eval(0.990, nullptr), &baseline);
+  ASSERT_EQ(r2.size(), 2u);
+  EXPECT_TRUE(r2[0].passed) << r2[0].message;  // 0.003 / 0.993 = 0.3 %
+  EXPECT_FALSE(r2[1].passed) << r2[1].message;  // nothing beats an exact cover
+}
+
+TEST(GatesTest, ABadGateFileNamesEveryProblem) {
+  const ScratchDir dir;
+  const std::string message = InputErrorOf([&] {
+    Parse(dir, "gates:\n  - {figure: precission, min: 1}\n  - {figure: recall, mode: fast, min: 1}\n"
+               "  - {figure: recall, beats: inpaint}\n  - {figure: psnr_db, beats: magic}\n  - {figure: recall}\n"
+               "  - {figure: recall, min: 1, minimum: 2}\n");
+  });
+  for (const char* text : {"gates.yaml:2", "figure \"precission\": expected precision", "mode \"fast\": expected paper or zero-crossing",
+                           "beats goes with a PSNR of the pipeline", "beats \"magic\": expected past_only, homography or inpaint",
+                           "gate 5 checks nothing", "unknown key \"minimum\""}) {
+    EXPECT_NE(message.find(text), std::string::npos) << text << " in\n" << message;
+  }
+  EXPECT_NE(InputErrorOf([&] { Parse(dir, "gates: []\n"); }).find("gates should be a list of gates"), std::string::npos);
+}
+
+TEST(GatesTest, AGateThatCannotFitTheRunIsAnErrorBeforeIt) {
+  const ScratchDir dir;
+  const GateFile file = Parse(dir, "gates:\n  - {figure: changed.psnr_db, mode: paper, beats: past_only}\n"
+                                   "  - {figure: recall, max_drop: 0.01}\n");
+  const RunFacts run{"probe", {"zero-crossing"}, false, "xtion", 10};
+  const std::string message = InputErrorOf([&] { CheckGatesFit(file, run, nullptr); });
+  EXPECT_NE(message.find("mode paper, which this run does not evaluate"), std::string::npos) << message;
+  EXPECT_NE(message.find("changed.psnr_db.pipeline can never be evaluated: scene \"probe\" does not change"), std::string::npos);
+  EXPECT_NE(message.find("max_drop compares with a baseline run"), std::string::npos);
+  nlohmann::json other = Eval(0.99, nullptr);
+  other["scene"] = "elsewhere";
+  other["sensor"] = "perfect";
+  other["frames"] = 20;
+  const GateFile drop = Parse(dir, "gates:\n  - {figure: recall, max_drop: 0.01}\n");
+  const std::string baseline = InputErrorOf([&] { CheckGatesFit(drop, run, &other); });
+  for (const char* text : {"--baseline: a run of scene \"elsewhere\"", "made with the perfect sensor; this run uses xtion",
+                           "--baseline: 20 frames; this run evaluates 10"}) {
+    EXPECT_NE(baseline.find(text), std::string::npos) << text << " in\n" << baseline;
+  }
+  const nlohmann::json same = Eval(0.99, nullptr);
+  EXPECT_EQ(InputErrorOf([&] { CheckGatesFit(drop, run, &same); }), "");
+}
+
+TEST(GatesTest, JUnitAndMarkdownHaveACaseAndARowPerGate) {
+  const ScratchDir dir;
+  const GateFile file = Parse(dir, "gates:\n  - {figure: precision, min: 0.995}\n  - {figure: recall, min: 0.999}\n");
+  const std::vector<GateResult> r = CheckGates(file, Eval(0.99, 25.0), nullptr);
+  const std::string xml = GatesJUnitXml(r, "probe <gates>");
+  EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>", 0), 0u);
+  EXPECT_NE(xml.find("<testsuite name=\"probe &lt;gates&gt;\" tests=\"2\" failures=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"halfdr.gates\" name=\"zero-crossing precision &gt;= 0.995\""), std::string::npos);
+  EXPECT_NE(xml.find("<failure message=\"zero-crossing recall = 0.99 (gate &gt;= 0.999, margin -0.009): FAILED\">"),
+            std::string::npos) << xml;
+  const std::string md = GatesMarkdown(r, "probe");
+  EXPECT_NE(md.find("### probe: 1 of 2 gates failed"), std::string::npos) << md;
+  EXPECT_NE(md.find("| zero-crossing recall >= 0.999 | 0.99 | **FAILED** | gate >= 0.999, margin -0.009 |"), std::string::npos)
+      << md;
+}
+
+}  // namespace
+}  // namespace halfdr
