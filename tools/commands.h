@@ -78,8 +78,6 @@ void AddRunCommand(CLI::App& app);
 void AddServeCommand(CLI::App& app);
 void AddViewCommand(CLI::App& app);
 void AddGateCommand(CLI::App& app);
-// What a finished evaluation was (its JSON), for the checks of its gates.
-RunFacts FactsOf(const nlohmann::json& eval);
 void AddRecordCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);

@@ -76,7 +76,7 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--no-baselines{false}", options->baselines,
                  "Skip the homography and inpainting baselines (most of eval's time); their figures are null");
-  AddGateOptions(eval, &options->gates, false);
+  AddGateOptions(eval, &options->gates, false, kEvalBaselineHelp);
   eval->callback([options] { RunEval(*options); });
 }
 
@@ -114,9 +114,8 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
 
 // The evaluation, the frames the report shows and the half-DR video (of the first mode,
 // when video_path is given).
-nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFrame>* report_frames,
-                              const std::string& video_path) {
-  std::unique_ptr<TruthSource> source = OpenTruthSource(options);
+nlohmann::json EvaluateFrames(const EvalOptions& options, std::unique_ptr<TruthSource> source,
+                              std::vector<ReportFrame>* report_frames, const std::string& video_path) {
   std::unique_ptr<RobotModel> loaded;
   const RobotModel* robot = nullptr;
   if (auto* simulated = dynamic_cast<sim::SimulatorTruthSource*>(source.get())) {
@@ -185,25 +184,26 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::vector<ReportFram
 
 }  // namespace
 
-nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, nullptr, ""); }
+nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, OpenTruthSource(options), nullptr, ""); }
 
 void RunEval(const EvalOptions& options) {
+  std::unique_ptr<TruthSource> source = OpenTruthSource(options);
   // The gates are read and fitted to the run before it starts.
-  std::optional<LoadedGates> gates;
+  std::optional<EvalGates> gates;
   if (!options.gates.gate.empty()) {
     RunFacts run;
-    const std::unique_ptr<TruthSource> source = OpenTruthSource(options);
     run.scene = source->name();
     const nlohmann::json described = source->Describe();
     run.sensor = described.contains("sensor") && described["sensor"].is_string() ? described["sensor"].get<std::string>() : "";
     run.frames = source->num_frames();
+    run.changes = source->MayChange();
     const ResolvedParams resolved = ResolvePipelineParams(options.pipeline);
     if (resolved.mode_given && options.pipeline.mode != "all") {
       run.modes = {ToString(resolved.params.hidden.mode)};
     } else {
       run.modes = {"paper", "zero-crossing"};
     }
-    gates = LoadGates(options.gates, run);
+    gates = LoadEvalGates(options.gates, run);
   }
   std::vector<ReportFrame> report_frames;
   // The report's video is written as the frames come; a stopped evaluation removes it.
@@ -215,7 +215,7 @@ void RunEval(const EvalOptions& options) {
   }
   nlohmann::json out;
   try {
-    out = EvaluateFrames(options, options.report.empty() ? nullptr : &report_frames, video);
+    out = EvaluateFrames(options, std::move(source), options.report.empty() ? nullptr : &report_frames, video);
   } catch (...) {
     if (!video.empty()) {
       std::error_code ignored;
@@ -265,7 +265,7 @@ void RunEval(const EvalOptions& options) {
     WriteReport(options.report, out, report_frames, kReportVideo);
     std::printf("wrote %s/index.html\n", options.report.c_str());
   }
-  if (gates) ApplyGates(*gates, options.gates, out);
+  if (gates) ApplyEvalGates(*gates, options.gates, out);
 }
 
 }  // namespace halfdr::cli

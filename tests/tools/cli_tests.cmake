@@ -90,7 +90,7 @@ halfdr_cli_test(serve_bad_quality FAIL ARGS "serve|--scene|${paper_scene}|--qual
 if(NOT HALFDR_SANITIZE)
   add_test(NAME accuracy.paper_scene_perfect_sensors
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DCOUNT=271
-                   "-DGATES=zero-crossing:precision:0.995|zero-crossing:recall:0.99|zero-crossing:class_c_detection:0.95|zero-crossing:psnr_db:35|paper:precision:0.99|paper:recall:0.99|paper:class_c_detection:0.985|paper:psnr_db:38.5|zero-crossing:beats:homography|zero-crossing:beats:inpaint|paper:beats:homography|paper:beats:inpaint"
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/paper_scene_perfect.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo.cmake)
   set_tests_properties(accuracy.paper_scene_perfect_sensors PROPERTIES LABELS accuracy TIMEOUT 600)
@@ -134,7 +134,7 @@ foreach(rig misaligned toed_in distorted)
   add_test(NAME accuracy.${rig}_rig
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
                    "-DARGS=--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml|--mode|zero-crossing"
-                   "-DGATES=zero-crossing:precision:0.9906|zero-crossing:recall:0.989|zero-crossing:class_c_detection:0.987|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${rig}_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
   set_tests_properties(accuracy.${rig}_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
@@ -186,7 +186,7 @@ else()
   add_test(NAME accuracy.calibrated_rig
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
                    "-DARGS=--pipeline-rig|${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_paper_rig/rig.yaml|--mode|zero-crossing"
-                   "-DGATES=zero-crossing:precision:0.9906|zero-crossing:recall:0.989|zero-crossing:class_c_detection:0.987|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_calibrated_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
   set_tests_properties(accuracy.calibrated_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
@@ -201,7 +201,7 @@ endif()
 add_test(NAME accuracy.foreground_in_front_of_the_arm
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/hard/lamp_in_front.yaml
                  -DEVERY=5 -DARGS=--mode|zero-crossing
-                 "-DGATES=zero-crossing:arm_area.foreground_kept:0.99|zero-crossing:arm_area.iou:0.99"
+                 -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/foreground_in_front.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_foreground
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS accuracy TIMEOUT 600
@@ -225,7 +225,7 @@ if(HALFDR_SANITIZE)
 endif()
 add_test(NAME accuracy.paper_scene_xtion_sensors
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${xtion_every} -DARGS=--sensor|xtion
-                 "-DGATES=zero-crossing:precision:0.97|zero-crossing:recall:0.93|zero-crossing:class_c_detection:0.99|zero-crossing:psnr_db:35|zero-crossing:flicker.levels:<=1.0|paper:precision:0.97|paper:recall:0.93|paper:class_c_detection:0.99|paper:psnr_db:35|zero-crossing:beats:homography|zero-crossing:beats:inpaint"
+                 -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/paper_scene_xtion.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accuracy TIMEOUT 600
@@ -240,7 +240,7 @@ if(HALFDR_SANITIZE)
 endif()
 add_test(NAME accuracy.paper_scene_xtion_noise_level_2
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${level_2_every} "-DARGS=--sensor|xtion|--noise-level|2|--mode|zero-crossing"
-                 "-DGATES=zero-crossing:precision:0.95|zero-crossing:recall:0.80|zero-crossing:psnr_db:32"
+                 -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/paper_scene_xtion_noise_level_2.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion_level_2
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
 set_tests_properties(accuracy.paper_scene_xtion_noise_level_2 PROPERTIES LABELS accuracy TIMEOUT 600
@@ -266,7 +266,7 @@ if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
   set(cones "--left|${HALFDR_CONES_DIR}/im2.png|--right|${HALFDR_CONES_DIR}/im6.png|--left-disparity|${HALFDR_CONES_DIR}/disp2.pgm|--right-disparity|${HALFDR_CONES_DIR}/disp6.pgm|--disparity-scale|4|--focal-px|1000|--baseline-mm|100|--seed|1")
   add_test(NAME accuracy.middlebury_cones
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DIMPORT=${cones}"
-                   "-DGATES=zero-crossing:psnr_db_by_true_class.pipeline.a_left_only:27.5|zero-crossing:psnr_db_by_true_class.pipeline.a_left_only-psnr_db_by_true_class.inpaint.a_left_only:10|zero-crossing:precision:0.99|zero-crossing:recall:0.99|paper:precision:0.99|paper:recall:0.95"
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/middlebury_cones.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_cones
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
   set_tests_properties(accuracy.middlebury_cones PROPERTIES LABELS accuracy TIMEOUT 600
@@ -281,24 +281,15 @@ else()
 endif()
 
 # Scenes that change after the past image was taken: inside the changed region the past
-# image is stale, and the pipeline (which fills from the side sensors where it can) must
-# beat the past image alone there, with perfect and with Xtion-like sensors.
-# The background memory (docs/method.md#background-memory) and the other parts beyond the
-# paper must keep the stale fraction and the PSNR in the changed region where they were
-# measured (README.md, "Beyond the paper"), with a small margin. With every part off they
-# were 0.175 and 22.96 dB (block_falls, perfect), 0.274 and 19.65 (xtion), 0.292 and 22.55
-# (lights_dim, perfect), 0.366 and 21.31 (xtion); no method that uses only what the sensors
-# saw gets below 0.099 (block_falls) and 0.235 (lights_dim): changed.unseen_since_change.
-set(memory_gates_block_falls_perfect "zero-crossing:changed.pipeline_from_stale:<=0.112|zero-crossing:changed.psnr_db.pipeline:25.2")
-set(memory_gates_block_falls_xtion "zero-crossing:changed.pipeline_from_stale:<=0.117|zero-crossing:changed.psnr_db.pipeline:23.75")
-set(memory_gates_lights_dim_perfect "zero-crossing:changed.pipeline_from_stale:<=0.243|zero-crossing:changed.psnr_db.pipeline:23.2")
-set(memory_gates_lights_dim_xtion "zero-crossing:changed.pipeline_from_stale:<=0.254|zero-crossing:changed.psnr_db.pipeline:22.9")
+# image is stale; the pipeline must beat the past image alone there, with perfect and with
+# Xtion-like sensors, and the background memory keep what it was measured at
+# (tests/gates/changing_scenes.yaml says what and why).
 foreach(changing block_falls lights_dim)
   foreach(sensor perfect xtion)
     add_test(NAME accuracy.changed_${changing}_${sensor}
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/changing/${changing}.yaml
                      -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}"
-                     "-DGATES=changed:beats:past_only|${memory_gates_${changing}_${sensor}}"
+                     -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/changing_scenes.yaml
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${changing}_${sensor}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
     set_tests_properties(accuracy.changed_${changing}_${sensor} PROPERTIES LABELS accuracy TIMEOUT 600

@@ -1,7 +1,7 @@
 # The demo as a user runs it, and what it writes read back: the evaluation's figures (and
 # their gates, when given), the report's page, CSV and video, the run's summary and video.
 #   EXE, WORK, FRAMES (A:B, or empty for the whole orbit), COUNT (the frames that makes)
-#   GATES, as accuracy_gate.cmake takes them (optional)
+#   GATE_FILE, a gate file its evaluation is checked with (optional)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -44,7 +44,7 @@ if(NOT run_frames EQUAL COUNT OR NOT video_frames EQUAL COUNT OR NOT rate EQUAL 
   message(FATAL_ERROR "summary.json: ${run_frames} frames, a video of ${video_frames} at ${rate} fps; expected ${COUNT} at 30")
 endif()
 
-if(GATES)
+if(GATE_FILE)
   set(JSON "${WORK}/demo/eval.json")
   include(${CMAKE_CURRENT_LIST_DIR}/accuracy_gate.cmake)
 endif()

@@ -60,6 +60,13 @@ nlohmann::json DatasetTruthSource::Describe() const {
   return out;
 }
 
+bool DatasetTruthSource::MayChange() const {
+  for (int i = 0; i < num_frames(); ++i) {
+    if (frames_.reader().HasImage(i, kChangedImage)) return true;
+  }
+  return false;
+}
+
 bool DatasetTruthSource::Next(Triplet* triplet, TruthFrame* truth) {
   HALFDR_CHECK(triplet != nullptr && truth != nullptr);
   if (!frames_.Next(triplet)) return false;

@@ -57,6 +57,16 @@ std::string Shown(const FigureValue& v) {
 
 std::string Xml(const std::string& text) { return EscapeMarkup(text); }
 
+// Text in a Markdown table's cell: a "|" (as in a sweep's run id) would end the cell.
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 // The reason of an undefined figure, from its "absent".
 std::string WhyUndefined(const nlohmann::json& figures, const std::string& path) {
   if (figures.contains("absent") && figures["absent"].contains(path) && figures["absent"][path].is_string()) {
@@ -86,6 +96,7 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
       gate.figure = g.String("figure");
       gate.mode = g.String("mode", "");
       gate.scene = g.String("scene", "");
+      gate.sensor = g.String("sensor", "");
       if (g.Has("min")) gate.min = g.Number("min");
       if (g.Has("max")) gate.max = g.Number("max");
       gate.beats = g.String("beats", "");
@@ -127,32 +138,61 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
   return out;
 }
 
-void CheckGatesFit(const GateFile& file, const RunFacts& run, const nlohmann::json* baseline) {
+bool GateApplies(const Gate& gate, const std::string& scene, const std::string& sensor) {
+  return (gate.scene.empty() || gate.scene == scene) && (gate.sensor.empty() || gate.sensor == sensor);
+}
+
+void CheckGatesFit(const GateFile& file, const std::vector<RunFacts>& runs, const std::string& baseline_file) {
   ProblemList problems;
+  const auto named = [](const RunFacts& run) { return run.id.empty() ? std::string("this run") : "run \"" + run.id + "\""; };
+  int applied = 0;
   for (const Gate& g : file.gates) {
-    if (!g.scene.empty() && g.scene != run.scene) continue;
-    if (!g.mode.empty() && std::find(run.modes.begin(), run.modes.end(), g.mode) == run.modes.end()) {
-      problems.Add(g.where + ": the gate is on mode " + g.mode + ", which this run does not evaluate (give --mode " +
-                   g.mode + " or all)");
+    bool about = false, evaluated = false;
+    for (const RunFacts& run : runs) {
+      if (!GateApplies(g, run.scene, run.sensor)) continue;
+      about = true;
+      if (!g.mode.empty() && std::find(run.modes.begin(), run.modes.end(), g.mode) == run.modes.end()) continue;
+      evaluated = true;
+      ++applied;
+      if (!run.checked) continue;
+      if (g.figure.rfind("changed.", 0) == 0 && !run.changes) {
+        problems.Add(g.where + ": " + g.figure + " can never be evaluated in " + named(run) + ": scene \"" + run.scene +
+                     "\" does not change after the past image");
+      }
+      if ((g.max_drop || g.max_drop_relative) && run.baseline == nullptr) {
+        problems.Add(g.where + ": max_drop compares with a baseline run; " +
+                     (baseline_file.empty() ? std::string("give --baseline EVAL.json")
+                                            : named(run) + " is not in " + baseline_file));
+      }
     }
-    if (g.figure.rfind("changed.", 0) == 0 && !run.changes) {
-      problems.Add(g.where + ": " + g.figure + " can never be evaluated: scene \"" + run.scene +
-                   "\" does not change after the past image");
-    }
-    if ((g.max_drop || g.max_drop_relative) && baseline == nullptr) {
-      problems.Add(g.where + ": max_drop compares with a baseline run; give --baseline EVAL.json");
+    if (about && !evaluated) {
+      problems.Add(g.where + ": the gate is on mode " + g.mode + ", which " +
+                   (runs.size() == 1 ? "this run does not evaluate" : "no run of its scene and sensor evaluates") +
+                   " (give --mode " + g.mode + " or all)");
     }
   }
-  if (baseline != nullptr) {
-    const std::string scene = baseline->value("scene", "");
-    if (scene != run.scene) problems.Add("--baseline: a run of scene \"" + scene + "\"; this run is of \"" + run.scene + "\"");
-    const std::string sensor = baseline->contains("sensor") && (*baseline)["sensor"].is_string() ? (*baseline)["sensor"].get<std::string>() : "";
-    if (!run.sensor.empty() && !sensor.empty() && sensor != run.sensor) {
-      problems.Add("--baseline: made with the " + sensor + " sensor; this run uses " + run.sensor);
+  if (applied == 0 && problems.empty()) {
+    std::string scenes;
+    for (const RunFacts& run : runs) {
+      const std::string what = "\"" + run.scene + "\" (" + (run.sensor.empty() ? "?" : run.sensor) + ")";
+      if (scenes.find(what) == std::string::npos) scenes += (scenes.empty() ? "" : ", ") + what;
     }
-    const int frames = baseline->value("frames", 0);
+    problems.Add(file.file + ": no gate is about " + (runs.size() == 1 ? "this run's" : "the runs'") +
+                 " scene and sensor: " + scenes + " (a gate's scene: and sensor: say which runs it is about)");
+  }
+  for (const RunFacts& run : runs) {
+    if (run.baseline == nullptr) continue;
+    const nlohmann::json& baseline = *run.baseline;
+    const std::string where = "--baseline" + (run.id.empty() ? std::string() : " (run \"" + run.id + "\")");
+    const std::string scene = baseline.value("scene", "");
+    if (scene != run.scene) problems.Add(where + ": a run of scene \"" + scene + "\"; this run is of \"" + run.scene + "\"");
+    const std::string sensor = baseline.contains("sensor") && baseline["sensor"].is_string() ? baseline["sensor"].get<std::string>() : "";
+    if (!run.sensor.empty() && !sensor.empty() && sensor != run.sensor) {
+      problems.Add(where + ": made with the " + sensor + " sensor; this run uses " + run.sensor);
+    }
+    const int frames = baseline.value("frames", 0);
     if (run.frames > 0 && frames != run.frames) {
-      problems.Add("--baseline: " + std::to_string(frames) + " frames; this run evaluates " + std::to_string(run.frames));
+      problems.Add(where + ": " + std::to_string(frames) + " frames; this run evaluates " + std::to_string(run.frames));
     }
   }
   problems.ThrowIfAny();
@@ -161,11 +201,14 @@ void CheckGatesFit(const GateFile& file, const RunFacts& run, const nlohmann::js
 std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& eval, const nlohmann::json* baseline) {
   std::vector<GateResult> out;
   const std::string scene = eval.value("scene", "");
+  const std::string sensor = eval.contains("sensor") && eval["sensor"].is_string() ? eval["sensor"].get<std::string>() : "";
   for (const Gate& g : file.gates) {
-    if (!g.scene.empty() && g.scene != scene) continue;
+    if (!GateApplies(g, scene, sensor)) continue;
     std::vector<std::string> modes;
     if (!g.mode.empty()) {
-      modes.push_back(g.mode);
+      // A run that does not evaluate the gate's mode (a sweep's run of another mode) is not
+      // its business; CheckGatesFit says so before a run that should have.
+      if (eval.contains("modes") && eval["modes"].contains(g.mode)) modes.push_back(g.mode);
     } else if (eval.contains("modes")) {
       for (const auto& [name, figures] : eval["modes"].items()) modes.push_back(name);
     }
@@ -254,34 +297,50 @@ std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& e
   return out;
 }
 
-std::string GatesJUnitXml(const std::vector<GateResult>& results, const std::string& suite) {
-  const auto failures = std::count_if(results.begin(), results.end(), [](const GateResult& r) { return !r.passed; });
+std::string GatesJUnitXml(const std::vector<GateSuite>& suites) {
   std::ostringstream xml;
-  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" << Xml(suite) << "\" tests=\""
-      << results.size() << "\" failures=\"" << failures << "\" errors=\"0\" skipped=\"0\">\n";
-  for (const GateResult& r : results) {
-    xml << "    <testcase classname=\"halfdr.gates\" name=\"" << Xml(r.name) << "\" file=\"" << Xml(r.where) << "\"";
-    if (r.passed) {
-      xml << "><system-out>" << Xml(r.message) << "</system-out></testcase>\n";
-    } else {
-      xml << "><failure message=\"" << Xml(r.message) << "\">" << Xml(r.where + ": " + r.message) << "</failure></testcase>\n";
+  xml << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n";
+  for (const GateSuite& suite : suites) {
+    const auto failures =
+        std::count_if(suite.results.begin(), suite.results.end(), [](const GateResult& r) { return !r.passed; });
+    xml << "  <testsuite name=\"" << Xml(suite.name) << "\" tests=\"" << suite.results.size() << "\" failures=\""
+        << failures << "\" errors=\"0\" skipped=\"0\">\n";
+    for (const GateResult& r : suite.results) {
+      xml << "    <testcase classname=\"halfdr.gates\" name=\"" << Xml(r.name) << "\" file=\"" << Xml(r.where) << "\"";
+      if (r.passed) {
+        xml << "><system-out>" << Xml(r.message) << "</system-out></testcase>\n";
+      } else {
+        xml << "><failure message=\"" << Xml(r.message) << "\">" << Xml(r.where + ": " + r.message)
+            << "</failure></testcase>\n";
+      }
     }
+    xml << "  </testsuite>\n";
   }
-  xml << "  </testsuite>\n</testsuites>\n";
+  xml << "</testsuites>\n";
   return xml.str();
 }
 
-std::string GatesMarkdown(const std::vector<GateResult>& results, const std::string& title) {
-  const auto failures = std::count_if(results.begin(), results.end(), [](const GateResult& r) { return !r.passed; });
+std::string GatesMarkdown(const std::vector<GateSuite>& suites, const std::string& title) {
+  std::size_t total = 0, failures = 0;
+  for (const GateSuite& suite : suites) {
+    total += suite.results.size();
+    failures += static_cast<std::size_t>(
+        std::count_if(suite.results.begin(), suite.results.end(), [](const GateResult& r) { return !r.passed; }));
+  }
+  const bool runs = suites.size() > 1;
   std::ostringstream md;
-  md << "### " << title << ": " << (failures == 0 ? "every gate holds" : std::to_string(failures) + " of " +
-                                                                             std::to_string(results.size()) + " gates failed")
-     << "\n\n| gate | value | result | detail |\n|---|---|---|---|\n";
-  for (const GateResult& r : results) {
-    std::string detail = r.message.substr(r.message.find('(') + 1);
-    detail = detail.substr(0, detail.rfind(')'));
-    md << "| " << r.name << " | " << Shown(r.value) << " | " << (r.passed ? "passed" : "**FAILED**") << " | " << detail
-       << " |\n";
+  md << "### " << title << ": "
+     << (failures == 0 ? "every gate holds" : std::to_string(failures) + " of " + std::to_string(total) + " gates failed")
+     << "\n\n" << (runs ? "| run " : "") << "| gate | value | result | detail |\n" << (runs ? "|---" : "")
+     << "|---|---|---|---|\n";
+  for (const GateSuite& suite : suites) {
+    for (const GateResult& r : suite.results) {
+      std::string detail = r.message.substr(r.message.find('(') + 1);
+      detail = detail.substr(0, detail.rfind(')'));
+      if (runs) md << "| " << Cell(suite.name) << " ";
+      md << "| " << Cell(r.name) << " | " << Shown(r.value) << " | " << (r.passed ? "passed" : "**FAILED**") << " | "
+         << Cell(detail) << " |\n";
+    }
   }
   return md.str();
 }

@@ -103,6 +103,8 @@ Grid LoadGrid(const fs::path& file) {
       try {
         scene.emplace(Scene::Load(entry.path));
         entry.seed = scene->seed;
+        entry.name = scene->name;
+        entry.may_change = scene->MayChange();
       } catch (const InputError& e) {
         ElementProblem(s, node, i, "scenes", e.what());
       }

@@ -86,40 +86,92 @@ TEST(GatesTest, ABadGateFileNamesEveryProblem) {
 TEST(GatesTest, AGateThatCannotFitTheRunIsAnErrorBeforeIt) {
   const ScratchDir dir;
   const GateFile file = Parse(dir, "gates:\n  - {figure: changed.psnr_db, mode: paper, beats: past_only}\n"
-                                   "  - {figure: recall, max_drop: 0.01}\n");
-  const RunFacts run{"probe", {"zero-crossing"}, false, "xtion", 10};
-  const std::string message = InputErrorOf([&] { CheckGatesFit(file, run, nullptr); });
+                                   "  - {figure: recall, max_drop: 0.01}\n  - {figure: changed.psnr_db, beats: past_only}\n");
+  RunFacts run{"", "probe", {"zero-crossing"}, false, "xtion", 10, nullptr};
+  const std::string message = InputErrorOf([&] { CheckGatesFit(file, {run}, ""); });
   EXPECT_NE(message.find("mode paper, which this run does not evaluate"), std::string::npos) << message;
-  EXPECT_NE(message.find("changed.psnr_db.pipeline can never be evaluated: scene \"probe\" does not change"), std::string::npos);
-  EXPECT_NE(message.find("max_drop compares with a baseline run"), std::string::npos);
+  EXPECT_NE(message.find("changed.psnr_db.pipeline can never be evaluated in this run: scene \"probe\" does not change"),
+            std::string::npos) << message;
+  EXPECT_NE(message.find("max_drop compares with a baseline run; give --baseline"), std::string::npos) << message;
   nlohmann::json other = Eval(0.99, nullptr);
   other["scene"] = "elsewhere";
   other["sensor"] = "perfect";
   other["frames"] = 20;
   const GateFile drop = Parse(dir, "gates:\n  - {figure: recall, max_drop: 0.01}\n");
-  const std::string baseline = InputErrorOf([&] { CheckGatesFit(drop, run, &other); });
+  run.baseline = &other;
+  const std::string baseline = InputErrorOf([&] { CheckGatesFit(drop, {run}, "base.json"); });
   for (const char* text : {"--baseline: a run of scene \"elsewhere\"", "made with the perfect sensor; this run uses xtion",
                            "--baseline: 20 frames; this run evaluates 10"}) {
     EXPECT_NE(baseline.find(text), std::string::npos) << text << " in\n" << baseline;
   }
   const nlohmann::json same = Eval(0.99, nullptr);
-  EXPECT_EQ(InputErrorOf([&] { CheckGatesFit(drop, run, &same); }), "");
+  run.baseline = &same;
+  EXPECT_EQ(InputErrorOf([&] { CheckGatesFit(drop, {run}, "base.json"); }), "");
+}
+
+TEST(GatesTest, AGateIsAboutTheRunsOfItsSceneAndSensor) {
+  const ScratchDir dir;
+  // Two runs of a sweep: the scene probe with the xtion sensor in zero-crossing mode, and
+  // with the perfect sensor in paper mode; the second has no baseline line.
+  const nlohmann::json base = Eval(0.99, nullptr);
+  std::vector<RunFacts> runs = {{"probe|xtion|1|zero-crossing|1", "probe", {"zero-crossing"}, true, "xtion", 10, &base},
+                                {"probe|perfect|1|paper|1", "probe", {"paper"}, true, "perfect", 10, nullptr}};
+  const GateFile good = Parse(dir, "gates:\n  - {figure: recall, min: 0.9, sensor: xtion, mode: zero-crossing}\n"
+                                   "  - {figure: recall, min: 0.9, mode: paper, scene: probe}\n"
+                                   "  - {figure: recall, max_drop: 0.01, sensor: xtion}\n"
+                                   "  - {figure: recall, min: 0.9, scene: elsewhere}\n");
+  EXPECT_EQ(InputErrorOf([&] { CheckGatesFit(good, runs, "base.jsonl"); }), "");
+  const GateFile bad = Parse(dir, "gates:\n  - {figure: recall, min: 0.9, sensor: perfect, mode: zero-crossing}\n"
+                                  "  - {figure: recall, max_drop: 0.01, mode: paper}\n");
+  const std::string message = InputErrorOf([&] { CheckGatesFit(bad, runs, "base.jsonl"); });
+  for (const char* text : {"gates.yaml:2: the gate is on mode zero-crossing, which no run of its scene and sensor evaluates",
+                           "gates.yaml:3: max_drop compares with a baseline run; run \"probe|perfect|1|paper|1\" is not in "
+                           "base.jsonl"}) {
+    EXPECT_NE(message.find(text), std::string::npos) << text << " in\n" << message;
+  }
+  // A run another shard does counts for the modes, but its baseline is that shard's business.
+  runs[1].checked = false;
+  const std::string other_shard = InputErrorOf([&] { CheckGatesFit(bad, runs, "base.jsonl"); });
+  EXPECT_EQ(other_shard.find("is not in base.jsonl"), std::string::npos) << other_shard;
+  EXPECT_NE(other_shard.find("which no run of its scene and sensor evaluates"), std::string::npos) << other_shard;
+  // A file with no gate about the run is an error before it.
+  const GateFile elsewhere = Parse(dir, "gates:\n  - {figure: recall, min: 0.9, scene: elsewhere}\n"
+                                        "  - {figure: recall, min: 0.9, sensor: perfect}\n");
+  EXPECT_NE(InputErrorOf([&] { CheckGatesFit(elsewhere, {runs[0]}, ""); })
+                .find("no gate is about this run's scene and sensor: \"probe\" (xtion)"),
+            std::string::npos);
+  // After the run, a gate on another sensor, or on a mode the run did not evaluate (a
+  // sweep's run of another mode), does not apply.
+  const GateFile on_perfect = Parse(dir, "gates:\n  - {figure: recall, min: 2, sensor: perfect}\n"
+                                         "  - {figure: recall, min: 0.9, sensor: xtion}\n"
+                                         "  - {figure: recall, min: 2, mode: paper}\n");
+  const std::vector<GateResult> r = CheckGates(on_perfect, Eval(0.99, nullptr), nullptr);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_TRUE(r[0].passed) << r[0].message;
 }
 
 TEST(GatesTest, JUnitAndMarkdownHaveACaseAndARowPerGate) {
   const ScratchDir dir;
   const GateFile file = Parse(dir, "gates:\n  - {figure: precision, min: 0.995}\n  - {figure: recall, min: 0.999}\n");
   const std::vector<GateResult> r = CheckGates(file, Eval(0.99, 25.0), nullptr);
-  const std::string xml = GatesJUnitXml(r, "probe <gates>");
+  const std::string xml = GatesJUnitXml({{"probe <gates>", r}});
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>", 0), 0u);
   EXPECT_NE(xml.find("<testsuite name=\"probe &lt;gates&gt;\" tests=\"2\" failures=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<testcase classname=\"halfdr.gates\" name=\"zero-crossing precision &gt;= 0.995\""), std::string::npos);
   EXPECT_NE(xml.find("<failure message=\"zero-crossing recall = 0.99 (gate &gt;= 0.999, margin -0.009): FAILED\">"),
             std::string::npos) << xml;
-  const std::string md = GatesMarkdown(r, "probe");
+  const std::string md = GatesMarkdown({{"probe", r}}, "probe");
   EXPECT_NE(md.find("### probe: 1 of 2 gates failed"), std::string::npos) << md;
   EXPECT_NE(md.find("| zero-crossing recall >= 0.999 | 0.99 | **FAILED** | gate >= 0.999, margin -0.009 |"), std::string::npos)
       << md;
+  // Several runs (a sweep): a suite per run, and a run column whose "|" does not end the cell.
+  const std::string sweep_xml = GatesJUnitXml({{"probe|xtion", r}, {"probe|perfect", {r[0]}}});
+  EXPECT_NE(sweep_xml.find("<testsuite name=\"probe|perfect\" tests=\"1\" failures=\"0\""), std::string::npos) << sweep_xml;
+  const std::string sweep_md = GatesMarkdown({{"probe|xtion", r}, {"probe|perfect", {r[0]}}}, "sweep");
+  EXPECT_NE(sweep_md.find("### sweep: 1 of 3 gates failed\n\n| run | gate | value | result | detail |\n|---|---|---|---|---|\n"),
+            std::string::npos) << sweep_md;
+  EXPECT_NE(sweep_md.find("| probe\\|perfect | zero-crossing precision >= 0.995 | 0.996 | passed |"), std::string::npos)
+      << sweep_md;
 }
 
 }  // namespace

@@ -32,6 +32,8 @@ class DatasetTruthSource final : public TruthSource {
   int num_frames() const override { return frames_.num_frames(); }
   std::string name() const override;
   nlohmann::json Describe() const override;
+  // Whether any frame has a changed-region image (kChangedImage).
+  bool MayChange() const override;
   bool Next(Triplet* triplet, TruthFrame* truth) override;
 
   std::filesystem::path urdf_path() const { return frames_.urdf_path(); }

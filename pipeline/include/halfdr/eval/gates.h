@@ -11,6 +11,7 @@
 //     - {figure: recall, max_drop: 0.005}                # with a baseline run
 //     - {figure: flicker.levels, max: 1.0, scene: paper_debris}
 //     - {figure: class_c_detection, min: 0.95, undefined_ok: "no class c in this scene"}
+//     - {figure: changed.psnr_db, beats: past_only, scene: block_falls, sensor: xtion}
 
 #include <filesystem>
 #include <optional>
@@ -28,6 +29,7 @@ struct Gate {
   std::string figure;  // a dotted path into a mode's figures; "psnr_db" is "psnr_db.pipeline"
   std::string mode;    // empty: every mode evaluated
   std::string scene;   // empty: any scene
+  std::string sensor;  // empty: any sensor (the eval JSON's "sensor": perfect, xtion)
   std::optional<double> min, max;
   std::string beats;  // a baseline method (past_only, homography, inpaint): the figure, a PSNR,
   double by = 0;      // at least `by` above that method's
@@ -43,19 +45,30 @@ struct GateFile {
   static GateFile Load(const std::filesystem::path& path);
 };
 
+// Whether the gate applies to a run of this scene and sensor (its mode aside).
+bool GateApplies(const Gate& gate, const std::string& scene, const std::string& sensor);
+
 // What a run is, for the checks before it starts.
 struct RunFacts {
+  std::string id;  // the run's name in messages (a sweep's run id); empty for a lone eval
   std::string scene;
   std::vector<std::string> modes;  // the modes that will run
   bool changes = true;             // whether a changed region can exist (false: a static scene)
   std::string sensor;              // "" when unknown
   int frames = 0;                  // 0 when unknown
+  const nlohmann::json* baseline = nullptr;  // the run's baseline (an eval JSON); null: none
+  // false: a run another job does (a sweep's other shards), which counts only for the
+  // modes its gates are about.
+  bool checked = true;
 };
 
-// The problems before a run: a gate on a mode that will not run or on the changed region of
-// a static scene; a baseline (its JSON) from another scene, sensor or frame count; a
-// max_drop gate without a baseline. Throws InputError listing them.
-void CheckGatesFit(const GateFile& gates, const RunFacts& run, const nlohmann::json* baseline);
+// The problems before the runs start: a gate whose mode none of the runs it is about (its
+// scene and sensor) evaluates; a gate on the changed region of a run of a static scene;
+// no gate about any run; a baseline from another scene, sensor or frame count; a max_drop
+// gate on a run without a baseline (`baseline_file`, as given, is empty when none was).
+// A gate about none of the runs (another scene or sensor) is not a problem here: a gate
+// file may serve several scenes. Throws InputError listing them.
+void CheckGatesFit(const GateFile& gates, const std::vector<RunFacts>& runs, const std::string& baseline_file);
 
 struct GateResult {
   std::string name;         // "zero-crossing precision >= 0.995"
@@ -69,12 +82,19 @@ struct GateResult {
 // Checks every gate that applies to the evaluation's scene (eval's JSON, with its "modes").
 std::vector<GateResult> CheckGates(const GateFile& gates, const nlohmann::json& eval, const nlohmann::json* baseline);
 
-// JUnit XML: one test suite, one test case per gate, a <failure> for each failed one.
-std::string GatesJUnitXml(const std::vector<GateResult>& results, const std::string& suite);
-// A Markdown table: gate, value, threshold, margin, result.
-std::string GatesMarkdown(const std::vector<GateResult>& results, const std::string& title);
+// The gates' results of one run.
+struct GateSuite {
+  std::string name;  // "halfdr gates: paper_debris", or a sweep's run id
+  std::vector<GateResult> results;
+};
 
-// The exit status of `halfdr eval --gate` when a gate fails (1 is bad input, 2 a usage error).
+// JUnit XML: a test suite per run, a test case per gate, a <failure> for each failed one.
+std::string GatesJUnitXml(const std::vector<GateSuite>& suites);
+// A Markdown table: gate, value, result, detail (threshold, margin); with a run column when
+// there are several runs.
+std::string GatesMarkdown(const std::vector<GateSuite>& suites, const std::string& title);
+
+// The exit status of `halfdr eval --gate` (and sweep, gate) when a gate fails (1 is bad input, 2 a usage error).
 inline constexpr int kGateFailedStatus = 3;
 
 }  // namespace halfdr

@@ -90,6 +90,9 @@ class TruthSource {
   virtual std::string name() const = 0;
   // What else made the frames (sensor model, seed, ...), written into the eval JSON.
   virtual nlohmann::json Describe() const = 0;
+  // Whether the background may change after the past image (a changed region may exist);
+  // false only when it is known not to.
+  virtual bool MayChange() const = 0;
   // The next input frame and its truth; false at the end. Throws InputError naming the
   // file or the frame when the truth does not fit the frame.
   virtual bool Next(Triplet* triplet, TruthFrame* truth) = 0;

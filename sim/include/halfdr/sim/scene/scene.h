@@ -95,6 +95,9 @@ struct Scene {
     return lighting_change && t_s >= lighting_change->at_s ? lighting_change->scale : 1.0f;
   }
   SensorModel sensor;  // sensor_model.h
+  // Whether the background may change after the past image: the arm pushes the debris, or
+  // the light changes.
+  bool MayChange() const { return arm_physics == ArmPhysics::kPush || lighting_change.has_value(); }
 
   // Reads a scene file, loads the rig, robot, orbit, textures and meshes it names, and
   // settles scattered debris.

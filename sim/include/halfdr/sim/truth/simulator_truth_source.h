@@ -30,6 +30,7 @@ class SimulatorTruthSource final : public TruthSource {
   cv::Mat PastImage() const override { return frames_.PastImage(); }
   int num_frames() const override { return frames_.num_frames(); }
   std::string name() const override { return scene_.name; }
+  bool MayChange() const override { return scene_.MayChange(); }
   nlohmann::json Describe() const override;
   bool Next(Triplet* triplet, TruthFrame* truth) override;
 

@@ -38,6 +38,8 @@ struct Grid {
     std::filesystem::path path;   // found from the grid file's directory when relative
     std::uint64_t seed = 1;       // the scene's own seed
     std::string frames;           // the frame range evaluated, normalized to "A:B"
+    std::string name;             // the scene's name (its file's name:), as eval's JSON says it
+    bool may_change = true;       // Scene::MayChange
   };
   std::vector<SceneEntry> scenes;
   std::vector<std::string> sensors;
