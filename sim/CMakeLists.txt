@@ -19,6 +19,7 @@ add_library(halfdr_sim SHARED
   src/scene/scene_generator.cpp
   src/scene/texture.cpp
   src/sensor/sensor_model.cpp
+  src/sensor/fidelity.cpp
   src/sensor/sensor_noise.cpp
   src/sensor/noise_lanes.cpp
   src/truth/simulator_truth_source.cpp

@@ -74,6 +74,7 @@ endif()
 add_executable(sim_tests
   sim/physics/physics_test.cpp
   sim/render/shade_lanes_test.cpp
+  sim/sensor/fidelity_test.cpp
   sim/sensor/noise_lanes_test.cpp
   sim/render/simulator_frame_source_test.cpp
   sim/render/simulator_test.cpp

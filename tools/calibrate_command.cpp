@@ -206,7 +206,7 @@ void AddCalibrateCommand(CLI::App& app) {
   render_app->add_option("--max-tilt-deg", render->poses.max_tilt_deg, "Largest tilt of the board")
       ->capture_default_str()
       ->check(InRange(0, 70));
-  render_app->add_option("--sensor", render->sensor, "The sensors' color noise: perfect or xtion")->capture_default_str();
+  render_app->add_option("--sensor", render->sensor, "The sensors' color noise: perfect, xtion or xtion_stacked")->capture_default_str();
   render_app->add_option("--board", render->board, "The board's inner corners, COLSxROWS")->capture_default_str();
   render_app->add_option("--square-mm", render->square_mm, "The side of a square in millimetres")->capture_default_str();
   render_app->add_flag("--overwrite", render->overwrite, "Replace an existing directory");

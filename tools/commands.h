@@ -83,6 +83,7 @@ void AddEvalCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddSceneCommand(CLI::App& app);
 void AddTextureCommand(CLI::App& app);
+void AddSensorCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);

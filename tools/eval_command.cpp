@@ -60,8 +60,8 @@ void AddEvalCommand(CLI::App& app) {
   eval->add_option("--report-frames", options->report_frames, "How many frames the report shows")
       ->capture_default_str()
       ->check(InRange(1, 50, true));
-  eval->add_option("--sensor", options->sensor, "With --scene: use this sensor model instead of the scene's (perfect or xtion)")
-      ->check(CLI::IsMember({"perfect", "xtion"}));
+  eval->add_option("--sensor", options->sensor, "With --scene: use this sensor model instead of the scene's (perfect, xtion or xtion_stacked)")
+      ->check(CLI::IsMember({"perfect", "xtion", "xtion_stacked"}));
   eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
       ->check(InRange(0, 100));
   eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");

@@ -71,6 +71,7 @@ int Run(int argc, char** argv) {
   halfdr::cli::AddImportCommand(app);
   halfdr::cli::AddCalibrateCommand(app);
   halfdr::cli::AddSceneCommand(app);
+  halfdr::cli::AddSensorCommand(app);
   halfdr::cli::AddTextureCommand(app);
   halfdr::cli::AddBenchCommand(app);
   halfdr::cli::RejectNonFiniteNumbers(app);

@@ -1,4 +1,4 @@
-# Twice the xtion model's random parts (accuracy.paper_scene_xtion_noise_level_2): the side
+# Twice the xtion_stacked model's random parts (accuracy.paper_scene_xtion_noise_level_2): the side
 # depths' smoothing, gaps and shadows (pipeline/include/halfdr/method/side_depth.h) keep
 # the recall, which falls to 0.63 without them.
 gates:

@@ -207,8 +207,11 @@ add_test(NAME accuracy.foreground_in_front_of_the_arm
 set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS accuracy TIMEOUT 600
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
-# The same scene through Xtion-like sensors (the xtion preset: noise, holes, unsynchronized
-# sensors). Measured every 10th frame with the defaults: zero-crossing precision 0.9857,
+# The same scene through Xtion-like sensors (noise, holes, unsynchronized sensors), with
+# the parts stacked (xtion_stacked, halfdr 0.1.0's xtion: 1.2 to 1.6 times the depth noise
+# real sensors were measured at). The method's gates are met on that harsher sensor, so
+# that the gentler, truer xtion preset does not pass them for the method (README.md,
+# "Sensor fidelity", has both presets' figures). Measured every 10th frame with the defaults: zero-crossing precision 0.9857,
 # recall 0.9529, class-c detection 0.9927, 36.0 dB, flicker 0.25 levels; paper 0.9871,
 # 0.9504, 0.9918, 35.5 dB (with every part beyond the paper off: 0.9628, 0.8666, 0.9936,
 # 31.1 dB, flicker 1.95; 0.9402, 0.7545, 0.9934, 31.1 dB). The gates are the goals set for
@@ -224,7 +227,7 @@ if(HALFDR_SANITIZE)
   set(xtion_every 10)
 endif()
 add_test(NAME accuracy.paper_scene_xtion_sensors
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${xtion_every} -DARGS=--sensor|xtion
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${xtion_every} -DARGS=--sensor|xtion_stacked
                  -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/paper_scene_xtion.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
@@ -239,7 +242,7 @@ if(HALFDR_SANITIZE)
   set(level_2_every 30)
 endif()
 add_test(NAME accuracy.paper_scene_xtion_noise_level_2
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${level_2_every} "-DARGS=--sensor|xtion|--noise-level|2|--mode|zero-crossing"
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=${level_2_every} "-DARGS=--sensor|xtion_stacked|--noise-level|2|--mode|zero-crossing"
                  -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/paper_scene_xtion_noise_level_2.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_paper_xtion_level_2
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
@@ -285,7 +288,7 @@ endif()
 # Xtion-like sensors, and the background memory keep what it was measured at
 # (tests/gates/changing_scenes.yaml says what and why).
 foreach(changing block_falls lights_dim)
-  foreach(sensor perfect xtion)
+  foreach(sensor perfect xtion_stacked)
     add_test(NAME accuracy.changed_${changing}_${sensor}
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${HALFDR_SOURCE_DIR}/scenes/changing/${changing}.yaml
                      -DEVERY=15 "-DARGS=--mode|zero-crossing|--sensor|${sensor}"

@@ -154,7 +154,7 @@ elseif(SCENARIO STREQUAL "errors")
   grid_error(unknown_key "${ok_scene}  sensors: [xtion]\n  sensor: [perfect]\n"
              "grid.yaml:4: sweep: unknown key \"sensor\"; expected one of: every, frames, modes, noise_levels, parameters, scenes, seeds, sensors")
   grid_error(unknown_sensor "${ok_scene}  sensors: [perfect, kinect]\n"
-             "grid.yaml:3: sweep: sensors[1] (\"kinect\"): sensor model \"kinect\": expected perfect or xtion")
+             "grid.yaml:3: sweep: sensors[1] (\"kinect\"): sensor model \"kinect\": expected perfect, xtion or xtion_stacked")
   grid_error(negative_level "${ok_scene}  sensors: [xtion]\n  noise_levels: [1, -0.5]\n"
              "grid.yaml:4: sweep: noise_levels[1] (\"-0.5\"): expected a noise level in [0, 100]")
   grid_error(bad_mode "${ok_scene}  sensors: [xtion]\n  modes: [paper, magic]\n"

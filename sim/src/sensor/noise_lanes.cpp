@@ -47,7 +47,8 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
       edge_bits[l] = static_cast<std::int32_t>(b >> 48);
     }
     const auto u = hn::Iota(di, u0);
-    const auto has_return = hn::Ne(hn::PromoteTo(di, hn::LoadU(du16, row + u0)), zero);
+    const auto own_mm = hn::PromoteTo(di, hn::LoadU(du16, row + u0));
+    const auto has_return = hn::Ne(own_mm, zero);
     const auto angle_ratio = ratio_row != nullptr ? hn::GatherIndex(df, ratio_row, hn::ShiftRight<2>(u)) : hn::Zero(df);
     auto su = u;
     auto sv = hn::Set(di, v);
@@ -58,8 +59,16 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
       su = hn::Min(hn::Max(hn::Add(u, hn::ConvertTo(di, hn::Floor(shift_u))), zero), hn::Set(di, w - 1));
       sv = hn::Min(hn::Max(hn::Add(sv, hn::ConvertTo(di, hn::Floor(shift_v))), zero), hn::Set(di, in.height - 1));
     }
-    const auto at = hn::Add(hn::Mul(sv, hn::Set(di, w)), su);
-    const auto z_mm = hn::And(hn::GatherOffset(di, perfect_words, hn::ShiftLeft<1>(at)), low16);
+    auto at = hn::Add(hn::Mul(sv, hn::Set(di, w)), su);
+    auto z_mm = hn::And(hn::GatherOffset(di, perfect_words, hn::ShiftLeft<1>(at)), low16);
+    if (in.jitter && in.same_surface_mm >= 0) {
+      // A shift onto the same surface reads the pixel itself.
+      const auto same = hn::And(hn::Ne(z_mm, zero), hn::Lt(hn::Abs(hn::Sub(z_mm, own_mm)), hn::Set(di, in.same_surface_mm + 1)));
+      su = hn::IfThenElse(same, u, su);
+      sv = hn::IfThenElse(same, hn::Set(di, v), sv);
+      at = hn::Add(hn::Mul(sv, hn::Set(di, w)), su);
+      z_mm = hn::IfThenElse(same, own_mm, z_mm);
+    }
     auto dead = hn::Or(hn::Not(has_return), hn::Eq(z_mm, zero));
     if (in.flags != nullptr) {
       const auto f = hn::And(hn::GatherOffset(di, flag_words, at), low8);
@@ -77,6 +86,11 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
       const auto mm = hn::ConvertTo(di, hn::Min(z, hn::Set(df, static_cast<float>(kDepthTableMm - 1))));
       auto sigma = hn::GatherIndex(df, in.sigma_mm, mm);
       if (in.angle_mm != nullptr) sigma = hn::Add(sigma, hn::Mul(hn::Mul(hn::GatherIndex(df, in.angle_mm, mm), angle_ratio), angle_ratio));
+      if (in.step_per_mm2 > 0) {
+        const auto step_mm = hn::Mul(hn::Mul(z, z), hn::Set(df, in.step_per_mm2));
+        const auto variance = hn::Sub(hn::Mul(sigma, sigma), hn::Mul(hn::Mul(step_mm, step_mm), hn::Set(df, 1.0f / 12.0f)));
+        sigma = hn::Sqrt(hn::Max(variance, hn::Zero(df)));
+      }
       z = hn::Add(z, hn::Mul(hn::Mul(sigma_scale, sigma), hn::GatherIndex(df, in.normal, hn::Load(di, axial_index))));
     }
     hn::Vec<decltype(di)> result;

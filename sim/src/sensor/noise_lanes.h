@@ -7,6 +7,7 @@
 // whatever the instruction set.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +53,14 @@ struct NoisyDepthInputs {
   float fb = 0, step = 0, sigma_scale = 1;
   std::uint32_t edge_threshold = 0;        // an edge pixel is dropped when bits 48-63 are below it
   bool jitter = false;
+  // The total composition (NoiseComposition::kTotal, sensor_noise.h). A jitter shift onto a
+  // pixel whose perfect depth is within this many mm of the pixel's own reads the pixel
+  // itself: on a smooth surface the shift moves nothing, only edges. -1: every shift reads
+  // where it lands (stacked).
+  int same_surface_mm = -1;
+  // The quantization step per squared mm of depth, step / fb: the axial sigma leaves out the
+  // step's share, sigma^2 - (z^2 step / fb)^2 / 12. 0: the whole sigma (stacked).
+  float step_per_mm2 = 0;
 };
 
 // The noisy depth of pixel (u, v), which has perfect depth, from its 64 random bits: bits
@@ -64,6 +73,15 @@ inline std::uint16_t NoisyDepthPixel(const NoisyDepthInputs& in, int u, int v, s
     const float sigma_l = in.sigma_scale * (0.8f + 0.035f * angle_ratio);
     su = std::clamp(u + FloorToInt(sigma_l * in.normal[(bits >> 12) & 0xFFF] + 0.5f), 0, in.width - 1);
     sv = std::clamp(v + FloorToInt(sigma_l * in.normal[(bits >> 24) & 0xFFF] + 0.5f), 0, in.height - 1);
+    if (in.same_surface_mm >= 0) {
+      const int own = in.perfect[static_cast<std::size_t>(v) * static_cast<std::size_t>(in.width) + static_cast<std::size_t>(u)];
+      const int shifted =
+          in.perfect[static_cast<std::size_t>(sv) * static_cast<std::size_t>(in.width) + static_cast<std::size_t>(su)];
+      if (shifted != 0 && std::abs(shifted - own) < in.same_surface_mm + 1) {
+        su = u;
+        sv = v;
+      }
+    }
   }
   const std::size_t at = static_cast<std::size_t>(sv) * static_cast<std::size_t>(in.width) + static_cast<std::size_t>(su);
   float z = in.perfect[at];
@@ -77,6 +95,10 @@ inline std::uint16_t NoisyDepthPixel(const NoisyDepthInputs& in, int u, int v, s
     const auto mm = static_cast<std::size_t>(std::min(z, static_cast<float>(kDepthTableMm - 1)));
     float sigma_mm = in.sigma_mm[mm];
     if (in.angle_mm != nullptr) sigma_mm += in.angle_mm[mm] * angle_ratio * angle_ratio;
+    if (in.step_per_mm2 > 0) {
+      const float step_mm = z * z * in.step_per_mm2;
+      sigma_mm = std::sqrt(std::max(sigma_mm * sigma_mm - step_mm * step_mm * (1.0f / 12.0f), 0.0f));
+    }
     z += in.sigma_scale * sigma_mm * in.normal[bits & 0xFFF];
   }
   if (in.quantized != nullptr) {

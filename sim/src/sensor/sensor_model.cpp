@@ -20,6 +20,13 @@ void ReadNoiseParts(yaml::MapReader& sensor, SensorNoise* noise) {
       sensor.Problem("axial_noise", e.what());
     }
   }
+  if (sensor.Has("noise_composition")) {
+    try {
+      noise->composition = ParseNoiseComposition(sensor.String("noise_composition", ""), "noise_composition");
+    } catch (const InputError& e) {
+      sensor.Problem("noise_composition", e.what());
+    }
+  }
   noise->disparity_step_px = sensor.Number("disparity_step_px", noise->disparity_step_px);
   noise->lateral_jitter = sensor.Boolean("lateral_jitter", noise->lateral_jitter);
   noise->projector_shadows = sensor.Boolean("projector_shadows", noise->projector_shadows);
@@ -92,13 +99,13 @@ SensorModel SensorModel::Read(yaml::MapReader& sensor) {
 SensorModel SensorPreset(const std::string& name) {
   SensorModel model;
   model.name = name;
-  if (name == "xtion") {
+  if (name == "xtion" || name == "xtion_stacked") {
     model.min_depth_m = 0.8;
     model.max_depth_m = 3.5;
-    model.noise = XtionNoise();
+    model.noise = XtionNoise(name == "xtion" ? NoiseComposition::kTotal : NoiseComposition::kStacked);
     model.unsynchronized = true;
   } else if (name != "perfect") {
-    throw InputError("sensor model \"" + name + "\": expected perfect or xtion");
+    throw InputError("sensor model \"" + name + "\": expected " + kSensorPresetNames);
   }
   return model;
 }

@@ -276,6 +276,10 @@ void NoisyDepth(const SensorNoise& noise, std::uint64_t key, const PinholeCamera
   in.edge_threshold = static_cast<std::uint32_t>(std::lround(noise.edge_dropout * 65536.0));
   in.sigma_scale = static_cast<float>(noise.sigma_scale);
   in.jitter = noise.lateral_jitter;
+  if (noise.composition == NoiseComposition::kTotal) {
+    in.same_surface_mm = static_cast<int>(std::lround(noise.edge_jump_m * 1000.0));
+    if (in.step > 0 && in.fb > 0) in.step_per_mm2 = in.step / in.fb;
+  }
   in.normal = CoarseNormalQuantiles().data();
   const AxialTables& axial = Axial();
   in.sigma_mm = noise.axial == AxialNoise::kKhoshelham ? axial.khoshelham_mm.data()
@@ -383,9 +387,21 @@ AxialNoise ParseAxialNoise(const std::string& text, const std::string& what) {
 
 double NormalFromKey(std::uint64_t key) { return NormalQuantiles()[SplitMix64(key) >> 48]; }
 
-SensorNoise XtionNoise() {
+const char* ToString(NoiseComposition composition) {
+  return composition == NoiseComposition::kTotal ? "total" : "stacked";
+}
+
+NoiseComposition ParseNoiseComposition(const std::string& text, const std::string& what) {
+  for (NoiseComposition c : {NoiseComposition::kTotal, NoiseComposition::kStacked}) {
+    if (text == ToString(c)) return c;
+  }
+  throw InputError(what + " (\"" + text + "\") should be total or stacked");
+}
+
+SensorNoise XtionNoise(NoiseComposition composition) {
   SensorNoise n;
   n.axial = AxialNoise::kNguyen;
+  n.composition = composition;
   n.disparity_step_px = 1.0 / 8.0;
   n.lateral_jitter = true;
   n.projector_shadows = true;

@@ -122,7 +122,7 @@ Grid LoadGrid(const fs::path& file) {
   }
 
   grid.sensors = s.Strings("sensors");
-  if (CheckList(s, "sensors", "sensor preset (perfect or xtion)")) {
+  if (CheckList(s, "sensors", "sensor preset (perfect, xtion or xtion_stacked)")) {
     CheckEach(s, "sensors", grid.sensors, [](const std::string& sensor) { SensorPreset(sensor); });
   }
 

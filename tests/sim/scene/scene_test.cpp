@@ -161,7 +161,7 @@ TEST(SceneTest, ErrorsNameFileLineAndValue) {
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("debris.yaml", Replace(SceneText(), "    poses:\n      - {xyz_m: [0.4, 0, 0.05]}\n", ""))),
                      "debris: debris needs exactly one of poses: [...] or scatter: {...}");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("sensor.yaml", SceneText() + "  sensor: {model: kinect}\n")),
-                     "sensor: sensor model \"kinect\": expected perfect or xtion");
+                     "sensor: sensor model \"kinect\": expected perfect, xtion or xtion_stacked");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("light.yaml", SceneText() + "  lighting_change: {at_s: 0, scale: 0.5}\n")),
                      "at_s (0) should be > 0: the past image is taken at the start");
   EXPECT_INPUT_ERROR(Scene::Load(dir.Write("axial.yaml", SceneText() + "  sensor: {axial_noise: gauss}\n")),

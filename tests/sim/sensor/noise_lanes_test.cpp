@@ -1,7 +1,8 @@
 // The sensor noise's rows, many pixels at a time (sim/src/sensor/noise_lanes.cpp),
 // against its per-pixel definition NoisyDepthPixel (noise_lanes.h), in the widest build the
 // processor runs and in the baseline build: random depths (holes, far depths beyond the
-// tables, steps), flags, lost windows, angle ratios and bits, with each part on and off;
+// tables, steps), flags, lost windows, angle ratios and bits, with each part on and off
+// and both compositions;
 // the edge row against EdgeFlag; and the color noise's row against NoisyColorPixel.
 #include "sensor/noise_lanes.h"
 
@@ -68,7 +69,7 @@ TEST(NoisyDepthTest, TheRowIsThePixelsDefinitionInEveryBuild) {
     SCOPED_TRACE(std::string("HALFDR_SIMD=") + simd);
     ::setenv("HALFDR_SIMD", simd, 1);
     const NoisyDepthRowFn row_fn = ChooseNoisyDepthRow();
-    for (int parts = 0; parts < 64; ++parts) {
+    for (int parts = 0; parts < 256; ++parts) {
       NoisyDepthInputs in;
       in.width = kWidth;
       in.height = kHeight;
@@ -93,6 +94,9 @@ TEST(NoisyDepthTest, TheRowIsThePixelsDefinitionInEveryBuild) {
         in.angle_mm = (parts & 1) != 0 ? d.angle_mm.data() : nullptr;
       }
       if ((parts & 32) != 0) in.quantized = d.quantized.data();
+      // The total composition: shifts onto the same surface, the quantization's share.
+      if ((parts & 64) != 0) in.same_surface_mm = 300;
+      if ((parts & 128) != 0) in.step_per_mm2 = 0.125f / 60000.0f;
       for (int v = 0; v < kHeight; ++v) {
         std::vector<std::uint64_t> bits(d.bits.begin() + v * kWidth, d.bits.begin() + (v + 1) * kWidth);
         std::vector<std::uint16_t> out(kWidth, 7);
@@ -108,7 +112,7 @@ TEST(NoisyDepthTest, TheRowIsThePixelsDefinitionInEveryBuild) {
     }
   }
   ::unsetenv("HALFDR_SIMD");
-  EXPECT_EQ(checked, 2 * 64 * kWidth * kHeight);
+  EXPECT_EQ(checked, 2 * 256 * kWidth * kHeight);
   EXPECT_GT(far, 100);  // depths beyond the tables were computed, not only looked up
 }
 

@@ -18,7 +18,9 @@ class MapReader;
 namespace sim {
 
 struct SensorModel {
-  std::string name = "perfect";  // or "xtion" (range 0.8-3.5 m, XtionNoise(), unsynchronized)
+  // or "xtion" (range 0.8-3.5 m, XtionNoise(), unsynchronized), or "xtion_stacked" (the
+  // same with the parts stacked: NoiseComposition::kStacked, halfdr 0.1.0's xtion)
+  std::string name = "perfect";
   double min_depth_m = 0.0;   // nearer returns are 0 (no return)
   double max_depth_m = 65.535;
   SensorNoise noise;          // sensor_noise.h
@@ -34,7 +36,11 @@ struct SensorModel {
   static SensorModel Read(yaml::MapReader& sensor);
 };
 
-// The named sensor models "perfect" and "xtion"; throws InputError for any other name.
+// The presets' names, for messages.
+inline constexpr const char* kSensorPresetNames = "perfect, xtion or xtion_stacked";
+
+// The named sensor models "perfect", "xtion" and "xtion_stacked"; throws InputError for any
+// other name.
 SensorModel SensorPreset(const std::string& name);
 
 // The frame offsets of a sensor model for a seed and frame rate (frame_offset_s, or drawn

@@ -24,6 +24,14 @@
 //   quantization    disparity d = f b / z rounded to 1/step px (Barron & Malik 2013 as
 //                   used by Handa et al. 2014, ICL-NUIM: b = 0.075 m, step 1/8 px), with
 //                   the camera's own focal length f
+// How the parts add up (NoiseComposition): the published axial sigmas were fitted to real
+// sensors' depth, so they are the total on a smooth surface, quantization included. The
+// total composition draws the axial noise so that with the quantization it makes that
+// total (sigma_a^2 = sigma_z^2 - step_z^2 / 12, step_z = z^2 step / (f b) the depth step),
+// and the lateral jitter moves only depth edges: a shift that lands on the same surface
+// (within edge_jump_m) reads the pixel itself. The stacked composition adds every part
+// on top of the others, as halfdr 0.1.0 did (the xtion_stacked preset): 1.2 to 1.6 times
+// the published total. docs/method.md#how-the-parts-add-up.
 // Color: a gain per sensor and channel (white balance and exposure differ between
 // sensors), drawn once per camera, and Gaussian image noise per pixel and channel.
 // The timing (unsynchronized sensors) is the simulator's part: SensorModel in sensor_model.h.
@@ -44,8 +52,14 @@ const char* ToString(AxialNoise model);
 // "none", "khoshelham" or "nguyen"; throws InputError naming `what` otherwise.
 AxialNoise ParseAxialNoise(const std::string& text, const std::string& what);
 
+enum class NoiseComposition { kTotal, kStacked };
+const char* ToString(NoiseComposition composition);
+// "total" or "stacked"; throws InputError naming `what` otherwise.
+NoiseComposition ParseNoiseComposition(const std::string& text, const std::string& what);
+
 struct SensorNoise {
   AxialNoise axial = AxialNoise::kNone;
+  NoiseComposition composition = NoiseComposition::kTotal;
   double disparity_step_px = 0;         // 0: no quantization; 1/8 for an Xtion
   double disparity_baseline_m = 0.075;  // b of the disparity (projector to IR camera)
   bool lateral_jitter = false;          // Nguyen's sigma_L
@@ -65,8 +79,8 @@ struct SensorNoise {
   bool any() const { return any_depth() || any_color(); }
 };
 
-// The Xtion preset's noise (README.md, "Sensor model").
-SensorNoise XtionNoise();
+// The Xtion preset's noise (README.md, "Sensor model"), composed as given.
+SensorNoise XtionNoise(NoiseComposition composition = NoiseComposition::kTotal);
 
 // Scales the random parts (the axial, lateral and color sigmas and gains, the dropout
 // probabilities, capped at 1) by `level`: 0 switches them off, 1 keeps them. Quantization,
