@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(halfdr VERSION 0.1.0 LANGUAGES C CXX)
+project(halfdr VERSION 0.2.0 LANGUAGES C CXX)
 
 # halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.
 # Layout and dependency direction: tools -> sim -> pipeline (see README.md).

@@ -58,6 +58,16 @@ set_source_files_properties(src/eval/hamming_match.cpp PROPERTIES COMPILE_DEFINI
 # The shipped data when nothing else says where it is (halfdr/common/data_path.h).
 set_source_files_properties(src/common/data_path.cpp PROPERTIES COMPILE_DEFINITIONS HALFDR_BUILD_DATA_DIR="${HALFDR_SOURCE_DIR}")
 set_source_files_properties(src/common/version.cpp PROPERTIES COMPILE_DEFINITIONS HALFDR_VERSION="${PROJECT_VERSION}")
+# The git commit, looked up at every build (cmake/git_commit.cmake) into a generated header
+# that only version.cpp includes.
+set(HALFDR_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/halfdr_commit.h)
+add_custom_target(halfdr_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${HALFDR_COMMIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${HALFDR_COMMIT_HEADER}
+  COMMENT "halfdr: the git commit for --version and the JSON outputs")
+add_dependencies(halfdr_pipeline halfdr_commit)
+set_property(SOURCE src/common/version.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(halfdr_pipeline PROPERTIES EXPORT_NAME pipeline)
 target_include_directories(halfdr_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

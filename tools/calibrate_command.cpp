@@ -14,6 +14,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/geometry/calibration.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/sim/calibration/board_views.h"
@@ -62,6 +63,7 @@ Checkerboard Board(const std::string& size, double square_mm) {
 // when one is given.
 nlohmann::json ReportJson(const CalibrationReport& report, const RigErrors* errors) {
   nlohmann::json out;
+  StampVersion(&out);
   for (CameraRole role : kCameraRoles) {
     if (!report.rig.has(role)) continue;
     const CameraIntrinsics& k = report.rig.camera(role).intrinsics();

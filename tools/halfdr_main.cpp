@@ -49,7 +49,7 @@ int Run(int argc, char** argv) {
       "left and right sensors' depth and color, and simulates the rig to validate it."};
   app.name("halfdr");
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("halfdr ") + halfdr::Version());
+  app.set_version_flag("--version", "halfdr " + halfdr::VersionText());
   // Before any command runs: the limit holds for all its parallel loops.
   app.add_option_function<int>("--threads", [](int threads) { halfdr::LimitWorkerThreads(threads); },
                                "At most N threads for the parallel loops (0: one per processor, the default); "

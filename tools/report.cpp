@@ -158,7 +158,8 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
                           : "")
          << ">" << Html(Fact(eval, key)) << "</td>";
   }
-  html << "<td>" << Html(modes) << "</td><td>" << Html(Fact(eval, "halfdr_version")) << "</td></tr></table>";
+  const std::string commit = eval.contains("halfdr_commit") ? " (commit " + Fact(eval, "halfdr_commit") + ")" : "";
+  html << "<td>" << Html(modes) << "</td><td>" << Html(Fact(eval, "halfdr_version") + commit) << "</td></tr></table>";
   html << "<p>A recovered pixel is correct when its depth is within half a pixel of disparity of the arm-free depth "
           "behind it and the camera it came from sees that point. n/a: the figure is undefined here (hover for why); "
           "exact: the cover equals the truth (an infinite PSNR).</p>";

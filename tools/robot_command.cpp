@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/robot/robot_model.h"
 #include "halfdr/robot/trajectory.h"
@@ -127,6 +128,7 @@ void AddRobotCommand(CLI::App& app) {
     const std::vector<Eigen::Isometry3d> X_WL = robot.ForwardKinematics(q, X_WB);
     if (options->json) {
       nlohmann::json out;
+      StampVersion(&out);
       out["robot"] = robot.name();
       for (int i = 0; i < robot.num_positions(); ++i) {
         out["q_deg"][robot.position_joint(i).name] = RadToDeg(q[i]);

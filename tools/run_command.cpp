@@ -16,6 +16,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/eval/metrics.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/params.h"
@@ -124,6 +125,7 @@ struct RunTally {
                           {"total", mean(total.total_ms())}}},
         {"video", video},
         {"per_frame", per_frame}};
+    StampVersion(&summary);
     const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
     std::ofstream(summary_path) << summary.dump(2) << "\n";
     std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%, orange (stale) %.1f%%\n",

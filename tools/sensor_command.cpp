@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "frame_range.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/geometry/rig.h"
 #include "halfdr/sim/render/simulator.h"
 #include "halfdr/sim/scene/scene.h"
@@ -68,6 +69,7 @@ void RunSensorCheck(const SensorCheckOptions& o) {
   json["composition"] = sim::ToString(model.noise.composition);
   json["seed"] = o.seed;
   json["frames"] = o.frames;
+  StampVersion(&json);
   std::printf("sensor %s (parts %s), the center camera's fx %.1f px, seed %llu; the model's total depth sigma beside "
               "Nguyen et al. 2012's (measured on a real sensor)\n",
               model.name.c_str(), sim::ToString(model.noise.composition), camera.fx,

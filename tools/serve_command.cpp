@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "frame_range.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/version.h"
 #include "halfdr/display/palette.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
@@ -104,6 +105,7 @@ std::string Status(const Triplet& triplet, const HalfDrResult& result, const Hal
               {"total", t.total_ms()}}},
       {"notes", result.notes},
       {"messages", messages}};
+  StampVersion(&status);
   return status.dump();
 }
 

@@ -8,6 +8,7 @@
 #   BUILD_EXE   the build tree's halfdr, which renders the same frames of SCENE, the
 #               source tree's paper scene
 #   CONSUMER    the consumer project's source directory
+#   VERSION     the version the consumer asks find_package for (halfdr's MAJOR.MINOR)
 #   TMP         where the temporary directory goes (WORK: the prefix WORK/prefix, the
 #               consumer's build, the outputs); removed when the test passes
 #   GENERATOR, CXX_COMPILER, BUILD_TYPE   for the consumer's build
@@ -99,6 +100,7 @@ if(SANITIZE)
 endif()
 run(consumer_configure COMMAND "${CMAKE_COMMAND}" -S "${CONSUMER}" -B "${WORK}/consumer" -G "${GENERATOR}"
     "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" "-DCMAKE_BUILD_TYPE=${BUILD_TYPE}" "-DCMAKE_PREFIX_PATH=${prefix}"
+    "-DHALFDR_VERSION_WANTED=${VERSION}"
     ${consumer_flags})
 file(STRINGS "${WORK}/consumer/CMakeCache.txt" halfdr_dir REGEX "^halfdr_DIR:")
 if(NOT halfdr_dir STREQUAL "halfdr_DIR:PATH=${prefix}/${CMAKEDIR}")

@@ -107,6 +107,16 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.gates PROPERTIES DISABLED TRUE)  # eval runs the pipeline on the robot model
 endif()
 
+# One version in CMakeLists.txt, the changelog, CITATION.cff, package.xml and --version, and
+# with the commit in every JSON output (tests/tools/version.cmake).
+add_test(NAME cli.version
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR} -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/version -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/version.cmake)
+set_tests_properties(cli.version PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+if(NOT HALFDR_WITH_OSMESA)
+  set_tests_properties(cli.version PROPERTIES DISABLED TRUE)  # eval and run draw the arm area
+endif()
+
 # How the gates read an undefined figure (tests/tools/gate_semantics.cmake).
 add_test(NAME cli.gate_semantics
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/gate_semantics

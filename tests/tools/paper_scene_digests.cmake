@@ -21,9 +21,11 @@ run_halfdr(run --input "${WORK}/ds" --out "${WORK}/paper" --mode paper)
 run_halfdr(eval --scene "${SCENE}" --frames 130:141 --every 5 --json "${WORK}/eval.json")
 
 # eval's figures without its timings (every "ms_per_frame" object, overall and per frame),
-# which differ from run to run.
+# which differ from run to run, and without the commit the binary was built from, which
+# differs from commit to commit.
 file(READ "${WORK}/eval.json" eval)
 string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" eval "${eval}")
+string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" eval "${eval}")
 file(WRITE "${WORK}/eval_figures.json" "${eval}")
 
 file(GLOB_RECURSE files RELATIVE "${WORK}" "${WORK}/ds/*" "${WORK}/zero/*.png" "${WORK}/paper/*.png")

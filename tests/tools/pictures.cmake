@@ -67,7 +67,7 @@ if(NOT sensor STREQUAL "xtion" OR NOT level EQUAL 2 OR NOT seed EQUAL 5 OR NOT v
   message(FATAL_ERROR "e.json: sensor ${sensor}, noise_level ${level}, seed ${seed}, halfdr_version ${version}")
 endif()
 file(READ "${WORK}/rep/index.html" html)
-expect_in(index.html "${html}" "<td>xtion</td>" "<td>${VERSION}</td>" "<video src=\"half_dr.mp4\"" "Precision and recall")
+expect_in(index.html "${html}" "<td>xtion</td>" "<td>${VERSION}" "<video src=\"half_dr.mp4\"" "Precision and recall")
 file(SIZE "${WORK}/rep/half_dr.mp4" size)
 if(size LESS 1000)
   message(FATAL_ERROR "rep/half_dr.mp4: ${size} bytes")

@@ -191,7 +191,7 @@ nlohmann::json EvaluationResult::ToJson() const {
   }
   out["params"] = ParamsToJson(params);
   out["params"].erase("mode");  // each mode is listed under "modes"
-  out["halfdr_version"] = Version();
+  StampVersion(&out);
   for (const auto& [key, value] : described.items()) {
     if (key == "absent") {
       for (const auto& [figure, why] : value.items()) out["absent"][figure] = why;
