@@ -32,7 +32,7 @@ if(HALFDR_BENCHMARKS)
   target_compile_definitions(pipeline_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
   # The command line end to end: runs the halfdr binary beside it.
   add_executable(cli_bench bench/cli_bench.cpp)
-  target_link_libraries(cli_bench PRIVATE halfdr_warnings benchmark::benchmark)
+  target_link_libraries(cli_bench PRIVATE halfdr_warnings halfdr_pipeline benchmark::benchmark)  # the version (HALFDR_BENCHMARK_MAIN)
   target_compile_definitions(cli_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
   add_dependencies(cli_bench halfdr)
   # halfdr serve's delivery to WebSocket clients on loopback.

@@ -15,6 +15,7 @@
 #include <tbb/parallel_for.h>
 
 #include "../src/render/embree_scene.h"
+#include "halfdr/common/benchmark_main.h"
 #include "halfdr/sim/sensor/sensor_noise.h"
 #include "halfdr/sim/render/simulator.h"
 
@@ -155,4 +156,4 @@ BENCHMARK(BM_RawPacketTracing)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace
 }  // namespace halfdr::sim
 
-BENCHMARK_MAIN();
+HALFDR_BENCHMARK_MAIN()

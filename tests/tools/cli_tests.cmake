@@ -109,9 +109,14 @@ endif()
 
 # One version in CMakeLists.txt, the changelog, CITATION.cff, package.xml and --version, and
 # with the commit in every JSON output (tests/tools/version.cmake).
+set(version_bench "")
+if(TARGET sim_bench)
+  set(version_bench -DBENCH=$<TARGET_FILE:sim_bench>)
+endif()
 add_test(NAME cli.version
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR} -DSCENE=${paper_scene}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/version -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/version.cmake)
+                 ${version_bench} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/version
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/version.cmake)
 set_tests_properties(cli.version PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
 if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.version PROPERTIES DISABLED TRUE)  # eval and run draw the arm area

@@ -2,8 +2,10 @@
 # the changelog's latest release, CITATION.cff's, the HP3J package's and what `halfdr
 # --version` prints; the git commit the binary says it was built from is the checkout's;
 # every JSON halfdr writes carries both (eval, run's summary, sweep lines, calibrate's
-# report, sensor check, robot pose) and the report page shows them.
-#   EXE, SOURCE (the source tree), SCENE (the paper scene), WORK
+# report, sensor check, robot pose, a benchmark program's context) and the report page
+# shows them.
+#   EXE, SOURCE (the source tree), SCENE (the paper scene), WORK, BENCH (sim_bench, when
+#   the benchmarks are built)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -75,7 +77,18 @@ file(READ "${WORK}/eval.json" eval)
 file(READ "${WORK}/run/summary.json" summary)
 file(READ "${WORK}/calibration.json" calibration)
 file(READ "${WORK}/sensor.json" sensor)
-foreach(output eval summary calibration sensor pose sweep)
+set(outputs eval summary calibration sensor pose sweep)
+if(BENCH)
+  execute_process(COMMAND "${BENCH}" "--benchmark_filter=BM_RenderSet/reuse_static_views:1/xtion_noise:0"
+                          --benchmark_min_time=0.001 --benchmark_format=json
+                  RESULT_VARIABLE bench_failed OUTPUT_VARIABLE bench_json ERROR_QUIET)
+  if(bench_failed)
+    message(FATAL_ERROR "${BENCH} failed (${bench_failed})")
+  endif()
+  string(JSON bench GET "${bench_json}" context)
+  list(APPEND outputs bench)
+endif()
+foreach(output ${outputs})
   set(json "${${output}}")
   string(JSON said ERROR_VARIABLE missing GET "${json}" halfdr_version)
   if(missing OR NOT said STREQUAL version)

@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "halfdr/common/benchmark_main.h"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -103,4 +105,4 @@ BENCHMARK(BM_EvaluateFramesNoBaselines)->UseManualTime()->Unit(benchmark::kMilli
 
 }  // namespace
 
-BENCHMARK_MAIN();
+HALFDR_BENCHMARK_MAIN()

@@ -26,6 +26,7 @@
 #include <limits>
 #include <map>
 
+#include "halfdr/common/benchmark_main.h"
 #include "halfdr/method/background_memory.h"
 #include "halfdr/robot/arm_area.h"
 #include "halfdr/method/half_dr.h"
@@ -267,4 +268,4 @@ BENCHMARK(BM_PipelineOnRig)
 }  // namespace
 }  // namespace halfdr
 
-BENCHMARK_MAIN();
+HALFDR_BENCHMARK_MAIN()

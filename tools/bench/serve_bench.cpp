@@ -23,6 +23,7 @@
 #include <boost/beast/websocket.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "halfdr/common/benchmark_main.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "stream_server.h"
@@ -153,4 +154,4 @@ BENCHMARK(BM_ServeDelivery)
 }  // namespace
 }  // namespace halfdr::cli
 
-BENCHMARK_MAIN();
+HALFDR_BENCHMARK_MAIN()
