@@ -63,6 +63,17 @@ void RunSensorCheck(const SensorCheckOptions& o) {
   if (scene && !o.rig.empty()) throw InputError("sensor check: give --rig or --scene (whose rig is used), not both");
   const Rig rig = scene ? scene->rig : Rig::Load(o.rig.empty() ? DataPath("scenes/rigs/paper_rig.yaml") : std::filesystem::path(o.rig));
   const CameraIntrinsics& camera = rig.center().intrinsics();
+  // The scene's frames, checked before the planes are measured.
+  sim::FrameRange range;
+  if (scene) {
+    try {
+      range = ParseFrames(o.scene_frames, scene->orbit.num_frames());
+    } catch (const InputError& e) {
+      std::string message = e.what();
+      if (message.rfind("--frames", 0) == 0) message.replace(0, 8, "--scene-frames");
+      throw InputError(message);
+    }
+  }
 
   const sim::FidelityReport report = sim::CheckFidelity(model, camera, o.seed, o.frames);
   nlohmann::ordered_json json = report.ToJson();
@@ -83,7 +94,6 @@ void RunSensorCheck(const SensorCheckOptions& o) {
 
   if (scene) {
     // The scene's center sensor, perfect, through the model: its smooth surfaces by depth.
-    const sim::FrameRange range = ParseFrames(o.scene_frames, scene->orbit.num_frames());
     sim::Scene perfect = *scene;
     perfect.sensor = sim::SensorPreset("perfect");
     sim::Simulator simulator(perfect);

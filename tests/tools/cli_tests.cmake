@@ -315,6 +315,13 @@ foreach(changing block_falls lights_dim)
   endforeach()
 endforeach()
 
+# The sensor check's bad input (its figures: tests/sim/sensor/fidelity_test.cpp).
+halfdr_cli_test(sensor_check_bad_sensor FAIL ARGS "sensor|check|--sensor|kinect" EXPECT "--sensor: kinect not in {perfect,xtion,xtion_stacked}")
+halfdr_cli_test(sensor_check_bad_frames FAIL ARGS "sensor|check|--scene|${paper_scene}|--scene-frames|9:3"
+                EXPECT "--scene-frames \"9:3\": expected A:B")
+halfdr_cli_test(sensor_check_rig_and_scene FAIL ARGS "sensor|check|--scene|${paper_scene}|--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/paper_rig.yaml"
+                EXPECT "give --rig or --scene (whose rig is used), not both")
+
 # Hard scenes.
 halfdr_cli_test(scene_generate ARGS "scene|generate|--kind|u_channel|--seed|4|--out|u.yaml" EXPECT "scene \"u_channel_4\": 4 bodies")
 halfdr_cli_test(scene_kinds ARGS "scene|kinds" EXPECT "debris_near_board")
