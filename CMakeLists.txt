@@ -149,6 +149,14 @@ if(HALFDR_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# The same bytes on every processor (docs/method.md#the-same-bytes-on-every-machine): no
+# multiply and add fused into one rounding, in the baseline code (where it would only come
+# with -march flags) and in the per-target builds of the vector code, which may use FMA
+# instructions; and Eigen's exact square root, not its approximate reciprocal square root,
+# whose last bits differ between processors (EIGEN_FAST_MATH).
+add_compile_options(-ffp-contract=off)
+add_compile_definitions(EIGEN_FAST_MATH=0)
+
 # Warnings are errors for the project's own targets; third-party headers come in as SYSTEM
 # through their imported targets.
 add_library(halfdr_warnings INTERFACE)

@@ -34,10 +34,10 @@ target_include_directories(halfdr_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(halfdr_sim
   PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
-# Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE). No
-# fused multiply-adds there: each lane must round as the scalar shading and noise do.
+# Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE).
+# (No fused multiply-adds anywhere, as the top-level CMakeLists.txt says: each lane rounds as
+# the scalar shading and noise do, and a hit's distance as ExactHit computes it.)
 target_include_directories(halfdr_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_source_files_properties(src/render/shade_lanes.cpp src/sensor/noise_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 halfdr_install_rpath(halfdr_sim ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS halfdr_sim EXPORT halfdrTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -37,6 +37,8 @@ halfdr_cli_test(rig_is_not_an_orbit FAIL ARGS "orbit|${paper_rig}" EXPECT "missi
 
 # The simulator.
 set(paper_scene ${HALFDR_SOURCE_DIR}/scenes/paper_debris.yaml)
+set(HALFDR_CONES_DIR "${HALFDR_SOURCE_DIR}/../shared/data/middlebury-cones" CACHE PATH
+    "The Middlebury Cones pair for the real-data gates (skipped when absent)")
 halfdr_cli_test(scene_check ARGS "scene|check|${paper_scene}" EXPECT "debris debris_3")
 halfdr_cli_test(render ARGS "render|--scene|${paper_scene}|--out|ds|--frames|130:136|--every|2"
                 EXPECT "wrote 3 frames of scene \"paper_debris\"")
@@ -59,6 +61,19 @@ add_test(NAME cli.paper_scene_digests
                  -DDIGESTS=${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_scene_digests.txt
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/paper_scene_digests
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/paper_scene_digests.cmake)
+# The same bytes with every run-time dispatch free and forced to x86-64's baseline: Embree,
+# OpenCV, libm and halfdr's own vector code (render, run, eval, noise, a changing scene,
+# and the Cones pair's import where it is present).
+set(dispatch_cones "")
+if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
+  set(dispatch_cones "-DCONES=${HALFDR_CONES_DIR}")
+endif()
+add_test(NAME cli.dispatch_invariance
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DCHANGING=${HALFDR_SOURCE_DIR}/scenes/changing/arm_pushes_debris.yaml ${dispatch_cones}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/dispatch_invariance
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/dispatch_invariance.cmake)
+set_tests_properties(cli.dispatch_invariance PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The pipeline.
 add_test(NAME cli.render_then_run
@@ -278,8 +293,6 @@ set_tests_properties(accuracy.external_truth_agrees_with_simulator PROPERTIES LA
 # one-sided. Zero-crossing: 27.5 dB on the arm pixels the left view truly sees and 10 dB
 # above inpainting there, precision and recall 0.99; paper mode: recall 0.95 at precision
 # 0.99.
-set(HALFDR_CONES_DIR "${HALFDR_SOURCE_DIR}/../shared/data/middlebury-cones" CACHE PATH
-    "The Middlebury Cones pair for the real-data gates (skipped when absent)")
 if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
   set(cones "--left|${HALFDR_CONES_DIR}/im2.png|--right|${HALFDR_CONES_DIR}/im6.png|--left-disparity|${HALFDR_CONES_DIR}/disp2.pgm|--right-disparity|${HALFDR_CONES_DIR}/disp6.pgm|--disparity-scale|4|--focal-px|1000|--baseline-mm|100|--seed|1")
   add_test(NAME accuracy.middlebury_cones

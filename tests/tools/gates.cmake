@@ -6,7 +6,6 @@
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-set(ENV{HALFDR_EMBREE_CONFIG} "isa=avx2")
 file(WRITE "${WORK}/pass.yaml" "gates:\n  - {figure: precision, mode: zero-crossing, min: 0.99}\n  - {figure: psnr_db, beats: inpaint, by: 10}\n  - {figure: psnr_db.past_only, min: 30}\n")
 file(WRITE "${WORK}/fail.yaml" "gates:\n  - {figure: recall, mode: zero-crossing, min: 0.9999}\n")
 file(WRITE "${WORK}/drop.yaml" "gates:\n  - {figure: recall, mode: paper, max_drop: 0.005}\n  - {figure: recall, mode: paper, min: 0.5}\n")

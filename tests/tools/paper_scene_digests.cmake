@@ -5,10 +5,10 @@
 #   RECORD              ON to write DIGESTS anew, after a change meant to alter outputs:
 #                       cmake -DRECORD=ON ... -P tests/tools/paper_scene_digests.cmake
 file(REMOVE_RECURSE "${WORK}")
-# Embree's results depend on the instruction set it picks (AVX-512 and AVX2 round
-# differently); the digests were recorded with AVX2, which every x86-64 machine that runs
-# this suite has.
-set(ENV{HALFDR_EMBREE_CONFIG} "isa=avx2")
+# Nothing is pinned: the outputs are the same bytes whatever instruction sets Embree, OpenCV,
+# libm and halfdr's vector code pick (docs/method.md#the-same-bytes-on-every-machine;
+# cli.dispatch_invariance), so these digests hold on every x86-64 machine, and a digest
+# that differs on another machine is a defect to find, not a digest to record again.
 function(run_halfdr)
   execute_process(COMMAND "${EXE}" ${ARGN} RESULT_VARIABLE exit_code OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT exit_code EQUAL 0)

@@ -9,7 +9,6 @@
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-set(ENV{HALFDR_EMBREE_CONFIG} "isa=avx2")
 
 # file_version(VAR FILE REGEX): CMAKE_MATCH_1 of REGEX's first match in SOURCE/FILE.
 function(file_version var file regex)

@@ -22,6 +22,11 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kMinViews = 4;            // calibrateCamera with five distortion coefficients
+// Each Levenberg-Marquardt step of calibrateCamera and stereoCalibrate solves the damped
+// normal equations (18 + 6 x views unknowns for one camera) by LU rather than OpenCV's
+// default SVD: damped, they are symmetric positive definite, so LU finds the same step,
+// and the SVD of a 738 x 738 matrix per step was most of a 120-view calibration's time.
+constexpr int kCalibrationSolver = cv::CALIB_USE_LU;
 constexpr double kFrontalDeg = 10.0;    // views all nearer frontal than this: f is poorly determined
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
@@ -81,12 +86,16 @@ LensFit FitLens(const std::vector<std::vector<cv::Point3f>>& object, const std::
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-9);
   LensFit fit;
   int& flags = fit.flags;
+  *K = cv::Mat::eye(3, 3, CV_64F);
+  *D = cv::Mat::zeros(5, 1, CV_64F);
   for (std::size_t step = 0; step <= kTerms.size(); ++step) {
     cv::Mat deviations, extrinsic_deviations, per_view;
-    *K = cv::Mat::eye(3, 3, CV_64F);
-    *D = cv::Mat::zeros(5, 1, CV_64F);
+    // The first fit starts from OpenCV's own initial guess; each later one from the fit
+    // before it with the zeroed coefficients at zero (warm start: the same minimum, found
+    // in a few iterations instead of from the start).
+    const int warm = step > 0 ? cv::CALIB_USE_INTRINSIC_GUESS : 0;
     fit.rms_px = cv::calibrateCamera(object, image, size, *K, *D, *rvecs, *tvecs, deviations, extrinsic_deviations, per_view,
-                                     flags, criteria);
+                                     flags | warm | kCalibrationSolver, criteria);
     if (step == kTerms.size()) break;
     const Term& term = kTerms[step];
     bool insignificant = true;
@@ -96,6 +105,9 @@ LensFit FitLens(const std::vector<std::vector<cv::Point3f>>& object, const std::
     }
     if (!insignificant) break;  // the lower orders stay
     flags |= term.flag;
+    for (int c : term.coefficients) {
+      if (c >= 0) D->at<double>(c) = 0.0;
+    }
     fit.fixed += (fit.fixed.empty() ? "" : ", ") + std::string(term.name);
   }
   return fit;
@@ -389,7 +401,7 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     center_D[role] = D.center().clone();
     cv::Mat R, T, E, F;
     // A coefficient stays zero where both cameras' own fits set it so.
-    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | (lens_flags.center() & lens_flags[role]);
+    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | kCalibrationSolver | (lens_flags.center() & lens_flags[role]);
     cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, center_K[role], center_D[role], K[role], D[role],
                         size.center(), R, T, E, F, flags, criteria);
   }
@@ -412,7 +424,8 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     const int s = role == CameraRole::kLeft ? 0 : 1;
     cv::Mat R, T, E, F;
     report.pair_rms_px[s] = cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, K.center(), D.center(),
-                                                K[role], D[role], size.center(), R, T, E, F, cv::CALIB_FIX_INTRINSIC, criteria);
+                                                K[role], D[role], size.center(), R, T, E, F, cv::CALIB_FIX_INTRINSIC | kCalibrationSolver,
+                                                criteria);
     report.pair_views[s] = static_cast<int>(pair.object.size());
     cv::Mat rvec;
     cv::Rodrigues(R, rvec);

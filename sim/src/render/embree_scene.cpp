@@ -1,5 +1,6 @@
 #include "embree_scene.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -62,12 +63,13 @@ unsigned RayScene::AddMesh(const TriangleMesh& mesh_W) {
   rtcReleaseGeometry(geometry);
   HALFDR_CHECK(id == num_meshes_);
   ++num_meshes_;
-  vertex_counts_.push_back(static_cast<unsigned>(mesh_W.vertices.size()));
+  meshes_.push_back(mesh_W);
   return id;
 }
 
 void RayScene::UpdateVertices(unsigned id, const TriangleMesh& mesh_W) {
-  HALFDR_CHECK(id < num_meshes_ && mesh_W.vertices.size() == vertex_counts_[id]);
+  HALFDR_CHECK(id < num_meshes_ && mesh_W.vertices.size() == meshes_[id].vertices.size());
+  meshes_[id].vertices = mesh_W.vertices;
   RTCGeometry geometry = rtcGetGeometry(scene_, id);
   auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
   for (std::size_t i = 0; i < mesh_W.vertices.size(); ++i) {
@@ -86,6 +88,40 @@ void RayScene::Intersect(const LaneMask& valid, RayHitPacket* packet) const {
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   rtcIntersect16(valid.data(), scene_, &context, packet);
+  for (int i = 0; i < kPacketSize; ++i) {
+    const unsigned geometry = packet->hit.geomID[i];
+    if (!valid[i] || geometry == kNoGeometry) continue;
+    const TriangleMesh& mesh = meshes_[geometry];
+    const Eigen::Vector3i& triangle = mesh.triangles[packet->hit.primID[i]];
+    float t = packet->ray.tfar[i];
+    Eigen::Vector3f Ng(packet->hit.Ng_x[i], packet->hit.Ng_y[i], packet->hit.Ng_z[i]);
+    ExactHit(Eigen::Vector3f(packet->ray.org_x[i], packet->ray.org_y[i], packet->ray.org_z[i]),
+             Eigen::Vector3f(packet->ray.dir_x[i], packet->ray.dir_y[i], packet->ray.dir_z[i]),
+             mesh.vertices[triangle[0]], mesh.vertices[triangle[1]], mesh.vertices[triangle[2]], &t, &Ng);
+    packet->ray.tfar[i] = t;
+    packet->hit.Ng_x[i] = Ng.x();
+    packet->hit.Ng_y[i] = Ng.y();
+    packet->hit.Ng_z[i] = Ng.z();
+  }
+}
+
+bool ExactHit(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, const Eigen::Vector3f& v0,
+              const Eigen::Vector3f& v1, const Eigen::Vector3f& v2, float* t, Eigen::Vector3f* Ng) {
+  // Each product and sum below is one IEEE double operation (halfdr is compiled without
+  // contraction into fused multiply-adds), so the result does not depend on the processor.
+  const Eigen::Vector3d a = v0.cast<double>();
+  const Eigen::Vector3d e1 = v1.cast<double>() - a;
+  const Eigen::Vector3d e2 = v2.cast<double>() - a;
+  const Eigen::Vector3d n(e1.y() * e2.z() - e1.z() * e2.y(), e1.z() * e2.x() - e1.x() * e2.z(),
+                          e1.x() * e2.y() - e1.y() * e2.x());
+  const Eigen::Vector3d d = direction.cast<double>();
+  const Eigen::Vector3d to_plane = a - origin.cast<double>();
+  const double denominator = d.x() * n.x() + d.y() * n.y() + d.z() * n.z();
+  if (!(denominator != 0.0) || !std::isfinite(denominator)) return false;
+  const double numerator = to_plane.x() * n.x() + to_plane.y() * n.y() + to_plane.z() * n.z();
+  *t = static_cast<float>(numerator / denominator);
+  *Ng = n.cast<float>();
+  return true;
 }
 
 void RayScene::Occluded(const LaneMask& valid, RayPacket* packet) const {

@@ -45,8 +45,12 @@ class RayScene {
   void Commit();
   bool empty() const { return num_meshes_ == 0; }
 
-  // Closest hits of the active lanes: tfar, geomID, primID, u, v, Ng are set for hits;
+  // Closest hits of the active lanes: tfar, geomID, primID and Ng are set for hits;
   // geomID is kNoGeometry for misses. Rays must have tnear, tfar, mask and flags set.
+  // Embree only chooses the triangle: the hit's distance and normal are computed again
+  // from the triangle's vertices by ExactHit, because Embree's own come from approximate
+  // reciprocals whose last bits differ from processor to processor
+  // (docs/method.md#the-same-bytes-on-every-machine). u and v are left as Embree set them.
   void Intersect(const LaneMask& valid, RayHitPacket* packet) const;
   // Any hit within [tnear, tfar]: sets tfar to -inf in occluded lanes.
   void Occluded(const LaneMask& valid, RayPacket* packet) const;
@@ -54,8 +58,16 @@ class RayScene {
  private:
   RTCScene scene_ = nullptr;
   unsigned num_meshes_ = 0;
-  std::vector<unsigned> vertex_counts_;
+  std::vector<TriangleMesh> meshes_;  // what Embree holds, for ExactHit
 };
+
+// The ray parameter t at which origin + t * direction meets the plane of the triangle
+// (v0, v1, v2), and the triangle's normal (v1 - v0) x (v2 - v0) (Embree's Ng), both
+// computed in double precision from the single-precision inputs and rounded once to
+// single precision: the same bits on every processor. Returns false for a ray parallel to
+// the plane (or a degenerate triangle), leaving t and Ng unchanged.
+bool ExactHit(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, const Eigen::Vector3f& v0,
+              const Eigen::Vector3f& v1, const Eigen::Vector3f& v2, float* t, Eigen::Vector3f* Ng);
 
 // Sets lane `i` of a packet to the segment origin + t * direction, t in [tnear, tfar].
 inline void SetRay(RayPacket* rays, int i, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
