@@ -207,7 +207,9 @@ else()
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DRENDER=${render}" "-DGATES=${gates}"
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_${name}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/calibration_gate.cmake)
-    set_tests_properties(accuracy.calibration_${name} PROPERTIES LABELS accuracy TIMEOUT 600
+    # Long (label long): CI runs them in a leg of their own (.ci/run); `tools/setup test`,
+    # the main suite, leaves them out, `tools/setup long` runs them.
+    set_tests_properties(accuracy.calibration_${name} PROPERTIES LABELS "accuracy;long" TIMEOUT 600
                          ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" FIXTURES_SETUP calibrated_${name})
   endforeach()
   # The pipeline on the paper rig's calibration, on images of the true rig: the paper
@@ -219,7 +221,7 @@ else()
                    -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_calibrated_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
-  set_tests_properties(accuracy.calibrated_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
+  set_tests_properties(accuracy.calibrated_rig PROPERTIES LABELS "accuracy;long" TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
                        FIXTURES_REQUIRED calibrated_paper_rig)
 endif()
 
