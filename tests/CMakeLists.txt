@@ -126,7 +126,7 @@ set_tests_properties(robots.hp3j_meshes_reproducible cli.render_deterministic cl
 if(NOT HALFDR_WITH_OSMESA)
   get_property(all_tests DIRECTORY PROPERTY TESTS)
   list(FILTER all_tests INCLUDE REGEX "^accuracy\\.")
-  set_tests_properties(${all_tests} cli.paper_scene_digests cli.eval_report cli.sweep_grid cli.report_sweep
+  set_tests_properties(${all_tests} cli.paper_scene_digests cli.dispatch_invariance cli.eval_report cli.sweep_grid cli.report_sweep
                        PROPERTIES DISABLED TRUE)
   if(TEST cli.demo)
     set_tests_properties(cli.demo PROPERTIES DISABLED TRUE)
