@@ -98,9 +98,9 @@ halfdr_cli_test(serve_bad_quality FAIL ARGS "serve|--scene|${paper_scene}|--qual
 
 # Accuracy gates (label accuracy): the paper scene with perfect sensors, all 271 frames:
 # the demo's evaluation, its outputs read back as in cli.demo.
-# The zero-crossing mode's gates are the goals of the validation issue; the paper mode is
-# gated just below what it reaches with its pixel thresholds. The README ("Validation")
-# gives what each reaches and its margin.
+# Each gate keeps its stated margin below what was measured, or is the validation issue's
+# goal where that is higher (tests/gates/paper_scene_perfect.yaml; docs/gate_margins.md,
+# generated from the last run, gives what each reaches and its margin).
 # Under the sanitizers cli.demo runs the same code on 12 frames; the gates run here.
 if(NOT HALFDR_SANITIZE)
   add_test(NAME accuracy.paper_scene_perfect_sensors

@@ -75,6 +75,33 @@ std::string WhyUndefined(const nlohmann::json& figures, const std::string& path)
   return figures.contains(Split(path)[0]) ? "null without a reason" : "not in the results";
 }
 
+// The pixels a proportion figure counts over (its denominator in the eval JSON), or 0.
+double PixelsCounted(const nlohmann::json& figures, const std::string& figure) {
+  const char* key = figure == "precision"           ? "recovered_pixels"
+                    : figure == "recall"            ? "recoverable_pixels"
+                    : figure == "class_c_detection" ? "class_c_pixels"
+                                                    : nullptr;
+  if (key == nullptr || !figures.contains(key) || !figures[key].is_number()) return 0;
+  return figures[key].get<double>();
+}
+
+// "margin 0.00055 (3201 of 5793822 pixels), stated 0.0005": the distance the run keeps
+// from the threshold, in pixels for a proportion, and the gate's stated margin with
+// "thin" where the run comes nearer.
+std::string MarginText(const Gate& g, const nlohmann::json& figures, double used) {
+  std::string text = "margin " + Number(used);
+  const double pixels = PixelsCounted(figures, g.figure);
+  if (pixels > 0) {
+    text += " (" + std::to_string(std::llround(used * pixels)) + " of " + std::to_string(std::llround(pixels)) +
+            " pixels)";
+  }
+  if (g.margin) {
+    text += ", stated " + Number(*g.margin);
+    if (used < *g.margin) text += " (thin: " + Number(*g.margin - used) + " short of it)";
+  }
+  return text;
+}
+
 }  // namespace
 
 GateFile GateFile::Load(const std::filesystem::path& path) {
@@ -104,6 +131,14 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
       if (g.Has("max_drop")) gate.max_drop = g.Number("max_drop");
       if (g.Has("max_drop_relative")) gate.max_drop_relative = g.Number("max_drop_relative");
       gate.undefined_ok = g.String("undefined_ok", "");
+      if (g.Has("margin")) {
+        gate.margin = g.Number("margin");
+        if (!(*gate.margin > 0) || !std::isfinite(*gate.margin)) {
+          g.Problem("margin", "margin " + Number(*gate.margin) + ": expected a positive number in the figure's units");
+        } else if (!gate.min && !gate.max && gate.beats.empty()) {
+          g.Problem("margin", "margin goes with min, max or beats (the threshold it keeps its distance from)");
+        }
+      }
       g.RejectUnknownKeys();
       if (!g.valid() || gate.figure.empty()) continue;
       const std::string normalized = Normalized(gate.figure);
@@ -241,7 +276,7 @@ std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& e
         if (undefined) {
           undefined_result(check);
         } else {
-          add(check, v >= *g.min, value.exact ? "margin infinite" : "margin " + Number(v - *g.min));
+          add(check, v >= *g.min, value.exact ? "margin infinite" : MarginText(g, figures, v - *g.min));
         }
       }
       if (g.max) {
@@ -249,7 +284,7 @@ std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& e
         if (undefined) {
           undefined_result(check);
         } else {
-          add(check, v <= *g.max, value.exact ? "infinite" : "margin " + Number(*g.max - v));
+          add(check, v <= *g.max, value.exact ? "infinite" : MarginText(g, figures, *g.max - v));
         }
       }
       if (!g.beats.empty()) {
@@ -264,8 +299,8 @@ std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& e
         } else if (other.exact) {
           add(check, false, g.beats + " is exact", other);
         } else {
-          add(check, v - other.value >= g.by, g.beats + " " + Number(other.value) +
-                                                  (value.exact ? "" : ", margin " + Number(v - other.value - g.by)),
+          add(check, v - other.value >= g.by,
+              g.beats + " " + Number(other.value) + (value.exact ? "" : ", " + MarginText(g, figures, v - other.value - g.by)),
               other);
         }
       }

@@ -83,6 +83,39 @@ TEST(GatesTest, ABadGateFileNamesEveryProblem) {
   EXPECT_NE(InputErrorOf([&] { Parse(dir, "gates: []\n"); }).find("gates should be a list of gates"), std::string::npos);
 }
 
+// A stated margin is reported beside the margin the run leaves, in pixels for a proportion
+// (its denominator in the eval JSON), and "thin" where the run comes nearer the threshold.
+TEST(GatesTest, AStatedMarginIsReportedAndAThinOneSaysSo) {
+  const ScratchDir dir;
+  const GateFile file = Parse(dir, R"(gates:
+  - {figure: precision, min: 0.995, margin: 0.0005}
+  - {figure: precision, min: 0.995, margin: 0.002}
+  - {figure: psnr_db, min: 39.5, margin: 0.5}
+  - {figure: psnr_db, beats: inpaint, by: 20, margin: 0.5}
+  - {figure: recall, max: 0.999, margin: 0.001}
+)");
+  ASSERT_TRUE(file.gates[0].margin.has_value());
+  EXPECT_EQ(*file.gates[0].margin, 0.0005);
+  nlohmann::json eval = Eval(0.990, 30.0);
+  eval["modes"]["zero-crossing"]["recovered_pixels"] = 200000;  // 0.001 of them: 200 pixels
+  const std::vector<GateResult> r = CheckGates(file, eval, nullptr);
+  ASSERT_EQ(r.size(), 5u);
+  EXPECT_EQ(r[0].message, "zero-crossing precision = 0.996 (gate >= 0.995, margin 0.001 (200 of 200000 pixels), "
+                          "stated 0.0005): passed");
+  EXPECT_EQ(r[1].message, "zero-crossing precision = 0.996 (gate >= 0.995, margin 0.001 (200 of 200000 pixels), "
+                          "stated 0.002 (thin: 0.001 short of it)): passed");
+  EXPECT_EQ(r[2].message, "zero-crossing psnr_db.pipeline = 40 (gate >= 39.5, margin 0.5, stated 0.5): passed");
+  EXPECT_NE(r[3].message.find("margin 1, stated 0.5): passed"), std::string::npos) << r[3].message;  // 40 - 19 - 20
+  EXPECT_NE(r[4].message.find("margin 0.009, stated 0.001): passed"), std::string::npos) << r[4].message;
+  // A margin alone, or one that is not positive, is an error with the gate's line.
+  const std::string message = InputErrorOf([&] {
+    Parse(dir, "gates:\n  - {figure: recall, min: 0.9, margin: 0}\n  - {figure: recall, max_drop: 0.1, margin: 0.1}\n");
+  });
+  EXPECT_NE(message.find("gates.yaml:2"), std::string::npos) << message;
+  EXPECT_NE(message.find("margin 0: expected a positive number"), std::string::npos) << message;
+  EXPECT_NE(message.find("margin goes with min, max or beats"), std::string::npos) << message;
+}
+
 TEST(GatesTest, AGateThatCannotFitTheRunIsAnErrorBeforeIt) {
   const ScratchDir dir;
   const GateFile file = Parse(dir, "gates:\n  - {figure: changed.psnr_db, mode: paper, beats: past_only}\n"

@@ -12,6 +12,8 @@
 //     - {figure: flicker.levels, max: 1.0, scene: paper_debris}
 //     - {figure: class_c_detection, min: 0.95, undefined_ok: "no class c in this scene"}
 //     - {figure: changed.psnr_db, beats: past_only, scene: block_falls, sensor: xtion}
+//     - {figure: precision, min: 0.9944, margin: 0.0011}  # the threshold's stated distance
+//                                                         # below the value it was set from
 
 #include <filesystem>
 #include <optional>
@@ -35,6 +37,10 @@ struct Gate {
   double by = 0;      // at least `by` above that method's
   std::optional<double> max_drop, max_drop_relative;  // against the baseline run
   std::string undefined_ok;  // why the figure may be undefined; empty: an undefined figure fails
+  // The margin the threshold (min, max or by) was set to keep from the measured value, in
+  // the figure's units; the results say how much of it the run leaves, and "thin" where the
+  // run comes nearer the threshold than this. Not a threshold itself.
+  std::optional<double> margin;
 };
 
 struct GateFile {
