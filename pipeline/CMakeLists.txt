@@ -4,6 +4,7 @@ add_library(halfdr_pipeline SHARED
   src/common/error.cpp
   src/common/files.cpp
   src/common/markup.cpp
+  src/common/portable_libm.cpp
   src/common/version.cpp
   src/common/format.cpp
   src/common/simd.cpp

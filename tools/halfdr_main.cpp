@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,7 @@
 #include "stop_signals.h"
 #include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/portable_libm.h"
 #include "halfdr/common/version.h"
 #include "halfdr/common/worker_threads.h"
 
@@ -136,6 +138,16 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The calibration iterates on libm's values: the same bytes on every processor need the
+  // same libm variants (halfdr/common/portable_libm.h). Any argument "calibrate" asks for
+  // it; for another command that happens to take such an argument, the restart only costs
+  // the time of starting again.
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "calibrate") {
+      halfdr::RestartWithPortableLibm(argv);
+      break;
+    }
+  }
   const int status = Run(argc, argv);
   // No thread of the parallel loops left running at the exit (halfdr/common/worker_threads.h).
   halfdr::JoinWorkerThreads();

@@ -1,5 +1,5 @@
 # The same bytes whichever instruction sets the libraries pick (docs/method.md#the-same-bytes-on-every-machine):
-# renders, runs and evaluates a few frames twice, once with every run-time dispatch free
+# renders, runs and evaluates a few frames and calibrates a rig from ten views twice, once with every run-time dispatch free
 # (the widest the processor has) and once with every one forced to x86-64's baseline, and
 # fails naming each output whose bytes differ.
 #   EXE, WORK   the binary, a scratch directory
@@ -31,6 +31,14 @@ function(outputs dir)
   run_halfdr(eval --scene "${SCENE}" --sensor xtion --frames 133:135 --json "${dir}/eval_xtion.json")
   # The memory and the physics of a changing scene.
   run_halfdr(run --scene "${CHANGING}" --frames 0:8 --out "${dir}/changing")
+  # The calibration (its least squares run on libm's values: halfdr calibrate restarts with
+  # glibc's baseline variants, halfdr/common/portable_libm.h).
+  run_halfdr(calibrate render --views 10 --seed 2 --out "${dir}/views")
+  run_halfdr(calibrate --images "${dir}/views" --out "${dir}/calibrated_rig.yaml" --report "${dir}/calibration.json")
+  file(READ "${dir}/calibration.json" json)
+  string(REPLACE "${dir}" "DIR" json "${json}")
+  string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" json "${json}")
+  file(WRITE "${dir}/calibration_figures.json" "${json}")
   set(figures eval eval_xtion)
   if(DEFINED CONES)
     run_halfdr(import stereo --left "${CONES}/im2.png" --right "${CONES}/im6.png" --left-disparity "${CONES}/disp2.pgm"
@@ -66,7 +74,8 @@ outputs("${WORK}/forced")
 
 file(GLOB_RECURSE names RELATIVE "${WORK}/free" "${WORK}/free/ds/*" "${WORK}/free/zero/*.png"
      "${WORK}/free/paper/*.png" "${WORK}/free/changing/*.png")
-list(APPEND names eval_figures.json eval_xtion_figures.json)
+file(GLOB_RECURSE views RELATIVE "${WORK}/free" "${WORK}/free/views/*")
+list(APPEND names eval_figures.json eval_xtion_figures.json ${views} calibrated_rig.yaml calibration_figures.json)
 if(DEFINED CONES)
   file(GLOB_RECURSE cones RELATIVE "${WORK}/free" "${WORK}/free/cones/*")
   list(APPEND names ${cones} eval_cones_figures.json)
