@@ -64,8 +64,12 @@ add_test(NAME cli.paper_scene_digests
 # The same bytes with every run-time dispatch free and forced to x86-64's baseline: Embree,
 # OpenCV, libm and halfdr's own vector code (render, run, eval, noise, a changing scene,
 # and the Cones pair's import where it is present).
+# Under the sanitizers, which look for memory errors, the render, runs and eval only (114 s
+# there in full).
 set(dispatch_cones "")
-if(EXISTS "${HALFDR_CONES_DIR}/im2.png")
+if(HALFDR_SANITIZE)
+  set(dispatch_cones -DQUICK=ON)
+elseif(EXISTS "${HALFDR_CONES_DIR}/im2.png")
   set(dispatch_cones "-DCONES=${HALFDR_CONES_DIR}")
 endif()
 add_test(NAME cli.dispatch_invariance

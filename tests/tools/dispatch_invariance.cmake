@@ -6,6 +6,8 @@
 #   SCENE       the scene (the paper scene), CHANGING a changing scene (arm: push)
 #   CONES       optional: the Middlebury Cones pair's directory, imported with
 #               `halfdr import stereo` (its own vector code: the census matcher) and evaluated
+#   QUICK       ON: the render, the runs and the paper scene's eval only (the sanitizer build,
+#               which looks for memory errors; the plain build compares everything)
 #
 # The forced run asks for the baseline of each dispatcher halfdr's outputs go through:
 #   HALFDR_SIMD=baseline              halfdr's own vector code (Highway, GCC vectors)
@@ -21,12 +23,28 @@ set(forced_environment
     "OPENCV_CPU_DISABLE=AVX512-SKX,AVX512-COMMON,AVX512-CLX,AVX512-CNL,AVX512-ICL,AVX512F,AVX512BW,AVX512DQ,AVX512VL,AVX512CD,AVX2,FP16,AVX,FMA3,SSE4.2,POPCNT,SSE4.1,SSSE3,SSE3"
     "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX512F,-AVX512VL,-AVX512BW,-AVX512DQ,-AVX2,-FMA,-FMA4,-AVX,-SSE4_2,-SSE4_1")
 
+# figures_only(DIR NAME...): DIR/NAME.json without what differs from run to run (the
+# timings, the commit) and between the two runs (the dataset's path), as DIR/NAME_figures.json.
+function(figures_only dir)
+  foreach(name ${ARGN})
+    file(READ "${dir}/${name}.json" json)
+    string(REPLACE "${dir}" "DIR" json "${json}")
+    string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" json "${json}")
+    string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" json "${json}")
+    file(WRITE "${dir}/${name}_figures.json" "${json}")
+  endforeach()
+endfunction()
+
 # outputs(DIR): the work of one run, in DIR.
 function(outputs dir)
   run_halfdr(render --scene "${SCENE}" --out "${dir}/ds" --frames 133:136)
   run_halfdr(run --input "${dir}/ds" --out "${dir}/zero")
   run_halfdr(run --input "${dir}/ds" --out "${dir}/paper" --mode paper)
   run_halfdr(eval --scene "${SCENE}" --frames 130:141 --every 5 --json "${dir}/eval.json")
+  figures_only("${dir}" eval)
+  if(QUICK)
+    return()
+  endif()
   # The Xtion-like sensor's noise (its own vector code), the pipeline on noisy depths.
   run_halfdr(eval --scene "${SCENE}" --sensor xtion --frames 133:135 --json "${dir}/eval_xtion.json")
   # The memory and the physics of a changing scene.
@@ -35,31 +53,17 @@ function(outputs dir)
   # glibc's baseline variants, halfdr/common/portable_libm.h).
   run_halfdr(calibrate render --views 10 --seed 2 --out "${dir}/views")
   run_halfdr(calibrate --images "${dir}/views" --out "${dir}/calibrated_rig.yaml" --report "${dir}/calibration.json")
-  file(READ "${dir}/calibration.json" json)
-  string(REPLACE "${dir}" "DIR" json "${json}")
-  string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" json "${json}")
-  file(WRITE "${dir}/calibration_figures.json" "${json}")
-  set(figures eval eval_xtion)
+  figures_only("${dir}" eval_xtion calibration)
   if(DEFINED CONES)
     run_halfdr(import stereo --left "${CONES}/im2.png" --right "${CONES}/im6.png" --left-disparity "${CONES}/disp2.pgm"
                --right-disparity "${CONES}/disp6.pgm" --disparity-scale 4 --focal-px 1000 --baseline-mm 100 --seed 1
                --out "${dir}/cones")
     run_halfdr(eval --dataset "${dir}/cones" --use-masks --json "${dir}/eval_cones.json")
-    list(APPEND figures eval_cones)
+    figures_only("${dir}" eval_cones)
   endif()
-  # The figures without their timings and the commit, which differ from run to run, and
-  # without the dataset's path, which differs between the two runs.
-  foreach(name ${figures})
-    file(READ "${dir}/${name}.json" json)
-    string(REGEX REPLACE "\"dataset\": *\"[^\"]*\",?" "" json "${json}")
-    string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" json "${json}")
-    string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" json "${json}")
-    file(WRITE "${dir}/${name}_figures.json" "${json}")
-  endforeach()
 endfunction()
 
 outputs("${WORK}/free")
-set(saved "")
 foreach(assignment ${forced_environment})
   string(REGEX MATCH "^[^=]*" variable "${assignment}")
   string(REGEX REPLACE "^[^=]*=" "" value "${assignment}")
@@ -72,14 +76,9 @@ if(err MATCHES "unknown CPU feature")
 endif()
 outputs("${WORK}/forced")
 
-file(GLOB_RECURSE names RELATIVE "${WORK}/free" "${WORK}/free/ds/*" "${WORK}/free/zero/*.png"
-     "${WORK}/free/paper/*.png" "${WORK}/free/changing/*.png")
-file(GLOB_RECURSE views RELATIVE "${WORK}/free" "${WORK}/free/views/*")
-list(APPEND names eval_figures.json eval_xtion_figures.json ${views} calibrated_rig.yaml calibration_figures.json)
-if(DEFINED CONES)
-  file(GLOB_RECURSE cones RELATIVE "${WORK}/free" "${WORK}/free/cones/*")
-  list(APPEND names ${cones} eval_cones_figures.json)
-endif()
+# Every output of the free run, the figures in place of the JSON they came from.
+file(GLOB_RECURSE names RELATIVE "${WORK}/free" "${WORK}/free/*")
+list(FILTER names EXCLUDE REGEX "(^|/)(eval|eval_xtion|eval_cones|calibration)\\.json$|/summary\\.json$")
 list(SORT names)
 set(different "")
 set(compared 0)
