@@ -61,14 +61,13 @@ unsigned RayScene::AddMesh(const TriangleMesh& mesh_W) {
   rtcCommitGeometry(geometry);
   const unsigned id = rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
-  HALFDR_CHECK(id == num_meshes_);
-  ++num_meshes_;
+  HALFDR_CHECK(id == meshes_.size());
   meshes_.push_back(mesh_W);
   return id;
 }
 
 void RayScene::UpdateVertices(unsigned id, const TriangleMesh& mesh_W) {
-  HALFDR_CHECK(id < num_meshes_ && mesh_W.vertices.size() == meshes_[id].vertices.size());
+  HALFDR_CHECK(id < meshes_.size() && mesh_W.vertices.size() == meshes_[id].vertices.size());
   meshes_[id].vertices = mesh_W.vertices;
   RTCGeometry geometry = rtcGetGeometry(scene_, id);
   auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
@@ -117,7 +116,7 @@ bool ExactHit(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, c
   const Eigen::Vector3d d = direction.cast<double>();
   const Eigen::Vector3d to_plane = a - origin.cast<double>();
   const double denominator = d.x() * n.x() + d.y() * n.y() + d.z() * n.z();
-  if (!(denominator != 0.0) || !std::isfinite(denominator)) return false;
+  if (denominator == 0.0 || !std::isfinite(denominator)) return false;
   const double numerator = to_plane.x() * n.x() + to_plane.y() * n.y() + to_plane.z() * n.z();
   *t = static_cast<float>(numerator / denominator);
   *Ng = n.cast<float>();

@@ -43,7 +43,7 @@ class RayScene {
   // Replaces the vertices of mesh `id` (same count, same triangles). Commit() after.
   void UpdateVertices(unsigned id, const TriangleMesh& mesh_W);
   void Commit();
-  bool empty() const { return num_meshes_ == 0; }
+  bool empty() const { return meshes_.empty(); }
 
   // Closest hits of the active lanes: tfar, geomID, primID and Ng are set for hits;
   // geomID is kNoGeometry for misses. Rays must have tnear, tfar, mask and flags set.
@@ -57,7 +57,6 @@ class RayScene {
 
  private:
   RTCScene scene_ = nullptr;
-  unsigned num_meshes_ = 0;
   std::vector<TriangleMesh> meshes_;  // what Embree holds, for ExactHit
 };
 
