@@ -15,6 +15,7 @@
 #   OPENCV_CPU_DISABLE=...            OpenCV's dispatched kernels down to SSE2
 #   GLIBC_TUNABLES=glibc.cpu.hwcaps   libm's variants without FMA, AVX2 or AVX-512
 include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/eval_figures.cmake)
 file(REMOVE_RECURSE "${WORK}")
 
 set(forced_environment
@@ -23,15 +24,11 @@ set(forced_environment
     "OPENCV_CPU_DISABLE=AVX512-SKX,AVX512-COMMON,AVX512-CLX,AVX512-CNL,AVX512-ICL,AVX512F,AVX512BW,AVX512DQ,AVX512VL,AVX512CD,AVX2,FP16,AVX,FMA3,SSE4.2,POPCNT,SSE4.1,SSSE3,SSE3"
     "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX512F,-AVX512VL,-AVX512BW,-AVX512DQ,-AVX2,-FMA,-FMA4,-AVX,-SSE4_2,-SSE4_1")
 
-# figures_only(DIR NAME...): DIR/NAME.json without what differs from run to run (the
-# timings, the commit) and between the two runs (the dataset's path), as DIR/NAME_figures.json.
+# figures_only(DIR NAME...): DIR/NAME.json as DIR/NAME_figures.json, without what differs
+# from run to run and between the two runs (their directory).
 function(figures_only dir)
   foreach(name ${ARGN})
-    file(READ "${dir}/${name}.json" json)
-    string(REPLACE "${dir}" "DIR" json "${json}")
-    string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" json "${json}")
-    string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" json "${json}")
-    file(WRITE "${dir}/${name}_figures.json" "${json}")
+    eval_figures("${dir}/${name}.json" "${dir}/${name}_figures.json" "${dir}")
   endforeach()
 endfunction()
 

@@ -4,6 +4,7 @@
 #   DIGESTS             the recorded digests (tests/tools/paper_scene_digests.txt)
 #   RECORD              ON to write DIGESTS anew, after a change meant to alter outputs:
 #                       cmake -DRECORD=ON ... -P tests/tools/paper_scene_digests.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/eval_figures.cmake)
 file(REMOVE_RECURSE "${WORK}")
 # Nothing is pinned: the outputs are the same bytes whatever instruction sets Embree, OpenCV,
 # libm and halfdr's vector code pick (docs/method.md#the-same-bytes-on-every-machine;
@@ -20,13 +21,8 @@ run_halfdr(run --input "${WORK}/ds" --out "${WORK}/zero")
 run_halfdr(run --input "${WORK}/ds" --out "${WORK}/paper" --mode paper)
 run_halfdr(eval --scene "${SCENE}" --frames 130:141 --every 5 --json "${WORK}/eval.json")
 
-# eval's figures without its timings (every "ms_per_frame" object, overall and per frame),
-# which differ from run to run, and without the commit the binary was built from, which
-# differs from commit to commit.
-file(READ "${WORK}/eval.json" eval)
-string(REGEX REPLACE "\"ms_per_frame\": *{[^}]*}" "" eval "${eval}")
-string(REGEX REPLACE "\"halfdr_commit\": *\"[^\"]*\",?" "" eval "${eval}")
-file(WRITE "${WORK}/eval_figures.json" "${eval}")
+# eval's figures without its timings and the commit.
+eval_figures("${WORK}/eval.json" "${WORK}/eval_figures.json")
 
 file(GLOB_RECURSE files RELATIVE "${WORK}" "${WORK}/ds/*" "${WORK}/zero/*.png" "${WORK}/paper/*.png")
 list(SORT files)
