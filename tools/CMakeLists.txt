@@ -2,6 +2,10 @@ add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_co
   render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp bench_targets.cpp
   sensor_command.cpp sweep_command.cpp report_command.cpp svg_chart.cpp pipeline_options.cpp import_command.cpp calibrate_command.cpp cli_checks.cpp stop_signals.cpp
   run_input.cpp serve_command.cpp video_out.cpp view_command.cpp gate_command.cpp gate_output.cpp ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
+# The command files share one heavy set of headers (CLI11, nlohmann-json, OpenCV, the
+# libraries'): compiled in batches, each batch parses them once. This halves the tools'
+# compile time, which was half of the whole build's.
+set_target_properties(halfdr PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # halfdr serve's page, compiled in: the server reads nothing from disk.
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/serve_page.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp
