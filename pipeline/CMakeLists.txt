@@ -36,6 +36,7 @@ add_library(halfdr_pipeline SHARED
   src/method/side_depth.cpp
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
+  src/method/visibility.cpp
   src/display/colorize.cpp
   src/display/palette.cpp
   src/display/ticks.cpp

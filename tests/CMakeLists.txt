@@ -36,6 +36,7 @@ add_executable(pipeline_tests
   pipeline/method/color_transfer_test.cpp
   pipeline/method/half_dr_test.cpp
   pipeline/method/hidden_area_test.cpp
+  pipeline/method/visibility_test.cpp
   pipeline/method/params_test.cpp
   pipeline/method/side_depth_test.cpp
   pipeline/method/inpaint_test.cpp
@@ -54,6 +55,18 @@ target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                                   HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# Real stereo pairs with true disparity (Middlebury Cones and 2006), beside the repository:
+# accuracy gates, skipped where the data is absent.
+set(HALFDR_SHARED_DATA_DIR "${HALFDR_SOURCE_DIR}/../shared/data" CACHE PATH
+    "The real data of the accuracy tests (Middlebury pairs); tests whose data is absent are skipped")
+add_executable(middlebury_tests pipeline/eval/middlebury_test.cpp test_main.cpp test_support.cpp)
+target_link_libraries(middlebury_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock opencv_imgproc)
+target_include_directories(middlebury_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(middlebury_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                                    HALFDR_SHARED_DATA_DIR="${HALFDR_SHARED_DATA_DIR}")
+gtest_discover_tests(middlebury_tests TEST_PREFIX accuracy. DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS accuracy ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The arm area's tests again, in a program that links GLVND's libOpenGL ahead of
 # halfdr_pipeline, as a program linking OpenCV's highgui first does.

@@ -29,7 +29,7 @@ struct RunOptions {
   std::string frames; // with scene: the orbit frames, as --frames takes them
   std::string out;
   PipelineOptions pipeline;  // --params, --mode, --alpha, --margin-px, ...
-  std::string past;
+  std::vector<std::string> past;  // --past COLOR[,DEPTH]
   bool use_masks = false;
   std::string video;
   LiveInputOptions live;  // --driver: sensors through OpenNI2 instead of --input or --scene

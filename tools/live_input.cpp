@@ -27,10 +27,31 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
       ->capture_default_str()->check(AtLeast(0));
 }
 
-cv::Mat ReadPastImageOption(const std::string& path) {
-  if (path.empty()) return cv::Mat();
-  cv::Mat past = cv::imread(path, cv::IMREAD_COLOR);
-  if (past.empty()) throw InputError(path + ": cannot read the past image (expected a PNG or JPEG)");
+void AddPastOption(CLI::App* command, std::vector<std::string>* files, const std::string& what) {
+  command->add_option("--past", *files, "The past view, center camera without the arm: a color image and, after a comma, its depth "
+                                        "(16-bit PNG, millimetres); " + what)
+      ->expected(1, 2)->delimiter(',')->type_name("COLOR[,DEPTH]");
+}
+
+RgbdView ReadPastViewOption(const std::vector<std::string>& files) {
+  RgbdView past;
+  if (files.empty()) return past;
+  HALFDR_CHECK(files.size() <= 2);
+  past.color_bgr = cv::imread(files[0], cv::IMREAD_COLOR);
+  if (past.color_bgr.empty()) throw InputError("--past " + files[0] + ": cannot read the past image (expected a PNG or JPEG)");
+  if (files.size() == 2) {
+    past.depth_mm = cv::imread(files[1], cv::IMREAD_UNCHANGED);
+    if (past.depth_mm.empty()) throw InputError("--past " + files[1] + ": cannot read the past depth (expected a 16-bit PNG)");
+    if (past.depth_mm.type() != CV_16UC1) {
+      throw InputError("--past " + files[1] + ": the past depth has " + std::to_string(past.depth_mm.channels()) + " channel(s) of " +
+                       std::to_string(8 * past.depth_mm.elemSize1()) + " bits; expected one 16-bit channel in millimetres");
+    }
+    if (past.depth_mm.size() != past.color_bgr.size()) {
+      throw InputError("--past " + files[1] + ": the past depth is " + std::to_string(past.depth_mm.cols) + "x" +
+                       std::to_string(past.depth_mm.rows) + "; expected the past image's size, " +
+                       std::to_string(past.color_bgr.cols) + "x" + std::to_string(past.color_bgr.rows));
+    }
+  }
   return past;
 }
 
@@ -39,7 +60,7 @@ std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {
 }
 
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
-                                               const cv::Mat& past_bgr) {
+                                               const RgbdView& past) {
   OpenNi2Options o;
   if (options.rig.empty()) throw InputError("--driver " + options.driver + ": give the sensors' rig file with --rig FILE");
   o.rig = Rig::Load(options.rig);
@@ -50,7 +71,7 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
     }
   }
   o.urdf = LiveRobotPath(options);
-  o.past_bgr = past_bgr;
+  o.past = past;
   o.max_skew_us = static_cast<std::int64_t>(options.max_skew_ms * 1000.0);
   if (options.driver == "oni") {
     if (options.files.size() != 3) throw InputError("--driver oni: give the three recordings with --files LEFT.oni,CENTER.oni,RIGHT.oni");

@@ -32,13 +32,16 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options);
 // The robot the options name (the shipped HP3J by default).
 std::filesystem::path LiveRobotPath(const LiveInputOptions& options);
 
-// Reads a past image given with --past (BGR); empty for an empty path. Throws InputError
-// naming the file when it cannot be read.
-cv::Mat ReadPastImageOption(const std::string& path);
+// Registers --past COLOR[,DEPTH] on `command` (`what` ends its help text).
+void AddPastOption(CLI::App* command, std::vector<std::string>* files, const std::string& what);
+// Reads the past view given with --past: the color (BGR) and, when a second file is given,
+// the depth (a 16-bit PNG in millimetres of the color's size). Empty for no files. Throws
+// InputError naming the file when it cannot be read or does not fit.
+RgbdView ReadPastViewOption(const std::vector<std::string>& files);
 
 // Opens the sensors or recordings. `robot` is needed for --joints; `past` may be empty.
 // Throws InputError for bad options, with the option and value named.
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
-                                               const cv::Mat& past_bgr);
+                                               const RgbdView& past);
 
 }  // namespace halfdr::cli

@@ -24,7 +24,7 @@ void AddRecordCommand(CLI::App& app) {
     LiveInputOptions input;
     std::string out;
     bool oni = false;
-    std::string past;
+    std::vector<std::string> past;
     int count = 0;
     bool overwrite = false;
   };
@@ -35,7 +35,7 @@ void AddRecordCommand(CLI::App& app) {
   record->get_option("--driver")->required();
   record->add_option("--out", options->out, "Output dataset directory")->required();
   record->add_flag("--oni", options->oni, "Also write one .oni file per sensor into --out, through OpenNI2's recorder, once the frames are in");
-  record->add_option("--past", options->past, "A past image (center camera, no arm) to keep with the dataset");
+  AddPastOption(record, &options->past, "kept with the dataset");
   record->add_option("--count", options->count, "Stop after this many frames (default: until the input ends or Ctrl-C)")
       ->check(AtLeast(0, true));
   record->add_flag("--overwrite", options->overwrite, "Replace a dataset already in --out");
@@ -44,7 +44,7 @@ void AddRecordCommand(CLI::App& app) {
     const StopOnSignals stop_early;
     const LiveInputOptions& in = options->input;
     if (options->oni && in.driver != "openni2") throw InputError("--oni: only with --driver openni2 (the input is already .oni)");
-    cv::Mat past = ReadPastImageOption(options->past);
+    const RgbdView past = ReadPastViewOption(options->past);
     std::unique_ptr<RobotModel> robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(in)));
 
     DatasetInfo info;
@@ -57,7 +57,7 @@ void AddRecordCommand(CLI::App& app) {
     }
     if (in.rig.empty()) throw InputError("--driver " + in.driver + ": give the sensors' rig file with --rig FILE");
     DatasetWriter writer(options->out, Rig::Load(in.rig), robot->urdf_path(), info, options->overwrite);
-    if (!past.empty()) writer.WritePastImage(past);
+    if (past.present()) writer.WritePastView(past);
 
     std::unique_ptr<LiveFrameSource> source = OpenLiveInput(in, robot.get(), past);
     // A signal stops the recording after the frame being written (the source hands out

@@ -52,7 +52,7 @@ void AddRenderCommand(CLI::App& app) {
 
     const DatasetInfo info = sim::SimulatedDatasetInfo(simulator);
     DatasetWriter writer(options->out, scene.rig, scene.robot.urdf_path(), info, options->overwrite);
-    writer.WritePastImage(simulator.past_view().color_bgr);
+    writer.WritePastView({simulator.past_view().color_bgr, simulator.past_view().depth_mm, cv::Mat()});
 
     std::map<std::pair<std::string, std::string>, ContactSpan> contacts;
     std::array<std::int64_t, 6> class_pixels{};  // by OcclusionClass, center camera

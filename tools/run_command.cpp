@@ -64,6 +64,7 @@ struct RunTally {
   std::array<std::int64_t, 7> class_pixels{};  // by CoverClass
   AgeHistogram filled_age;
   StageTimes total;
+  std::int64_t rejected_behind = 0;  // side matches the visibility test rejected
   int frames = 0;
   std::vector<std::string> notes_seen;
   nlohmann::json per_frame = nlohmann::json::array();
@@ -84,6 +85,7 @@ struct RunTally {
       }
     }
     for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
+    rejected_behind += result.rejected_behind_px;
     total.arm_area_ms += result.times.arm_area_ms;
     total.hidden_area_ms += result.times.hidden_area_ms;
     total.fill_blend_ms += result.times.fill_blend_ms;
@@ -102,6 +104,7 @@ struct RunTally {
                          {"green", counts[1]}, {"red", counts[2]}, {"blue", counts[3]}, {"yellow", counts[4]},
                          {"orange", counts[6]},
                          {"foreground_kept", counts[5]},
+                         {"rejected_behind", result.rejected_behind_px},
                          {"ms", result.times.total_ms()}});
     ++frames;
   }
@@ -118,6 +121,9 @@ struct RunTally {
         {"class_fractions", {{"green", share(1)}, {"red", share(2)}, {"blue", share(3)}, {"yellow", share(4)}, {"orange", share(6)}}},
         // Arm-model pixels where the center saw a surface in front of the arm: kept live.
         {"foreground_kept_pixels", class_pixels[5]},
+        // Side matches behind the remembered surface that no sensor saw gone: filled
+        // from the memory (yellow) instead.
+        {"rejected_behind_pixels", rejected_behind},
         {"filled_age", filled_age.ToJson()},
         {"ms_per_frame", {{"arm_area", mean(total.arm_area_ms)}, {"hidden_area", mean(total.hidden_area_ms)},
                           {"fill_blend", mean(total.fill_blend_ms)}, {"class_image", mean(total.class_image_ms)},
@@ -131,6 +137,8 @@ struct RunTally {
     std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%, orange (stale) %.1f%%\n",
                 frames, ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4),
                 100 * share(6));
+    std::printf("side matches behind the remembered surface, rejected (shown yellow): %lld pixels\n",
+                static_cast<long long>(rejected_behind));
     std::printf("ms per frame: arm area %.2f, hidden area %.2f, fill and blend %.2f, class image %.2f, memory %.2f, "
                 "color transfer %.2f\n",
                 mean(total.arm_area_ms), mean(total.hidden_area_ms), mean(total.fill_blend_ms),
@@ -166,7 +174,7 @@ void RunHalfDr(const RunOptions& opts) {
   RunInput in = OpenRunInput(opts);
   FrameSource* source = in.source.get();
   LiveFrameSource* live_source = in.live;
-  const cv::Mat& past = in.past;
+  const RgbdView& past = in.past;
   // A signal stops the run after the frame being written; the summary covers the frames done.
   const StopOnSignals stop_live(live_source);
   std::optional<LiveView> view;

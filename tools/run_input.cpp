@@ -18,7 +18,7 @@ void AddRunInputOptions(CLI::App* command, RunOptions* options) {
   command->get_option("--driver")->excludes(input)->excludes(scene);
   command->add_option("--frames", options->frames, "With --scene: frames A:B (A to B-1), A: or A; default all");
   AddPipelineOptions(command, &options->pipeline, "Hidden-area mode: paper or zero-crossing (default zero-crossing)");
-  command->add_option("--past", options->past, "Past image (center camera, no arm); default the dataset's");
+  AddPastOption(command, &options->past, "default the dataset's");
   command->add_flag("--use-masks", options->use_masks, "Take the arm masks from the dataset instead of the robot model");
 }
 
@@ -42,7 +42,7 @@ void CheckRunInputOptions(const RunOptions& options, const std::string& command)
 
 RunInput OpenRunInput(const RunOptions& options) {
   RunInput in;
-  in.past = ReadPastImageOption(options.past);
+  in.past = ReadPastViewOption(options.past);
   if (options.live.live()) {
     in.robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(options.live)));
     auto opened = OpenLiveInput(options.live, in.robot.get(), in.past);
@@ -65,7 +65,7 @@ RunInput OpenRunInput(const RunOptions& options) {
     in.robot = std::make_unique<RobotModel>(RobotModel::Load(in.source->urdf_path()));
   }
   // Without a past image the pixels no side camera sees stay black (the pipeline notes it).
-  if (in.past.empty() && in.live == nullptr) in.past = in.source->PastImage();
+  if (!in.past.present() && in.live == nullptr) in.past = in.source->PastView();
   return in;
 }
 

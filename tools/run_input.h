@@ -28,7 +28,7 @@ struct RunInput {
   std::unique_ptr<RobotModel> robot;     // null with --use-masks
   std::unique_ptr<FrameSource> source;
   LiveFrameSource* live = nullptr;       // the source, when it is live
-  cv::Mat past;                          // the past image; empty when none
+  RgbdView past;                         // the past view; its images empty when none
 };
 
 // Opens what the options name. Throws InputError naming the file or option that is wrong.

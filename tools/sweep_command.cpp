@@ -5,6 +5,7 @@
 // `halfdr report` reads them back. With --gate, every run of the grid (or the shard) is
 // checked against a gate file once the sweep is done, also the runs it found already done.
 
+#include <array>
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -69,10 +70,14 @@ SweepGates LoadSweepGates(const GateOptions& options, const Grid& grid, const st
     problems.Add(g.where + ": the gate is on " + what + " \"" + value + "\", which is not in the grid (" + what + "s: " +
                  listed + ")");
   };
-  std::vector<std::string> scene_names;
-  for (const Grid::SceneEntry& scene : grid.scenes) scene_names.push_back(scene.name);
+  std::vector<std::string> scene_names, groups = {"all"};
+  for (const Grid::SceneEntry& scene : grid.scenes) {
+    scene_names.push_back(scene.name);
+    if (std::find(groups.begin(), groups.end(), scene.group) == groups.end()) groups.push_back(scene.group);
+  }
   for (const Gate& g : out.file.gates) {
     check(g, "scene", g.scene, scene_names);
+    check(g, "pool", g.pool, groups);
     check(g, "sensor", g.sensor, grid.sensors);
     check(g, "mode", g.mode, grid.modes);
   }
@@ -119,6 +124,20 @@ void ApplySweepGates(const SweepGates& gates, const GateOptions& options, const 
     if (line == lines.end()) throw InputError(out_file + ": run \"" + run->id + "\" is missing; run the sweep again");
     const auto base = gates.baseline.find(run->id);
     gated.push_back({run->id, EvalOfLine(line->second), base == gates.baseline.end() ? nullptr : &base->second});
+  }
+  // The pooled gates' figures: per group (a generated scene's kind, a scene), sensor and
+  // mode, and over every run of a sensor and mode ("all").
+  if (std::any_of(gates.file.gates.begin(), gates.file.gates.end(), [](const Gate& g) { return !g.pool.empty(); })) {
+    std::map<std::array<std::string, 3>, std::vector<const sim::Result*>> pools;
+    for (const Run* run : runs) {
+      const sim::Result* line = &lines.at(run->id);
+      pools[{run->scene->group, run->sensor, run->mode}].push_back(line);
+      pools[{"all", run->sensor, run->mode}].push_back(line);
+    }
+    for (const auto& [key, pooled] : pools) {
+      const std::string id = "pool " + key[0] + "|" + key[1] + "|" + key[2] + " (" + Runs(pooled.size()) + ")";
+      gated.push_back({id, sim::PooledEval(pooled, key[0], key[1], key[2]), nullptr});
+    }
   }
   ApplyGates(gates.file, options, gated);
 }

@@ -71,7 +71,7 @@ const Prepared& Frame(int index) {
   p.input.left = {triplet.views.left().color_bgr.clone(), triplet.views.left().depth_mm.clone(), areas.left().mask, 0.2};
   p.input.right = {triplet.views.right().color_bgr.clone(), triplet.views.right().depth_mm.clone(), areas.right().mask, 0.2};
   p.center_bgr = triplet.views.center().color_bgr.clone();
-  p.past_bgr = source.PastImage().clone();
+  p.past_bgr = source.PastView().color_bgr.clone();
   p.arm_pixels = cv::countNonZero(areas.center().mask);
   return cache.emplace(index, std::move(p)).first->second;
 }
@@ -167,7 +167,7 @@ void BM_PipelineOnRig(benchmark::State& state) {
   sim::SimulatorFrameSource source(scene, index, index + 1);
   Triplet triplet;
   source.Next(&triplet);
-  const cv::Mat past = source.PastImage().clone();
+  const RgbdView past = source.PastView();
   HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, HalfDrParams{});
   HalfDrResult result;
   for (auto _ : state) {
@@ -192,7 +192,7 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
   std::array<Triplet, 2> triplets;
   source.Next(&triplets[0]);
   source.Next(&triplets[1]);
-  const cv::Mat past = source.PastImage().clone();
+  const RgbdView past = source.PastView();
   HalfDrParams params;
   params.memory.enabled = state.range(0) != 0;
   params.colors.enabled = state.range(1) != 0;
@@ -230,7 +230,7 @@ void BM_MemoryObserveCenter(benchmark::State& state) {
   cv::randu(depth, 500, 3000);
   arm(cv::Rect(200, 120, 320, 240)).setTo(255);
   BackgroundMemory memory;
-  memory.Reset(color, size);
+  memory.Reset(color, cv::Mat(), size);
   double t = 0;
   for (int k = 0; k < 10; ++k) memory.ObserveCenter(color, depth, arm, t += 0.033);  // settled
   for (auto _ : state) {

@@ -42,7 +42,7 @@ struct PaperFrame {
   sim::SimulatorFrameSource source{scene, 135, 136};
   RobotModel robot = RobotModel::Load(source.urdf_path());
   Triplet triplet;
-  cv::Mat past = source.PastImage();
+  RgbdView past = source.PastView();
   PaperFrame() { source.Next(&triplet); }
 };
 

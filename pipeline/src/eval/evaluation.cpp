@@ -35,7 +35,7 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
   out.name = source.name();
   out.described = source.Describe();
   out.params = options.params;
-  const cv::Mat past = source.PastImage();
+  const RgbdView past = source.PastView();
   std::vector<std::unique_ptr<HalfDrPipeline>> pipelines;
   for (HiddenAreaMode mode : options.modes) {
     HalfDrParams params = options.params;
@@ -58,9 +58,9 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
     Baselines baselines;
     tbb::task_group work;
     if (options.baselines) {
-      work.run([&] { baselines = ComputeBaselines(triplet, truth, past); });
+      work.run([&] { baselines = ComputeBaselines(triplet, truth, past.color_bgr); });
     } else {
-      if (!past.empty()) baselines.past_only = past;
+      if (!past.color_bgr.empty()) baselines.past_only = past.color_bgr;
       baselines.not_computed = "the homography and inpainting baselines were not computed";
     }
     for (std::size_t m = 0; m < options.modes.size(); ++m) {

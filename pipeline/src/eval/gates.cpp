@@ -131,6 +131,7 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
       if (g.Has("max_drop")) gate.max_drop = g.Number("max_drop");
       if (g.Has("max_drop_relative")) gate.max_drop_relative = g.Number("max_drop_relative");
       gate.undefined_ok = g.String("undefined_ok", "");
+      gate.pool = g.String("pool", "");
       if (g.Has("margin")) {
         gate.margin = g.Number("margin");
         if (!(*gate.margin > 0) || !std::isfinite(*gate.margin)) {
@@ -162,6 +163,14 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
         g.Problem("beats", "beats goes with a PSNR of the pipeline (psnr_db, psnr_db_by_true_class.pipeline.CLASS, "
                            "changed.psnr_db)");
       }
+      if (!gate.pool.empty() && std::find(std::begin(kPoolableFigures), std::end(kPoolableFigures), normalized) ==
+                                    std::end(kPoolableFigures)) {
+        g.Problem("pool", "pool goes with precision, recall or class_c_detection (ratios of pixel counts, which pool); "
+                          "figure \"" + gate.figure + "\" does not pool");
+      }
+      if (!gate.pool.empty() && (!gate.scene.empty() || gate.max_drop || gate.max_drop_relative)) {
+        g.Problem("pool", "a pooled gate names its runs by pool: alone (no scene:, no max_drop)");
+      }
       if (!gate.min && !gate.max && gate.beats.empty() && !gate.max_drop && !gate.max_drop_relative) {
         g.Problem("gate " + std::to_string(i + 1) + " checks nothing: give min, max, beats or max_drop");
       }
@@ -174,7 +183,7 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
 }
 
 bool GateApplies(const Gate& gate, const std::string& scene, const std::string& sensor) {
-  return (gate.scene.empty() || gate.scene == scene) && (gate.sensor.empty() || gate.sensor == sensor);
+  return gate.pool.empty() && (gate.scene.empty() || gate.scene == scene) && (gate.sensor.empty() || gate.sensor == sensor);
 }
 
 void CheckGatesFit(const GateFile& file, const std::vector<RunFacts>& runs, const std::string& baseline_file) {
@@ -206,7 +215,8 @@ void CheckGatesFit(const GateFile& file, const std::vector<RunFacts>& runs, cons
                    " (give --mode " + g.mode + " or all)");
     }
   }
-  if (applied == 0 && problems.empty()) {
+  const bool pooled = std::any_of(file.gates.begin(), file.gates.end(), [](const Gate& g) { return !g.pool.empty(); });
+  if (applied == 0 && !pooled && problems.empty()) {
     std::string scenes;
     for (const RunFacts& run : runs) {
       const std::string what = "\"" + run.scene + "\" (" + (run.sensor.empty() ? "?" : run.sensor) + ")";
@@ -237,8 +247,11 @@ std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& e
   std::vector<GateResult> out;
   const std::string scene = eval.value("scene", "");
   const std::string sensor = eval.contains("sensor") && eval["sensor"].is_string() ? eval["sensor"].get<std::string>() : "";
+  // A sweep's pooled figures (PooledEval) carry their group as "pool".
+  const std::string pool = eval.value("pool", "");
   for (const Gate& g : file.gates) {
-    if (!GateApplies(g, scene, sensor)) continue;
+    const bool applies = pool.empty() ? GateApplies(g, scene, sensor) : g.pool == pool && (g.sensor.empty() || g.sensor == sensor);
+    if (!applies) continue;
     std::vector<std::string> modes;
     if (!g.mode.empty()) {
       // A run that does not evaluate the gate's mode (a sweep's run of another mode) is not

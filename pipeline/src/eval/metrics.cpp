@@ -88,6 +88,7 @@ void Scores::Add(const Scores& o) {
   arm_both += o.arm_both;
   arm_hidden += o.arm_hidden;
   arm_hidden_kept += o.arm_hidden_kept;
+  rejected_behind += o.rejected_behind;
   depth_error_correct_mm += o.depth_error_correct_mm;
   depth_error_wrong_mm += o.depth_error_wrong_mm;
   for (std::size_t m = 0; m < color.size(); ++m) {
@@ -226,6 +227,7 @@ nlohmann::json Scores::ToJson() const {
     figures.Set("arm_area.foreground_kept", Scores::Ratio(arm_hidden_kept, arm_hidden), "no arm pixel is hidden by a foreground");
   }
   const std::int64_t wrong = recovered - correct;
+  out["rejected_behind_pixels"] = rejected_behind;
   if (filled_age.total() > 0) out["filled_age"] = filled_age.ToJson();
   if (flicker_pixels > 0) {
     out["flicker"] = {{"levels", flicker_absolute / (3.0 * static_cast<double>(flicker_pixels))}, {"pixels", flicker_pixels}};
@@ -250,6 +252,7 @@ Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Bas
   Scores s;
   s.frames = 1;
   s.times = result.times;
+  s.rejected_behind = result.rejected_behind_px;
   const bool classes = !truth.truth_class.empty();
   if (classes) {
     s.frames_with_classes = 1;

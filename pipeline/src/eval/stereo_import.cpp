@@ -179,7 +179,7 @@ StereoImportReport ImportStereoPair(const StereoImportOptions& o) {
       {kTruthClassImage, &classes}};
   for (const auto& [name, image] : images) info.images.push_back(name);
   DatasetWriter writer(o.out, rig, fs::path(), info, o.overwrite);
-  if (o.past_image) writer.WritePastImage(right);
+  if (o.past_image) writer.WritePastView({right, arm_free_depth, cv::Mat()});
   writer.WriteFrame({0, 0, Eigen::VectorXd()}, images);
   return report;
 }

@@ -95,6 +95,7 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
     fs::remove_all(dir_ / "robot", error);
     fs::remove(dir_ / "frames.csv", error);
     fs::remove(dir_ / "past_center_color.png", error);
+    fs::remove(dir_ / "past_center_depth.png", error);
   }
   fs::create_directories(dir_ / "frames", error);
   if (error) throw InputError(dir_.string() + ": cannot create the directory: " + error.message());
@@ -156,8 +157,9 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   csv_ << "\n" << std::flush;
 }
 
-void DatasetWriter::WritePastImage(const cv::Mat& center_color_bgr) {
-  WritePng(dir_ / "past_center_color.png", center_color_bgr);
+void DatasetWriter::WritePastView(const RgbdView& past) {
+  WritePng(dir_ / "past_center_color.png", past.color_bgr);
+  if (!past.depth_mm.empty()) WritePng(dir_ / "past_center_depth.png", past.depth_mm);
 }
 
 void DatasetWriter::WriteFrame(const FrameRecord& record,
@@ -356,11 +358,28 @@ bool DatasetReader::HasImage(int i, const std::string& name) const {
 
 bool DatasetReader::has_past_image() const { return fs::exists(dir_ / "past_center_color.png"); }
 
-cv::Mat DatasetReader::ReadPastImage() const {
-  const fs::path path = dir_ / "past_center_color.png";
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw InputError(path.string() + ": cannot read the past image (missing or not a PNG)");
-  return image;
+RgbdView DatasetReader::ReadPastView() const {
+  const auto read = [&](const char* name, const char* what, int type, const char* expected) {
+    const fs::path path = dir_ / name;
+    cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (image.empty()) throw InputError(path.string() + ": cannot read the past " + what + " (missing or not a PNG)");
+    if (image.type() != type) {
+      throw InputError(path.string() + ": the past " + what + " has " + std::to_string(image.channels()) + " channel(s) of " +
+                       std::to_string(8 * image.elemSize1()) + " bits; expected " + expected);
+    }
+    return image;
+  };
+  RgbdView past;
+  past.color_bgr = read("past_center_color.png", "image", CV_8UC3, "8-bit color");
+  if (fs::exists(dir_ / "past_center_depth.png")) {
+    past.depth_mm = read("past_center_depth.png", "depth", CV_16UC1, "one 16-bit channel (millimetres)");
+    if (past.depth_mm.size() != past.color_bgr.size()) {
+      throw InputError((dir_ / "past_center_depth.png").string() + ": the past depth is " + std::to_string(past.depth_mm.cols) +
+                       "x" + std::to_string(past.depth_mm.rows) + "; expected the past image's " +
+                       std::to_string(past.color_bgr.cols) + "x" + std::to_string(past.color_bgr.rows));
+    }
+  }
+  return past;
 }
 
 }  // namespace halfdr

@@ -7,8 +7,8 @@ namespace halfdr {
 DatasetFrameSource::DatasetFrameSource(const std::filesystem::path& dir, bool use_masks)
     : reader_(dir), use_masks_(use_masks) {}
 
-cv::Mat DatasetFrameSource::PastImage() const {
-  return reader_.has_past_image() ? reader_.ReadPastImage() : cv::Mat();
+RgbdView DatasetFrameSource::PastView() const {
+  return reader_.has_past_image() ? reader_.ReadPastView() : RgbdView{};
 }
 
 bool DatasetFrameSource::Next(Triplet* triplet) {

@@ -82,7 +82,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   const Rig& rig() const override { return options_.rig; }
   fs::path urdf_path() const override { return options_.urdf; }
   Eigen::Isometry3d X_WBase() const override { return options_.X_WBase; }
-  cv::Mat PastImage() const override { return options_.past_bgr; }
+  RgbdView PastView() const override { return options_.past; }
   int num_frames() const override {
     if (options_.input != OpenNi2Options::Input::kFiles) return -1;
     return center().frames_total[static_cast<int>(StreamKind::kDepth)];

@@ -34,9 +34,12 @@ BackgroundMemory::BackgroundMemory(BackgroundMemoryParams params) : params_(para
                params_.confirm_frames >= 1);
 }
 
-void BackgroundMemory::Reset(const cv::Mat& past_bgr, cv::Size size) {
+void BackgroundMemory::Reset(const cv::Mat& past_bgr, const cv::Mat& past_depth_mm, cv::Size size) {
   HALFDR_CHECK(past_bgr.empty() || (past_bgr.type() == CV_8UC3 && past_bgr.size() == size));
+  HALFDR_CHECK(past_depth_mm.empty() || (past_depth_mm.type() == CV_16UC1 && past_depth_mm.size() == size));
   depth_mm_ = cv::Mat::zeros(size, CV_16UC1);
+  // A depth without its color is no memory: the memory holds what it has a color for.
+  past_depth_mm_ = past_depth_mm.empty() || past_bgr.empty() ? cv::Mat() : past_depth_mm.clone();
   time_s_ = cv::Mat(size, CV_32FC1, cv::Scalar(kNever));
   source_ = cv::Mat::zeros(size, CV_8UC1);
   pending_color_ = cv::Mat::zeros(size, CV_8UC3);
@@ -129,19 +132,9 @@ void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv
   const Rule rule(params_);
   // Where a recovered pixel may replace what the memory holds: within change_radius_px of a
   // pixel where the center saw the background change.
-  // A box of side 2 radius + 1 around each pixel holds a mark when its sum in the integral
-  // image of the marks, over the box grown by the radius, is not 0.
   const int radius = params_.change_radius_px;
-  const cv::Rect grown =
-      cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
-  if (radius > 0) cv::integral(changed_(grown), change_sums_, CV_32S);
-  const auto near_change = [&](int v, int u) {
-    const int top = std::max(v - radius, grown.y) - grown.y, bottom = std::min(v + radius + 1, grown.y + grown.height) - grown.y;
-    const int left = std::max(u - radius, grown.x) - grown.x, right = std::min(u + radius + 1, grown.x + grown.width) - grown.x;
-    const auto* upper = change_sums_.ptr<std::int32_t>(top);
-    const auto* lower = change_sums_.ptr<std::int32_t>(bottom);
-    return lower[right] - lower[left] - upper[right] + upper[left] > 0;
-  };
+  if (radius > 0) NearChange(roi, &near_change_);
+  const auto near_change = [&](int v, int u) { return near_change_.at<std::uint8_t>(v, u) != 0; };
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const auto* from = hidden.source.ptr<std::uint8_t>(v);
     const auto* color = hidden.cover_bgr.ptr<std::uint8_t>(v);
@@ -240,6 +233,60 @@ std::array<std::uint16_t*, 3> BackgroundMemory::MeanRow(int v) {
 
 std::array<const std::uint16_t*, 3> BackgroundMemory::MeanRow(int v) const {
   return {mean16_[0].ptr<std::uint16_t>(v), mean16_[1].ptr<std::uint16_t>(v), mean16_[2].ptr<std::uint16_t>(v)};
+}
+
+void BackgroundMemory::NearChange(cv::Rect roi, cv::Mat* near) const {
+  HALFDR_CHECK(started() && near != nullptr);
+  const cv::Rect all(cv::Point(), size());
+  roi &= all;
+  if (near->size() != size() || near->type() != CV_8UC1) *near = cv::Mat::zeros(size(), CV_8UC1);
+  const int radius = params_.change_radius_px;
+  if (radius == 0) {
+    (*near)(roi).setTo(255);
+    return;
+  }
+  // A box of side 2 radius + 1 around each pixel holds a mark when its sum in the integral
+  // image of the marks, over roi grown by the radius, is not 0.
+  const cv::Rect grown =
+      cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
+  cv::Mat sums;
+  cv::integral(changed_(grown), sums, CV_32S);
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
+    const int top = std::max(v - radius, grown.y) - grown.y;
+    const int bottom = std::min(v + radius + 1, grown.y + grown.height) - grown.y;
+    const auto* upper = sums.ptr<std::int32_t>(top);
+    const auto* lower = sums.ptr<std::int32_t>(bottom);
+    auto* out = near->ptr<std::uint8_t>(v);
+    for (int u = roi.x; u < roi.x + roi.width; ++u) {
+      const int left = std::max(u - radius, grown.x) - grown.x;
+      const int right = std::min(u + radius + 1, grown.x + grown.width) - grown.x;
+      out[u] = lower[right] - lower[left] - upper[right] + upper[left] > 0 ? 255 : 0;
+    }
+  }
+}
+
+void BackgroundMemory::RememberedDepth(cv::Rect roi, cv::Mat* depth_mm) const {
+  HALFDR_CHECK(started() && depth_mm != nullptr);
+  roi &= cv::Rect(cv::Point(), size());
+  if (depth_mm->size() != size() || depth_mm->type() != CV_16UC1) *depth_mm = cv::Mat::zeros(size(), CV_16UC1);
+  depth_mm_(roi).copyTo((*depth_mm)(roi));
+  if (past_depth_mm_.empty()) return;
+  const std::uint8_t kFromPast = static_cast<std::uint8_t>(MemorySource::kPast);
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
+    const auto* source = source_.ptr<std::uint8_t>(v);
+    const auto* past = past_depth_mm_.ptr<std::uint16_t>(v);
+    auto* out = depth_mm->ptr<std::uint16_t>(v);
+    for (int u = roi.x; u < roi.x + roi.width; ++u) {
+      if (out[u] == kNoDepth && source[u] == kFromPast) out[u] = past[u];
+    }
+  }
+}
+
+void BackgroundMemory::ForgetDepth(const cv::Mat& where, cv::Rect roi) {
+  HALFDR_CHECK(started() && where.size() == size() && where.type() == CV_8UC1);
+  roi &= cv::Rect(cv::Point(), size());
+  depth_mm_(roi).setTo(0, where(roi));
+  if (!past_depth_mm_.empty()) past_depth_mm_(roi).setTo(0, where(roi));
 }
 
 double BackgroundMemory::AgeAt(int v, int u, double t_s) const {

@@ -45,6 +45,7 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
   const ParallelViewReport report = rig_.ParallelView();
   side_baselines_m_ = {std::abs(report.left.offset_C_mm.x()) * 1e-3, std::abs(report.right.offset_C_mm.x()) * 1e-3};
   rectification_ = PlanRectification(rig_);
+  center_rays_ = rig_.center().ImageRays();
   if (rectification_.service == RigService::kRectified) {
     warnings_.push_back("the rig is served " + rectification_.Describe());
   }
@@ -53,7 +54,7 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
 
 HalfDrPipeline::~HalfDrPipeline() = default;
 
-void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, HalfDrResult* result) {
+void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrResult* result) {
   HALFDR_CHECK(result != nullptr);
   result->notes.clear();
   ProblemList problems;
@@ -67,8 +68,12 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
                    " view, but the rig has no " + ToString(role) + " camera");
     }
   }
+  const cv::Mat& past_bgr = past.color_bgr;
   if (!past_bgr.empty() && (past_bgr.type() != CV_8UC3 || past_bgr.size() != center.color_bgr.size())) {
     problems.Add("past image: should be 8-bit BGR of the center camera's size");
+  }
+  if (!past.depth_mm.empty() && (past.depth_mm.type() != CV_16UC1 || past.depth_mm.size() != center.color_bgr.size())) {
+    problems.Add("past depth: should be 16-bit millimetres (CV_16UC1) of the center camera's size");
   }
   problems.ThrowIfAny();
 
@@ -117,7 +122,12 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
   }
   result->times.arm_area_ms = MillisecondsSince(start);
 
-  // B. The hidden area.
+  // The memory starts (again) before the search: the visibility test reads its depth.
+  const double t_s = static_cast<double>(frame.timestamp_us) * 1e-6;
+  const bool remember = params_.memory.enabled;
+  if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, past.depth_mm, center.color_bgr.size());
+
+  // B. The hidden area, and the matches that contradict what the center saw.
   start = std::chrono::steady_clock::now();
   HiddenAreaInput input;
   const ArmArea& center_area = result->arm[CameraRole::kCenter];
@@ -143,6 +153,8 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
   }
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
+  if (remember) memory_.RememberedDepth(result->hidden.box, &remembered_depth_mm_);
+  RejectBehindMemory(frame, remember ? remembered_depth_mm_ : past.depth_mm, result);
   result->times.hidden_area_ms = MillisecondsSince(start);
 
   // Only the arm's pixels are recovered and filled: what follows works inside its box.
@@ -165,9 +177,6 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
 
   // C. The memory (or the past image) where nobody saw the background, and the blend.
   start = std::chrono::steady_clock::now();
-  const double t_s = static_cast<double>(frame.timestamp_us) * 1e-6;
-  const bool remember = params_.memory.enabled;
-  if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, center.color_bgr.size());
   if (remember) {
     memory_.Steady(&result->hidden, arm_box);
     memory_.Image(&memory_bgr_, &memory_known_, arm_box);
@@ -205,6 +214,29 @@ void HalfDrPipeline::Process(const Triplet& frame, const cv::Mat& past_bgr, Half
     }
   }
   result->times.class_image_ms = MillisecondsSince(start);
+}
+
+void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& memory_depth_mm, HalfDrResult* result) {
+  result->rejected_behind_px = 0;
+  if (!params_.visibility.enabled || memory_depth_mm.empty() || result->hidden.box.empty()) return;
+  VisibilityInput input;
+  input.center = &rig_.center();
+  input.center_rays = center_rays_;
+  input.memory_depth_mm = memory_depth_mm;
+  // Near a change the center saw, the memory may be out of date (visibility.h).
+  if (params_.memory.enabled && params_.memory.change_radius_px > 0) {
+    memory_.NearChange(result->hidden.box, &near_change_);
+    input.near_change = near_change_;
+  }
+  const double focal_px = rig_.center().intrinsics().fx;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CameraRole role = kSideRoles[k];
+    const RgbdView& view = frame.views[role];
+    if (!rig_.has(role) || !view.present()) continue;
+    input.sides[k] = {&rig_.camera(role), view.depth_mm, result->arm[role].mask, focal_px * side_baselines_m_[k]};
+  }
+  result->rejected_behind_px = RejectMatchesBehindMemory(input, params_.visibility, &result->hidden, &seen_gone_);
+  if (params_.memory.enabled) memory_.ForgetDepth(seen_gone_, result->hidden.box);
 }
 
 int HalfDrPipeline::MarkAges(const cv::Mat& arm_mask, bool no_past, double t_s, HalfDrResult* result) const {

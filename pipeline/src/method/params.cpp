@@ -94,6 +94,17 @@ const std::vector<NumericParam>& NumericParams() {
       {"memory_edge_px", "Memory: center pixels this near the arm area are not taken (the arm's edge)", 0, 50, true,
        true, [](const HalfDrParams& p) { return static_cast<double>(p.memory.edge_px); },
        [](HalfDrParams* p, double v) { p->memory.edge_px = static_cast<int>(v); }},
+      {"visibility",
+       "1: a side match behind the surface the memory holds is kept only where a side camera sees that surface gone; 0: off",
+       0, 1, true, true, [](const HalfDrParams& p) { return p.visibility.enabled ? 1.0 : 0.0; },
+       [](HalfDrParams* p, double v) { p->visibility.enabled = v != 0; }},
+      {"visibility_behind_px",
+       "Visibility: how far behind the remembered surface, in pixels of disparity, a match contradicts it (and free space is seen)",
+       0, 100, true, false, [](const HalfDrParams& p) { return p.visibility.behind_px; },
+       [](HalfDrParams* p, double v) { p->visibility.behind_px = v; }},
+      {"visibility_window_px", "Visibility: the free-space test's window around a projection, in pixels either side",
+       0, 10, true, true, [](const HalfDrParams& p) { return static_cast<double>(p.visibility.window_px); },
+       [](HalfDrParams* p, double v) { p->visibility.window_px = static_cast<int>(v); }},
   };
   return table;
 }

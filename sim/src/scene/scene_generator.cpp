@@ -43,6 +43,14 @@ const std::vector<Kind>& Kinds() {
                     "where class c grows"},
       {"debris_near_board", "debris a few centimetres in front of the board: two background layers close together, where "
                             "a small depth error picks the wrong one"},
+      {"tower", "4 to 12 blocks dropped onto one spot before the board, stacked or toppled: block faces no side sensor "
+                "sees, with the floor and the board far behind them"},
+      {"pile", "6 to 12 blocks dropped over a patch of the work area: a wide heap with gaps, ledges and faces hidden "
+               "from one side or both"},
+      {"rods", "a comb of thin upright rods behind the working point: surfaces a few pixels wide, each hiding a strip "
+               "of the board from one side sensor"},
+      {"plates", "thin plates standing on edge at several yaws, and one raised on posts: edges a few pixels thick "
+                 "and surfaces seen at grazing angles"},
   };
   return kinds;
 }
@@ -285,8 +293,41 @@ std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed,
     const Eigen::Vector3d size(draw.Jitter(0.16, 0.1), draw.Jitter(0.30, 0.1), top);
     bodies.Box("pedestal", size, {draw.Jitter(0.36, 0.03), draw(-0.02, 0.02), top / 2}, origin0, draw(-8, 8), "debris");
     scatter = {2, small_block, {0.45, -0.25}, {0.55, 0.25}, 0.06};
-  } else {  // debris_near_board
+  } else if (kind == "debris_near_board") {
     scatter = {5, Eigen::Vector3d(0.2, 0.2, 0.1), {0.50, -0.3}, {draw(0.54, 0.57), 0.3}, 0.06};
+  } else if (kind == "tower") {
+    const int count = 4 + static_cast<int>(draw(0, 9));  // 4 to 12
+    const double x0 = draw(0.45, 0.58), y0 = draw(-0.06, 0.06);
+    scatter = {count, Eigen::Vector3d(draw.Jitter(0.12, 0.15), draw.Jitter(0.10, 0.15), draw.Jitter(0.07, 0.15)),
+               {x0 - 0.015, y0 - 0.015}, {x0 + 0.015, y0 + 0.015}, 0.02};
+  } else if (kind == "pile") {
+    const int count = 6 + static_cast<int>(draw(0, 7));  // 6 to 12
+    const double x0 = draw(0.38, 0.50), y0 = draw(-0.05, 0.05);
+    scatter = {count, Eigen::Vector3d(draw.Jitter(0.11, 0.15), draw.Jitter(0.09, 0.15), draw.Jitter(0.06, 0.15)),
+               {x0 - 0.09, y0 - 0.14}, {x0 + 0.09, y0 + 0.14}, 0.03};
+  } else if (kind == "rods") {
+    const int count = 6 + static_cast<int>(draw(0, 5));  // 6 to 10
+    const double x0 = draw(0.45, 0.56), spacing = draw(0.045, 0.07), yaw = draw(-10, 10);
+    for (int k = 0; k < count; ++k) {
+      const double side = draw(0.010, 0.018), height = draw(0.18, 0.38);
+      const double y = (k - 0.5 * (count - 1)) * spacing;
+      bodies.Box("rod_" + std::to_string(k), {side, side, height}, {draw(-0.01, 0.01), y, height / 2},
+                 Eigen::Vector3d(x0, 0, 0), yaw, "steel");
+    }
+  } else {  // plates
+    const int count = 3 + static_cast<int>(draw(0, 3));  // 3 to 5 on edge
+    for (int k = 0; k < count; ++k) {
+      const double length = draw(0.16, 0.28), thickness = draw(0.006, 0.012), height = draw(0.10, 0.26);
+      const Eigen::Vector3d at(draw(0.36, 0.60), draw(-0.28, 0.28), 0);
+      bodies.Box("plate_" + std::to_string(k), {length, thickness, height}, {0, 0, height / 2}, at, draw(-80, 80), "steel");
+    }
+    const double top = draw(0.12, 0.2), x0 = draw(0.42, 0.52);
+    bodies.Box("table_top", {draw(0.16, 0.22), draw(0.22, 0.32), 0.008}, {0, 0, top + 0.004}, Eigen::Vector3d(x0, 0, 0),
+               draw(-15, 15), "debris");
+    for (double y : {-0.09, 0.09}) {
+      bodies.Box(y < 0 ? "table_post_right" : "table_post_left", {0.012, 0.012, top}, {0, y, top / 2},
+                 Eigen::Vector3d(x0, 0, 0), 0, "steel");
+    }
   }
 
   // Drops whose blocks all settle in the work area: another scatter stream of the same

@@ -7,6 +7,8 @@
 #include <optional>
 #include <set>
 
+#include <unistd.h>
+
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/format.h"
@@ -15,6 +17,7 @@
 #include "halfdr/method/params.h"
 #include "halfdr/sim/scene/frame_range.h"
 #include "halfdr/sim/scene/scene.h"
+#include "halfdr/sim/scene/scene_generator.h"
 #include "halfdr/sim/sensor/sensor_model.h"
 
 namespace halfdr::sim {
@@ -74,6 +77,69 @@ void CheckEach(yaml::MapReader& map, const std::string& key, const std::vector<s
   }
 }
 
+// The sequence of seeds under `key` of `map` into *seeds (integers >= 0, each once).
+void ReadSeeds(yaml::MapReader& map, const std::string& key, std::vector<std::uint64_t>* seeds) {
+  const YAML::Node node = map.Child(key);
+  if (!node.IsSequence()) {
+    map.Problem(key, key + " (" + yaml::Describe(node) + ") should be a sequence of integers >= 0");
+    return;
+  }
+  if (!CheckList(map, key, "seed (an integer >= 0)")) return;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string text = node[i].IsScalar() ? node[i].Scalar() : "";
+    const bool digits = !text.empty() && text.size() <= 19 &&
+                        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits) {
+      ElementProblem(map, node, i, key, "expected an integer seed >= 0 (at most 19 digits)");
+      continue;
+    }
+    seeds->push_back(std::stoull(text));
+  }
+}
+
+// Where the scenes of a grid's generated: section are written: the same kind and seed give
+// the same files, so every sweep shares them (HALFDR_GENERATED_SCENES_DIR, else a
+// directory in the system's temporary one).
+fs::path GeneratedScenesDir() {
+  const char* dir = std::getenv("HALFDR_GENERATED_SCENES_DIR");
+  return dir != nullptr && *dir != '\0' ? fs::path(dir) : fs::temp_directory_path() / "halfdr-generated-scenes";
+}
+
+// Writes the scene of `kind` and `seed` (with the shipped rig, robot, orbit and board) into
+// the generated scenes' directory, unless it is there; returns its path. Written in a
+// directory of its own, then moved in file by file (meshes first): sweeps running side by
+// side (a cluster's shards) each see the whole scene or none.
+fs::path GeneratedScene(const std::string& kind, std::uint64_t seed) {
+  const fs::path dir = GeneratedScenesDir();
+  const std::string stem = kind + "_" + std::to_string(seed);
+  const fs::path scene = dir / (stem + ".yaml");
+  if (fs::exists(scene)) return scene;
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw InputError(dir.string() + ": cannot create the generated scenes' directory: " + error.message());
+  const fs::path work = dir / (".partial_" + stem + "_" + std::to_string(static_cast<unsigned long>(::getpid())));
+  fs::create_directories(work, error);
+  if (error) throw InputError(work.string() + ": cannot create the directory: " + error.message());
+  SceneAssets assets;
+  assets.rig = "halfdr://scenes/rigs/paper_rig.yaml";
+  assets.urdf = "halfdr://robots/hp3j/hp3j.urdf";
+  assets.orbit = "halfdr://robots/hp3j/debris_removal_orbit.yaml";
+  assets.texture = "halfdr://scenes/textures/brick_wall.png";
+  std::vector<fs::path> written;
+  try {
+    written = GenerateScene(kind, seed, work / (stem + ".yaml"), assets);
+  } catch (...) {
+    fs::remove_all(work, error);
+    throw;
+  }
+  // The scene file is written first; moved in last, after the meshes it names.
+  std::rotate(written.begin(), written.begin() + 1, written.end());
+  for (const fs::path& file : written) fs::rename(file, dir / file.filename(), error);
+  fs::remove_all(work, error);
+  if (!fs::exists(scene)) throw InputError(scene.string() + ": cannot write the generated scene");
+  return scene;
+}
+
 // A path as the grid file gives it: found from the grid file's directory when relative.
 fs::path FromGridFile(const fs::path& file, const std::string& as_written) {
   const fs::path path(as_written);
@@ -91,33 +157,62 @@ Grid LoadGrid(const fs::path& file) {
   Grid grid;
 
   const std::string frames = s.String("frames", "");
-  const std::vector<std::string> scenes = s.Strings("scenes");
-  if (CheckList(s, "scenes", "scene file (relative to the grid file)") && scenes.size() == s.Child("scenes").size()) {
-    const YAML::Node node = s.Child("scenes");
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      Grid::SceneEntry entry;
-      entry.as_written = scenes[i];
-      entry.path = FromGridFile(file, scenes[i]);
-      // Loaded now, so that a bad scene or frame range stops the sweep before its first run.
-      std::optional<Scene> scene;
+  // Loads a scene now, so that a bad scene or frame range stops the sweep before its first
+  // run; `problem` reports what is wrong with it where the grid names it.
+  const auto add_scene = [&](Grid::SceneEntry entry, const std::function<void(const std::string&)>& problem) {
+    std::optional<Scene> scene;
+    try {
+      scene.emplace(Scene::Load(entry.path));
+      entry.seed = scene->seed;
+      entry.name = scene->name;
+      if (entry.group.empty()) entry.group = scene->name;
+      entry.may_change = scene->MayChange();
+    } catch (const InputError& e) {
+      problem(e.what());
+    }
+    if (scene) {
       try {
-        scene.emplace(Scene::Load(entry.path));
-        entry.seed = scene->seed;
-        entry.name = scene->name;
-        entry.may_change = scene->MayChange();
+        const FrameRange range = ParseFrames(frames, scene->orbit.num_frames());
+        entry.frames = std::to_string(range.begin) + ":" + std::to_string(range.end);
       } catch (const InputError& e) {
-        ElementProblem(s, node, i, "scenes", e.what());
+        s.Problem("frames", "scene \"" + entry.as_written + "\" (" + std::to_string(scene->orbit.num_frames()) +
+                                " frames): " + e.what());
       }
-      if (scene) {
-        try {
-          const FrameRange range = ParseFrames(frames, scene->orbit.num_frames());
-          entry.frames = std::to_string(range.begin) + ":" + std::to_string(range.end);
-        } catch (const InputError& e) {
-          s.Problem("frames", "scene \"" + scenes[i] + "\" (" + std::to_string(scene->orbit.num_frames()) +
-                                  " frames): " + e.what());
+    }
+    grid.scenes.push_back(entry);
+  };
+  const bool generated = s.Has("generated");
+  if (!generated || s.Has("scenes")) {
+    const std::vector<std::string> scenes = s.Strings("scenes");
+    if (CheckList(s, "scenes", "scene file (relative to the grid file)") && scenes.size() == s.Child("scenes").size()) {
+      const YAML::Node node = s.Child("scenes");
+      for (std::size_t i = 0; i < scenes.size(); ++i) {
+        Grid::SceneEntry entry;
+        entry.as_written = scenes[i];
+        entry.path = FromGridFile(file, scenes[i]);
+        add_scene(entry, [&](const std::string& message) { ElementProblem(s, node, i, "scenes", message); });
+      }
+    }
+  }
+  if (generated) {
+    yaml::MapReader g = s.Map("generated", "generated");
+    const std::vector<std::string> kinds = g.Strings("kinds");
+    std::vector<std::uint64_t> seeds;
+    ReadSeeds(g, "seeds", &seeds);
+    if (CheckList(g, "kinds", "scene kind (halfdr scene kinds)")) {
+      CheckEach(g, "kinds", kinds, [](const std::string& kind) { KindDescription(kind); });
+    }
+    g.RejectUnknownKeys();
+    if (problems.empty()) {
+      for (const std::string& kind : kinds) {
+        for (std::uint64_t seed : seeds) {
+          Grid::SceneEntry entry;
+          entry.as_written = "generated:" + kind + ":" + std::to_string(seed);
+          entry.group = kind;
+          entry.path = GeneratedScene(kind, seed);
+          add_scene(entry, [&](const std::string& message) { g.Problem("kinds", entry.as_written + ": " + message); });
         }
       }
-      grid.scenes.push_back(entry);
     }
   }
 
@@ -146,23 +241,7 @@ Grid LoadGrid(const fs::path& file) {
     }
   }
 
-  if (s.Has("seeds")) {
-    const YAML::Node node = s.Child("seeds");
-    if (!node.IsSequence()) {
-      s.Problem("seeds", "seeds (" + yaml::Describe(node) + ") should be a sequence of integers >= 0");
-    } else if (CheckList(s, "seeds", "seed (an integer >= 0)")) {
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        const std::string text = node[i].IsScalar() ? node[i].Scalar() : "";
-        const bool digits = !text.empty() && text.size() <= 19 &&
-                            std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (!digits) {
-          ElementProblem(s, node, i, "seeds", "expected an integer seed >= 0 (at most 19 digits)");
-          continue;
-        }
-        grid.seeds.push_back(std::stoull(text));
-      }
-    }
-  }
+  if (s.Has("seeds")) ReadSeeds(s, "seeds", &grid.seeds);
 
   grid.frames = frames;
   grid.every = s.Integer("every", 1, 1, static_cast<int>(limits::kMaxFrames));

@@ -231,3 +231,44 @@ std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Fig
 }
 
 }  // namespace halfdr::sim
+
+namespace halfdr::sim {
+
+nlohmann::json PooledEval(const std::vector<const Result*>& lines, const std::string& group, const std::string& sensor,
+                          const std::string& mode) {
+  // Each ratio's numerator, taken back from the ratio and its denominator (exact once
+  // rounded: both are pixel counts), and the denominators, added over the lines.
+  struct Ratio {
+    const char* figure;
+    const char* pixels;
+    std::int64_t part = 0, whole = 0;
+  };
+  std::array<Ratio, 3> ratios = {{{"precision", "recovered_pixels"},
+                                  {"recall", "recoverable_pixels"},
+                                  {"class_c_detection", "class_c_pixels"}}};
+  for (const Result* line : lines) {
+    for (Ratio& r : ratios) {
+      const double whole = At(line->figures, {r.pixels});
+      if (!std::isfinite(whole)) {
+        throw InputError(line->where + ": run \"" + line->run + "\" has no " + r.pixels + "; its " + r.figure +
+                         " cannot be pooled (was it written by an older halfdr?)");
+      }
+      const double ratio = At(line->figures, {r.figure});
+      r.whole += static_cast<std::int64_t>(std::llround(whole));
+      if (whole > 0 && std::isfinite(ratio)) r.part += static_cast<std::int64_t>(std::llround(ratio * whole));
+    }
+  }
+  nlohmann::json figures = {{"mode", mode}, {"runs", lines.size()}};
+  for (const Ratio& r : ratios) {
+    figures[r.pixels] = r.whole;
+    if (r.whole > 0) {
+      figures[r.figure] = static_cast<double>(r.part) / static_cast<double>(r.whole);
+    } else {
+      figures[r.figure] = nullptr;
+      figures["absent"][r.figure] = std::string("no ") + r.pixels + " in the pooled runs";
+    }
+  }
+  return {{"pool", group}, {"scene", group}, {"sensor", sensor}, {"runs", lines.size()}, {"modes", {{mode, figures}}}};
+}
+
+}  // namespace halfdr::sim

@@ -72,7 +72,7 @@ TEST(StereoImportTest, DepthsArmAndTrueClassesFollowFromTheDisparities) {
   DatasetTruthSource source(pair.options.out, {true, false, 1.0});
   EXPECT_TRUE(source.rig().has(CameraRole::kLeft));
   EXPECT_FALSE(source.rig().has(CameraRole::kRight));
-  EXPECT_TRUE(source.PastImage().empty());
+  EXPECT_TRUE(!source.PastView().present());
   Triplet triplet;
   TruthFrame truth;
   ASSERT_TRUE(source.Next(&triplet, &truth));

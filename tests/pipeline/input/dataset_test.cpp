@@ -47,7 +47,7 @@ TEST(DatasetTest, WrittenFramesReadBackLosslessly) {
       FrameRecord record{10 + i, 333333 * i, Eigen::Vector2d(0.1 * i, -1.0 / 3)};
       writer.WriteFrame(record, Images(i).Named());
     }
-    writer.WritePastImage(Images(7).color);
+    writer.WritePastView({Images(7).color, Images(7).depth, cv::Mat()});
   }
   const DatasetReader reader(dir.path() / "ds");
   ASSERT_EQ(reader.num_frames(), 3);
@@ -68,7 +68,9 @@ TEST(DatasetTest, WrittenFramesReadBackLosslessly) {
     EXPECT_EQ(cv::norm(depth, expected.depth, cv::NORM_INF), 0);
   }
   EXPECT_TRUE(reader.has_past_image());
-  EXPECT_EQ(cv::norm(reader.ReadPastImage(), Images(7).color, cv::NORM_INF), 0);
+  const RgbdView past = reader.ReadPastView();
+  EXPECT_EQ(cv::norm(past.color_bgr, Images(7).color, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(past.depth_mm, Images(7).depth, cv::NORM_INF), 0);
 }
 
 // Recorded or imported data may come without a robot: no robot section, no joints.

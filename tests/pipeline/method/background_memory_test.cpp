@@ -31,12 +31,12 @@ cv::Vec3b MemoryColor(const BackgroundMemory& memory, int v, int u) {
 
 TEST(BackgroundMemoryTest, StartsFromThePastImageOfUnknownAge) {
   BackgroundMemory memory;
-  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   EXPECT_EQ(MemoryColor(memory, 3, 3), cv::Vec3b(10, 20, 30));
   EXPECT_EQ(memory.SourceAt(3, 3), MemorySource::kPast);
   EXPECT_TRUE(std::isinf(memory.AgeAt(3, 3, 5.0)));
   BackgroundMemory empty;
-  empty.Reset(cv::Mat(), kSize);
+  empty.Reset(cv::Mat(), cv::Mat(), kSize);
   cv::Mat image, known;
   empty.Image(&image, &known);
   EXPECT_EQ(cv::countNonZero(known), 0);
@@ -47,7 +47,7 @@ TEST(BackgroundMemoryTest, TheCenterReplacesWhatChangedOutsideTheArmAndItsEdge) 
   BackgroundMemoryParams params;
   params.edge_px = 1;
   BackgroundMemory memory(params);
-  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   memory.ObserveCenter(Color({100, 110, 120}), Depth(1500), ArmMask(), 2.0);
   EXPECT_EQ(MemoryColor(memory, 3, 2), cv::Vec3b(100, 110, 120));  // far from the arm
   EXPECT_EQ(memory.SourceAt(3, 2), MemorySource::kCenter);
@@ -62,7 +62,7 @@ TEST(BackgroundMemoryTest, AgreeingObservationsAreAveragedAndAChangeStartsAfresh
   BackgroundMemoryParams params;
   params.max_samples = 4;
   BackgroundMemory memory(params);
-  memory.Reset(cv::Mat(), kSize);
+  memory.Reset(cv::Mat(), cv::Mat(), kSize);
   // Noise of +-4 levels around 100 on a wall at 1.5 m: the mean of the last four.
   const int levels[] = {104, 96, 104, 96, 104, 96};
   for (int k = 0; k < 6; ++k) memory.ObserveCenter(Color(cv::Scalar::all(levels[k])), Depth(1500 + k), cv::Mat(), k);
@@ -99,7 +99,7 @@ BackgroundMemoryParams FromSides() {
 
 TEST(BackgroundMemoryTest, ARecoveredPixelReplacesWhatTheCenterSawOnlyWhenConfirmed) {
   BackgroundMemory memory(FromSides());
-  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   memory.ObserveCenter(Color({50, 50, 50}), Depth(1500), cv::Mat(), 0.0);
   // One recovered match 300 mm off: a wrong match, or a change; it waits.
   memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
@@ -128,12 +128,12 @@ TEST(BackgroundMemoryTest, WithoutSidesARecoveredPixelOnlyRenewsOrFillsWhatIsNot
   BackgroundMemoryParams params;
   params.replace_from_sides = false;
   BackgroundMemory memory(params);
-  memory.Reset(cv::Mat(), kSize);
+  memory.Reset(cv::Mat(), cv::Mat(), kSize);
   memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
   for (double t : {1.0, 2.0, 3.0}) memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), t);
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
   BackgroundMemory empty(params);
-  empty.Reset(cv::Mat(), kSize);
+  empty.Reset(cv::Mat(), cv::Mat(), kSize);
   empty.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   EXPECT_EQ(MemoryColor(empty, 2, 7), cv::Vec3b(90, 90, 90));
   EXPECT_EQ(empty.SourceAt(2, 7), MemorySource::kLeft);
@@ -141,7 +141,7 @@ TEST(BackgroundMemoryTest, WithoutSidesARecoveredPixelOnlyRenewsOrFillsWhatIsNot
 
 TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOneItsOwn) {
   BackgroundMemory memory;
-  memory.Reset(cv::Mat(), kSize);
+  memory.Reset(cv::Mat(), cv::Mat(), kSize);
   // The center saw 100 and 104 there (mean 102) before the arm came.
   memory.ObserveCenter(Color({100, 100, 100}), Depth(1200), cv::Mat(), 0.0);
   memory.ObserveCenter(Color({104, 104, 104}), Depth(1200), cv::Mat(), 0.1);
@@ -163,7 +163,7 @@ TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOne
   BackgroundMemoryParams off;
   off.steady = false;
   BackgroundMemory plain(off);
-  plain.Reset(Color({100, 100, 100}), kSize);
+  plain.Reset(Color({100, 100, 100}), cv::Mat(), kSize);
   HiddenArea kept = Recovered(1200, {101, 101, 101});
   EXPECT_EQ(plain.Steady(&kept), 0);
   EXPECT_EQ(kept.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(101, 101, 101));
@@ -174,7 +174,7 @@ TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {
   params.confirm_frames = 3;
   params.change_radius_px = 0;  // the center saw no change here: replaced anywhere
   BackgroundMemory memory(params);
-  memory.Reset(cv::Mat(), kSize);
+  memory.Reset(cv::Mat(), cv::Mat(), kSize);
   memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
   memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   memory.ObserveRecovered(Recovered(1200, {90, 90, 90}), 2.0);
@@ -185,7 +185,7 @@ TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {
 
 TEST(BackgroundMemoryTest, AnAgreeingRecoveredPixelRenewsTheTimeAndKeepsTheCentersColor) {
   BackgroundMemory memory;
-  memory.Reset(cv::Mat(), kSize);
+  memory.Reset(cv::Mat(), cv::Mat(), kSize);
   memory.ObserveCenter(Color({150, 150, 150}), Depth(1500), cv::Mat(), 0.0);
   memory.ObserveRecovered(Recovered(1505, {154, 150, 150}), 1.0);
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(150, 150, 150));
@@ -195,14 +195,14 @@ TEST(BackgroundMemoryTest, AnAgreeingRecoveredPixelRenewsTheTimeAndKeepsTheCente
 
 TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsConfirmed) {
   BackgroundMemory memory;
-  memory.Reset(Color({10, 20, 30}), kSize);
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   memory.ObserveRecovered(Recovered(1200, {12, 20, 30}), 1.0);  // the past image's color
   EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(10, 20, 30));
   EXPECT_DOUBLE_EQ(memory.AgeAt(2, 7, 1.5), 0.5);  // seen again at 1 s
   // Where the center has seen nothing change, the past image is right: a confirmed match
   // of another color does not replace it.
   BackgroundMemory unchanged(FromSides());
-  unchanged.Reset(Color({10, 20, 30}), kSize);
+  unchanged.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   unchanged.ObserveCenter(Color({10, 20, 30}), Depth(1200), ArmMask(), 0.5);
   unchanged.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   unchanged.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
@@ -211,7 +211,7 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsCo
   // The center saw the background change beside the arm (column 2): now the match,
   // confirmed, replaces the past image.
   BackgroundMemory other(FromSides());
-  other.Reset(Color({10, 20, 30}), kSize);
+  other.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   cv::Mat changed = Color({10, 20, 30});
   changed(cv::Rect(2, 0, 1, kSize.height)).setTo(cv::Scalar(90, 90, 90));
   other.ObserveCenter(changed, Depth(1200), ArmMask(), 0.5);
@@ -223,7 +223,7 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsCo
   BackgroundMemoryParams near = FromSides();
   near.change_radius_px = 2;
   BackgroundMemory far(near);
-  far.Reset(Color({10, 20, 30}), kSize);
+  far.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   far.ObserveCenter(changed, Depth(1200), ArmMask(), 0.5);
   far.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   far.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
@@ -232,7 +232,7 @@ TEST(BackgroundMemoryTest, ARecoveredPixelReplacesThePastImageWhenItAgreesOrIsCo
   // And with no radius, anywhere.
   near.change_radius_px = 0;
   BackgroundMemory anywhere(near);
-  anywhere.Reset(Color({10, 20, 30}), kSize);
+  anywhere.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
   anywhere.ObserveRecovered(Recovered(1200, {90, 90, 90}), 1.0);
   anywhere.ObserveRecovered(Recovered(1202, {91, 90, 90}), 2.0);
   EXPECT_EQ(MemoryColor(anywhere, 2, 7), cv::Vec3b(91, 90, 90));
@@ -256,8 +256,8 @@ TEST(BackgroundMemoryTest, SixteenPixelsAtATimeGiveWhatOneAtATimeGives) {
         const cv::Size size(37, 13);
         cv::Mat past(size, CV_8UC3);
         cv::randu(past, 0, 256);
-        wide.Reset(past, size);
-        tall.Reset(past.t(), cv::Size(size.height, size.width));
+        wide.Reset(past, cv::Mat(), size);
+        tall.Reset(past.t(), cv::Mat(), cv::Size(size.height, size.width));
         cv::RNG random(static_cast<std::uint64_t>(7 + edge_px + max_samples));
         cv::Mat base(size, CV_8UC3), base_depth(size, CV_16UC1);
         random.fill(base, cv::RNG::UNIFORM, 0, 256);

@@ -15,7 +15,7 @@ class FakeFrameSource final : public FrameSource {
   FakeFrameSource(Rig rig, std::vector<Triplet> frames) : rig_(std::move(rig)), frames_(std::move(frames)) {}
   const Rig& rig() const override { return rig_; }
   std::filesystem::path urdf_path() const override { return {}; }
-  cv::Mat PastImage() const override { return cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)); }
+  RgbdView PastView() const override { return {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()}; }
   int num_frames() const override { return static_cast<int>(frames_.size()); }
   bool Next(Triplet* triplet) override {
     if (next_ >= frames_.size()) return false;
@@ -57,7 +57,7 @@ TEST(HalfDrPipelineTest, RunsOnAFakeSourceWithGivenMasks) {
   Triplet frame;
   ASSERT_TRUE(source.Next(&frame));
   HalfDrResult result;
-  pipeline.Process(frame, source.PastImage(), &result);
+  pipeline.Process(frame, source.PastView(), &result);
   // The wall is seen by both side cameras behind the bar (the center's own depth stands in
   // for the arm's): every arm pixel is found, at 2 m, with the wall's color.
   EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kOwnSide)), 8 * 48);
@@ -84,7 +84,7 @@ TEST(HalfDrPipelineTest, AlphaWeightsTheArmAndOneMinusAlphaTheBackground) {
     params.alpha = c.alpha;
     HalfDrPipeline pipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), params);
     HalfDrResult result;
-    pipeline.Process(frame, cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), &result);
+    pipeline.Process(frame, {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()}, &result);
     ASSERT_EQ(result.cover_bgr.at<cv::Vec3b>(10, 31), wall) << c.alpha;
     EXPECT_EQ(result.half_dr_bgr.at<cv::Vec3b>(10, 31), c.expected) << "alpha " << c.alpha;
     // Outside the arm area the center image, whatever alpha.
@@ -93,7 +93,7 @@ TEST(HalfDrPipelineTest, AlphaWeightsTheArmAndOneMinusAlphaTheBackground) {
     HalfDrPipeline other(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
     other.set_alpha(c.alpha);
     HalfDrResult again;
-    other.Process(frame, cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), &again);
+    other.Process(frame, {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()}, &again);
     EXPECT_EQ(again.half_dr_bgr.at<cv::Vec3b>(10, 31), c.expected) << "set_alpha " << c.alpha;
   }
 }
@@ -104,7 +104,7 @@ TEST(HalfDrPipelineTest, AMissingCameraAPastImageAndEmptyDepthAreSaid) {
   frame.views.left() = RgbdView{};
   frame.views.right().depth_mm.setTo(0);
   HalfDrResult result;
-  pipeline.Process(frame, cv::Mat(), &result);
+  pipeline.Process(frame, RgbdView{}, &result);
   ASSERT_EQ(result.notes.size(), 3u);
   EXPECT_THAT(result.notes[0], ::testing::HasSubstr("left camera missing"));
   EXPECT_THAT(result.notes[1], ::testing::HasSubstr("right camera: its depth image is all zero"));
@@ -126,7 +126,7 @@ TEST(HalfDrPipelineTest, TheMemoryFillsWhatTheCenterSawBeforeTheArmCameOverIt) {
   after.timestamp_us = 1'250'000;
   after.views.left().depth_mm.setTo(0);  // no side camera sees behind the bar
   after.views.right().depth_mm.setTo(0);
-  const cv::Mat past(48, 64, CV_8UC3, cv::Scalar(10, 20, 30));
+  const RgbdView past{cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()};
   for (const bool remember : {true, false}) {
     HalfDrParams params;
     params.memory.enabled = remember;
@@ -168,7 +168,7 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
   frame.views.right().color_bgr = cv::Mat(40, 64, CV_8UC3);
   frame.views.left().depth_mm = cv::Mat(48, 64, CV_32FC1);
   try {
-    pipeline.Process(frame, cv::Mat(), &result);
+    pipeline.Process(frame, RgbdView{}, &result);
     ADD_FAILURE() << "bad images passed";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("right camera: color image of 64x40 pixels; the rig says 64x48"));
@@ -176,12 +176,12 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
   }
   frame = WallFrame();
   frame.views.center() = RgbdView{};
-  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: the center camera's view is missing");
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, RgbdView{}, &result), "frame 7: the center camera's view is missing");
   frame = WallFrame();
-  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(10, 10, CV_8UC3), &result),
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, {cv::Mat(10, 10, CV_8UC3), cv::Mat(), cv::Mat()}, &result),
                      "past image: should be 8-bit BGR of the center camera's size");
   frame.views.center().arm_mask = cv::Mat();
-  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "no arm mask given and no robot model");
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, RgbdView{}, &result), "no arm mask given and no robot model");
   HalfDrParams opaque_beyond_one;
   opaque_beyond_one.alpha = 1.5;
   EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), opaque_beyond_one),
@@ -196,7 +196,7 @@ TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
   for (RgbdView& view : frame.views) view.arm_mask = cv::Mat();
   frame.q = Eigen::VectorXd::Zero(3);
   HalfDrResult result;
-  EXPECT_INPUT_ERROR(pipeline.Process(frame, cv::Mat(), &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
+  EXPECT_INPUT_ERROR(pipeline.Process(frame, RgbdView{}, &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
 }
 
 TEST(HalfDrPipelineTest, ARigFarFromParallelIsServedRectifiedAndSaysWhy) {

@@ -46,7 +46,7 @@ TEST(SimulatorFrameSourceTest, ThePipelineRunsOnSimulatedFrames) {
   Triplet triplet;
   ASSERT_TRUE(source.Next(&triplet));
   HalfDrResult result;
-  pipeline.Process(triplet, source.PastImage(), &result);
+  pipeline.Process(triplet, source.PastView(), &result);
   const cv::Mat& truth = source.last().truth_class;
   // Every truth-class arm pixel is in the pipeline's arm area and the other way round, up
   // to the rasterizer's edge pixels.
@@ -90,7 +90,7 @@ TEST(SimulatorFrameSourceTest, TheZeroCrossingModeBeatsThePaperModeOnTheGroundTr
   Triplet triplet;
   HalfDrResult results[2];
   while (source.Next(&triplet)) {
-    for (int m = 0; m < 2; ++m) pipelines[static_cast<std::size_t>(m)]->Process(triplet, source.PastImage(), &results[m]);
+    for (int m = 0; m < 2; ++m) pipelines[static_cast<std::size_t>(m)]->Process(triplet, source.PastView(), &results[m]);
     const cv::Mat& truth_depth = source.last().arm_free.center().depth_mm;
     const cv::Mat& truth_color = source.last().arm_free.center().color_bgr;
     for (int v = 0; v < truth_depth.rows; ++v) {

@@ -28,7 +28,7 @@ class DatasetTruthSource final : public TruthSource {
 
   const Rig& rig() const override { return frames_.rig(); }
   Eigen::Isometry3d X_WBase() const override { return frames_.X_WBase(); }
-  cv::Mat PastImage() const override { return frames_.PastImage(); }
+  RgbdView PastView() const override { return frames_.PastView(); }
   int num_frames() const override { return frames_.num_frames(); }
   std::string name() const override;
   nlohmann::json Describe() const override;

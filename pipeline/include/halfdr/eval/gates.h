@@ -14,6 +14,8 @@
 //     - {figure: changed.psnr_db, beats: past_only, scene: block_falls, sensor: xtion}
 //     - {figure: precision, min: 0.9944, margin: 0.0011}  # the threshold's stated distance
 //                                                         # below the value it was set from
+//     - {figure: precision, min: 0.99, pool: tower}       # a sweep's runs pooled: every
+//                                                         # frame's pixels of one kind (all: every run)
 
 #include <filesystem>
 #include <optional>
@@ -41,7 +43,14 @@ struct Gate {
   // the figure's units; the results say how much of it the run leaves, and "thin" where the
   // run comes nearer the threshold than this. Not a threshold itself.
   std::optional<double> margin;
+  // In a sweep: the gate is on the figures pooled over the runs of this group (a generated
+  // scene's kind, or a scene's name; "all": every run), not on each run. Only figures made
+  // of pixel counts pool (kPoolableFigures).
+  std::string pool;
 };
+
+// The figures a pooled gate takes: ratios of pixel counts, which pool by adding the counts.
+inline constexpr const char* kPoolableFigures[] = {"precision", "recall", "class_c_detection"};
 
 struct GateFile {
   std::string file;
@@ -51,7 +60,8 @@ struct GateFile {
   static GateFile Load(const std::filesystem::path& path);
 };
 
-// Whether the gate applies to a run of this scene and sensor (its mode aside).
+// Whether the gate applies to a run of this scene and sensor (its mode aside). A pooled
+// gate applies to no single run.
 bool GateApplies(const Gate& gate, const std::string& scene, const std::string& sensor);
 
 // What a run is, for the checks before it starts.
@@ -85,7 +95,8 @@ struct GateResult {
   std::string message;      // one line: figure, value, threshold, margin (or why it failed)
 };
 
-// Checks every gate that applies to the evaluation's scene (eval's JSON, with its "modes").
+// Checks every gate that applies to the evaluation's scene (eval's JSON, with its "modes");
+// on a sweep's pooled figures (with "pool": the group), the pooled gates of that group.
 std::vector<GateResult> CheckGates(const GateFile& gates, const nlohmann::json& eval, const nlohmann::json* baseline);
 
 // The gates' results of one run.

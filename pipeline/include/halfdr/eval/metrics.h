@@ -79,6 +79,8 @@ struct Scores {
   std::int64_t arm_both = 0;
   std::int64_t arm_hidden = 0;
   std::int64_t arm_hidden_kept = 0;
+  // The side matches the visibility test rejected (HalfDrResult::rejected_behind_px).
+  std::int64_t rejected_behind = 0;
   double depth_error_correct_mm = 0;  // sums of |recovered - true| depth
   double depth_error_wrong_mm = 0;
   std::array<ColorError, 4> color;                            // by CoverMethod

@@ -83,8 +83,8 @@ class TruthSource {
   virtual ~TruthSource() = default;
   virtual const Rig& rig() const = 0;
   virtual Eigen::Isometry3d X_WBase() const = 0;
-  // The past image (center camera, no arm); empty when there is none.
-  virtual cv::Mat PastImage() const = 0;
+  // The past view (FrameSource::PastView): color and depth, each empty when there is none.
+  virtual RgbdView PastView() const = 0;
   virtual int num_frames() const = 0;
   // A name for people: the scene or the dataset.
   virtual std::string name() const = 0;

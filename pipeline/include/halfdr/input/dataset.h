@@ -9,6 +9,7 @@
 //   DIR/robot/NAME/...        a copy of the robot's URDF directory (meshes included)
 //   DIR/frames.csv            one line per complete frame: frame, timestamp_us, joints (rad)
 //   DIR/past_center_color.png the past image (center camera, no arm), when there is one
+//   DIR/past_center_depth.png its depth (16-bit, millimetres), when the past view has one
 //   DIR/frames/NNNNNN/*.png   the frame's images, e.g. center_color.png (8-bit BGR in
 //                             OpenCV, RGB in the file as PNG stores it), center_depth.png
 //                             (16-bit, millimetres, 0 = no return)
@@ -30,6 +31,7 @@
 #include <opencv2/core.hpp>
 
 #include "halfdr/geometry/rig.h"
+#include "halfdr/input/rgbd_view.h"
 
 namespace halfdr {
 
@@ -69,7 +71,8 @@ class DatasetWriter {
   DatasetWriter(const std::filesystem::path& dir, const Rig& rig,
                 const std::filesystem::path& urdf_source, DatasetInfo info, bool overwrite);
 
-  void WritePastImage(const cv::Mat& center_color_bgr);
+  // The past view (center camera, no arm): its color, and its depth when it has one.
+  void WritePastView(const RgbdView& past);
   // Writes the frame's images (names without ".png") and appends its line to frames.csv.
   void WriteFrame(const FrameRecord& record,
                   const std::vector<std::pair<std::string, const cv::Mat*>>& images);
@@ -104,7 +107,10 @@ class DatasetReader {
   // Whether frame i has that image (its file exists).
   bool HasImage(int i, const std::string& name) const;
   bool has_past_image() const;
-  cv::Mat ReadPastImage() const;
+  // The past view: color, and depth when the dataset has past_center_depth.png (empty
+  // otherwise). Throws InputError naming the file that is unreadable, or whose image is
+  // not of the expected type (or, for the depth, not of the color's size).
+  RgbdView ReadPastView() const;
   // What was read but is worth telling the user: the incomplete frames an interrupted run
   // left, a last line of frames.csv cut short. One line each.
   const std::vector<std::string>& warnings() const { return warnings_; }

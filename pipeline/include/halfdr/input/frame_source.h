@@ -19,16 +19,10 @@
 #include <opencv2/core.hpp>
 
 #include "halfdr/input/dataset.h"
+#include "halfdr/input/rgbd_view.h"
 #include "halfdr/geometry/rig.h"
 
 namespace halfdr {
-
-struct RgbdView {
-  cv::Mat color_bgr;
-  cv::Mat depth_mm;
-  cv::Mat arm_mask;
-  bool present() const { return !color_bgr.empty(); }
-};
 
 struct Triplet {
   int index = 0;
@@ -44,8 +38,10 @@ class FrameSource {
   // The robot's URDF; empty when the source gives arm masks instead.
   virtual std::filesystem::path urdf_path() const = 0;
   virtual Eigen::Isometry3d X_WBase() const { return Eigen::Isometry3d::Identity(); }
-  // The past image (center camera, no arm), or empty when the source has none.
-  virtual cv::Mat PastImage() const = 0;
+  // The past view: the center camera's color and depth before the arm came (no arm mask).
+  // Its color is empty when the source has none, its depth when the source has color only
+  // (datasets written before halfdr kept the past depth).
+  virtual RgbdView PastView() const = 0;
   // The number of frames, or -1 when it is not known in advance (live input).
   virtual int num_frames() const { return -1; }
   // The next triplet; false at the end.
@@ -62,7 +58,7 @@ class DatasetFrameSource final : public FrameSource {
   const Rig& rig() const override { return reader_.rig(); }
   std::filesystem::path urdf_path() const override { return reader_.urdf_path(); }
   Eigen::Isometry3d X_WBase() const override { return reader_.info().X_WBase; }
-  cv::Mat PastImage() const override;
+  RgbdView PastView() const override;
   int num_frames() const override { return reader_.num_frames(); }
   bool Next(Triplet* triplet) override;
   const DatasetReader& reader() const { return reader_; }

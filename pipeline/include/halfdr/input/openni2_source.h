@@ -41,7 +41,7 @@ struct OpenNi2Options {
   Rig rig;
   std::filesystem::path urdf;
   Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();
-  cv::Mat past_bgr;
+  RgbdView past;  // the past view (color and depth), each may be empty
   // Frames farther apart than this from the center depth frame are not one triplet. Half
   // the 30 Hz frame period: unsynchronized sensors always have a frame that close.
   std::int64_t max_skew_us = 17000;

@@ -73,8 +73,9 @@ class BackgroundMemory {
   explicit BackgroundMemory(BackgroundMemoryParams params = {});
 
   // Empties the memory and starts it from the past image (CV_8UC3, may be empty: then the
-  // memory starts with nothing) for images of `size`.
-  void Reset(const cv::Mat& past_bgr, cv::Size size);
+  // memory starts with nothing) and its depth (CV_16UC1 millimetres, 0 = unknown; may be
+  // empty: none; see RememberedDepth) for images of `size`.
+  void Reset(const cv::Mat& past_bgr, const cv::Mat& past_depth_mm, cv::Size size);
   bool started() const { return !samples_.empty(); }
   // The images' size (empty before Reset).
   cv::Size size() const { return samples_.size(); }
@@ -103,9 +104,21 @@ class BackgroundMemory {
   double AgeAt(int v, int u, double t_s) const;
   MemorySource SourceAt(int v, int u) const { return static_cast<MemorySource>(source_.at<std::uint8_t>(v, u)); }
   const cv::Mat& depth_mm() const { return depth_mm_; }
+  // *depth_mm (CV_16UC1 of the memory's size) inside `roi`: the depth of what the memory
+  // holds, the past view's depth where it still holds the past image, 0 where unknown;
+  // outside roi it is left as it was. The rules above take the past image's depth as
+  // unknown (its age is unknown too): only the visibility test reads it (visibility.h).
+  void RememberedDepth(cv::Rect roi, cv::Mat* depth_mm) const;
+  // Forgets the depth (its own and the past view's) inside `roi` where `where` (CV_8UC1)
+  // is not 0: a sensor has seen the remembered surface gone there.
+  void ForgetDepth(const cv::Mat& where, cv::Rect roi);
   // 255 where the center has seen the background change (an observation replaced what the
   // memory held), CV_8UC1.
   const cv::Mat& changed() const { return changed_; }
+  // *near (CV_8UC1 of the memory's size) is 255 inside `roi` where a pixel within
+  // change_radius_px lies in changed() (everywhere when the radius is 0: no limit), 0 there
+  // otherwise; outside roi it is left as it was.
+  void NearChange(cv::Rect roi, cv::Mat* near) const;
 
  private:
   BackgroundMemoryParams params_;
@@ -115,6 +128,7 @@ class BackgroundMemory {
 
   std::array<cv::Mat, 3> mean16_;  // CV_16UC1 B, G, R planes: the running mean in 1/16 levels
   cv::Mat depth_mm_;  // CV_16UC1, 0 = unknown
+  cv::Mat past_depth_mm_;  // CV_16UC1, the past view's depth; empty: none
   cv::Mat time_s_;    // CV_32FC1, seconds after time_base_s_; -inf = the past image or nothing
   cv::Mat samples_;   // CV_8UC1, 0 = nothing held
   cv::Mat source_;    // CV_8UC1, MemorySource
@@ -124,7 +138,7 @@ class BackgroundMemory {
   cv::Mat pending_call_;      // CV_32SC1, the ObserveRecovered call that left it
   cv::Mat pending_count_;     // CV_8UC1, how many frames in a row it has matched alike
   cv::Mat changed_;           // CV_8UC1, 255 where the center saw the background change
-  cv::Mat change_sums_;       // CV_32SC1, the integral image of changed_ around the box (a buffer)
+  cv::Mat near_change_;       // CV_8UC1, NearChange of the arm's box (a buffer)
   cv::Mat excluded_;          // CV_8UC1, the arm area grown by edge_px (a buffer)
   cv::Rect excluded_box_;     // where excluded_ was last set
   int recovered_calls_ = 0;

@@ -19,6 +19,7 @@
 #include "halfdr/method/background_memory.h"
 #include "halfdr/method/color_transfer.h"
 #include "halfdr/method/hidden_area.h"
+#include "halfdr/method/visibility.h"
 #include "halfdr/geometry/rectification.h"
 #include "halfdr/geometry/rig.h"
 #include "halfdr/robot/robot_model.h"
@@ -27,6 +28,9 @@ namespace halfdr {
 
 struct HalfDrParams {
   HiddenAreaParams hidden;
+  // Side matches behind the remembered surface, kept only where a sensor sees it gone
+  // (visibility.h).
+  VisibilityParams visibility;
   double alpha = 0.5;
   int margin_px = 0;  // arm masks grown by this much for calibration error
   // Where a camera's measured depth shows a surface nearer than the arm model by more than
@@ -67,6 +71,9 @@ struct HalfDrResult {
   // Per camera, the arm-model pixels kept as foreground in front of the arm (in the
   // center's class map: CoverClass::kForeground).
   PerCamera<int> foreground_px{};
+  // The side matches rejected as behind the remembered surface (visibility.h); in the
+  // class map they are the memory's fill (CoverClass::kPast).
+  int rejected_behind_px = 0;
 };
 
 class HalfDrPipeline {
@@ -88,14 +95,22 @@ class HalfDrPipeline {
 
   // Throws InputError when the frame does not fit the rig or the robot (image sizes and
   // types, joint angles) or the center view is missing. Frames come in time order: the
-  // background memory starts from past_bgr on the first frame, and again when a frame's
-  // timestamp is earlier than the last one's (a new sequence).
-  void Process(const Triplet& frame, const cv::Mat& past_bgr, HalfDrResult* result);
+  // background memory starts from the past view (its color, and its depth when it has one;
+  // either may be empty) on the first frame, and again when a frame's timestamp is earlier
+  // than the last one's (a new sequence).
+  void Process(const Triplet& frame, const RgbdView& past, HalfDrResult* result);
   const BackgroundMemory& memory() const { return memory_; }
   const ColorTransfer& colors() const { return colors_; }
 
  private:
+  // Rejects the side matches behind what the memory (or the past depth) holds.
+  void RejectBehindMemory(const Triplet& frame, const cv::Mat& memory_depth_mm, HalfDrResult* result);
+
   Rig rig_;
+  cv::Mat center_rays_;  // the center camera's ImageRays(), for the visibility test
+  cv::Mat near_change_;  // where the memory saw a change near the arm's box (a buffer)
+  cv::Mat remembered_depth_mm_;  // the memory's depth in the arm's box (a buffer)
+  cv::Mat seen_gone_;  // where a side camera saw the remembered surface gone (a buffer)
   const RobotModel* robot_;
   Eigen::Isometry3d X_WBase_;
   HalfDrParams params_;

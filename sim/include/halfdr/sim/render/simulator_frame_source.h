@@ -19,7 +19,9 @@ class SimulatorFrameSource final : public FrameSource {
   const Rig& rig() const override { return scene_.rig; }
   std::filesystem::path urdf_path() const override { return scene_.robot.urdf_path(); }
   Eigen::Isometry3d X_WBase() const override { return scene_.X_WBase; }
-  cv::Mat PastImage() const override { return simulator_.past_view().color_bgr; }
+  RgbdView PastView() const override {
+    return {simulator_.past_view().color_bgr, simulator_.past_view().depth_mm, cv::Mat()};
+  }
   int num_frames() const override;
   bool Next(Triplet* triplet) override;
 

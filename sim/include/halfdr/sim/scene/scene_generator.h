@@ -6,7 +6,8 @@
 // little; the same kind and seed give the same file, byte for byte.
 //
 // Kinds (what makes each hard is in KindDescription):
-//   u_channel, bin, stairs, pipes, debris_pile, overhang, arm_close, debris_near_board
+//   u_channel, bin, stairs, pipes, debris_pile, overhang, arm_close, debris_near_board,
+//   tower, pile, rods, plates
 
 #include <cstdint>
 #include <filesystem>

@@ -27,7 +27,7 @@ class SimulatorTruthSource final : public TruthSource {
 
   const Rig& rig() const override { return scene_.rig; }
   Eigen::Isometry3d X_WBase() const override { return scene_.X_WBase; }
-  cv::Mat PastImage() const override { return frames_.PastImage(); }
+  RgbdView PastView() const override { return frames_.PastView(); }
   int num_frames() const override { return frames_.num_frames(); }
   std::string name() const override { return scene_.name; }
   bool MayChange() const override { return scene_.MayChange(); }

@@ -9,7 +9,11 @@
 //
 // A grid file:
 //   sweep:
-//     scenes: [a.yaml, b.yaml]    # relative to the grid file
+//     scenes: [a.yaml, b.yaml]    # relative to the grid file; optional with generated:
+//     generated:                  # optional: scenes `halfdr scene generate` writes, one
+//       kinds: [tower, rods]      # per kind and seed (written once into
+//       seeds: [11, 23]           # $HALFDR_GENERATED_SCENES_DIR, default the system's
+//                                 # temporary directory's halfdr-generated-scenes)
 //     sensors: [perfect, xtion]   # sensor presets
 //     noise_levels: [0.5, 1, 2]   # optional, default [1]: the sensor model's noise scaled
 //     modes: [paper, zero-crossing]  # optional, default [zero-crossing]
@@ -39,6 +43,8 @@ struct Grid {
     std::uint64_t seed = 1;       // the scene's own seed
     std::string frames;           // the frame range evaluated, normalized to "A:B"
     std::string name;             // the scene's name (its file's name:), as eval's JSON says it
+    // What pooled figures group the scene by: a generated scene's kind, else its name.
+    std::string group;
     bool may_change = true;       // Scene::MayChange
   };
   std::vector<SceneEntry> scenes;

@@ -107,4 +107,11 @@ std::string CsvNumber(double v);
 // results.csv: a header, then one row per run: its id, axes, frames, every and figures.
 std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Figure>& figures);
 
+// The figures of a sweep's runs pooled (every frame's pixels added up), as the gates read an
+// evaluation: {"pool": group, "scene": group, "sensor": sensor, "runs": n, "modes": {mode:
+// {"precision", "recall", "class_c_detection" and their pixel counts}}}. The lines must
+// all be of one sensor and mode. Throws InputError naming a line that lacks a count.
+nlohmann::json PooledEval(const std::vector<const Result*>& lines, const std::string& group, const std::string& sensor,
+                          const std::string& mode);
+
 }  // namespace halfdr::sim
