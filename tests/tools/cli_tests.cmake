@@ -285,6 +285,16 @@ add_test(NAME accuracy.paper_scene_xtion_noise_level_2
 set_tests_properties(accuracy.paper_scene_xtion_noise_level_2 PROPERTIES LABELS accuracy TIMEOUT 600
                      ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
+# The held-out grid's generated scenes, written once for the benchmark and cli.shipped_scenes.
+set(generated_scenes ${CMAKE_CURRENT_BINARY_DIR}/cli_work/generated_scenes)
+# The held-out benchmark: every scene kind at eight seeds, pooled per kind and over all
+# (tests/tools/heldout.cmake; under the sanitizers one frame per scene, without the gates).
+add_test(NAME accuracy.heldout_benchmark
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DGRID=${HALFDR_SOURCE_DIR}/scenes/sweeps/heldout.yaml
+                 -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/heldout.yaml -DQUICK=${HALFDR_SANITIZE} -DSCENES=${generated_scenes}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_heldout -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/heldout.cmake)
+set_tests_properties(accuracy.heldout_benchmark PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
 # The external-dataset path: a simulated dataset scored from its masks and arm-free images
 # alone, the true classes recomputed by reprojection, agrees with the simulator's own truth.
 add_test(NAME accuracy.external_truth_agrees_with_simulator
@@ -372,7 +382,8 @@ endif()
 add_test(NAME cli.shipped_scenes
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE=${HALFDR_SOURCE_DIR} -DFRAMES=${shipped_frames}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/shipped_scenes -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/shipped_scenes.cmake)
-set_tests_properties(cli.shipped_scenes PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 600)
+set(shipped_environment ${HALFDR_TEST_ENVIRONMENT} HALFDR_GENERATED_SCENES_DIR=${generated_scenes})
+set_tests_properties(cli.shipped_scenes PROPERTIES ENVIRONMENT "${shipped_environment}" TIMEOUT 600)
 
 # halfdr view on every kind of image, and the eval report's pictures (tests/tools/pictures.cmake).
 add_test(NAME cli.pictures

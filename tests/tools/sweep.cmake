@@ -152,7 +152,7 @@ elseif(SCENARIO STREQUAL "errors")
   endfunction()
   set(ok_scene "  scenes: [${SCENE}]\n")
   grid_error(unknown_key "${ok_scene}  sensors: [xtion]\n  sensor: [perfect]\n"
-             "grid.yaml:4: sweep: unknown key \"sensor\"; expected one of: every, frames, modes, noise_levels, parameters, scenes, seeds, sensors")
+             "grid.yaml:4: sweep: unknown key \"sensor\"; expected one of: every, frames, generated, modes, noise_levels, parameters, scenes, seeds, sensors")
   grid_error(unknown_sensor "${ok_scene}  sensors: [perfect, kinect]\n"
              "grid.yaml:3: sweep: sensors[1] (\"kinect\"): sensor model \"kinect\": expected perfect, xtion or xtion_stacked")
   grid_error(negative_level "${ok_scene}  sensors: [xtion]\n  noise_levels: [1, -0.5]\n"

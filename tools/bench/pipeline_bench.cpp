@@ -177,6 +177,19 @@ void BM_PipelineOnRig(benchmark::State& state) {
   state.counters["rectified"] = pipeline.rectification().service == RigService::kRectified ? 1 : 0;
 }
 
+// Orbit frames 130 and 131 of a scene, which the benchmarks below take in turn so that the
+// memory sees the arm move, and its past view.
+struct TwoFrames {
+  std::array<Triplet, 2> triplets;
+  RgbdView past;
+  explicit TwoFrames(const sim::Scene& scene) {
+    sim::SimulatorFrameSource source(scene, 130, 132);
+    source.Next(&triplets[0]);
+    source.Next(&triplets[1]);
+    past = source.PastView();
+  }
+};
+
 // The whole frame on the paper rig with the parts beyond the paper on and off: memory
 // (0, 1, with its steady covers and side matches), color transfer (0, 1) and the side
 // depths' preparation (0, 1), with perfect (0) or xtion (1) sensors. The frames alternate
@@ -188,11 +201,9 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
     return scene;
   }();
   const sim::Scene& scene = state.range(3) != 0 ? xtion : PaperScene();
-  sim::SimulatorFrameSource source(scene, 130, 132);
-  std::array<Triplet, 2> triplets;
-  source.Next(&triplets[0]);
-  source.Next(&triplets[1]);
-  const RgbdView past = source.PastView();
+  TwoFrames frames(scene);
+  std::array<Triplet, 2>& triplets = frames.triplets;
+  const RgbdView& past = frames.past;
   HalfDrParams params;
   params.memory.enabled = state.range(0) != 0;
   params.colors.enabled = state.range(1) != 0;
@@ -216,6 +227,33 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
   state.counters["memory_ms"] = result.times.memory_ms;
   state.counters["color_ms"] = result.times.color_ms;
   state.counters["hidden_ms"] = k > 0 ? hidden_ms / static_cast<double>(k) : 0.0;
+}
+
+// The whole frame on the paper scene (TwoFrames, perfect sensors, the
+// past view with its depth) with the visibility test off (0) and on (1); the counter
+// hidden_fill_ms is the hidden area (the test included) plus the fill and blend, per frame.
+void BM_Visibility(benchmark::State& state) {
+  TwoFrames frames(PaperScene());
+  std::array<Triplet, 2>& triplets = frames.triplets;
+  const RgbdView& past = frames.past;
+  HalfDrParams params;
+  params.visibility.enabled = state.range(0) != 0;
+  HalfDrPipeline pipeline(PaperScene().rig, &PaperScene().robot, PaperScene().X_WBase, params);
+  HalfDrResult result;
+  std::int64_t k = 0;
+  double hidden_fill_ms = 0;
+  std::int64_t rejected = 0;
+  for (auto _ : state) {
+    Triplet& triplet = triplets[static_cast<std::size_t>(k % 2)];
+    triplet.timestamp_us = k * 33333;
+    ++k;
+    pipeline.Process(triplet, past, &result);
+    hidden_fill_ms += result.times.hidden_area_ms + result.times.fill_blend_ms;
+    rejected += result.rejected_behind_px;
+    benchmark::DoNotOptimize(result.half_dr_bgr.data);
+  }
+  state.counters["hidden_fill_ms"] = k > 0 ? hidden_fill_ms / static_cast<double>(k) : 0.0;
+  state.counters["rejected_px"] = k > 0 ? static_cast<double>(rejected) / static_cast<double>(k) : 0.0;
 }
 
 void BM_MemoryObserveCenter(benchmark::State& state) {
@@ -259,6 +297,7 @@ BENCHMARK(BM_PipelineBeyondPaper)
     ->ArgNames({"memory", "colors", "side_depth", "xtion"})
     ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Visibility)->ArgName("visibility")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryObserveCenter)->ArgName("baseline")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineOnRig)
     ->ArgNames({"rig", "frame"})

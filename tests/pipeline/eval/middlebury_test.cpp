@@ -1,9 +1,12 @@
 // Real photographs: the Middlebury Cones pair and the seven Middlebury 2006 pairs
 // (../shared/data beside the repository; skipped where absent), each imported with
-// ImportStereoPair under three synthetic arms and run one-sided in zero-crossing mode.
+// ImportStereoPair under three synthetic arms, with the past view (the right view and its
+// depth, as `import stereo --past` writes it), and run one-sided in zero-crossing mode.
 // Gates per pair, its arms' pixels pooled: precision >= 0.995, recall >= 0.99, and the
 // cover's PSNR on the arm pixels the left view truly sees within 1 dB of the reference
-// that warps the left view by the true disparities (computed here, bilinear).
+// that warps the left view by the true disparities (computed here, bilinear). The memory's
+// steady colors are off, so that every recovered pixel shows the left view's color, as the
+// reference does, not the past image's.
 
 #include <array>
 #include <filesystem>
@@ -76,12 +79,14 @@ TEST_P(MiddleburyTest, PrecisionRecallAndTheCoverHoldOnEveryArm) {
     o.focal_px = kFocalPx;
     o.baseline_mm = kBaselineMm;
     o.seed = seed;
+    o.past_image = true;
     o.out = dir.path() / "pair";
     ImportStereoPair(o);
     DatasetTruthSource source(o.out, {true, false, 1.0});
     EvaluationOptions options;
     options.modes = {HiddenAreaMode::kZeroCrossing};
     options.baselines = false;
+    options.params.memory.steady = false;
     const EvaluationResult result = Evaluate(source, nullptr, options, [&](const EvaluatedFrame& frame) {
       const cv::Mat warped = WarpByTrueDisparity(frame.triplet.views.left().color_bgr, frame.truth.arm_free_depth_mm);
       for (int v = 0; v < warped.rows; ++v) {

@@ -85,16 +85,14 @@ TEST(VisibilityTest, NoEvidenceOfFreeSpaceRejects) {
   // An occluder nearer than the remembered point hides it from both.
   Rig hidden(1.0, 2.0, 0.6, 0.6);
   EXPECT_EQ(hidden.Reject(), 1);
-  // The left camera would see through, but its arm covers a pixel of the window.
+  // The left camera would see through, but its arm covers the whole window: no evidence.
   Rig arm(1.0, 2.0, 2.0, 0.0);
-  arm.input.sides[0].arm_mask.at<std::uint8_t>(kV, Rig::LeftColumn(1.0) + 1) = 255;
+  arm.input.sides[0].arm_mask.setTo(255);
   EXPECT_EQ(arm.Reject(), 1);
-  // ... and without the window the projection's own pixel decides.
-  Rig arm_beside(1.0, 2.0, 2.0, 0.0);
-  arm_beside.input.sides[0].arm_mask.at<std::uint8_t>(kV, Rig::LeftColumn(1.0) + 1) = 255;
-  VisibilityParams no_window;
-  no_window.window_px = 0;
-  EXPECT_EQ(arm_beside.Reject(no_window), 0);
+  // Its arm covers the projection's own pixel only: the window's other pixels see through.
+  Rig arm_at_point(1.0, 2.0, 2.0, 0.0);
+  arm_at_point.input.sides[0].arm_mask.at<std::uint8_t>(kV, Rig::LeftColumn(1.0)) = 255;
+  EXPECT_EQ(arm_at_point.Reject(), 0);
   // One pixel of the window still shows the surface: it has not gone.
   Rig edge(1.0, 2.0, 2.0, 0.0);
   edge.input.sides[0].depth_mm.at<std::uint16_t>(kV + 1, Rig::LeftColumn(1.0) - 1) = 1000;
@@ -118,6 +116,40 @@ TEST(VisibilityTest, MatchesInFrontOfTheMemoryWithinAPixelOrWithoutAMemoryAreNot
   VisibilityParams off;
   off.enabled = false;
   EXPECT_EQ(Rig(1.0, 2.0, 1.0, 1.0).Reject(off), 0);
+}
+
+TEST(VisibilityTest, ALineOfSightThroughTheRememberedSurfaceShowsItGone) {
+  // No side camera shows anything, but the memory holds a plane at 1 m along the whole row:
+  // the left camera's line of sight to the match at 2 m comes out in front of that plane
+  // where it is one surface (50 px left of the pixel): the left camera sees the match
+  // through it, so the plane has gone there.
+  Rig plane(1.0, 2.0, 0.0, 0.0);
+  plane.input.memory_depth_mm.row(kV).setTo(1000);
+  EXPECT_EQ(plane.Reject(), 0);
+  // The plane ends 20 px left of the pixel, the board at 2 m beyond: the line of sight comes
+  // out at that depth edge, past the plane's end, as a line of sight past an edge does.
+  Rig edge(1.0, 2.0, 0.0, 0.0);
+  edge.input.memory_depth_mm.row(kV).setTo(1000);
+  edge.input.memory_depth_mm(cv::Rect(0, kV, kU - 20, 1)).setTo(2000);
+  EXPECT_EQ(edge.Reject(), 1);
+  // Memory unknown on the way: no evidence.
+  Rig unknown(1.0, 2.0, 0.0, 0.0);
+  unknown.input.memory_depth_mm.row(kV).setTo(1000);
+  unknown.input.memory_depth_mm.at<std::uint16_t>(kV, kU - 10) = 0;
+  EXPECT_EQ(unknown.Reject(), 1);
+}
+
+TEST(VisibilityTest, NearAChangeTheCenterSawTheMatchIsKeptAndSeenGoneIsMarked) {
+  Rig changed(1.0, 2.0, 1.0, 1.0);
+  changed.input.near_change = cv::Mat::zeros(kHeight, kWidth, CV_8UC1);
+  changed.input.near_change.at<std::uint8_t>(kV, kU) = 255;
+  EXPECT_EQ(changed.Reject(), 0);
+  // Seen gone by a side camera: marked, so that the memory forgets its depth there.
+  Rig gone(1.0, 2.0, 2.0, 2.0);
+  cv::Mat seen_gone;
+  EXPECT_EQ(RejectMatchesBehindMemory(gone.input, {}, &gone.hidden, &seen_gone), 0);
+  EXPECT_EQ(seen_gone.at<std::uint8_t>(kV, kU), 255);
+  EXPECT_EQ(cv::countNonZero(seen_gone), 1);
 }
 
 TEST(VisibilityTest, AMissingSideCameraGivesNoEvidence) {

@@ -111,7 +111,7 @@ TEST(SweepTest, TheGridsErrorsNameTheFileAndLine) {
                      empty.string() + ":3: sweep: sensors is empty; expected a sequence of at least one sensor preset");
   const std::filesystem::path unknown = WriteGrid(dir, {scenes, "sensors: [xtion]", "mode: [paper]"});
   EXPECT_INPUT_ERROR(LoadGrid(unknown), unknown.string() + ":4: sweep: unknown key \"mode\"; expected one of: every, "
-                                                           "frames, modes, noise_levels, parameters, scenes, seeds, "
+                                                           "frames, generated, modes, noise_levels, parameters, scenes, seeds, "
                                                            "sensors");
   const std::filesystem::path every = WriteGrid(dir, {scenes, "sensors: [xtion]", "every: 0"});
   EXPECT_INPUT_ERROR(LoadGrid(every), every.string() + ":4: sweep: every (\"0\") should be a whole number in [1, 1000000]");
