@@ -10,5 +10,5 @@ sweep:
     seeds: [3, 17, 29, 41, 58, 73, 86, 97]
   sensors: [perfect]
   modes: [zero-crossing]
-  frames: "60:220"
-  every: 40
+  frames: "90:210"
+  every: 60

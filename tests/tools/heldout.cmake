@@ -5,7 +5,7 @@
 #   GRID        the grid file
 #   GATE_FILE   the gate file
 #   SCENES      where the generated scenes go (kept from run to run, and shared)
-#   QUICK       ON: every 160th frame (one per scene) and no gates (their figures are the
+#   QUICK       ON: every 240th frame (one per scene) and no gates (their figures are the
 #               sampled frames'), for the sanitizer build's time
 include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
 file(REMOVE_RECURSE "${WORK}")
@@ -15,7 +15,7 @@ set(grid "${GRID}")
 set(gates --gate "${GATE_FILE}" --summary "${WORK}/gates.md")
 if(QUICK)
   file(READ "${GRID}" text)
-  string(REPLACE "every: 40" "every: 160" text "${text}")
+  string(REPLACE "every: 60" "every: 240" text "${text}")
   set(grid "${WORK}/heldout_quick.yaml")
   file(WRITE "${grid}" "${text}")
   set(gates "")
