@@ -180,5 +180,35 @@ TEST(SweepResultsTest, ReadAllResultsRejectsAFileOrARunGivenTwice) {
   EXPECT_INPUT_ERROR(ReadAllResults({empty}, nullptr), "report: no runs in " + empty + "; nothing to report");
 }
 
+TEST(SweepResultsTest, PooledFiguresAddTheRunsPixelCounts) {
+  // 990 of 1000 and 95 of 100 recovered pixels correct: pooled 1085 of 1100, not the mean
+  // of 0.99 and 0.95. The second run has no class-c pixel (its detection undefined).
+  const Result a = Made("perfect", 1, 1, {{"precision", 0.99}, {"recovered_pixels", 1000},
+                                          {"recall", 0.9}, {"recoverable_pixels", 1100},
+                                          {"class_c_detection", 0.5}, {"class_c_pixels", 10}});
+  const Result b = Made("perfect", 1, 2, {{"precision", 0.95}, {"recovered_pixels", 100},
+                                          {"recall", 0.95}, {"recoverable_pixels", 100},
+                                          {"class_c_detection", nullptr}, {"class_c_pixels", 0}});
+  const nlohmann::json pooled = PooledEval({&a, &b}, "tower", "perfect", "paper");
+  EXPECT_EQ(pooled["pool"], "tower");
+  EXPECT_EQ(pooled["sensor"], "perfect");
+  EXPECT_EQ(pooled["runs"], 2);
+  const nlohmann::json& f = pooled["modes"]["paper"];
+  EXPECT_EQ(f["recovered_pixels"], 1100);
+  EXPECT_DOUBLE_EQ(f["precision"].get<double>(), 1085.0 / 1100.0);
+  EXPECT_DOUBLE_EQ(f["recall"].get<double>(), (990.0 + 95.0) / 1200.0);
+  EXPECT_DOUBLE_EQ(f["class_c_detection"].get<double>(), 0.5);
+  // Nothing to count in every run: undefined, with the reason.
+  const Result none = Made("perfect", 1, 3, {{"precision", nullptr}, {"recovered_pixels", 0},
+                                             {"recall", nullptr}, {"recoverable_pixels", 0},
+                                             {"class_c_detection", nullptr}, {"class_c_pixels", 0}});
+  const nlohmann::json empty = PooledEval({&none}, "all", "perfect", "paper");
+  EXPECT_TRUE(empty["modes"]["paper"]["precision"].is_null());
+  EXPECT_THAT(empty["modes"]["paper"]["absent"]["precision"].get<std::string>(), ::testing::HasSubstr("no recovered_pixels"));
+  // A line without the counts cannot be pooled, and says which.
+  const Result old = Made("perfect", 1, 4, {{"precision", 0.99}});
+  EXPECT_INPUT_ERROR(PooledEval({&old}, "all", "perfect", "paper"), "has no recovered_pixels");
+}
+
 }  // namespace
 }  // namespace halfdr::sim
