@@ -34,25 +34,13 @@ void AddPastOption(CLI::App* command, std::vector<std::string>* files, const std
 }
 
 RgbdView ReadPastViewOption(const std::vector<std::string>& files) {
-  RgbdView past;
-  if (files.empty()) return past;
+  if (files.empty()) return RgbdView{};
   HALFDR_CHECK(files.size() <= 2);
-  past.color_bgr = cv::imread(files[0], cv::IMREAD_COLOR);
-  if (past.color_bgr.empty()) throw InputError("--past " + files[0] + ": cannot read the past image (expected a PNG or JPEG)");
-  if (files.size() == 2) {
-    past.depth_mm = cv::imread(files[1], cv::IMREAD_UNCHANGED);
-    if (past.depth_mm.empty()) throw InputError("--past " + files[1] + ": cannot read the past depth (expected a 16-bit PNG)");
-    if (past.depth_mm.type() != CV_16UC1) {
-      throw InputError("--past " + files[1] + ": the past depth has " + std::to_string(past.depth_mm.channels()) + " channel(s) of " +
-                       std::to_string(8 * past.depth_mm.elemSize1()) + " bits; expected one 16-bit channel in millimetres");
-    }
-    if (past.depth_mm.size() != past.color_bgr.size()) {
-      throw InputError("--past " + files[1] + ": the past depth is " + std::to_string(past.depth_mm.cols) + "x" +
-                       std::to_string(past.depth_mm.rows) + "; expected the past image's size, " +
-                       std::to_string(past.color_bgr.cols) + "x" + std::to_string(past.color_bgr.rows));
-    }
+  try {
+    return ReadPastView(files[0], files.size() == 2 ? std::filesystem::path(files[1]) : std::filesystem::path());
+  } catch (const InputError& e) {
+    throw InputError(std::string("--past ") + e.what());
   }
-  return past;
 }
 
 std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {

@@ -358,28 +358,29 @@ bool DatasetReader::HasImage(int i, const std::string& name) const {
 
 bool DatasetReader::has_past_image() const { return fs::exists(dir_ / "past_center_color.png"); }
 
-RgbdView DatasetReader::ReadPastView() const {
-  const auto read = [&](const char* name, const char* what, int type, const char* expected) {
-    const fs::path path = dir_ / name;
-    cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-    if (image.empty()) throw InputError(path.string() + ": cannot read the past " + what + " (missing or not a PNG)");
-    if (image.type() != type) {
-      throw InputError(path.string() + ": the past " + what + " has " + std::to_string(image.channels()) + " channel(s) of " +
-                       std::to_string(8 * image.elemSize1()) + " bits; expected " + expected);
-    }
-    return image;
-  };
+RgbdView ReadPastView(const fs::path& color_path, const fs::path& depth_path) {
   RgbdView past;
-  past.color_bgr = read("past_center_color.png", "image", CV_8UC3, "8-bit color");
-  if (fs::exists(dir_ / "past_center_depth.png")) {
-    past.depth_mm = read("past_center_depth.png", "depth", CV_16UC1, "one 16-bit channel (millimetres)");
-    if (past.depth_mm.size() != past.color_bgr.size()) {
-      throw InputError((dir_ / "past_center_depth.png").string() + ": the past depth is " + std::to_string(past.depth_mm.cols) +
-                       "x" + std::to_string(past.depth_mm.rows) + "; expected the past image's " +
-                       std::to_string(past.color_bgr.cols) + "x" + std::to_string(past.color_bgr.rows));
-    }
+  past.color_bgr = cv::imread(color_path.string(), cv::IMREAD_COLOR);
+  if (past.color_bgr.empty()) throw InputError(color_path.string() + ": cannot read the past image (expected a PNG or JPEG)");
+  if (depth_path.empty()) return past;
+  past.depth_mm = cv::imread(depth_path.string(), cv::IMREAD_UNCHANGED);
+  const std::string where = depth_path.string() + ": the past depth ";
+  if (past.depth_mm.empty()) throw InputError(where + "cannot be read (expected a 16-bit PNG)");
+  if (past.depth_mm.type() != CV_16UC1) {
+    throw InputError(where + "has " + std::to_string(past.depth_mm.channels()) + " channel(s) of " +
+                     std::to_string(8 * past.depth_mm.elemSize1()) + " bits; expected one 16-bit channel in millimetres");
+  }
+  if (past.depth_mm.size() != past.color_bgr.size()) {
+    throw InputError(where + "is " + std::to_string(past.depth_mm.cols) + "x" + std::to_string(past.depth_mm.rows) +
+                     "; expected the past image's " + std::to_string(past.color_bgr.cols) + "x" +
+                     std::to_string(past.color_bgr.rows));
   }
   return past;
+}
+
+RgbdView DatasetReader::ReadPastView() const {
+  const fs::path depth = dir_ / "past_center_depth.png";
+  return halfdr::ReadPastView(dir_ / "past_center_color.png", fs::exists(depth) ? depth : fs::path());
 }
 
 }  // namespace halfdr

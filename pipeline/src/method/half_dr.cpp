@@ -153,8 +153,7 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
     side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
   }
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
-  if (remember) memory_.RememberedDepth(result->hidden.box, &remembered_depth_mm_);
-  RejectBehindMemory(frame, remember ? remembered_depth_mm_ : past.depth_mm, result);
+  RejectBehindMemory(frame, past.depth_mm, result);
   result->times.hidden_area_ms = MillisecondsSince(start);
 
   // Only the arm's pixels are recovered and filled: what follows works inside its box.
@@ -216,15 +215,21 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
   result->times.class_image_ms = MillisecondsSince(start);
 }
 
-void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& memory_depth_mm, HalfDrResult* result) {
+void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& past_depth_mm, HalfDrResult* result) {
   result->rejected_behind_px = 0;
-  if (!params_.visibility.enabled || memory_depth_mm.empty() || result->hidden.box.empty()) return;
+  const bool remember = params_.memory.enabled;
+  if (!params_.visibility.enabled || result->hidden.box.empty() || (!remember && past_depth_mm.empty())) return;
   VisibilityInput input;
   input.center = &rig_.center();
   input.center_rays = center_rays_;
-  input.memory_depth_mm = memory_depth_mm;
+  if (remember) {
+    memory_.RememberedDepth(result->hidden.box, &remembered_depth_mm_);
+    input.memory_depth_mm = remembered_depth_mm_;
+  } else {
+    input.memory_depth_mm = past_depth_mm;
+  }
   // Near a change the center saw, the memory may be out of date (visibility.h).
-  if (params_.memory.enabled && params_.memory.change_radius_px > 0) {
+  if (remember && params_.memory.change_radius_px > 0) {
     memory_.NearChange(result->hidden.box, &near_change_);
     input.near_change = near_change_;
   }
@@ -236,7 +241,7 @@ void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& mem
     input.sides[k] = {&rig_.camera(role), view.depth_mm, result->arm[role].mask, focal_px * side_baselines_m_[k]};
   }
   result->rejected_behind_px = RejectMatchesBehindMemory(input, params_.visibility, &result->hidden, &seen_gone_);
-  if (params_.memory.enabled) memory_.ForgetDepth(seen_gone_, result->hidden.box);
+  if (remember) memory_.ForgetDepth(seen_gone_, result->hidden.box);
 }
 
 int HalfDrPipeline::MarkAges(const cv::Mat& arm_mask, bool no_past, double t_s, HalfDrResult* result) const {

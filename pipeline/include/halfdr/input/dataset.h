@@ -108,8 +108,7 @@ class DatasetReader {
   bool HasImage(int i, const std::string& name) const;
   bool has_past_image() const;
   // The past view: color, and depth when the dataset has past_center_depth.png (empty
-  // otherwise). Throws InputError naming the file that is unreadable, or whose image is
-  // not of the expected type (or, for the depth, not of the color's size).
+  // otherwise); see the free ReadPastView.
   RgbdView ReadPastView() const;
   // What was read but is worth telling the user: the incomplete frames an interrupted run
   // left, a last line of frames.csv cut short. One line each.
@@ -124,6 +123,11 @@ class DatasetReader {
   std::vector<FrameRecord> records_;
   std::vector<std::string> warnings_;
 };
+
+// A past view from its files: the color (PNG or JPEG, read as BGR) and, unless depth_path
+// is empty, the depth (a 16-bit PNG in millimetres of the color's size). Throws InputError
+// naming the file that cannot be read or does not fit.
+RgbdView ReadPastView(const std::filesystem::path& color_path, const std::filesystem::path& depth_path);
 
 // The hidden frames/.NNNNNN.partial directories of frames a run did not finish (it was
 // killed while writing them), sorted.

@@ -103,8 +103,9 @@ class HalfDrPipeline {
   const ColorTransfer& colors() const { return colors_; }
 
  private:
-  // Rejects the side matches behind what the memory (or the past depth) holds.
-  void RejectBehindMemory(const Triplet& frame, const cv::Mat& memory_depth_mm, HalfDrResult* result);
+  // Rejects the side matches behind what the memory holds (with the memory off, behind the
+  // past view's depth).
+  void RejectBehindMemory(const Triplet& frame, const cv::Mat& past_depth_mm, HalfDrResult* result);
 
   Rig rig_;
   cv::Mat center_rays_;  // the center camera's ImageRays(), for the visibility test
