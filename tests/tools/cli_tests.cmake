@@ -247,12 +247,8 @@ set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS a
 # the parts stacked (xtion_stacked, halfdr 0.1.0's xtion: 1.2 to 1.6 times the depth noise
 # real sensors were measured at). The method's gates are met on that harsher sensor, so
 # that the gentler, truer xtion preset does not pass them for the method (README.md,
-# "Sensor fidelity", has both presets' figures). Measured every 10th frame with the defaults: zero-crossing precision 0.9857,
-# recall 0.9529, class-c detection 0.9927, 36.0 dB, flicker 0.25 levels; paper 0.9871,
-# 0.9504, 0.9918, 35.5 dB (with every part beyond the paper off: 0.9628, 0.8666, 0.9936,
-# 31.1 dB, flicker 1.95; 0.9402, 0.7545, 0.9934, 31.1 dB). The gates are the goals set for
-# those parts (README.md, "Beyond the paper"): precision 0.97, recall 0.93, 35 dB, flicker
-# at most half of what it was.
+# "Sensor fidelity", has both presets' figures). The figures and the gates:
+# tests/gates/paper_scene_xtion.yaml.
 # Scored against the arm-free view in the center sensor's colors, the past image alone is
 # the static scene's background up to its noise (41.9 dB), as it is exact with perfect
 # sensors: on a static scene neither test asks the pipeline to beat it; the changing

@@ -47,6 +47,8 @@ void BackgroundMemory::Reset(const cv::Mat& past_bgr, const cv::Mat& past_depth_
   pending_call_ = cv::Mat::zeros(size, CV_32SC1);
   pending_count_ = cv::Mat::zeros(size, CV_8UC1);
   changed_ = cv::Mat::zeros(size, CV_8UC1);
+  changed_regions_ = cv::Mat::zeros(size, CV_8UC1);
+  frame_marks_ = cv::Mat::zeros(size, CV_8UC1);
   recovered_calls_ = 0;
   last_time_s_ = -std::numeric_limits<double>::infinity();
   time_base_s_ = 0;
@@ -92,6 +94,7 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
       arm_mask(excluded_box_).copyTo(excluded_(excluded_box_));
     }
   }
+  frame_marks_.setTo(0);
   const Rule rule(params_);
   const std::uint8_t kCenter = static_cast<std::uint8_t>(MemorySource::kCenter);
   const memory::RowKernel lanes = memory::ChooseRowKernel(rule);
@@ -106,7 +109,7 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
                           depth_mm_.ptr<std::uint16_t>(v),
                           time_s_.ptr<float>(v),
                           source_.ptr<std::uint8_t>(v),
-                          changed_.ptr<std::uint8_t>(v)};
+                          frame_marks_.ptr<std::uint8_t>(v)};
       int u = lanes != nullptr ? lanes(rule, row, samples_.cols, t, kCenter) : 0;
       for (; u < samples_.cols; ++u) {
         if (row.excluded != nullptr && row.excluded[u] != 0) continue;
@@ -119,6 +122,18 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
       }
     }
   }, 4);
+  AddChanges();
+}
+
+void BackgroundMemory::AddChanges() {
+  if (cv::countNonZero(frame_marks_) == 0) return;
+  cv::bitwise_or(changed_, frame_marks_, changed_);
+  // A change of the scene is a region: at least kChangeRegionPx pixels across in one frame.
+  // The sensors' noise replaces single pixels and thin lines along depth edges, never a
+  // region (docs/method.md#visibility); the opening keeps only the regions.
+  const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kChangeRegionPx, kChangeRegionPx));
+  cv::morphologyEx(frame_marks_, frame_marks_, cv::MORPH_OPEN, square);
+  cv::bitwise_or(changed_regions_, frame_marks_, changed_regions_);
 }
 
 void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv::Rect roi) {
@@ -235,7 +250,7 @@ std::array<const std::uint16_t*, 3> BackgroundMemory::MeanRow(int v) const {
   return {mean16_[0].ptr<std::uint16_t>(v), mean16_[1].ptr<std::uint16_t>(v), mean16_[2].ptr<std::uint16_t>(v)};
 }
 
-void BackgroundMemory::NearChange(cv::Rect roi, cv::Mat* near) const {
+void BackgroundMemory::NearChange(cv::Rect roi, cv::Mat* near, ChangeKind kind) const {
   HALFDR_CHECK(started() && near != nullptr);
   const cv::Rect all(cv::Point(), size());
   roi &= all;
@@ -250,7 +265,8 @@ void BackgroundMemory::NearChange(cv::Rect roi, cv::Mat* near) const {
   const cv::Rect grown =
       cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
   cv::Mat sums;
-  cv::integral(changed_(grown), sums, CV_32S);
+  const cv::Mat& marks = kind == ChangeKind::kRegions ? changed_regions_ : changed_;
+  cv::integral(marks(grown), sums, CV_32S);
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const int top = std::max(v - radius, grown.y) - grown.y;
     const int bottom = std::min(v + radius + 1, grown.y + grown.height) - grown.y;

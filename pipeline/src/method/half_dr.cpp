@@ -230,7 +230,7 @@ void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& pas
   }
   // Near a change the center saw, the memory may be out of date (visibility.h).
   if (remember && params_.memory.change_radius_px > 0) {
-    memory_.NearChange(result->hidden.box, &near_change_);
+    memory_.NearChange(result->hidden.box, &near_change_, BackgroundMemory::ChangeKind::kRegions);
     input.near_change = near_change_;
   }
   const double focal_px = rig_.center().intrinsics().fx;

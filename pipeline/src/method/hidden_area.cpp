@@ -83,6 +83,23 @@ double FarDisparity(const SideRow& side, const HiddenAreaParams& params) {
   return params.max_depth_m > 0 ? side.fb_mm_px / (1e3 * params.max_depth_m) : 0.0;
 }
 
+// Whether side pixels i and i + 1 (disparities d0, d1) lie on one surface: their step is
+// within max_step_px, or it is one of a steep plane's equal steps. On a plane the disparity
+// is linear along a rectified row, so a plane seen at a grazing angle steps by the same
+// amount from pixel to pixel, while a depth edge is one step between two surfaces' own
+// (docs/method.md#zero-crossing-search): a larger step is a surface where the step before
+// or after it equals it within a quarter of max_step_px.
+bool OneSurface(const SideRow& side, int width, int i, double d0, double d1, double max_step_px) {
+  const double step = d1 - d0;
+  if (std::abs(step) <= max_step_px) return true;
+  const std::vector<float>& inverse = InverseDepthTable();
+  const float fb = static_cast<float>(side.fb_mm_px);  // as the search's own disparities
+  const double agree = 0.25 * max_step_px;
+  const auto disparity = [&](int k) -> double { return fb * inverse[side.depth_mm[k]]; };
+  return (i > 0 && side.Valid(i - 1) && std::abs(d0 - disparity(i - 1) - step) <= agree) ||
+         (i + 2 < width && side.Valid(i + 2) && std::abs(disparity(i + 2) - d1 - step) <= agree);
+}
+
 void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
                      const ArmSpan& span, RowMatches* out) {
   const double far_disparity = FarDisparity(side, params);
@@ -120,7 +137,7 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
     }
     const double d0 = fb * inverse[side.depth_mm[i]];
     const double d1 = i < i_end ? fb * inverse[side.depth_mm[i + 1]] : 0.0;
-    const bool pair = i < i_end && side.Valid(i + 1) && std::abs(d1 - d0) <= params.max_step_px;
+    const bool pair = i < i_end && side.Valid(i + 1) && OneSurface(side, width, i, d0, d1, params.max_step_px);
     if (params.edge_reach_px > 0 && (!pair || !previous_pair)) offer_end(i, d0);
     previous_pair = pair;
     if (!pair) continue;  // a depth edge, not one surface

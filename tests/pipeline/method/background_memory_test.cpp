@@ -58,6 +58,40 @@ TEST(BackgroundMemoryTest, TheCenterReplacesWhatChangedOutsideTheArmAndItsEdge) 
   EXPECT_EQ(MemoryColor(memory, 3, 11), cv::Vec3b(100, 110, 120));
 }
 
+TEST(BackgroundMemoryTest, NoiseIsAChangeButNoRegionChange) {
+  // A frame that replaces single pixels and a one-pixel line (a sensor's noise along an
+  // edge) marks them changed but no region; one that replaces a 3 x 3 patch marks that
+  // patch a region. NearChange looks for the kind it is asked for.
+  BackgroundMemoryParams params;
+  params.change_radius_px = 2;
+  BackgroundMemory memory(params);
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
+  memory.ObserveCenter(Color({10, 20, 30}), Depth(1500), cv::Mat(), 0.0);
+  cv::Mat noisy = Color({10, 20, 30});
+  noisy.at<cv::Vec3b>(1, 1) = cv::Vec3b(200, 20, 30);
+  noisy.at<cv::Vec3b>(6, 12) = cv::Vec3b(200, 20, 30);
+  noisy(cv::Rect(4, 0, 1, kSize.height)).setTo(cv::Scalar(200, 20, 30));  // a line, 1 px wide
+  memory.ObserveCenter(noisy, Depth(1500), cv::Mat(), 0.1);
+  EXPECT_EQ(cv::countNonZero(memory.changed()), 2 + kSize.height);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()), 0);
+  cv::Mat near;
+  memory.NearChange(cv::Rect(cv::Point(), kSize), &near, BackgroundMemory::ChangeKind::kRegions);
+  EXPECT_EQ(cv::countNonZero(near), 0);
+  memory.NearChange(cv::Rect(cv::Point(), kSize), &near, BackgroundMemory::ChangeKind::kAny);
+  EXPECT_EQ(near.at<std::uint8_t>(3, 1), 255);  // 2 px from the noise at (1, 1)
+  // A block moves: a 3 x 3 patch changes at once, besides new noise.
+  cv::Mat moved = noisy.clone();
+  moved(cv::Rect(10, 2, 3, 3)).setTo(cv::Scalar(60, 60, 60));
+  moved.at<cv::Vec3b>(0, 14) = cv::Vec3b(0, 0, 0);
+  memory.ObserveCenter(moved, Depth(1500), cv::Mat(), 0.2);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()), 9);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()(cv::Rect(10, 2, 3, 3))), 9);
+  memory.NearChange(cv::Rect(cv::Point(), kSize), &near, BackgroundMemory::ChangeKind::kRegions);
+  EXPECT_EQ(near.at<std::uint8_t>(3, 8), 255);   // 2 px from the patch
+  EXPECT_EQ(near.at<std::uint8_t>(3, 7), 0);     // 3 px
+  EXPECT_EQ(near.at<std::uint8_t>(0, 14), 255);  // the noise pixel is near the patch
+}
+
 TEST(BackgroundMemoryTest, AgreeingObservationsAreAveragedAndAChangeStartsAfresh) {
   BackgroundMemoryParams params;
   params.max_samples = 4;

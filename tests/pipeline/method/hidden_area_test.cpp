@@ -131,7 +131,7 @@ Expectation CheckAgainstLayout(const Layout& layout, const HiddenArea& out, doub
     // A background point on the side face of a step is seen edge-on by every camera, a
     // pixel or less wide: like a boundary pixel, it may go either way.
     const bool on_side_face = std::none_of(layout.background.begin(), layout.background.end(),
-                                           [&](const Surface& s) { return s.z == z; });
+                                           [&](const Surface& s) { return std::abs(s.z + s.dz_dx * (x - s.x0) - z) < 1e-9; });
     if (on_side_face) {
       ++*boundary_misses;
       continue;
@@ -256,6 +256,34 @@ TEST(HiddenAreaTest, TheDeadAreaThresholdsSeparateFitsFromMisfits) {
   EXPECT_GT(sloped_default, 40);
   EXPECT_LT(sloped_strict, sloped_default / 4) << "default " << sloped_default;
   RecordProperty("sloped_found", std::to_string(sloped_default) + " default, " + std::to_string(sloped_strict) + " strict");
+}
+
+TEST(HiddenAreaTest, ASteepPlaneIsOneSurfaceWhereItsStepsExceedTheBound) {
+  // A wall behind the bar turned almost edge-on (its depth grows 6.5 m per metre across):
+  // the side cameras see its disparity fall by 1.1 to 1.6 px from pixel to pixel, more than
+  // max_step_px (1), in equal steps, as on every plane (docs/method.md#zero-crossing-mode).
+  const Layout steep{{1.0, -0.06, 0.06}, {{1.25, -0.2, 1, 6.5}}};
+  const HiddenAreaInput input = steep.Input();
+  double smallest = HUGE_VAL, largest = 0;
+  for (int u = 0; u + 1 < kWidth; ++u) {
+    const int z0 = input.left.depth_mm.at<std::uint16_t>(0, u), z1 = input.left.depth_mm.at<std::uint16_t>(0, u + 1);
+    if (z0 == 0 || z1 == 0 || input.left.arm_mask.at<std::uint8_t>(0, u) != 0 || input.left.arm_mask.at<std::uint8_t>(0, u + 1) != 0) continue;
+    const double step = std::abs(1e3 * kFocal * kBaseline / z1 - 1e3 * kFocal * kBaseline / z0);
+    if (step < 5) smallest = std::min(smallest, step), largest = std::max(largest, step);
+  }
+  ASSERT_GT(smallest, 1.0);  // every step on the wall exceeds the bound
+  ASSERT_LT(largest, 2.0);
+  HiddenArea out;
+  EstimateHiddenArea(input, HiddenAreaParams{}, &out);
+  int misses = 0;
+  // The disparity of 1 mm at 2.5 m is 0.016 px: a sub-pixel match is within a few mm.
+  const Expectation e = CheckAgainstLayout(steep, out, 0.01, 12, &misses);
+  EXPECT_GT(e.left_sees + e.right_sees, 40);
+  EXPECT_LE(misses, 3);
+  // Without the rule (each step judged alone), none of these pairs is one surface.
+  int found = 0;
+  for (int u = 0; u < kWidth; ++u) found += out.source.at<std::uint8_t>(0, u) != 0;
+  EXPECT_GT(found, 40);
 }
 
 TEST(HiddenAreaTest, WithOneSideCameraMissingItsHalfUsesTheOther) {

@@ -115,16 +115,25 @@ class BackgroundMemory {
   // 255 where the center has seen the background change (an observation replaced what the
   // memory held), CV_8UC1.
   const cv::Mat& changed() const { return changed_; }
+  // 255 where the center has seen a region change: the observations of one frame that
+  // replaced what the memory held, opened by a kChangeRegionPx square (single pixels and
+  // thin lines, the sensors' noise along edges, are no region), CV_8UC1.
+  const cv::Mat& changed_regions() const { return changed_regions_; }
+  static constexpr int kChangeRegionPx = 3;
+  // Which marks NearChange looks for.
+  enum class ChangeKind { kAny, kRegions };
   // *near (CV_8UC1 of the memory's size) is 255 inside `roi` where a pixel within
-  // change_radius_px lies in changed() (everywhere when the radius is 0: no limit), 0 there
-  // otherwise; outside roi it is left as it was.
-  void NearChange(cv::Rect roi, cv::Mat* near) const;
+  // change_radius_px lies in changed() (kAny) or changed_regions() (kRegions) (everywhere
+  // when the radius is 0: no limit), 0 there otherwise; outside roi it is left as it was.
+  void NearChange(cv::Rect roi, cv::Mat* near, ChangeKind kind = ChangeKind::kAny) const;
 
  private:
   BackgroundMemoryParams params_;
   // Pointers to row v of the three planes of the mean.
   std::array<std::uint16_t*, 3> MeanRow(int v);
   std::array<const std::uint16_t*, 3> MeanRow(int v) const;
+  // Adds this frame's marks to changed_ and its regions to changed_regions_.
+  void AddChanges();
 
   std::array<cv::Mat, 3> mean16_;  // CV_16UC1 B, G, R planes: the running mean in 1/16 levels
   cv::Mat depth_mm_;  // CV_16UC1, 0 = unknown
@@ -138,6 +147,8 @@ class BackgroundMemory {
   cv::Mat pending_call_;      // CV_32SC1, the ObserveRecovered call that left it
   cv::Mat pending_count_;     // CV_8UC1, how many frames in a row it has matched alike
   cv::Mat changed_;           // CV_8UC1, 255 where the center saw the background change
+  cv::Mat changed_regions_;   // CV_8UC1, 255 where it saw a region change
+  cv::Mat frame_marks_;       // CV_8UC1, this frame's changes (a buffer)
   cv::Mat near_change_;       // CV_8UC1, NearChange of the arm's box (a buffer)
   cv::Mat excluded_;          // CV_8UC1, the arm area grown by edge_px (a buffer)
   cv::Rect excluded_box_;     // where excluded_ was last set
