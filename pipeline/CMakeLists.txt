@@ -23,6 +23,7 @@ add_library(halfdr_pipeline SHARED
   src/geometry/calibration.cpp
   src/geometry/camera.cpp
   src/geometry/pose.cpp
+  src/geometry/pose_yaml.cpp
   src/geometry/rectification.cpp
   src/geometry/rig.cpp
   src/geometry/rig_formats.cpp
@@ -37,6 +38,7 @@ add_library(halfdr_pipeline SHARED
   src/method/half_dr.cpp
   src/method/hidden_area.cpp
   src/method/visibility.cpp
+  src/method/cover_colors.cpp
   src/display/colorize.cpp
   src/display/palette.cpp
   src/display/ticks.cpp

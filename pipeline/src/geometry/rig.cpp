@@ -9,6 +9,7 @@
 #include "halfdr/common/limits.h"
 #include "halfdr/geometry/pose.h"
 #include "halfdr/common/yaml_fields.h"
+#include "halfdr/geometry/pose_yaml.h"
 
 namespace halfdr {
 

@@ -15,6 +15,7 @@
 #include "halfdr/common/format.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
+#include "halfdr/geometry/pose_yaml.h"
 
 namespace halfdr {
 

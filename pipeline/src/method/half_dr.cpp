@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "halfdr/common/error.h"
-#include "halfdr/display/palette.h"
+#include "halfdr/method/cover_colors.h"
 #include "halfdr/method/inpaint.h"
 
 namespace halfdr {

@@ -8,6 +8,7 @@
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/format.h"
+#include "halfdr/geometry/pose_yaml.h"
 #include "halfdr/sim/calibration/board_views.h"
 
 namespace halfdr::sim {

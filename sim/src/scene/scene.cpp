@@ -4,6 +4,7 @@
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/yaml_fields.h"
+#include "halfdr/geometry/pose_yaml.h"
 #include "scene_file.h"
 
 namespace halfdr::sim {

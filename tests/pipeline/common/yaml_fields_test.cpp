@@ -1,4 +1,5 @@
 #include "halfdr/common/yaml_fields.h"
+#include "halfdr/geometry/pose_yaml.h"
 
 #include "halfdr/geometry/pose.h"
 #include "test_support.h"

@@ -12,25 +12,16 @@
 #include <opencv2/core.hpp>
 
 #include "halfdr/eval/truth.h"
-#include "halfdr/method/hidden_area.h"
+#include "halfdr/method/cover_colors.h"
 
 namespace halfdr {
 
-// One color of the palette and what it means.
-struct Swatch {
-  std::string name;     // short, for legends: "own side"
-  std::string meaning;  // one sentence, for people
-  cv::Vec3b bgr;
-};
-
-// The class map's colors (BGR): green, red, blue, yellow, magenta, orange; black for not arm.
-cv::Vec3b DisplayColor(CoverClass c);
 // The true classes' colors (BGR): a cyan, b purple, both white, c brown, no background grey;
 // black for not arm. None of them is a cover class's color.
 cv::Vec3b DisplayColor(OcclusionClass c);
 
-// The legends: every class but "not arm", in code order.
-std::vector<Swatch> CoverClassSwatches();
+// The true classes' legend: every class but "not arm", in code order (the cover classes':
+// CoverClassSwatches, cover_colors.h).
 std::vector<Swatch> TruthClassSwatches();
 
 // "#rrggbb" for HTML and SVG.
