@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(halfdr VERSION 0.2.0 LANGUAGES C CXX)
 
 # halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.
-# Layout and dependency direction: tools -> sim -> pipeline (see README.md).
+# Layout and dependency direction: tools -> sim -> testbench -> pipeline (docs/layout.md).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -191,7 +191,40 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # and scenes from any working directory.
 set(HALFDR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# halfdr_library(NAME SOURCES files... [PUBLIC targets...] [PRIVATE targets...]): one folder
+# of the code (include/halfdr/NAME/ for its headers, src/ for the rest) as the shared library
+# halfdr_NAME, exported as halfdr::NAME. It sees only its own headers and those of the
+# libraries it names: an include of a folder it does not depend on fails to build
+# (cli.wrong_way_include).
+function(halfdr_library name)
+  cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(halfdr_${name} SHARED ${arg_SOURCES})
+  add_library(halfdr::${name} ALIAS halfdr_${name})
+  set_target_properties(halfdr_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(halfdr_${name}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(halfdr_${name} PUBLIC ${arg_PUBLIC} PRIVATE halfdr_warnings ${arg_PRIVATE})
+  # Every library it uses named: a missing one fails at its own link, not in a user's
+  # program. (The sanitizers' runtimes are linked into the programs only.)
+  if(NOT HALFDR_SANITIZE AND NOT HALFDR_FUZZ)
+    target_link_options(halfdr_${name} PRIVATE -Wl,--no-undefined)
+  endif()
+  halfdr_install_rpath(halfdr_${name} ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS halfdr_${name} EXPORT halfdrTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/halfdr DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+# halfdr_umbrella(NAME targets...): halfdr::NAME, all of those targets at once.
+function(halfdr_umbrella name)
+  add_library(halfdr_${name} INTERFACE)
+  add_library(halfdr::${name} ALIAS halfdr_${name})
+  set_target_properties(halfdr_${name} PROPERTIES EXPORT_NAME ${name})
+  target_link_libraries(halfdr_${name} INTERFACE ${ARGN})
+  install(TARGETS halfdr_${name} EXPORT halfdrTargets)
+endfunction()
+
 add_subdirectory(pipeline)
+add_subdirectory(testbench)
 add_subdirectory(sim)
 add_subdirectory(tools)
 
@@ -200,7 +233,8 @@ add_subdirectory(tools)
 install(DIRECTORY robots scenes DESTINATION ${HALFDR_INSTALL_DATADIR}
         PATTERN paper_debris_frame135.png EXCLUDE PATTERN paper_debris_frame135_truth.png EXCLUDE PATTERN hard_scenes.png EXCLUDE PATTERN xtion_depth.png EXCLUDE)
 
-# find_package(halfdr): the targets halfdr::pipeline and halfdr::sim, and halfdr_DATA_DIR.
+# find_package(halfdr): the targets halfdr::pipeline, halfdr::testbench and halfdr::sim (and
+# each folder's, cmake/halfdrConfig.cmake.in), and halfdr_DATA_DIR.
 include(CMakePackageConfigHelpers)
 install(EXPORT halfdrTargets NAMESPACE halfdr:: DESTINATION ${HALFDR_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/halfdrConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/halfdrConfig.cmake

@@ -1,6 +1,6 @@
 # The paper's scene (paper_debris.yaml) with a 9 x 6 checkerboard of 40 mm squares
 # standing in front of the brick board at a known pose in the robot's base frame: the
-# view that gives a calibrated rig its world pose (README.md, "Calibrating a real rig").
+# view that gives a calibrated rig its world pose (docs/calibration.md, "Calibrating a real rig").
 scene:
   name: board_in_view
   seed: 21

@@ -32,7 +32,7 @@ set_target_properties(halfdr_sim PROPERTIES EXPORT_NAME sim)
 target_include_directories(halfdr_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(halfdr_sim
-  PUBLIC halfdr_pipeline opencv_core nlohmann_json::nlohmann_json
+  PUBLIC halfdr_pipeline halfdr_testbench opencv_core nlohmann_json::nlohmann_json
   PRIVATE halfdr_warnings embree PkgConfig::BULLET TBB::tbb opencv_imgproc opencv_imgcodecs opencv_features2d opencv_calib3d opencv_photo)
 # Highway's per-target builds include their own file through src/ (HWY_TARGET_INCLUDE).
 # (No fused multiply-adds anywhere, as the top-level CMakeLists.txt says: each lane rounds as

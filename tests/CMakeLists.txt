@@ -14,17 +14,6 @@ add_executable(pipeline_tests
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
-  pipeline/display/colorize_test.cpp
-  pipeline/display/palette_test.cpp
-  pipeline/display/ticks_test.cpp
-  pipeline/eval/baselines_test.cpp
-  pipeline/eval/evaluation_test.cpp
-  pipeline/eval/figure_text_test.cpp
-  pipeline/eval/gates_test.cpp
-  pipeline/eval/hamming_match_test.cpp
-  pipeline/eval/metrics_test.cpp
-  pipeline/eval/reprojection_test.cpp
-  pipeline/eval/stereo_import_test.cpp
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rectification_test.cpp
   pipeline/geometry/rig_test.cpp
@@ -50,18 +39,41 @@ add_executable(pipeline_tests
 )
 target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock
                       opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo)
-# pipeline/src: the tests of private parts (hamming_match_test.cpp).
-target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/pipeline/src)
+# method/src: the tests of private parts (landing_scan_test.cpp).
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/pipeline/method/src)
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                                   HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+
+# Unit tests of testbench/.
+add_executable(testbench_tests
+  testbench/display/colorize_test.cpp
+  testbench/display/palette_test.cpp
+  testbench/display/ticks_test.cpp
+  testbench/eval/baselines_test.cpp
+  testbench/eval/evaluation_test.cpp
+  testbench/eval/figure_text_test.cpp
+  testbench/eval/gates_test.cpp
+  testbench/eval/hamming_match_test.cpp
+  testbench/eval/metrics_test.cpp
+  testbench/eval/reprojection_test.cpp
+  testbench/eval/stereo_import_test.cpp
+  test_main.cpp
+  test_support.cpp
+)
+target_link_libraries(testbench_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock
+                      opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_features2d opencv_photo)
+# eval/src: the tests of private parts (hamming_match_test.cpp).
+target_include_directories(testbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/testbench/eval/src)
+target_compile_definitions(testbench_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
+gtest_discover_tests(testbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # Real stereo pairs with true disparity (Middlebury Cones and 2006), beside the repository:
 # accuracy gates, skipped where the data is absent.
 set(HALFDR_SHARED_DATA_DIR "${HALFDR_SOURCE_DIR}/../shared/data" CACHE PATH
     "The real data of the accuracy tests (Middlebury pairs); tests whose data is absent are skipped")
-add_executable(middlebury_tests pipeline/eval/middlebury_test.cpp test_main.cpp test_support.cpp)
-target_link_libraries(middlebury_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock opencv_imgproc)
+add_executable(middlebury_tests testbench/eval/middlebury_test.cpp test_main.cpp test_support.cpp)
+target_link_libraries(middlebury_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock opencv_imgproc)
 target_include_directories(middlebury_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(middlebury_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                                     HALFDR_SHARED_DATA_DIR="${HALFDR_SHARED_DATA_DIR}")
@@ -195,7 +207,7 @@ endif()
 add_executable(tools_tests tools/report_test.cpp tools/svg_chart_test.cpp tools/video_out_test.cpp
                ${HALFDR_SOURCE_DIR}/tools/report.cpp ${HALFDR_SOURCE_DIR}/tools/svg_chart.cpp
                ${HALFDR_SOURCE_DIR}/tools/video_out.cpp test_main.cpp test_support.cpp)
-target_link_libraries(tools_tests PRIVATE halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
+target_link_libraries(tools_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
                       opencv_imgproc opencv_videoio)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/tools)
 target_compile_definitions(tools_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
@@ -241,6 +253,14 @@ add_test(NAME sources.at_most_500_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=500
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/source_limits.cmake)
 
+# The documentation: docs/cli.md is what the command line's help says now, and every
+# citation of README.md or docs/ in the tree, and every link between them, resolves.
+add_test(NAME docs.cli_reference_is_current
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSOURCE_DIR=${HALFDR_SOURCE_DIR}
+                 -DOUT=${HALFDR_SOURCE_DIR}/docs/cli.md -DCHECK=ON -P ${HALFDR_SOURCE_DIR}/cmake/cli_reference.cmake)
+add_test(NAME docs.citations_resolve
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/doc_links.cmake)
+
 # The installed package: cmake --install into a temporary prefix outside the source tree
 # (under HALFDR_INSTALL_TEST_TMP), a consumer project built against it with
 # find_package(halfdr), and the installed halfdr run from there.
@@ -259,3 +279,6 @@ add_test(NAME install.package
                  -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.package PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" LABELS install TIMEOUT 300)
+
+# The libraries' order, held by the build (tests/structure).
+add_subdirectory(structure)

@@ -59,7 +59,7 @@ Checkerboard Board(const std::string& size, double square_mm) {
   return board;
 }
 
-// The report as JSON (README.md, "Calibration report"), with the errors against a true rig
+// The report as JSON (docs/calibration.md, "Calibration report"), with the errors against a true rig
 // when one is given.
 nlohmann::json ReportJson(const CalibrationReport& report, const RigErrors* errors) {
   nlohmann::json out;

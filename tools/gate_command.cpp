@@ -1,5 +1,5 @@
 // halfdr gate: accuracy gates on a finished evaluation (its JSON), for a CI job that runs
-// eval or a sweep first (halfdr/eval/gates.h; README.md, "Accuracy gates").
+// eval or a sweep first (halfdr/eval/gates.h; docs/commands.md, "halfdr gate").
 
 #include <memory>
 

@@ -9,7 +9,7 @@ namespace halfdr::cli {
 void AddPipelineOptions(CLI::App* command, PipelineOptions* options, const std::string& mode_help) {
   const std::vector<NumericParam>& table = NumericParams();
   options->values.assign(table.size(), std::nullopt);
-  command->add_option("--params", options->params_file, "Parameters file (YAML, a params: mapping; README.md, \"Parameters file\")");
+  command->add_option("--params", options->params_file, "Parameters file (YAML, a params: mapping; docs/formats.md, \"Parameters file\")");
   command->add_option("--mode", options->mode, mode_help);
   for (std::size_t i = 0; i < table.size(); ++i) {
     const NumericParam& p = table[i];

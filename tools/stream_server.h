@@ -1,6 +1,6 @@
 #pragma once
 
-// The HTTP and WebSocket server of `halfdr serve` (Boost.Beast; README.md, "halfdr serve").
+// The HTTP and WebSocket server of `halfdr serve` (Boost.Beast; docs/commands.md, "halfdr serve").
 // It serves one page, embedded in the program, at `/`; the stream at `/ws`, per frame a
 // status message (JSON text) and the image (JPEG, binary); and takes controls as a JSON
 // POST to `/control`: {"alpha": 0.4}, {"mode": "paper"}, or {"client": ID, "view":

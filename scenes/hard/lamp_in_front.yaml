@@ -1,7 +1,7 @@
 # The paper scene with a lamp hanging between the center sensor and the work area: a box
 # that stands in front of the arm in the center view for part of the orbit. The pipeline
 # must keep that foreground as it is where the arm model lies behind it
-# (README.md, "Something in front of the arm").
+# (docs/pipeline.md, "Something in front of the arm").
 scene:
   name: lamp_in_front
   seed: 21

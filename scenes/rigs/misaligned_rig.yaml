@@ -1,6 +1,6 @@
 # The paper's rig with calibration-sized errors: the left sensor yawed 0.6 degrees and the
 # right one rolled 0.4 degrees (halfdr rig check: rows off by several pixels). The
-# pipeline serves it rectified (README.md, "Calibrated rigs").
+# pipeline serves it rectified (docs/calibration.md, "Calibrated rigs").
 rig:
   left:
     width: 640

@@ -9,7 +9,7 @@
 # 1.25-1.5 m from them, beyond the Xtion's 0.8 m minimum range. The paper's figure defines
 # another world frame; scenes/paper_debris.yaml says how its numbers map onto this one.
 #
-# pose is the sensor body (x along the optical axis, y left, z up); see README.md.
+# pose is the sensor body (x along the optical axis, y left, z up); see docs/formats.md, "Rig file".
 rig:
   left:
     width: 640

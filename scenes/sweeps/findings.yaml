@@ -1,4 +1,4 @@
-# The sweep behind README.md's findings: every scene with perfect and with Xtion-like
+# The sweep behind the findings (docs/results.md): every scene with perfect and with Xtion-like
 # sensors, both modes, every 10th frame of the orbit.
 #   halfdr sweep --grid scenes/sweeps/findings.yaml --out findings.jsonl
 #   halfdr report findings.jsonl --out findings_report

@@ -1,4 +1,4 @@
-# The sweep behind README.md's findings, with every part beyond the paper off (the
+# The sweep behind the findings (docs/results.md), with every part beyond the paper off (the
 # "before" columns): every scene with perfect and with Xtion-like
 # sensors, both modes, every 10th frame of the orbit.
 #   halfdr sweep --grid scenes/sweeps/findings_without.yaml --out findings_without.jsonl

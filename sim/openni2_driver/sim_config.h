@@ -1,6 +1,6 @@
 #pragma once
 
-// What the environment asks of halfdr's simulated-sensor OpenNI2 driver (README.md,
+// What the environment asks of halfdr's simulated-sensor OpenNI2 driver (docs/live.md,
 // "Simulated sensors"; the variables are listed in sim_device_driver.cpp).
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 // renders for a scene. OpenNI2 loads it like the Xtion's driver, so `halfdr run --driver
 // openni2` and `halfdr record` take the same code path on it as on real sensors.
 //
-// It is configured from the environment (README.md, "Simulated sensors"; sim_config.h):
+// It is configured from the environment (docs/live.md, "Simulated sensors"; sim_config.h):
 //   HALFDR_SIM_SCENE        the scene file; without it (or a dataset) no devices
 //   HALFDR_SIM_DATASET      or a dataset directory (dataset.h), served frame by frame
 //                           with its own timestamps and frame numbers

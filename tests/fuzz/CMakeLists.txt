@@ -8,7 +8,7 @@
 #   ctest -L fuzz                               # each target for a few seconds
 
 add_library(halfdr_fuzz_support STATIC fuzz_support.cpp)
-target_link_libraries(halfdr_fuzz_support PUBLIC halfdr_pipeline PRIVATE halfdr_warnings)
+target_link_libraries(halfdr_fuzz_support PUBLIC halfdr_testbench PRIVATE halfdr_warnings)
 
 # The dataset input is YAML and CSV: its dictionary is both.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/yaml.dict yaml_dict)

@@ -3,7 +3,7 @@
 # and the pipeline, which fills from the side sensors where it can, beats the past image
 # alone there. The background memory (docs/method.md#background-memory) and the other
 # parts beyond the paper keep the stale fraction and the PSNR in the changed region where
-# they were measured (README.md, "Beyond the paper"): at most 0.002 (0.2 %) more stale
+# they were measured (docs/pipeline.md, "Beyond the paper"): at most 0.002 (0.2 %) more stale
 # pixels and 0.2 dB less, the tolerance the precision issue sets for the changing scenes.
 # Measured: block_falls 0.10709 / 25.29 dB (perfect), 0.11272 / 23.84 (xtion_stacked);
 # lights_dim 0.23804 / 23.31 (perfect), 0.24919 / 22.99 (xtion_stacked); the pipeline's

@@ -2,7 +2,7 @@
 # perfect sensors, zero-crossing mode, orbit frames 90 and 150; every frame's pixels
 # pooled per kind and over all (pool:). The goals: pooled precision 0.995 and recall 0.98,
 # and no kind's pooled precision below 0.99. Measured when the gates were written: all
-# 0.99834 / 0.98931; the lowest kind, rods, 0.99434 (README.md, "Held-out benchmark").
+# 0.99834 / 0.98931; the lowest kind, rods, 0.99434 (docs/results.md, "Held-out benchmark").
 # Margins as elsewhere: a quarter of what the figure misses of 1.
 gates:
   - {figure: precision, pool: all, min: 0.995, margin: 0.0004}

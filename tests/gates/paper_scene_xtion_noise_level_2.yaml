@@ -1,5 +1,5 @@
 # Twice the xtion_stacked model's random parts (accuracy.paper_scene_xtion_noise_level_2): the side
-# depths' smoothing, gaps and shadows (pipeline/include/halfdr/method/side_depth.h) keep
+# depths' smoothing, gaps and shadows (pipeline/method/include/halfdr/method/side_depth.h) keep
 # the recall, which falls to 0.63 without them. Measured every 10th frame: 0.97087 /
 # 0.93229 / 33.21 dB; every 30th (the sanitizer build's sample): 0.96982 / 0.93143 /
 # 33.09 dB. The thresholds keep the stated margins (a quarter of what a proportion

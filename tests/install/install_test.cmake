@@ -55,10 +55,13 @@ endfunction()
 
 run(install COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${prefix}")
 
-set(expected ${BINDIR}/halfdr ${LIBDIR}/libhalfdr_pipeline.so ${LIBDIR}/libhalfdr_sim.so
-    include/halfdr/geometry/rig.h include/halfdr/sim/scene/scene.h
+set(halfdr_libraries common geometry robot input method eval display sim)
+set(expected ${BINDIR}/halfdr include/halfdr/geometry/rig.h include/halfdr/eval/metrics.h include/halfdr/sim/scene/scene.h
     ${CMAKEDIR}/halfdrConfig.cmake ${CMAKEDIR}/halfdrConfigVersion.cmake ${CMAKEDIR}/halfdrTargets.cmake
     ${DATADIR}/robots/hp3j/hp3j.urdf ${DATADIR}/scenes/paper_debris.yaml ${DATADIR}/scenes/rigs/paper_rig.yaml)
+foreach(library IN LISTS halfdr_libraries)
+  list(APPEND expected ${LIBDIR}/libhalfdr_${library}.so)
+endforeach()
 if(OPENNI2_DIR)
   list(APPEND expected ${OPENNI2_DIR}/libOpenNI2.so.0 ${OPENNI2_DIR}/OpenNI2/Drivers/libHalfdrSimDevice.so.0)
 endif()
@@ -81,7 +84,10 @@ foreach(library IN LISTS resolved)
   cmake_path(NORMAL_PATH library)
   list(APPEND loaded "${library}")
 endforeach()
-set(wanted "${prefix}/${LIBDIR}/libhalfdr_pipeline.so" "${prefix}/${LIBDIR}/libhalfdr_sim.so")
+set(wanted "")
+foreach(library IN LISTS halfdr_libraries)
+  list(APPEND wanted "${prefix}/${LIBDIR}/libhalfdr_${library}.so")
+endforeach()
 if(OPENNI2_DIR)
   list(APPEND wanted "${prefix}/${OPENNI2_DIR}/libOpenNI2.so.0")
 endif()
@@ -125,13 +131,22 @@ endif()
 if(NOT consumer_out MATCHES "\ncenter fx ${CMAKE_MATCH_1}\n")
   message(FATAL_ERROR "the consumer's center fx is not the rig file's ${CMAKE_MATCH_1}")
 endif()
-# As many debris blocks as the installed halfdr's scene check lists.
-run(scene_check COMMAND "${exe}" scene check "${data}/scenes/paper_debris.yaml")
-string(REGEX MATCHALL "(^|\n)debris " blocks "${scene_check_out}")
-list(LENGTH blocks count)
-if(count EQUAL 0 OR NOT consumer_out MATCHES "\nscene paper_debris debris ${count}\n")
-  message(FATAL_ERROR "halfdr scene check lists ${count} debris blocks:\n${scene_check_out}")
+# The robot's links and joints as the installed halfdr's robot check counts them.
+run(robot_check COMMAND "${exe}" robot check)
+if(NOT robot_check_out MATCHES "\n([0-9]+) links, ([0-9]+) joints")
+  message(FATAL_ERROR "halfdr robot check gives no counts:\n${robot_check_out}")
 endif()
+if(NOT consumer_out MATCHES "\nrobot motoman_hp3j, ${CMAKE_MATCH_1} links, ${CMAKE_MATCH_2} joints\n")
+  message(FATAL_ERROR "the consumer's robot is not robot check's (${CMAKE_MATCH_1} links, ${CMAKE_MATCH_2} joints)")
+endif()
+# The consumer linked the pipeline alone: none of the test-bench or the simulator.
+file(GET_RUNTIME_DEPENDENCIES EXECUTABLES "${WORK}/consumer/consumer"
+     PRE_INCLUDE_REGEXES "halfdr" PRE_EXCLUDE_REGEXES ".*" RESOLVED_DEPENDENCIES_VAR consumer_libraries)
+foreach(library IN LISTS consumer_libraries)
+  if(library MATCHES "libhalfdr_(eval|display|sim)")
+    message(FATAL_ERROR "the consumer of halfdr::pipeline loads ${library}")
+  endif()
+endforeach()
 
 # Defaults come from the installed data, and HALFDR_DATA_DIR overrides it.
 run(rig_check COMMAND "${exe}" rig check)

@@ -1,5 +1,5 @@
 # Runs halfdr eval on a scene (or on a stereo pair it imports first) with a gate file of
-# tests/gates, as a user's CI runs its own (README.md, "Accuracy gates"): `eval --gate`,
+# tests/gates, as a user's CI runs its own (docs/commands.md, "halfdr gate"): `eval --gate`,
 # or `halfdr gate` on a finished run; the JUnit XML and the Markdown table go to WORK.
 #   EXE, WORK                  the binary, a scratch directory
 #   GATE_FILE                  the gate file

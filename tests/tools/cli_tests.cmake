@@ -246,7 +246,7 @@ set_tests_properties(accuracy.foreground_in_front_of_the_arm PROPERTIES LABELS a
 # The same scene through Xtion-like sensors (noise, holes, unsynchronized sensors), with
 # the parts stacked (xtion_stacked, halfdr 0.1.0's xtion: 1.2 to 1.6 times the depth noise
 # real sensors were measured at). The method's gates are met on that harsher sensor, so
-# that the gentler, truer xtion preset does not pass them for the method (README.md,
+# that the gentler, truer xtion preset does not pass them for the method (docs/results.md,
 # "Sensor fidelity", has both presets' figures). The figures and the gates:
 # tests/gates/paper_scene_xtion.yaml.
 # Scored against the arm-free view in the center sensor's colors, the past image alone is

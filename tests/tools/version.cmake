@@ -1,4 +1,4 @@
-# One version everywhere (README.md, "Releasing"): CMakeLists.txt's project() version is
+# One version everywhere (docs/releasing.md, "Releasing"): CMakeLists.txt's project() version is
 # the changelog's latest release, CITATION.cff's, the HP3J package's and what `halfdr
 # --version` prints; the git commit the binary says it was built from is the checkout's;
 # every JSON halfdr writes carries both (eval, run's summary, sweep lines, calibrate's

@@ -1,4 +1,4 @@
-# "Your own data" as a user meets it (README.md): a stereo pair imported, run one-sided
+# "Your own data" as a user meets it (docs/your_data.md): a stereo pair imported, run one-sided
 # with its masks, scored, and the mistakes a user makes on the way.
 #   EXE, WORK, CONES   the binary, a scratch directory, the Middlebury Cones directory
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)

@@ -22,7 +22,7 @@ void CheckScatterSpec(const ScatterSpec& spec, const std::vector<StaticBox>& sta
   ProblemList problems;
   if (spec.count < 0 || spec.count > limits::kMaxDebris) {
     problems.Add(what + "count (" + std::to_string(spec.count) + ") should be in [0, " + std::to_string(limits::kMaxDebris) +
-                 "] (the most debris a scene holds; README.md, \"Limits\")");
+                 "] (the most debris a scene holds; docs/formats.md, \"Limits\")");
   }
   CheckSize(what, spec.size_m, problems);
   CheckPositive(what, "mass_kg", spec.mass_kg, problems);

@@ -51,7 +51,7 @@ StaticBody ReadStaticBody(yaml::MapReader& b, const std::filesystem::path& base,
     body.box_size_m = Vector3(*box);
     if (!(body.box_size_m->minCoeff() > 0 && body.box_size_m->maxCoeff() <= limits::kMaxExtentM)) {
       b.Problem("box_m", "box_m sizes should be positive, at most " + FormatNumber(limits::kMaxExtentM) +
-                             " m (README.md, \"Limits\")");
+                             " m (docs/formats.md, \"Limits\")");
     }
   }
   if (const auto scale = b.OptionalNumbers("scale", 3)) body.mesh_scale = Vector3(*scale);
@@ -127,12 +127,12 @@ void ReadDebris(yaml::MapReader& d, MaterialTable& materials, Scene* scene) {
   if (!(size_m.minCoeff() > 0 && size_m.maxCoeff() <= limits::kMaxExtentM)) {
     d.Problem("size_m", "size_m (" + FormatNumber(size_m.x()) + ", " + FormatNumber(size_m.y()) + ", " +
                             FormatNumber(size_m.z()) + ") should be positive, at most " + FormatNumber(limits::kMaxExtentM) +
-                            " m (README.md, \"Limits\")");
+                            " m (docs/formats.md, \"Limits\")");
   }
   const bool posed = d.Has("poses");
   if (const YAML::Node poses = d.Child("poses"); poses.IsDefined() && poses.IsSequence() && poses.size() > limits::kMaxDebris) {
     d.Problem("poses", std::to_string(poses.size()) + " debris poses; a scene holds at most " +
-                           std::to_string(limits::kMaxDebris) + " debris (README.md, \"Limits\")");
+                           std::to_string(limits::kMaxDebris) + " debris (docs/formats.md, \"Limits\")");
     return;
   }
   const bool scattered = d.Has("scatter");

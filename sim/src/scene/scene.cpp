@@ -107,7 +107,7 @@ void ReadFloor(yaml::MapReader& floor, MaterialTable& materials, Scene* scene) {
   scene->floor_half_size_m = floor.Number("half_size_m", 3.0);
   if (!(scene->floor_half_size_m > 0 && scene->floor_half_size_m <= limits::kMaxExtentM)) {
     floor.Problem("half_size_m", "half_size_m (" + FormatNumber(scene->floor_half_size_m) + ") should be positive, at most " +
-                                     FormatNumber(limits::kMaxExtentM) + " m (README.md, \"Limits\")");
+                                     FormatNumber(limits::kMaxExtentM) + " m (docs/formats.md, \"Limits\")");
   }
   floor.RejectUnknownKeys();
 }
@@ -150,7 +150,7 @@ Scene Scene::Load(const fs::path& path) {
   }
   if (const YAML::Node bodies = s.Child("bodies"); bodies.IsDefined() && bodies.IsSequence() && bodies.size() > limits::kMaxBodies) {
     s.Problem("bodies", std::to_string(bodies.size()) + " bodies; a scene holds at most " +
-                            std::to_string(limits::kMaxBodies) + " (README.md, \"Limits\")");
+                            std::to_string(limits::kMaxBodies) + " (docs/formats.md, \"Limits\")");
     problems.ThrowIfAny();
   }
   ReadSequence(s, "bodies", "body", [&](yaml::MapReader& body, std::size_t) {
@@ -174,7 +174,7 @@ Scene Scene::Load(const fs::path& path) {
   for (const StaticBody& body : scene.bodies) triangles += static_cast<std::int64_t>(body.mesh.triangles.size());
   if (triangles > limits::kMaxTriangles) {
     s.Problem(std::to_string(triangles) + " triangles in the robot and the bodies' meshes; a scene holds at most " +
-              std::to_string(limits::kMaxTriangles) + " (README.md, \"Limits\")");
+              std::to_string(limits::kMaxTriangles) + " (docs/formats.md, \"Limits\")");
   }
   problems.ThrowIfAny();
 

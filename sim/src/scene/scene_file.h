@@ -1,6 +1,6 @@
 #pragma once
 
-// The readers of a scene file's sections (README.md, "Scene file"), each beside the type it
+// The readers of a scene file's sections (docs/formats.md, "Scene file"), each beside the type it
 // builds: materials.cpp, bodies.cpp (static bodies and debris), lights.cpp, scene.cpp (the
 // rig, the robot and its orbit, the floor, the arm's physics) and, outside this folder,
 // SensorModel::Read (sensor_model.h). Scene::Load calls them in the file's order; each

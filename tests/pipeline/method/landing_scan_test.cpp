@@ -1,7 +1,7 @@
-// The paper mode's landing scan (pipeline/src/method/landing_scan.h) against a plain loop,
+// The paper mode's landing scan (pipeline/method/src/landing_scan.h) against a plain loop,
 // in the widest build the processor runs and in the baseline build: random landings, many
 // without depth, every range and center pixel of a row, bounds below and above a pixel.
-#include "method/landing_scan.h"
+#include "landing_scan.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -248,7 +248,7 @@ TEST(ScatterDebrisTest, InvalidSpecsNameTheFieldAndValue) {
                        s.mass_kg = -1;
                      }),
                                    {}),
-                     "count (-2) should be in [0, 200] (the most debris a scene holds; README.md, \"Limits\")\ndebris scatter: mass_kg (-1) should be positive");
+                     "count (-2) should be in [0, 200] (the most debris a scene holds; docs/formats.md, \"Limits\")\ndebris scatter: mass_kg (-1) should be positive");
 }
 
 // The gripper at the zero pose points along +x with its finger tips at x = 0.444 m, z =

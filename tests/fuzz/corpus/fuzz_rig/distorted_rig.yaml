@@ -1,6 +1,6 @@
 # The paper's rig with lens distortion on all three sensors (k1 = -0.1, k2 = 0.05, OpenCV's
 # order): the simulator renders it through the lenses; the pipeline serves it rectified
-# (README.md, "Calibrated rigs").
+# (docs/calibration.md, "Calibrated rigs").
 rig:
   left:
     width: 640

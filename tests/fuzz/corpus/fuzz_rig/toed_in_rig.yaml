@@ -1,5 +1,5 @@
 # The paper's rig with its side sensors toed in 10 degrees toward the work area and
-# raised 30 mm: not parallel-view; the pipeline serves it rectified (README.md,
+# raised 30 mm: not parallel-view; the pipeline serves it rectified (docs/calibration.md,
 # "Calibrated rigs").
 rig:
   left:

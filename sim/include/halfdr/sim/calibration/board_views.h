@@ -28,7 +28,7 @@ class BoardRenderer {
   cv::Mat rays_;  // CV_32FC2 at 4x the resolution: (x/z, y/z) of each sample's ray
 };
 
-// The board as a picture, for a textured scene body (README.md, "Scene file"): its
+// The board as a picture, for a textured scene body (docs/formats.md, "Scene file"): its
 // squares (reflectance 0.12 and 0.86, as BoardRenderer draws them) and the white border,
 // texels_per_square to a square's side, 8-bit sRGB BGR. The picture spans the board's
 // outline: x from -2 to inner_cols + 1 squares and y from -2 to inner_rows + 1 squares

@@ -1,7 +1,7 @@
 #pragma once
 
 // A simulated scene: the rig, the robot on its orbit, static bodies, debris, materials,
-// lights and the sensor model, read from a scene file (YAML; README.md, "Scene file").
+// lights and the sensor model, read from a scene file (YAML; docs/formats.md, "Scene file").
 // Frames follow halfdr/camera.h: the world W is REP-103 with the floor at z = 0.
 //
 // Paths in a scene file are relative to the file's directory. Problems throw InputError

@@ -2,7 +2,7 @@
 
 // A scene's sensor model: the range, the noise (sensor_noise.h) and the timing of the
 // three sensors, from a preset ("perfect" or "xtion") and the scene file's `sensor:` keys
-// (README.md, "Sensor model").
+// (docs/results.md, "Sensor fidelity").
 
 #include <cstdint>
 #include <string>

@@ -79,7 +79,7 @@ struct SensorNoise {
   bool any() const { return any_depth() || any_color(); }
 };
 
-// The Xtion preset's noise (README.md, "Sensor model"), composed as given.
+// The Xtion preset's noise (docs/results.md, "Sensor fidelity"), composed as given.
 SensorNoise XtionNoise(NoiseComposition composition = NoiseComposition::kTotal);
 
 // Scales the random parts (the axial, lateral and color sigmas and gains, the dropout
