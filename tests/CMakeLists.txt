@@ -253,6 +253,39 @@ add_test(NAME sources.at_most_500_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=500
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/source_limits.cmake)
 
+# No function over 80 lines (tests/tools/function_limits.cmake). The functions still over
+# it are listed, each to be split; the test fails on any other, and on a listed one that is
+# no longer over it (so that the list only shrinks).
+set(functions_over_80_lines
+  pipeline/geometry/src/calibration.cpp:CalibrateRig
+  pipeline/geometry/src/rectification.cpp:RectifySide
+  pipeline/input/src/dataset.cpp:DatasetWriter::DatasetWriter
+  pipeline/input/src/dataset.cpp:DatasetReader::DatasetReader
+  pipeline/method/src/rectified_search.cpp:MatchRectified
+  pipeline/robot/src/joint_state.cpp:ReadJointStates
+  pipeline/robot/src/robot_model.cpp:RobotModel::Load
+  sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
+  sim/src/scene/scene_generator.cpp:GenerateScene
+  sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
+  sim/src/truth/sweep.cpp:LoadGrid
+  testbench/eval/src/gates.cpp:CheckGates
+  testbench/eval/src/metrics.cpp:Scores::ToJson
+  testbench/eval/src/metrics.cpp:ScoreFrame
+  testbench/eval/src/stereo_import.cpp:ImportStereoPair
+  tools/eval_command.cpp:RunEval
+  tools/halfdr_main.cpp:Run
+  tools/record_command.cpp:AddRecordCommand
+  tools/render_command.cpp:AddRenderCommand
+  tools/report.cpp:WriteReport
+  tools/rig_command.cpp:AddRigCommand
+  tools/robot_command.cpp:AddRobotCommand
+  tools/serve_command.cpp:Serve
+  tools/svg_chart.cpp:ChartSvg
+  tools/sweep_command.cpp:RunSweep)
+add_test(NAME sources.functions_at_most_80_lines
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_limits.cmake)
+
 # The documentation: docs/cli.md is what the command line's help says now, and every
 # citation of README.md or docs/ in the tree, and every link between them, resolves.
 add_test(NAME docs.cli_reference_is_current

@@ -57,6 +57,50 @@ HalfDrPipeline::~HalfDrPipeline() = default;
 void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrResult* result) {
   HALFDR_CHECK(result != nullptr);
   result->notes.clear();
+  CheckFrame(frame, past);
+  const RgbdView& center = frame.views[CameraRole::kCenter];
+
+  // A. The arm area in the three cameras.
+  auto start = std::chrono::steady_clock::now();
+  FindArmAreas(frame, result);
+  result->times.arm_area_ms = MillisecondsSince(start);
+
+  // The memory starts (again) before the search: the visibility test reads its depth.
+  const double t_s = static_cast<double>(frame.timestamp_us) * 1e-6;
+  const bool remember = params_.memory.enabled;
+  if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past.color_bgr, past.depth_mm, center.color_bgr.size());
+
+  // B. The hidden area, and the matches that contradict what the center saw.
+  start = std::chrono::steady_clock::now();
+  SearchHiddenArea(frame, result);
+  RejectBehindMemory(frame, past.depth_mm, result);
+  result->times.hidden_area_ms = MillisecondsSince(start);
+
+  // The side cameras' colors mapped to the center's.
+  start = std::chrono::steady_clock::now();
+  MatchColors(frame, result);
+  result->times.color_ms = MillisecondsSince(start);
+
+  // C. The memory (or the past image) where nobody saw the background, and the blend.
+  start = std::chrono::steady_clock::now();
+  FillAndBlendCover(center, past.color_bgr, t_s, result);
+  result->times.fill_blend_ms = MillisecondsSince(start);
+
+  // Only the arm's pixels were recovered: the memory learns inside its box.
+  start = std::chrono::steady_clock::now();
+  if (remember) {
+    const ArmArea& center_area = result->arm[CameraRole::kCenter];
+    memory_.ObserveCenter(center.color_bgr, center.depth_mm, center_area.mask, t_s);
+    memory_.ObserveRecovered(result->hidden, t_s, result->hidden.box);
+  }
+  result->times.memory_ms = MillisecondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  DrawClassImage(center.color_bgr, result);
+  result->times.class_image_ms = MillisecondsSince(start);
+}
+
+void HalfDrPipeline::CheckFrame(const Triplet& frame, const RgbdView& past) const {
   ProblemList problems;
   const RgbdView& center = frame.views[CameraRole::kCenter];
   if (!center.present()) problems.Add("frame " + std::to_string(frame.index) + ": the center camera's view is missing");
@@ -77,8 +121,9 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
   }
   problems.ThrowIfAny();
 
-  // A. The arm area in the three cameras.
-  auto start = std::chrono::steady_clock::now();
+}
+
+void HalfDrPipeline::FindArmAreas(const Triplet& frame, HalfDrResult* result) {
   std::vector<Eigen::Isometry3d> X_WL;
   TriangleMesh arm_W;
   const bool need_model = std::any_of(frame.views.begin(), frame.views.end(),
@@ -120,15 +165,10 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
       area.box = without_depth.box;
     }
   }
-  result->times.arm_area_ms = MillisecondsSince(start);
+}
 
-  // The memory starts (again) before the search: the visibility test reads its depth.
-  const double t_s = static_cast<double>(frame.timestamp_us) * 1e-6;
-  const bool remember = params_.memory.enabled;
-  if (remember && (!memory_.started() || t_s < memory_.last_time_s())) memory_.Reset(past_bgr, past.depth_mm, center.color_bgr.size());
-
-  // B. The hidden area, and the matches that contradict what the center saw.
-  start = std::chrono::steady_clock::now();
+void HalfDrPipeline::SearchHiddenArea(const Triplet& frame, HalfDrResult* result) {
+  const RgbdView& center = frame.views[CameraRole::kCenter];
   HiddenAreaInput input;
   const ArmArea& center_area = result->arm[CameraRole::kCenter];
   input.center_arm_mask = center_area.mask;
@@ -153,29 +193,26 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
     side.baseline_m = side_baselines_m_[role == CameraRole::kLeft ? 0 : 1];
   }
   EstimateHiddenArea(input, params_.hidden, &result->hidden);
-  RejectBehindMemory(frame, past.depth_mm, result);
-  result->times.hidden_area_ms = MillisecondsSince(start);
+}
 
-  // Only the arm's pixels are recovered and filled: what follows works inside its box.
-  const cv::Rect arm_box = result->hidden.box;
-
-  // The side cameras' colors mapped to the center's.
-  start = std::chrono::steady_clock::now();
-  if (params_.colors.enabled) {
-    std::array<const cv::Mat*, 2> bgr{}, depth{}, mask{};
-    for (int k = 0; k < 2; ++k) {
-      const RgbdView& view = frame.views[kSideRoles[static_cast<std::size_t>(k)]];
-      bgr[static_cast<std::size_t>(k)] = &view.color_bgr;
-      depth[static_cast<std::size_t>(k)] = &view.depth_mm;
-      mask[static_cast<std::size_t>(k)] = &result->arm[kSideRoles[static_cast<std::size_t>(k)]].mask;
-    }
-    colors_.Fit(center.color_bgr, center.depth_mm, center_area.mask, bgr, depth, mask);
-    colors_.Apply(&result->hidden, arm_box);
+void HalfDrPipeline::MatchColors(const Triplet& frame, HalfDrResult* result) {
+  if (!params_.colors.enabled) return;
+  const RgbdView& center = frame.views[CameraRole::kCenter];
+  std::array<const cv::Mat*, 2> bgr{}, depth{}, mask{};
+  for (int k = 0; k < 2; ++k) {
+    const RgbdView& view = frame.views[kSideRoles[static_cast<std::size_t>(k)]];
+    bgr[static_cast<std::size_t>(k)] = &view.color_bgr;
+    depth[static_cast<std::size_t>(k)] = &view.depth_mm;
+    mask[static_cast<std::size_t>(k)] = &result->arm[kSideRoles[static_cast<std::size_t>(k)]].mask;
   }
-  result->times.color_ms = MillisecondsSince(start);
+  colors_.Fit(center.color_bgr, center.depth_mm, result->arm[CameraRole::kCenter].mask, bgr, depth, mask);
+  colors_.Apply(&result->hidden, result->hidden.box);
+}
 
-  // C. The memory (or the past image) where nobody saw the background, and the blend.
-  start = std::chrono::steady_clock::now();
+void HalfDrPipeline::FillAndBlendCover(const RgbdView& center, const cv::Mat& past_bgr, double t_s, HalfDrResult* result) {
+  const bool remember = params_.memory.enabled;
+  const ArmArea& center_area = result->arm[CameraRole::kCenter];
+  const cv::Rect arm_box = result->hidden.box;
   if (remember) {
     memory_.Steady(&result->hidden, arm_box);
     memory_.Image(&memory_bgr_, &memory_known_, arm_box);
@@ -193,26 +230,18 @@ void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrR
                             "the pixels no side camera sees and the background memory does not hold yet are inpainted");
   }
   if (result->foreground_px.center() > 0) result->class_map.setTo(static_cast<int>(CoverClass::kForeground), center_area.foreground);
-  result->times.fill_blend_ms = MillisecondsSince(start);
+}
 
-  start = std::chrono::steady_clock::now();
-  if (remember) {
-    memory_.ObserveCenter(center.color_bgr, center.depth_mm, center_area.mask, t_s);
-    memory_.ObserveRecovered(result->hidden, t_s, arm_box);
-  }
-  result->times.memory_ms = MillisecondsSince(start);
-
-  start = std::chrono::steady_clock::now();
-  result->class_bgr.create(center.color_bgr.size(), CV_8UC3);
+void HalfDrPipeline::DrawClassImage(const cv::Mat& center_bgr, HalfDrResult* result) const {
+  result->class_bgr.create(center_bgr.size(), CV_8UC3);
   for (int v = 0; v < result->class_map.rows; ++v) {
     const auto* cls = result->class_map.ptr<std::uint8_t>(v);
-    const auto* image = center.color_bgr.ptr<cv::Vec3b>(v);
+    const auto* image = center_bgr.ptr<cv::Vec3b>(v);
     auto* out = result->class_bgr.ptr<cv::Vec3b>(v);
     for (int u = 0; u < result->class_map.cols; ++u) {
       out[u] = cls[u] != 0 ? DisplayColor(static_cast<CoverClass>(cls[u])) : image[u] / 3;
     }
   }
-  result->times.class_image_ms = MillisecondsSince(start);
 }
 
 void HalfDrPipeline::RejectBehindMemory(const Triplet& frame, const cv::Mat& past_depth_mm, HalfDrResult* result) {

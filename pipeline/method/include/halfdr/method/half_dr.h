@@ -105,6 +105,20 @@ class HalfDrPipeline {
  private:
   // Rejects the side matches behind what the memory holds (with the memory off, behind the
   // past view's depth).
+  // The steps of Process, in its order.
+  // Throws InputError naming every view (and the past view) that does not fit the rig.
+  void CheckFrame(const Triplet& frame, const RgbdView& past) const;
+  // result->arm and foreground_px: the given masks, or the robot model rasterized.
+  void FindArmAreas(const Triplet& frame, HalfDrResult* result);
+  // result->hidden from the side cameras (and notes for a missing or empty one).
+  void SearchHiddenArea(const Triplet& frame, HalfDrResult* result);
+  // The side cameras' colors mapped to the center's, in result->hidden (when enabled).
+  void MatchColors(const Triplet& frame, HalfDrResult* result);
+  // The deficient pixels filled from the memory or the past image, the blend, the class
+  // map and the ages.
+  void FillAndBlendCover(const RgbdView& center, const cv::Mat& past_bgr, double t_s, HalfDrResult* result);
+  // result->class_bgr: the class map's colors over the center image, darkened.
+  void DrawClassImage(const cv::Mat& center_bgr, HalfDrResult* result) const;
   void RejectBehindMemory(const Triplet& frame, const cv::Mat& past_depth_mm, HalfDrResult* result);
 
   Rig rig_;
