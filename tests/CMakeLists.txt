@@ -261,9 +261,7 @@ set(functions_over_80_lines
   pipeline/geometry/src/rectification.cpp:RectifySide
   pipeline/input/src/dataset.cpp:DatasetWriter::DatasetWriter
   pipeline/input/src/dataset.cpp:DatasetReader::DatasetReader
-  pipeline/method/src/rectified_search.cpp:MatchRectified
   pipeline/robot/src/joint_state.cpp:ReadJointStates
-  pipeline/robot/src/robot_model.cpp:RobotModel::Load
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl

@@ -248,6 +248,90 @@ void CheckUrdfNumbers(const urdf::ModelInterface& model, const TiXmlDocument& do
 
 }  // namespace
 
+namespace {
+
+// Parses the URDF text into *model (which keeps what urdfdom made even when this throws, so
+// that the caller's ReleaseLinks frees it), naming the file and the line of the element
+// urdfdom failed on.
+void ParseUrdf(const fs::path& urdf_path, const std::string& xml, const TiXmlDocument& document,
+               urdf::ModelInterfaceSharedPtr* model) {
+  CapturedLog log;
+  *model = urdf::parseURDF(xml);
+  if (!*model || log.has_errors()) {
+    // urdfdom names the element it failed on ("... for Link [base_link]"); say its line.
+    const std::string text = log.Joined();
+    std::string where = urdf_path.string();
+    for (const auto& [tag, marker] : {std::pair<const char*, const char*>{"link", "Link ["}, {"joint", "joint ["}}) {
+      const std::size_t at = text.find(marker);
+      const std::size_t end = at == std::string::npos ? at : text.find(']', at);
+      if (end == std::string::npos || where != urdf_path.string()) continue;
+      const std::size_t begin = at + std::string(marker).size();
+      where = ElementWhere(urdf_path, document, tag, text.substr(begin, end - begin));
+    }
+    throw InputError(where + ": not a valid URDF: " + text);
+  }
+}
+
+// The joint's type, axis and limits from urdfdom's (joint's other fields are set); a problem
+// for each thing halfdr cannot take. False for a type it does not support.
+bool ReadJointKind(const urdf::Joint& j, const std::string& where, Joint* joint, ProblemList* problems) {
+  joint->axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+      joint->type = JointType::kRevolute;
+      break;
+    case urdf::Joint::CONTINUOUS:
+      joint->type = JointType::kContinuous;
+      break;
+    case urdf::Joint::PRISMATIC:
+      joint->type = JointType::kPrismatic;
+      break;
+    case urdf::Joint::FIXED:
+      joint->type = JointType::kFixed;
+      break;
+    default:
+      problems->Add(where + "type is not supported; expected revolute, continuous, prismatic or fixed");
+      return false;
+  }
+  if (j.mimic) problems->Add(where + "mimic joints are not supported");
+  if (joint->type != JointType::kFixed) {
+    if (!(joint->axis.norm() > 1e-9)) {
+      problems->Add(where + "axis (" + FormatNumber(joint->axis.x()) + " " + FormatNumber(joint->axis.y()) + " " +
+                    FormatNumber(joint->axis.z()) + ") should not be zero");
+    } else {
+      joint->axis.normalize();
+    }
+    if (joint->type == JointType::kContinuous) {
+      joint->lower = -std::numeric_limits<double>::infinity();
+      joint->upper = std::numeric_limits<double>::infinity();
+    } else if (!j.limits) {
+      problems->Add(where + "has no <limit>; a " + std::string(ToString(joint->type)) +
+                    " joint needs lower and upper limits");
+    } else {
+      joint->lower = j.limits->lower;
+      joint->upper = j.limits->upper;
+      if (!(joint->lower <= joint->upper)) {
+        problems->Add(where + "lower limit (" + FormatNumber(joint->lower) + ") is above the upper limit (" +
+                      FormatNumber(joint->upper) + ")");
+      }
+    }
+    if (j.limits) joint->max_velocity = j.limits->velocity;
+  }
+  return true;
+}
+
+// A problem when the links' meshes hold more triangles than a scene may.
+void CheckTriangleCount(const std::vector<Link>& links, const fs::path& urdf_path, ProblemList* problems) {
+  std::int64_t triangles = 0;
+  for (const Link& link : links) triangles += static_cast<std::int64_t>(link.mesh.triangles.size());
+  if (triangles > limits::kMaxTriangles) {
+    problems->Add(urdf_path.string() + ": " + std::to_string(triangles) + " triangles; a scene holds at most " +
+                  std::to_string(limits::kMaxTriangles) + " (docs/formats.md, \"Limits\")");
+  }
+}
+
+}  // namespace
+
 RobotModel RobotModel::Load(const fs::path& urdf_path) {
   const std::string xml = ReadTextFile(urdf_path, "the URDF");
 
@@ -271,23 +355,7 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
       }
     }
   } release_links{model};
-  {
-    CapturedLog log;
-    model = urdf::parseURDF(xml);
-    if (!model || log.has_errors()) {
-      // urdfdom names the element it failed on ("... for Link [base_link]"); say its line.
-      const std::string text = log.Joined();
-      std::string where = urdf_path.string();
-      for (const auto& [tag, marker] : {std::pair<const char*, const char*>{"link", "Link ["}, {"joint", "joint ["}}) {
-        const std::size_t at = text.find(marker);
-        const std::size_t end = at == std::string::npos ? at : text.find(']', at);
-        if (end == std::string::npos || where != urdf_path.string()) continue;
-        const std::size_t begin = at + std::string(marker).size();
-        where = ElementWhere(urdf_path, document, tag, text.substr(begin, end - begin));
-      }
-      throw InputError(where + ": not a valid URDF: " + text);
-    }
-  }
+  ParseUrdf(urdf_path, xml, document, &model);
 
   {
     ProblemList problems;
@@ -327,61 +395,15 @@ RobotModel RobotModel::Load(const fs::path& urdf_path) {
     joint.parent_link = link_index.at(j->parent_link_name);
     joint.child_link = link_index.at(j->child_link_name);
     joint.X_PJ = ToIsometry(j->parent_to_joint_origin_transform);
-    joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
-    const std::string where = urdf_path.string() + ": joint \"" + j->name + "\": ";
-    switch (j->type) {
-      case urdf::Joint::REVOLUTE:
-        joint.type = JointType::kRevolute;
-        break;
-      case urdf::Joint::CONTINUOUS:
-        joint.type = JointType::kContinuous;
-        break;
-      case urdf::Joint::PRISMATIC:
-        joint.type = JointType::kPrismatic;
-        break;
-      case urdf::Joint::FIXED:
-        joint.type = JointType::kFixed;
-        break;
-      default:
-        problems.Add(where + "type is not supported; expected revolute, continuous, prismatic or fixed");
-        continue;
-    }
-    if (j->mimic) problems.Add(where + "mimic joints are not supported");
+    if (!ReadJointKind(*j, urdf_path.string() + ": joint \"" + j->name + "\": ", &joint, &problems)) continue;
     if (joint.type != JointType::kFixed) {
-      if (!(joint.axis.norm() > 1e-9)) {
-        problems.Add(where + "axis (" + FormatNumber(joint.axis.x()) + " " +
-                     FormatNumber(joint.axis.y()) + " " + FormatNumber(joint.axis.z()) +
-                     ") should not be zero");
-      } else {
-        joint.axis.normalize();
-      }
-      if (joint.type == JointType::kContinuous) {
-        joint.lower = -std::numeric_limits<double>::infinity();
-        joint.upper = std::numeric_limits<double>::infinity();
-      } else if (!j->limits) {
-        problems.Add(where + "has no <limit>; a " + std::string(ToString(joint.type)) +
-                     " joint needs lower and upper limits");
-      } else {
-        joint.lower = j->limits->lower;
-        joint.upper = j->limits->upper;
-        if (!(joint.lower <= joint.upper)) {
-          problems.Add(where + "lower limit (" + FormatNumber(joint.lower) +
-                       ") is above the upper limit (" + FormatNumber(joint.upper) + ")");
-        }
-      }
-      if (j->limits) joint.max_velocity = j->limits->velocity;
       joint.position_index = static_cast<int>(robot.actuated_.size());
       robot.actuated_.push_back(static_cast<int>(robot.joints_.size()));
     }
     robot.links_[joint.child_link].parent_joint = static_cast<int>(robot.joints_.size());
     robot.joints_.push_back(std::move(joint));
   }
-  std::int64_t triangles = 0;
-  for (const Link& link : robot.links_) triangles += static_cast<std::int64_t>(link.mesh.triangles.size());
-  if (triangles > limits::kMaxTriangles) {
-    problems.Add(urdf_path.string() + ": " + std::to_string(triangles) + " triangles; a scene holds at most " +
-                 std::to_string(limits::kMaxTriangles) + " (docs/formats.md, \"Limits\")");
-  }
+  CheckTriangleCount(robot.links_, urdf_path, &problems);
   if (robot.actuated_.empty()) {
     problems.Add(urdf_path.string() + ": the robot has no movable joints");
   }
