@@ -267,19 +267,22 @@ std::string RigErrors::ToString() const {
   return text;
 }
 
-CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const CalibrationOptions& options) {
-  ProblemList board_problems;
-  for (std::string& problem : options.board.Problems()) board_problems.Add(std::move(problem));
-  board_problems.ThrowIfAny();
-  if (options.keep_world_from && !options.world_view.empty()) {
-    throw InputError("calibrate: give the world pose one way: a rig to keep it from, or a world view with the board's pose");
-  }
-  CalibrationReport report;
-  const cv::Size pattern(options.board.inner_cols, options.board.inner_rows);
-  const std::vector<cv::Point3f> board_points = BoardPoints(options.board);
+namespace {
 
-  // Corners per view and camera, the images in parallel; then, in view order, the image
-  // size per camera (all of one size) and the images skipped.
+// What CalibrateRig has found so far, stage by stage.
+struct Fit {
+  std::vector<PerCamera<Found>> found;  // per view
+  PerCamera<cv::Size> size;             // empty: no images of that camera
+  PerCamera<cv::Mat> K, D;
+  PerCamera<bool> present = PerCamera<bool>::Filled(false);
+  PerCamera<int> lens_flags{};
+  PerCamera<CameraIntrinsics> intrinsics;
+  PerCamera<Eigen::Isometry3d> X_CcK = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
+};
+
+// The corners per view and camera, the images in parallel; then, in view order, the image
+// size per camera (all of one size) and the images skipped.
+void FindAllCorners(const std::vector<fs::path>& views, const cv::Size& pattern, Fit* fit, CalibrationReport* report) {
   std::vector<Image> images;
   for (std::size_t i = 0; i < views.size(); ++i) {
     for (CameraRole role : kCameraRoles) {
@@ -287,11 +290,12 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
       if (fs::is_regular_file(file)) images.push_back({i, role, file, {}});
     }
   }
-  std::vector<PerCamera<Found>> found(views.size());
+  std::vector<PerCamera<Found>>& found = fit->found;
+  found.assign(views.size(), PerCamera<Found>{});
   cv::parallel_for_(cv::Range(0, static_cast<int>(images.size())), [&](const cv::Range& range) {
     for (int n = range.start; n < range.end; ++n) FindCorners(pattern, &images[static_cast<std::size_t>(n)], &found);
   });
-  PerCamera<cv::Size> size;
+  PerCamera<cv::Size>& size = fit->size;
   PerCamera<fs::path> size_from;
   for (const Image& image : images) {
     if (image.size.empty()) throw InputError(image.file.string() + ": cannot read the image (expected a PNG)");
@@ -304,29 +308,24 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
                        std::to_string(size[image.role].height) + "; one camera's images must have one size");
     }
     if (!found[image.view][image.role].found) {
-      report.skipped.push_back(image.file.string() + ": the " + std::to_string(pattern.width) + "x" +
-                               std::to_string(pattern.height) + " board was not found");
+      report->skipped.push_back(image.file.string() + ": the " + std::to_string(pattern.width) + "x" +
+                                std::to_string(pattern.height) + " board was not found");
     }
   }
   if (size.center().empty()) throw InputError("calibrate: no center.png in any view; the center camera is needed");
+}
 
-  // Intrinsics per camera.
-  PerCamera<CameraIntrinsics> intrinsics;
-  PerCamera<cv::Mat> K, D;
-  PerCamera<bool> present = PerCamera<bool>::Filled(false);
-  PerCamera<std::vector<Eigen::Isometry3d>> X_CBoard;  // per used view
-  PerCamera<std::vector<std::size_t>> used;
-  PerCamera<int> lens_flags{};
+// Each camera's intrinsics and lens from its own views, the cameras in parallel.
+void FitIntrinsics(const std::vector<cv::Point3f>& board_points, Fit* fit, CalibrationReport* report) {
   PerCamera<std::vector<std::vector<cv::Point3f>>> object;
   PerCamera<std::vector<std::vector<cv::Point2f>>> image;
   std::vector<CameraRole> roles;  // the cameras with images
   for (CameraRole role : kCameraRoles) {
-    if (size[role].empty()) continue;
-    for (std::size_t i = 0; i < views.size(); ++i) {
-      if (!found[i][role].found) continue;
+    if (fit->size[role].empty()) continue;
+    for (std::size_t i = 0; i < fit->found.size(); ++i) {
+      if (!fit->found[i][role].found) continue;
       object[role].push_back(board_points);
-      image[role].push_back(found[i][role].corners);
-      used[role].push_back(i);
+      image[role].push_back(fit->found[i][role].corners);
     }
     const int n = static_cast<int>(image[role].size());
     if (n < kMinViews) {
@@ -336,62 +335,66 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     }
     roles.push_back(role);
   }
-  // The cameras' fits are independent: in parallel.
   PerCamera<LensFit> fits;
   PerCamera<std::vector<cv::Mat>> rvecs, tvecs;
   cv::parallel_for_(cv::Range(0, static_cast<int>(roles.size())), [&](const cv::Range& range) {
     for (int r = range.start; r < range.end; ++r) {
       const CameraRole role = roles[static_cast<std::size_t>(r)];
-      fits[role] = FitLens(object[role], image[role], size[role], &K[role], &D[role], &rvecs[role], &tvecs[role]);
+      fits[role] = FitLens(object[role], image[role], fit->size[role], &fit->K[role], &fit->D[role], &rvecs[role], &tvecs[role]);
     }
   });
   for (CameraRole role : roles) {
     const int n = static_cast<int>(image[role].size());
-    const LensFit& fit = fits[role];
-    report.rms_px[role] = fit.rms_px;
-    lens_flags[role] = fit.flags;
-    if (!fit.fixed.empty()) {
-      report.lens_notes.push_back(std::string(ToString(role)) + " camera: " + fit.fixed +
-                                  " set to zero (within twice their standard deviation of it)");
+    const LensFit& lens = fits[role];
+    report->rms_px[role] = lens.rms_px;
+    fit->lens_flags[role] = lens.flags;
+    if (!lens.fixed.empty()) {
+      report->lens_notes.push_back(std::string(ToString(role)) + " camera: " + lens.fixed +
+                                   " set to zero (within twice their standard deviation of it)");
     }
-    report.views_used[role] = n;
-    present[role] = true;
+    report->views_used[role] = n;
+    fit->present[role] = true;
     double most_tilted_deg = 0;
     for (int v = 0; v < n; ++v) {
-      X_CBoard[role].push_back(PoseFromRvecTvec(rvecs[role][static_cast<std::size_t>(v)], tvecs[role][static_cast<std::size_t>(v)]));
-      const double tilt = std::acos(std::clamp(std::abs(X_CBoard[role].back().linear()(2, 2)), 0.0, 1.0)) * kDegPerRad;
+      const Eigen::Isometry3d X_CBoard =
+          PoseFromRvecTvec(rvecs[role][static_cast<std::size_t>(v)], tvecs[role][static_cast<std::size_t>(v)]);
+      const double tilt = std::acos(std::clamp(std::abs(X_CBoard.linear()(2, 2)), 0.0, 1.0)) * kDegPerRad;
       most_tilted_deg = std::max(most_tilted_deg, tilt);
     }
     if (most_tilted_deg < kFrontalDeg) {
-      report.warnings.push_back(std::string(ToString(role)) + " camera: every view of the board is within " +
-                                FormatFixed(kFrontalDeg, 0) + " degrees of facing it (at most " + FormatFixed(most_tilted_deg, 1) +
-                                "); the focal length is poorly determined: tilt the board up to 45 degrees");
+      report->warnings.push_back(std::string(ToString(role)) + " camera: every view of the board is within " +
+                                 FormatFixed(kFrontalDeg, 0) + " degrees of facing it (at most " + FormatFixed(most_tilted_deg, 1) +
+                                 "); the focal length is poorly determined: tilt the board up to 45 degrees");
     }
-    intrinsics[role].width = size[role].width;
-    intrinsics[role].height = size[role].height;
+    fit->intrinsics[role].width = fit->size[role].width;
+    fit->intrinsics[role].height = fit->size[role].height;
   }
+}
 
-  // The side cameras relative to the center: x_S = R x_C + T. Each pair is first fitted
-  // with both cameras' intrinsics free (from their own fits): a principal point that one
-  // camera's fit leaves a fraction of a pixel off trades against the relative rotation,
-  // and only the pair's common views tell them apart. The center's intrinsics are then
-  // the mean of its pairs' (the whole center image serves both), and each pair's pose is
-  // fitted again with all intrinsics held (docs/method.md#calibration).
+// The side cameras relative to the center: x_S = R x_C + T. Each pair is first fitted
+// with both cameras' intrinsics free (from their own fits): a principal point that one
+// camera's fit leaves a fraction of a pixel off trades against the relative rotation,
+// and only the pair's common views tell them apart. The center's intrinsics are then
+// the mean of its pairs' (the whole center image serves both), and each pair's pose is
+// fitted again with all intrinsics held (docs/method.md#calibration).
+void FitPairs(const std::vector<cv::Point3f>& board_points, Fit* fit, CalibrationReport* report) {
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-9);
   struct Pair {
     std::vector<std::vector<cv::Point3f>> object;
     std::vector<std::vector<cv::Point2f>> center_points, side_points;
   };
+  PerCamera<cv::Mat>& K = fit->K;
+  PerCamera<cv::Mat>& D = fit->D;
   PerCamera<Pair> pairs;
   PerCamera<cv::Mat> center_K, center_D;  // the center's intrinsics as each pair fits them
   for (CameraRole role : kSideRoles) {
-    if (!present[role]) continue;
+    if (!fit->present[role]) continue;
     Pair& pair = pairs[role];
-    for (std::size_t i = 0; i < views.size(); ++i) {
-      if (!found[i].center().found || !found[i][role].found) continue;
+    for (const PerCamera<Found>& view : fit->found) {
+      if (!view.center().found || !view[role].found) continue;
       pair.object.push_back(board_points);
-      pair.center_points.push_back(found[i].center().corners);
-      pair.side_points.push_back(found[i][role].corners);
+      pair.center_points.push_back(view.center().corners);
+      pair.side_points.push_back(view[role].corners);
     }
     if (pair.object.empty()) {
       throw InputError("calibrate: no view shows the board to both the center and the " + std::string(ToString(role)) +
@@ -401,9 +404,9 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     center_D[role] = D.center().clone();
     cv::Mat R, T, E, F;
     // A coefficient stays zero where both cameras' own fits set it so.
-    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | kCalibrationSolver | (lens_flags.center() & lens_flags[role]);
+    const int flags = cv::CALIB_USE_INTRINSIC_GUESS | kCalibrationSolver | (fit->lens_flags.center() & fit->lens_flags[role]);
     cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, center_K[role], center_D[role], K[role], D[role],
-                        size.center(), R, T, E, F, flags, criteria);
+                        fit->size.center(), R, T, E, F, flags, criteria);
   }
   int pair_count = 0;
   cv::Mat mean_K = cv::Mat::zeros(3, 3, CV_64F), mean_D = cv::Mat::zeros(5, 1, CV_64F);
@@ -417,47 +420,67 @@ CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const Calibra
     K.center() = mean_K / pair_count;
     D.center() = mean_D / pair_count;
   }
-  PerCamera<Eigen::Isometry3d> X_CcK = PerCamera<Eigen::Isometry3d>::Filled(Eigen::Isometry3d::Identity());
   for (CameraRole role : kSideRoles) {
-    if (!present[role]) continue;
+    if (!fit->present[role]) continue;
     const Pair& pair = pairs[role];
     const int s = role == CameraRole::kLeft ? 0 : 1;
     cv::Mat R, T, E, F;
-    report.pair_rms_px[s] = cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, K.center(), D.center(),
-                                                K[role], D[role], size.center(), R, T, E, F, cv::CALIB_FIX_INTRINSIC | kCalibrationSolver,
-                                                criteria);
-    report.pair_views[s] = static_cast<int>(pair.object.size());
+    report->pair_rms_px[s] = cv::stereoCalibrate(pair.object, pair.center_points, pair.side_points, K.center(), D.center(),
+                                                 K[role], D[role], fit->size.center(), R, T, E, F,
+                                                 cv::CALIB_FIX_INTRINSIC | kCalibrationSolver, criteria);
+    report->pair_views[s] = static_cast<int>(pair.object.size());
     cv::Mat rvec;
     cv::Rodrigues(R, rvec);
-    X_CcK[role] = PoseFromRvecTvec(rvec, T).inverse();  // [R | T] is X_SC
+    fit->X_CcK[role] = PoseFromRvecTvec(rvec, T).inverse();  // [R | T] is X_SC
   }
-  for (CameraRole role : kCameraRoles) {
-    if (present[role]) SetIntrinsics(K[role], D[role], &intrinsics[role]);
-  }
+}
 
-  // The world pose of the center camera.
-  Eigen::Isometry3d X_WCc = Eigen::Isometry3d::Identity();
+// The world pose of the center camera, as the options ask for it.
+Eigen::Isometry3d CenterInWorld(const std::vector<fs::path>& views, const std::vector<cv::Point3f>& board_points,
+                                const CalibrationOptions& options, const Fit& fit, CalibrationReport* report) {
   if (options.keep_world_from) {
-    X_WCc = options.keep_world_from->center().X_WC();
-    report.world_from = "kept from the given rig's center camera";
-  } else if (!options.world_view.empty()) {
-    const auto it = std::find_if(views.begin(), views.end(), [&](const fs::path& p) { return p.filename() == options.world_view; });
-    if (it == views.end()) throw InputError("calibrate: no view named \"" + options.world_view + "\" (the world view)");
-    const std::size_t i = static_cast<std::size_t>(it - views.begin());
-    if (!found[i].center().found) {
-      throw InputError("calibrate: the world view \"" + options.world_view + "\": the center camera does not see the board");
-    }
-    cv::Mat rvec, tvec;
-    cv::solvePnP(board_points, found[i].center().corners, K.center(), D.center(), rvec, tvec);
-    X_WCc = options.X_WBoard * PoseFromRvecTvec(rvec, tvec).inverse();
-    report.world_from = "the board in view \"" + options.world_view + "\" at its given pose";
-  } else {
-    report.world_from = "none given: the center camera's optical frame is the world (give --keep-world RIG or --world-view)";
+    report->world_from = "kept from the given rig's center camera";
+    return options.keep_world_from->center().X_WC();
   }
+  if (options.world_view.empty()) {
+    report->world_from = "none given: the center camera's optical frame is the world (give --keep-world RIG or --world-view)";
+    return Eigen::Isometry3d::Identity();
+  }
+  const auto it = std::find_if(views.begin(), views.end(), [&](const fs::path& p) { return p.filename() == options.world_view; });
+  if (it == views.end()) throw InputError("calibrate: no view named \"" + options.world_view + "\" (the world view)");
+  const std::size_t i = static_cast<std::size_t>(it - views.begin());
+  if (!fit.found[i].center().found) {
+    throw InputError("calibrate: the world view \"" + options.world_view + "\": the center camera does not see the board");
+  }
+  cv::Mat rvec, tvec;
+  cv::solvePnP(board_points, fit.found[i].center().corners, fit.K.center(), fit.D.center(), rvec, tvec);
+  report->world_from = "the board in view \"" + options.world_view + "\" at its given pose";
+  return options.X_WBoard * PoseFromRvecTvec(rvec, tvec).inverse();
+}
+
+}  // namespace
+
+CalibrationReport CalibrateRig(const std::vector<fs::path>& views, const CalibrationOptions& options) {
+  ProblemList board_problems;
+  for (std::string& problem : options.board.Problems()) board_problems.Add(std::move(problem));
+  board_problems.ThrowIfAny();
+  if (options.keep_world_from && !options.world_view.empty()) {
+    throw InputError("calibrate: give the world pose one way: a rig to keep it from, or a world view with the board's pose");
+  }
+  CalibrationReport report;
+  const cv::Size pattern(options.board.inner_cols, options.board.inner_rows);
+  const std::vector<cv::Point3f> board_points = BoardPoints(options.board);
+  Fit fit;
+  FindAllCorners(views, pattern, &fit, &report);
+  FitIntrinsics(board_points, &fit, &report);
+  FitPairs(board_points, &fit, &report);
+  for (CameraRole role : kCameraRoles) {
+    if (fit.present[role]) SetIntrinsics(fit.K[role], fit.D[role], &fit.intrinsics[role]);
+  }
+  const Eigen::Isometry3d X_WCc = CenterInWorld(views, board_points, options, fit, &report);
   PerCamera<Eigen::Isometry3d> X_WC;
-  for (CameraRole role : kCameraRoles) X_WC[role] = X_WCc * X_CcK[role];
-  const Rig rig = Rig::FromOptical(intrinsics, X_WC, present);
-  report.rig = rig;
+  for (CameraRole role : kCameraRoles) X_WC[role] = X_WCc * fit.X_CcK[role];
+  report.rig = Rig::FromOptical(fit.intrinsics, X_WC, fit.present);
   return report;
 }
 
