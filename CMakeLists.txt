@@ -225,6 +225,7 @@ endfunction()
 
 add_subdirectory(pipeline)
 add_subdirectory(testbench)
+add_subdirectory(server)
 add_subdirectory(sim)
 add_subdirectory(tools)
 

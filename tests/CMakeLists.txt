@@ -58,6 +58,8 @@ add_executable(testbench_tests
   testbench/eval/metrics_test.cpp
   testbench/eval/reprojection_test.cpp
   testbench/eval/stereo_import_test.cpp
+  testbench/report/report_test.cpp
+  testbench/report/svg_chart_test.cpp
   test_main.cpp
   test_support.cpp
 )
@@ -202,20 +204,17 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
 
-# The report pages' parts and the video (tests/tools/report_test.cpp, svg_chart_test.cpp,
-# video_out_test.cpp), built from the command line's sources.
-add_executable(tools_tests tools/report_test.cpp tools/svg_chart_test.cpp tools/video_out_test.cpp
-               ${HALFDR_SOURCE_DIR}/tools/report.cpp ${HALFDR_SOURCE_DIR}/tools/svg_chart.cpp
-               ${HALFDR_SOURCE_DIR}/tools/video_out.cpp test_main.cpp test_support.cpp)
+# The video writer (tests/tools/video_out_test.cpp), built from the command line's sources.
+add_executable(tools_tests tools/video_out_test.cpp ${HALFDR_SOURCE_DIR}/tools/video_out.cpp test_main.cpp test_support.cpp)
 target_link_libraries(tools_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
                       opencv_imgproc opencv_videoio)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/tools)
 target_compile_definitions(tools_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
 gtest_discover_tests(tools_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
-# halfdr serve's server: what it serves and what it refuses (tests/tools/stream_server_test.cpp).
-add_executable(stream_server_tests tools/stream_server_test.cpp test_main.cpp)
-target_link_libraries(stream_server_tests PRIVATE halfdr_stream_server halfdr_pipeline halfdr_warnings GTest::gtest GTest::gmock)
+# halfdr serve's server: what it serves and what it refuses (tests/server/stream_server_test.cpp).
+add_executable(stream_server_tests server/stream_server_test.cpp test_main.cpp)
+target_link_libraries(stream_server_tests PRIVATE halfdr_server halfdr_warnings GTest::gtest GTest::gmock)
 target_compile_options(stream_server_tests PRIVATE ${HALFDR_BEAST_WARNINGS})
 gtest_discover_tests(stream_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
@@ -273,11 +272,11 @@ set(functions_over_80_lines
   tools/halfdr_main.cpp:Run
   tools/record_command.cpp:AddRecordCommand
   tools/render_command.cpp:AddRenderCommand
-  tools/report.cpp:WriteReport
+  testbench/report/src/report.cpp:WriteReport
   tools/rig_command.cpp:AddRigCommand
   tools/robot_command.cpp:AddRobotCommand
   tools/serve_command.cpp:Serve
-  tools/svg_chart.cpp:ChartSvg
+  testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)
 add_test(NAME sources.functions_at_most_80_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"

@@ -1,6 +1,6 @@
 add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_command.cpp demo_command.cpp
-  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp report.cpp scene_command.cpp texture_command.cpp bench_command.cpp bench_targets.cpp
-  sensor_command.cpp sweep_command.cpp report_command.cpp svg_chart.cpp pipeline_options.cpp import_command.cpp calibrate_command.cpp cli_checks.cpp stop_signals.cpp
+  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp scene_command.cpp texture_command.cpp bench_command.cpp bench_targets.cpp
+  sensor_command.cpp sweep_command.cpp report_command.cpp pipeline_options.cpp import_command.cpp calibrate_command.cpp cli_checks.cpp stop_signals.cpp
   run_input.cpp serve_command.cpp video_out.cpp view_command.cpp gate_command.cpp gate_output.cpp ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
 # The command files share one heavy set of headers (CLI11, nlohmann-json, OpenCV, the
 # libraries'): compiled in batches, each batch parses them once. This halves the tools'
@@ -11,13 +11,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/serve_page.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp
           -DNAME=kServePage -DNAMESPACE=halfdr::cli -P ${HALFDR_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS serve_page.html ${HALFDR_SOURCE_DIR}/cmake/embed_text.cmake VERBATIM)
-# The HTTP and WebSocket server of halfdr serve (Boost.Beast, header-only), a library of its
-# own so that its tests and benchmark link it without the command line.
-add_library(halfdr_stream_server STATIC stream_server.cpp)
-target_link_libraries(halfdr_stream_server PUBLIC Boost::headers Threads::Threads PRIVATE halfdr_pipeline halfdr_warnings nlohmann_json::nlohmann_json)
-target_include_directories(halfdr_stream_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(halfdr_stream_server PRIVATE ${HALFDR_BEAST_WARNINGS})
-target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_stream_server halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
+target_link_libraries(halfdr PRIVATE halfdr_sim halfdr_pipeline halfdr_report halfdr_server halfdr_warnings CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc opencv_videoio opencv_highgui)
 # The data: HALFDR_DATA_DIR when set, else the installed share/halfdr beside the binary
 # (HALFDR_DATA_FROM_BIN, relative to its directory) when it exists, else the source tree.
 halfdr_relative_dir(halfdr_data_from_bin ${CMAKE_INSTALL_BINDIR} ${HALFDR_INSTALL_DATADIR})
@@ -41,7 +35,7 @@ if(HALFDR_BENCHMARKS)
   add_dependencies(cli_bench halfdr)
   # halfdr serve's delivery to WebSocket clients on loopback.
   add_executable(serve_bench bench/serve_bench.cpp)
-  target_link_libraries(serve_bench PRIVATE halfdr_stream_server halfdr_sim halfdr_pipeline halfdr_warnings
+  target_link_libraries(serve_bench PRIVATE halfdr_server halfdr_sim halfdr_pipeline halfdr_warnings
                         benchmark::benchmark opencv_imgcodecs)
   target_compile_definitions(serve_bench PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}")
   target_compile_options(serve_bench PRIVATE ${HALFDR_BEAST_WARNINGS})

@@ -22,7 +22,7 @@
 #include "halfdr/sim/truth/simulator_truth_source.h"
 #include "progress.h"
 #include "stop_signals.h"
-#include "report.h"
+#include "halfdr/report/report.h"
 #include "video_out.h"
 
 namespace halfdr::cli {

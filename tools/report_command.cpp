@@ -17,8 +17,8 @@
 #include "commands.h"
 #include "halfdr/common/error.h"
 #include "halfdr/sim/truth/sweep_results.h"
-#include "report.h"
-#include "svg_chart.h"
+#include "halfdr/report/report.h"
+#include "halfdr/report/svg_chart.h"
 
 namespace halfdr::cli {
 

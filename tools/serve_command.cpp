@@ -24,7 +24,7 @@
 #include "pipeline_options.h"
 #include "run_input.h"
 #include "stop_signals.h"
-#include "stream_server.h"
+#include "halfdr/server/stream_server.h"
 
 namespace halfdr::cli {
 

@@ -55,7 +55,7 @@ endfunction()
 
 run(install COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${prefix}")
 
-set(halfdr_libraries common geometry robot input method eval display sim)
+set(halfdr_libraries common geometry robot input method eval display report server sim)
 set(expected ${BINDIR}/halfdr include/halfdr/geometry/rig.h include/halfdr/eval/metrics.h include/halfdr/sim/scene/scene.h
     ${CMAKEDIR}/halfdrConfig.cmake ${CMAKEDIR}/halfdrConfigVersion.cmake ${CMAKEDIR}/halfdrTargets.cmake
     ${DATADIR}/robots/hp3j/hp3j.urdf ${DATADIR}/scenes/paper_debris.yaml ${DATADIR}/scenes/rigs/paper_rig.yaml)

@@ -11,7 +11,7 @@ if(NOT DEFINED SOURCE_DIR OR NOT DEFINED MAX_LINES)
   message(FATAL_ERROR "function_limits.cmake: -DSOURCE_DIR=... and -DMAX_LINES=... are required")
 endif()
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
-     "${SOURCE_DIR}/pipeline/*.cpp" "${SOURCE_DIR}/testbench/*.cpp" "${SOURCE_DIR}/sim/*.cpp"
+     "${SOURCE_DIR}/pipeline/*.cpp" "${SOURCE_DIR}/testbench/*.cpp" "${SOURCE_DIR}/server/*.cpp" "${SOURCE_DIR}/sim/*.cpp"
      "${SOURCE_DIR}/tools/*.cpp")
 set(over "")
 set(functions 0)

@@ -1,10 +1,11 @@
-# The project's size limits on its own sources: no file of pipeline/, testbench/, sim/ or tools/ over
+# The project's size limits on its own sources: no file of pipeline/, testbench/, server/, sim/ or tools/ over
 # MAX_LINES lines (a file that grows past it holds more than one job; split it by job).
 #   SOURCE_DIR  the source tree
 #   MAX_LINES   the limit (500)
 file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
      "${SOURCE_DIR}/pipeline/*.cpp" "${SOURCE_DIR}/pipeline/*.h"
      "${SOURCE_DIR}/testbench/*.cpp" "${SOURCE_DIR}/testbench/*.h"
+     "${SOURCE_DIR}/server/*.cpp" "${SOURCE_DIR}/server/*.h"
      "${SOURCE_DIR}/sim/*.cpp" "${SOURCE_DIR}/sim/*.h"
      "${SOURCE_DIR}/tools/*.cpp" "${SOURCE_DIR}/tools/*.h")
 set(too_long "")

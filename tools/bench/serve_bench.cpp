@@ -26,7 +26,7 @@
 #include "halfdr/common/benchmark_main.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
-#include "stream_server.h"
+#include "halfdr/server/stream_server.h"
 
 namespace halfdr::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "svg_chart.h"
+#include "halfdr/report/svg_chart.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "halfdr/common/markup.h"
 #include "halfdr/display/ticks.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 
 namespace {
 
@@ -164,4 +164,4 @@ std::string ChartSvg(const Chart& chart) {
   return svg.str();
 }
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

@@ -1,4 +1,4 @@
-#include "report.h"
+#include "halfdr/report/report.h"
 
 #include <algorithm>
 #include <array>
@@ -15,9 +15,9 @@
 #include "halfdr/common/format.h"
 #include "halfdr/display/palette.h"
 #include "halfdr/eval/figure_text.h"
-#include "svg_chart.h"
+#include "halfdr/report/svg_chart.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 
 namespace {
 
@@ -222,4 +222,4 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   page << html.str();
 }
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

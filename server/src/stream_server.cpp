@@ -1,4 +1,4 @@
-#include "stream_server.h"
+#include "halfdr/server/stream_server.h"
 
 #include <sys/socket.h>
 
@@ -16,7 +16,7 @@
 
 #include "halfdr/common/error.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 
 namespace asio = boost::asio;
 namespace beast = boost::beast;
@@ -400,4 +400,4 @@ Response StreamServer::Impl::Control(StreamServer& s, const Request& request) {
   return Reply(request, http::status::no_content, "");
 }
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

@@ -13,7 +13,7 @@
 
 #include "halfdr/display/colorize.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 
 // The pictures of one frame chosen for the report: each with its key (a legend or a color
 // bar), or none for a camera image.
@@ -29,4 +29,4 @@ struct ReportFrame {
 void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames,
                  const std::string& video = "");
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

@@ -1,4 +1,4 @@
-#include "stream_server.h"
+#include "halfdr/server/stream_server.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 
 #include "halfdr/common/error.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 namespace {
 
 namespace asio = boost::asio;
@@ -181,4 +181,4 @@ TEST(StreamServerTest, BadOptionsAreNamed) {
 }
 
 }  // namespace
-}  // namespace halfdr::cli
+}  // namespace halfdr

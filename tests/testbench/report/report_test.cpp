@@ -1,6 +1,6 @@
 // The eval report: what made it, one spelling of an undefined figure, the video, the keys.
 
-#include "report.h"
+#include "halfdr/report/report.h"
 
 #include <fstream>
 #include <iterator>
@@ -11,7 +11,7 @@
 #include "halfdr/eval/metrics.h"
 #include "test_support.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 namespace {
 
 using ::halfdr::testing::ScratchDir;
@@ -73,4 +73,4 @@ TEST(ReportTest, ThePageSaysWhatMadeItAndSpellsUndefinedFiguresOneWay) {
 }
 
 }  // namespace
-}  // namespace halfdr::cli
+}  // namespace halfdr

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace halfdr::cli {
+namespace halfdr {
 
 struct ChartSeries {
   std::string name;
@@ -35,4 +35,4 @@ std::string Html(const std::string& text);
 // The chart as an <svg> element.
 std::string ChartSvg(const Chart& chart);
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

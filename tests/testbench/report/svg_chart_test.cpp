@@ -1,6 +1,6 @@
 // The chart scales to its values: nothing is drawn off its axis.
 
-#include "svg_chart.h"
+#include "halfdr/report/svg_chart.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-namespace halfdr::cli {
+namespace halfdr {
 namespace {
 
 // The y coordinates of the polylines' points ("x,y x,y ...").
@@ -80,4 +80,4 @@ TEST(SvgChartTest, SeriesWithoutAColorAreBlackAndGreyWithDashes) {
 }
 
 }  // namespace
-}  // namespace halfdr::cli
+}  // namespace halfdr

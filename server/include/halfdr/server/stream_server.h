@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-namespace halfdr::cli {
+namespace halfdr {
 
 struct StreamServerOptions {
   std::string bind = "127.0.0.1";
@@ -99,4 +99,4 @@ class StreamServer {
   std::int64_t next_client_ = 1;
 };
 
-}  // namespace halfdr::cli
+}  // namespace halfdr
