@@ -272,7 +272,6 @@ set(functions_over_80_lines
   tools/halfdr_main.cpp:Run
   tools/record_command.cpp:AddRecordCommand
   tools/render_command.cpp:AddRenderCommand
-  testbench/report/src/report.cpp:WriteReport
   tools/rig_command.cpp:AddRigCommand
   tools/robot_command.cpp:AddRobotCommand
   tools/serve_command.cpp:Serve

@@ -81,19 +81,18 @@ std::string SwatchName(CoverClass c) {
 
 }  // namespace
 
-void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames,
-                 const std::string& video) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw InputError(dir.string() + ": cannot create the report directory: " + error.message());
-  const std::string mode = eval.value("mode", "zero-crossing");
-  // The pipeline's mode first.
-  std::vector<std::string> order = {mode};
-  for (const auto& [name, m] : eval["modes"].items()) {
-    if (name != mode) order.push_back(name);
-  }
+namespace {
 
-  // The per-frame CSV ("n/a" for an undefined figure, "inf" for an exact PSNR).
+// Each figure along the orbit: the frames' times and, per "mode/figure" (or
+// "baseline/psnr"), its values.
+struct Series {
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>> column;
+};
+
+// The per-frame CSV ("n/a" for an undefined figure, "inf" for an exact PSNR), and the
+// series the charts draw.
+Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eval) {
   std::ofstream csv(dir / "per_frame.csv");
   if (!csv) throw InputError((dir / "per_frame.csv").string() + ": cannot write the file");
   const std::array<const char*, 7> kCsvFigures = {"precision",          "recall",           "class_c_detection",
@@ -101,8 +100,9 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
                                                   "psnr_db.inpaint"};
   csv << "frame,t_s,mode,precision,recall,class_c_detection,psnr_pipeline_db,psnr_past_only_db,psnr_homography_db,"
          "psnr_inpaint_db,green,red,blue,yellow,orange,magenta\n";
-  std::vector<double> t;
-  std::map<std::string, std::vector<double>> column;
+  Series series;
+  std::vector<double>& t = series.t;
+  std::map<std::string, std::vector<double>>& column = series.column;
   for (const nlohmann::json& f : eval["per_frame"]) {
     t.push_back(f.value("t_s", 0.0));
     bool baselines_done = false;
@@ -136,8 +136,11 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
       }
     }
   }
+  return series;
+}
 
-  std::ostringstream html;
+// The page's head, title, and what made these figures.
+void WriteHead(const nlohmann::json& eval, const std::vector<std::string>& order, std::ostringstream& html) {
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>halfdr validation: " << Html(eval.value("scene", ""))
        << "</title><style>body{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0 1em}"
           "figure{display:inline-block;margin:4px;vertical-align:top}figcaption{font-size:12px;text-align:center}"
@@ -163,7 +166,10 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   html << "<p>A recovered pixel is correct when its depth is within half a pixel of disparity of the arm-free depth "
           "behind it and the camera it came from sees that point. n/a: the figure is undefined here (hover for why); "
           "exact: the cover equals the truth (an infinite PSNR).</p>";
+}
 
+// The summary: each mode's figures and the baselines'.
+void WriteSummary(const nlohmann::json& eval, const std::vector<std::string>& order, std::ostringstream& html) {
   html << "<table><tr><th>method</th><th>precision</th><th>recall</th><th>class-c detection</th><th>cover PSNR (dB)</th>"
           "<th>color MAE</th></tr>";
   for (const std::string& name : order) {
@@ -176,11 +182,12 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
          << Cell(eval, std::string("psnr_db.") + baseline, 1) << Cell(eval, std::string("color_mae.") + baseline, 2) << "</tr>";
   }
   html << "</table>";
-  if (!video.empty()) {
-    html << "<h2>The half-DR video (" << Html(mode) << ")</h2><video src=\"" << Html(video)
-         << "\" controls loop muted playsinline width=\"640\"></video>";
-  }
+}
 
+// The charts along the orbit: the pipeline's classes, precision and recall, the PSNRs.
+void WriteCharts(const std::string& mode, const std::vector<std::string>& order, Series& along, std::ostringstream& html) {
+  const std::vector<double>& t = along.t;
+  std::map<std::string, std::vector<double>>& column = along.column;
   html << "<h2>Along the orbit</h2>";
   const auto chart = [&](const std::string& title, const std::string& y_label, std::vector<ChartSeries> series) {
     return ChartSvg({.title = title, .x_label = "t (s)", .y_label = y_label, .x = t, .x_text = {},
@@ -208,7 +215,30 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   // The past image is the memory's: its color.
   psnr.push_back({"past only", column["past_only/psnr"], HexColor(DisplayColor(CoverClass::kPast)), ""});
   html << chart("Cover PSNR per method (no point where a method is exact)", "dB", psnr);
+}
 
+}  // namespace
+
+void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, const std::vector<ReportFrame>& frames,
+                 const std::string& video) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir.string() + ": cannot create the report directory: " + error.message());
+  const std::string mode = eval.value("mode", "zero-crossing");
+  // The pipeline's mode first.
+  std::vector<std::string> order = {mode};
+  for (const auto& [name, m] : eval["modes"].items()) {
+    if (name != mode) order.push_back(name);
+  }
+  Series series = WriteFrameCsv(dir, eval);
+  std::ostringstream html;
+  WriteHead(eval, order, html);
+  WriteSummary(eval, order, html);
+  if (!video.empty()) {
+    html << "<h2>The half-DR video (" << Html(mode) << ")</h2><video src=\"" << Html(video)
+         << "\" controls loop muted playsinline width=\"640\"></video>";
+  }
+  WriteCharts(mode, order, series, html);
   html << "<h2>Chosen frames</h2>";
   for (const ReportFrame& f : frames) {
     html << "<h3>frame " << f.index << ", t = " << FormatFixed(f.t_s, 2) << " s</h3><div>";
