@@ -22,6 +22,7 @@ add_library(halfdr_sim SHARED
   src/sensor/fidelity.cpp
   src/sensor/sensor_noise.cpp
   src/sensor/noise_lanes.cpp
+  src/truth/open_truth.cpp
   src/truth/simulator_truth_source.cpp
   src/truth/simulated_dataset.cpp
   src/truth/sweep.cpp

@@ -109,6 +109,7 @@ add_executable(sim_tests
   sim/scene/scene_test.cpp
   sim/scene/texture_test.cpp
   sim/sensor/sensor_noise_test.cpp
+  sim/truth/open_truth_test.cpp
   sim/truth/simulated_dataset_test.cpp
   sim/truth/sweep_results_test.cpp
   sim/calibration/board_views_test.cpp
@@ -257,7 +258,6 @@ add_test(NAME sources.at_most_500_lines
 # no longer over it (so that the list only shrinks).
 set(functions_over_80_lines
   pipeline/geometry/src/rectification.cpp:RectifySide
-  pipeline/input/src/dataset.cpp:DatasetWriter::DatasetWriter
   pipeline/input/src/dataset.cpp:DatasetReader::DatasetReader
   pipeline/robot/src/joint_state.cpp:ReadJointStates
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
@@ -268,7 +268,6 @@ set(functions_over_80_lines
   testbench/eval/src/metrics.cpp:Scores::ToJson
   testbench/eval/src/metrics.cpp:ScoreFrame
   testbench/eval/src/stereo_import.cpp:ImportStereoPair
-  tools/eval_command.cpp:RunEval
   tools/halfdr_main.cpp:Run
   tools/record_command.cpp:AddRecordCommand
   tools/render_command.cpp:AddRenderCommand

@@ -13,6 +13,8 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "halfdr/common/images.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
 #include "halfdr/geometry/calibration.h"
@@ -116,10 +118,7 @@ void RunCalibrate(const CalibrateOptions& o) {
     std::printf("against %s:\n%s", o.truth.c_str(), errors->ToString().c_str());
   }
   if (!o.report.empty()) {
-    std::ofstream file(o.report);
-    if (!file) throw InputError(o.report + ": cannot open the file for writing");
-    file << ReportJson(report, errors ? &*errors : nullptr).dump(2) << "\n";
-    if (!file) throw InputError(o.report + ": cannot write the file");
+    WriteTextFile(o.report, ReportJson(report, errors ? &*errors : nullptr).dump(2) + "\n", "the calibration report");
   }
   report.rig.Save(o.out);
   std::printf("wrote %s\n", o.out.c_str());
@@ -164,9 +163,7 @@ void RunRender(const RenderOptions& o) {
     for (CameraRole role : kCameraRoles) {
       if (!renderers[role]) continue;
       const std::filesystem::path file = dir / (std::string(ToString(role)) + ".png");
-      if (!cv::imwrite(file.string(), images[role])) {
-        throw InputError(file.string() + ": cannot write the image");
-      }
+      WritePng(file, images[role]);
     }
   }
   rig.Save(temp / "true_rig.yaml");

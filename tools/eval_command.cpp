@@ -15,10 +15,12 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "frame_range.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/eval/dataset_truth.h"
 #include "halfdr/eval/evaluation.h"
 #include "halfdr/eval/figure_text.h"
+#include "halfdr/sim/truth/open_truth.h"
 #include "halfdr/sim/truth/simulator_truth_source.h"
 #include "progress.h"
 #include "stop_signals.h"
@@ -61,7 +63,7 @@ void AddEvalCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(InRange(1, 50, true));
   eval->add_option("--sensor", options->sensor, "With --scene: use this sensor model instead of the scene's (perfect, xtion or xtion_stacked)")
-      ->check(CLI::IsMember({"perfect", "xtion", "xtion_stacked"}));
+      ->check(CLI::IsMember(sim::SensorPresets()));
   eval->add_option("--noise-level", options->noise_level, "With --scene: scale the sensor noise's random parts (1: as the model says)")
       ->check(InRange(0, 100));
   eval->add_option("--seed", options->seed, "With --scene: the noise seed instead of the scene's (the debris stays where it settled)");
@@ -82,34 +84,22 @@ void AddEvalCommand(CLI::App& app) {
 
 namespace {
 
-// The truth source the options name, checked.
+// The truth source the options name, checked (sim::OpenTruthSource).
 std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
-  if (options.scene.empty() == options.dataset.empty()) throw InputError("eval: give --scene FILE or --dataset DIR");
-  if (options.scene.empty()) {
-    if (!options.sensor.empty() || options.noise_level || options.seed || !options.rig.empty()) {
-      throw InputError("eval --dataset: --sensor, --noise-level, --seed and --rig change a simulated scene; the dataset's images "
-                       "are fixed (--pipeline-rig gives the pipeline another rig)");
-    }
-    if (!options.frames.empty() || options.every != 1) {
-      throw InputError("eval --dataset: evaluates every frame of the dataset; render the frames you want with --frames/--every");
-    }
-    DatasetTruthOptions truth;
-    truth.use_masks = options.use_masks;
-    truth.recompute_classes = options.recompute_classes;
-    truth.tolerance_px = options.truth_tolerance_px;
-    auto source = std::make_unique<DatasetTruthSource>(options.dataset, truth);
-    for (const std::string& warning : source->reader().warnings()) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
-    return source;
-  }
-  if (options.use_masks || options.recompute_classes) {
-    throw InputError("eval --scene: --use-masks and --recompute-classes go with --dataset (the simulator's truth is exact)");
-  }
-  sim::Scene scene = sim::Scene::Load(options.scene);
-  if (!options.rig.empty()) scene.rig = Rig::Load(options.rig);
-  const FrameRange range = ParseFrames(options.frames, scene.orbit.num_frames());
-  return std::make_unique<sim::SimulatorTruthSource>(std::move(scene),
-                                                      sim::SceneVariation{options.sensor, options.noise_level, options.seed},
-                                                      range.begin, range.end, options.every);
+  sim::TruthRequest request;
+  request.scene = options.scene;
+  request.dataset = options.dataset;
+  request.frames = options.frames;
+  request.every = options.every;
+  request.variation = {options.sensor, options.noise_level, options.seed};
+  request.rig = options.rig;
+  request.use_masks = options.use_masks;
+  request.recompute_classes = options.recompute_classes;
+  request.tolerance_px = options.truth_tolerance_px;
+  std::vector<std::string> warnings;
+  std::unique_ptr<TruthSource> source = sim::OpenTruthSource(request, &warnings);
+  for (const std::string& warning : warnings) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
+  return source;
 }
 
 // The evaluation, the frames the report shows and the half-DR video (of the first mode,
@@ -117,16 +107,13 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
 nlohmann::json EvaluateFrames(const EvalOptions& options, std::unique_ptr<TruthSource> source,
                               std::vector<ReportFrame>* report_frames, const std::string& video_path) {
   std::unique_ptr<RobotModel> loaded;
-  const RobotModel* robot = nullptr;
-  if (auto* simulated = dynamic_cast<sim::SimulatorTruthSource*>(source.get())) {
-    robot = &simulated->scene().robot;
-  } else if (!options.use_masks) {
-    const auto* dataset = dynamic_cast<DatasetTruthSource*>(source.get());
-    if (dataset->urdf_path().empty()) {
+  const RobotModel* robot = source->robot();
+  if (robot == nullptr && !options.use_masks) {
+    if (source->robot_urdf().empty()) {
       throw InputError(options.dataset + ": the dataset has no robot (no robot: section in dataset.yaml); evaluate it "
                        "with --use-masks, on its CAMERA_arm_mask images");
     }
-    loaded = std::make_unique<RobotModel>(RobotModel::Load(dataset->urdf_path()));
+    loaded = std::make_unique<RobotModel>(RobotModel::Load(source->robot_urdf()));
     robot = loaded.get();
   }
   const ResolvedParams resolved = ResolvePipelineParams(options.pipeline);
@@ -201,7 +188,7 @@ void RunEval(const EvalOptions& options) {
     if (resolved.mode_given && options.pipeline.mode != "all") {
       run.modes = {ToString(resolved.params.hidden.mode)};
     } else {
-      run.modes = {"paper", "zero-crossing"};
+      run.modes = Names(kHiddenAreaModeNames);
     }
     gates = LoadEvalGates(options.gates, run);
   }
@@ -223,9 +210,7 @@ void RunEval(const EvalOptions& options) {
     }
     throw;
   }
-  std::ofstream file(options.json);
-  if (!file) throw InputError(options.json + ": cannot open the file for writing");
-  file << out.dump(2) << "\n";
+  WriteTextFile(options.json, out.dump(2) + "\n", "the eval JSON");
 
   std::printf("scene \"%s\", %d frames\n", out["scene"].get<std::string>().c_str(), out["frames"].get<int>());
   std::printf("%-14s %9s %7s %11s   %s\n", "mode", "precision", "recall", "class c det", "cover PSNR dB");

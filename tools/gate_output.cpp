@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 
 namespace halfdr::cli {
@@ -10,8 +11,7 @@ namespace halfdr::cli {
 namespace {
 
 void WriteText(const std::string& path, const std::string& text, const char* option) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out || !(out << text)) throw InputError(std::string(option) + " " + path + ": cannot write the file");
+  WriteTextFile(path, text, std::string("the ") + option + " file");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "image_writer.h"
 
+#include "halfdr/common/images.h"
 #include "halfdr/common/error.h"
 #include "halfdr/input/dataset.h"
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/sim/truth/sweep_results.h"
 #include "halfdr/report/report.h"
@@ -49,12 +50,6 @@ std::string Shown(const Figure& f, const FigureValue& figure) {
   return text;
 }
 
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw InputError(path.string() + ": cannot write the file");
-  file << text;
-  if (!file) throw InputError(path.string() + ": cannot write the file (disk full?)");
-}
 
 // Axis a's table (and by_<axis>.csv in dir), and its plots when it has more than one value.
 void AxisSection(const std::vector<Result>& results, const std::vector<Figure>& figures,
@@ -81,7 +76,7 @@ void AxisSection(const std::vector<Result>& results, const std::vector<Figure>& 
     html << "</tr>";
   }
   html << "</table><p><a href=\"by_" << key << ".csv\">by_" << key << ".csv</a></p>";
-  WriteFile(dir / ("by_" + key + ".csv"), by.str());
+  WriteTextFile(dir / ("by_" + key + ".csv"), by.str());
   if (values[a].size() < 2) return;
 
   // One series per value of the first other axis that varies (sensor first), else one.
@@ -142,7 +137,7 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
   fs::create_directories(out_dir, error);
   if (error) throw InputError(out_dir + ": cannot create the report directory: " + error.message());
   const fs::path dir(out_dir);
-  WriteFile(dir / "results.csv", sim::ResultsCsv(results, figures));
+  WriteTextFile(dir / "results.csv", sim::ResultsCsv(results, figures));
 
   std::ostringstream html;
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>halfdr sweep report</title>"
@@ -163,7 +158,7 @@ void RunReport(const std::vector<std::string>& files, const std::string& out_dir
   for (std::size_t a = 0; a < kNumAxes; ++a) AxisSection(results, figures, values, a, dir, &html);
   AllRunsTable(results, figures, &html);
   html << "</body></html>\n";
-  WriteFile(dir / "index.html", html.str());
+  WriteTextFile(dir / "index.html", html.str());
 
   std::printf("report: %zu run%s from %zu file(s); values per axis:", results.size(), results.size() == 1 ? "" : "s",
               files.size());

@@ -15,6 +15,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
 #include "halfdr/eval/metrics.h"
@@ -133,7 +134,7 @@ struct RunTally {
         {"per_frame", per_frame}};
     StampVersion(&summary);
     const std::string summary_path = (std::filesystem::path(out_dir) / "summary.json").string();
-    std::ofstream(summary_path) << summary.dump(2) << "\n";
+    WriteTextFile(summary_path, summary.dump(2) + "\n", "the summary");
     std::printf("%d frames, mode %s: arm pixels green %.1f%%, red %.1f%%, blue %.1f%%, yellow %.1f%%, orange (stale) %.1f%%\n",
                 frames, ToString(params.hidden.mode), 100 * share(1), 100 * share(2), 100 * share(3), 100 * share(4),
                 100 * share(6));

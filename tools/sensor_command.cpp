@@ -13,6 +13,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "frame_range.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
 #include "halfdr/geometry/rig.h"
@@ -116,8 +117,7 @@ void RunSensorCheck(const SensorCheckOptions& o) {
     }
   }
   if (!o.json.empty()) {
-    std::ofstream out(o.json);
-    if (!out || !(out << json.dump(2) << "\n")) throw InputError(o.json + ": cannot write the file");
+    WriteTextFile(o.json, json.dump(2) + "\n");
     std::printf("\nwrote %s\n", o.json.c_str());
   }
 }
@@ -133,7 +133,7 @@ void AddSensorCommand(CLI::App& app) {
                "Nguyen et al.'s, the pixels without depth, the depth step");
   check->add_option("--sensor", options->sensor, "The sensor preset")
       ->capture_default_str()
-      ->check(CLI::IsMember({"perfect", "xtion", "xtion_stacked"}));
+      ->check(CLI::IsMember(sim::SensorPresets()));
   check->add_option("--rig", options->rig, "A rig file whose center camera sees the planes (default the paper rig)");
   check->add_option("--scene", options->scene, "Also measure this scene's smooth surfaces (its center sensor, its rig)");
   check->add_option("--scene-frames", options->scene_frames, "With --scene: the frames, A:B")->capture_default_str();

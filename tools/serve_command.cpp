@@ -16,10 +16,12 @@
 
 #include "commands.h"
 #include "frame_range.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
 #include "halfdr/display/palette.h"
 #include "halfdr/method/half_dr.h"
+#include "halfdr/method/params.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
 #include "pipeline_options.h"
 #include "run_input.h"
@@ -117,6 +119,22 @@ void Serve(ServeOptions& options) {
     throw InputError("--quality " + std::to_string(options.quality) + ": expected a JPEG quality from 1 to 100");
   }
   if (!IsLoopback(options.server.bind) && options.server.token.empty()) options.server.token = RandomToken();
+  // The browser's controls, checked as the command line's options are: alpha's range from
+  // the parameter table, the mode by its name.
+  options.server.check_control = [](const std::string& key, const std::string& value) -> std::string {
+    if (key == "mode") {
+      try {
+        ParseHiddenAreaMode(value);
+        return "";
+      } catch (const InputError& e) {
+        return e.what();
+      }
+    }
+    for (const NumericParam& p : NumericParams()) {
+      if (key == p.name) return p.Problem(std::stod(value)).empty() ? "" : "expected a number in " + p.range();
+    }
+    return "not a control of halfdr serve";
+  };
   const HalfDrParams params = ResolvePipelineParams(options.run.pipeline).params;
   RunInput in = OpenRunInput(options.run);
   HalfDrPipeline pipeline(in.source->rig(), in.robot.get(), in.source->X_WBase(), params);
@@ -129,9 +147,7 @@ void Serve(ServeOptions& options) {
   }
   std::fflush(stdout);
   if (!options.port_file.empty()) {
-    std::ofstream file(options.port_file);
-    file << server.port() << "\n";
-    if (!file) throw InputError("--port-file " + options.port_file + ": cannot write it");
+    WriteTextFile(options.port_file, std::to_string(server.port()) + "\n", "the port file (--port-file)");
   }
 
   const StopOnSignals stop_live(in.live);

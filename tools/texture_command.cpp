@@ -8,6 +8,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "halfdr/common/images.h"
 #include "halfdr/common/error.h"
 #include "halfdr/sim/scene/texture.h"
 
@@ -44,13 +45,7 @@ void AddTextureCommand(CLI::App& app) {
                        ": cannot write the image (expected a file name ending in .png)");
     }
     const cv::Mat wall = sim::GenerateBrickWall(options->spec);
-    bool written = false;
-    try {
-      written = cv::imwrite(options->out, wall);
-    } catch (const cv::Exception&) {
-      written = false;
-    }
-    if (!written) throw InputError(options->out + ": cannot write the image");
+    WritePng(options->out, wall);
     std::printf("wrote %s: brick wall, %d x %d px, seed %llu\n", options->out.c_str(), wall.cols,
                 wall.rows, static_cast<unsigned long long>(options->spec.seed));
   });

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.h"
+#include "halfdr/common/images.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
 #include "halfdr/display/colorize.h"
@@ -140,7 +141,7 @@ void RunView(const ViewOptions& options) {
   std::vector<std::pair<std::string, cv::Mat>> pictures;
   for (const std::string& path : options.images) pictures.emplace_back(fs::path(path).filename().string(), View(path, options));
   const cv::Mat sheet = pictures.size() == 1 ? pictures[0].second : SideBySide(pictures);
-  if (!cv::imwrite(options.out, sheet)) throw InputError(options.out + ": cannot write the image");
+  WritePng(options.out, sheet);
   std::printf("wrote %s (%d x %d)\n", options.out.c_str(), sheet.cols, sheet.rows);
 }
 

@@ -368,16 +368,15 @@ Response StreamServer::Impl::Control(StreamServer& s, const Request& request) {
   std::vector<StreamControl> controls;
   std::optional<bool> view;
   for (const auto& [key, value] : body.items()) {
-    if (key == "alpha") {
-      if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() <= 1)) {
-        return bad("alpha " + value.dump() + ": expected a number from 0 to 1");
+    if (key == "alpha" || key == "mode") {
+      const bool number = key == "alpha";
+      if (number ? !value.is_number() : !value.is_string()) {
+        return bad(key + " " + value.dump() + (number ? ": expected a number" : ": expected a name"));
       }
-      controls.push_back({"alpha", value.dump()});
-    } else if (key == "mode") {
-      if (!value.is_string() || (value != "paper" && value != "zero-crossing")) {
-        return bad("mode " + value.dump() + ": expected \"paper\" or \"zero-crossing\"");
-      }
-      controls.push_back({"mode", value.get<std::string>()});
+      const std::string text = number ? value.dump() : value.get<std::string>();
+      const std::string problem = s.options_.check_control ? s.options_.check_control(key, text) : "";
+      if (!problem.empty()) return bad(key + " " + value.dump() + ": " + problem);
+      controls.push_back({key, text});
     } else if (key == "view") {
       if (!value.is_string() || (value != "half_dr" && value != "class")) {
         return bad("view " + value.dump() + ": expected \"half_dr\" or \"class\"");

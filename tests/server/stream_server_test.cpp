@@ -76,14 +76,20 @@ TEST(StreamServerTest, WithATokenEveryRequestNeedsIt) {
 }
 
 TEST(StreamServerTest, ControlsAreCheckedAndHandedOnInOrder) {
-  StreamServer server(AnyPort(), kPage);
+  StreamServerOptions options = AnyPort();
+  // The user's check (halfdr serve's comes from the parameter table).
+  options.check_control = [](const std::string& key, const std::string& value) -> std::string {
+    if (key == "alpha") return std::stod(value) >= 0 && std::stod(value) <= 1 ? "" : "expected a number from 0 to 1";
+    return value == "paper" || value == "zero-crossing" ? "" : "expected \"paper\" or \"zero-crossing\"";
+  };
+  StreamServer server(options, kPage);
   const int port = server.port();
   EXPECT_EQ(Request(port, http::verb::post, "/control", R"({"alpha": 0.25})").result(), http::status::no_content);
   EXPECT_EQ(Request(port, http::verb::post, "/control", R"({"mode": "paper"})").result(), http::status::no_content);
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"not json", "expected a JSON object"},
       {R"({"alpha": 2})", "alpha 2: expected a number from 0 to 1"},
-      {R"({"alpha": "x"})", "alpha \"x\": expected a number from 0 to 1"},
+      {R"({"alpha": "x"})", "alpha \"x\": expected a number"},
       {R"({"mode": "magic"})", "mode \"magic\": expected \"paper\" or \"zero-crossing\""},
       {R"({"view": "class"})", "view: expected \"client\""},
       {R"({"speed": 3})", "unknown control \"speed\""}};

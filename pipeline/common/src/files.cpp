@@ -26,4 +26,25 @@ std::string ReadTextFile(const std::filesystem::path& path, const std::string& w
   return text.str();
 }
 
+void WriteTextFile(const std::filesystem::path& path, const std::string& text, const std::string& what) {
+  const std::filesystem::path temp = path.string() + ".partial";
+  std::error_code ignored;
+  {
+    std::ofstream out(temp, std::ios::binary);
+    if (!out) throw InputError(path.string() + ": cannot open " + what + " for writing (no such directory?)");
+    out << text;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temp, ignored);
+      throw InputError(path.string() + ": cannot write " + what + " (disk full?)");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) {
+    std::filesystem::remove(temp, ignored);
+    throw InputError(path.string() + ": cannot write " + what + ": " + error.message());
+  }
+}
+
 }  // namespace halfdr

@@ -52,19 +52,7 @@ SimdLevel ChosenSimdLevel() {
   return processor;
 }
 
-const char* ToString(SimdLevel level) {
-  switch (level) {
-    case SimdLevel::kBaseline:
-      return "baseline";
-    case SimdLevel::kAvx2:
-      return "avx2";
-    case SimdLevel::kAvx512:
-      return "avx512";
-    case SimdLevel::kAvx512Dl:
-      return "avx512-dl";
-  }
-  return "?";
-}
+const char* ToString(SimdLevel level) { return NameOf(kSimdLevelNames, level); }
 
 bool SimdBaselineRequested() { return ChosenSimdLevel() == SimdLevel::kBaseline; }
 

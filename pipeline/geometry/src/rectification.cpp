@@ -210,15 +210,7 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
 
 }  // namespace
 
-const char* ToString(RigService service) {
-  switch (service) {
-    case RigService::kAsIs:
-      return "as it is";
-    case RigService::kRectified:
-      return "rectified";
-  }
-  return "?";
-}
+const char* ToString(RigService service) { return NameOf(kRigServiceNames, service); }
 
 std::string RigRectification::Describe() const {
   std::string text = std::string(ToString(service));

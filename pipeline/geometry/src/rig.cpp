@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/geometry/pose.h"
@@ -13,24 +14,9 @@
 
 namespace halfdr {
 
-const char* ToString(CameraRole role) {
-  switch (role) {
-    case CameraRole::kLeft:
-      return "left";
-    case CameraRole::kCenter:
-      return "center";
-    case CameraRole::kRight:
-      return "right";
-  }
-  return "?";
-}
+const char* ToString(CameraRole role) { return NameOf(kCameraRoleNames, role); }
 
-std::optional<CameraRole> ParseCameraRole(std::string_view text) {
-  for (CameraRole role : kCameraRoles) {
-    if (text == ToString(role)) return role;
-  }
-  return std::nullopt;
-}
+std::optional<CameraRole> ParseCameraRole(std::string_view text) { return ValueNamed(kCameraRoleNames, text); }
 
 Eigen::Isometry3d OpticalPose(const Eigen::Isometry3d& X_WB) {
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
@@ -173,27 +159,7 @@ std::string Rig::ToYaml() const {
   return std::string("# halfdr rig file; see README.md, \"Rig file\".\n") + out.c_str() + "\n";
 }
 
-void Rig::Save(const std::filesystem::path& path) const {
-  // Written beside and renamed into place: the file appears whole or not at all.
-  const std::filesystem::path temp = path.string() + ".partial";
-  {
-    std::ofstream file(temp);
-    if (!file) throw InputError(path.string() + ": cannot open the file for writing");
-    file << ToYaml();
-    file.close();
-    if (!file) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw InputError(path.string() + ": writing the rig file failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temp, path, error);
-  if (error) {
-    std::filesystem::remove(temp, error);
-    throw InputError(path.string() + ": cannot put the rig file in place: " + error.message());
-  }
-}
+void Rig::Save(const std::filesystem::path& path) const { WriteTextFile(path, ToYaml(), "the rig file"); }
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <opencv2/core/eigen.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "halfdr/common/files.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
 
@@ -65,9 +66,7 @@ void EmitMatrix(YAML::Emitter& out, const char* key, int rows, int cols, const s
 
 // With the YAML directive, which both yaml-cpp (ROS) and cv::FileStorage read.
 void WriteText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream file(path);
-  file << "%YAML 1.2\n---\n" << text << "\n";
-  if (!file) throw InputError(path.string() + ": cannot write it");
+  WriteTextFile(path, "%YAML 1.2\n---\n" + text + "\n");
 }
 
 std::vector<double> Numbers(const YAML::Node& node, std::size_t count, const std::string& where) {

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "halfdr/common/images.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/files.h"
 #include "halfdr/common/format.h"
@@ -32,19 +33,6 @@ bool ParseWhole(const std::string& text, long long* value) {
 constexpr char kFormat[] = "halfdr-dataset";
 constexpr int kVersion = 1;
 }  // namespace
-
-void WritePng(const fs::path& path, const cv::Mat& image) {
-  // No parameters: OpenCV then tunes libpng for speed (the "sub" filter, zlib level 1). An
-  // explicit compression level makes libpng try every filter on every row, which takes
-  // twice as long for a file no smaller. The bytes are the same every run.
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path.string(), image);
-  } catch (const cv::Exception& e) {
-    throw InputError(path.string() + ": cannot write the image: " + e.what());
-  }
-  if (!ok) throw InputError(path.string() + ": cannot write the image");
-}
 
 std::string DatasetImageName(CameraRole role, CameraImage image) {
   switch (image) {
@@ -147,9 +135,7 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
   for (const auto& [value, name] : info_.truth_classes) out << YAML::Key << static_cast<int>(value) << YAML::Value << name;
   out << YAML::EndMap;
   out << YAML::EndMap << YAML::EndMap;
-  std::ofstream yaml(dir_ / "dataset.yaml");
-  yaml << "# halfdr dataset; see README.md, \"Dataset directory\".\n" << out.c_str() << "\n";
-  if (!yaml) throw InputError((dir_ / "dataset.yaml").string() + ": cannot write the file");
+  WriteTextFile(dir_ / "dataset.yaml", std::string("# halfdr dataset; see README.md, \"Dataset directory\".\n") + out.c_str() + "\n");
 
   csv_.open(dir_ / "frames.csv");
   if (!csv_) throw InputError((dir_ / "frames.csv").string() + ": cannot write the file");

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/yaml_fields.h"
 #include "halfdr/input/triplet_assembler.h"
 
@@ -15,28 +16,21 @@ namespace halfdr {
 namespace fs = std::filesystem;
 
 void WriteOniClock(const fs::path& oni_file, const OniClock& clock) {
-  const fs::path path = OniClockPath(oni_file);
-  const fs::path temp = path.string() + ".partial";
-  {
-    YAML::Emitter out;
-    out << YAML::BeginMap;
-    for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
-      const int k = static_cast<int>(kind);
-      out << YAML::Key << ToString(kind) << YAML::Value << YAML::BeginMap;
-      out << YAML::Key << "first_timestamp_us" << YAML::Value << clock.first_timestamp_us[k];
-      out << YAML::Key << "frame_indices" << YAML::Value << YAML::Flow << clock.frame_indices[k];
-      out << YAML::EndMap;
-    }
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
+    const int k = static_cast<int>(kind);
+    out << YAML::Key << ToString(kind) << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "first_timestamp_us" << YAML::Value << clock.first_timestamp_us[k];
+    out << YAML::Key << "frame_indices" << YAML::Value << YAML::Flow << clock.frame_indices[k];
     out << YAML::EndMap;
-    std::ofstream file(temp);
-    file << "# The sensor's clock and frame numbers for " << oni_file.filename().string()
-         << " (OpenNI2's recorder starts each stream at time 0, frame 1); halfdr's playback puts them back.\n"
-         << out.c_str() << "\n";
-    if (!file) throw InputError(temp.string() + ": cannot write the file");
   }
-  std::error_code error;
-  fs::rename(temp, path, error);
-  if (error) throw InputError(path.string() + ": cannot write the file: " + error.message());
+  out << YAML::EndMap;
+  WriteTextFile(OniClockPath(oni_file),
+                "# The sensor's clock and frame numbers for " + oni_file.filename().string() +
+                    " (OpenNI2's recorder starts each stream at time 0, frame 1); halfdr's playback puts them back.\n" +
+                    out.c_str() + "\n",
+                "the clock file");
 }
 
 std::optional<OniClock> ReadOniClock(const fs::path& oni_file) {

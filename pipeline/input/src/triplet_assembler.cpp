@@ -12,7 +12,7 @@ namespace {
 const int kReference = StreamId(CameraRole::kCenter, StreamKind::kDepth);
 }
 
-const char* ToString(StreamKind kind) { return kind == StreamKind::kDepth ? "depth" : "color"; }
+const char* ToString(StreamKind kind) { return NameOf(kStreamKindNames, kind); }
 
 std::string StreamName(int stream) {
   HALFDR_CHECK(stream >= 0 && stream < kNumStreams);

@@ -4,6 +4,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/method/cover_colors.h"
+#include "halfdr/method/params.h"
 #include "halfdr/method/inpaint.h"
 
 namespace halfdr {
@@ -37,9 +38,9 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
                                HalfDrParams params)
     : rig_(rig), robot_(robot), X_WBase_(X_WBase), params_(params), memory_(params.memory),
       colors_(rig, params.colors) {
+  // Every numeric parameter within its range, as the parameter table gives it (params.h).
   ProblemList problems;
-  if (!(params_.alpha >= 0 && params_.alpha <= 1)) problems.Add("alpha (" + FormatNumber(params_.alpha) + ") should be in [0, 1]");
-  if (params_.margin_px < 0) problems.Add("margin (" + std::to_string(params_.margin_px) + " px) should not be negative");
+  for (std::string& problem : ParamProblems(params_)) problems.Add(std::move(problem));
   problems.ThrowIfAny();
   if (robot_ != nullptr) rasterizer_ = MakeOsMesaRasterizer();
   const ParallelViewReport report = rig_.ParallelView();
@@ -53,6 +54,13 @@ HalfDrPipeline::HalfDrPipeline(const Rig& rig, const RobotModel* robot, const Ei
 }
 
 HalfDrPipeline::~HalfDrPipeline() = default;
+
+void HalfDrPipeline::set_alpha(double alpha) {
+  HalfDrParams changed = params_;
+  changed.alpha = alpha;
+  for (const std::string& problem : ParamProblems(changed)) throw InputError(problem);
+  params_.alpha = alpha;
+}
 
 void HalfDrPipeline::Process(const Triplet& frame, const RgbdView& past, HalfDrResult* result) {
   HALFDR_CHECK(result != nullptr);

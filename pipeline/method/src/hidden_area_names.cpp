@@ -7,40 +7,13 @@
 
 namespace halfdr {
 
-const char* ToString(HiddenAreaMode mode) {
-  switch (mode) {
-    case HiddenAreaMode::kPaper:
-      return "paper";
-    case HiddenAreaMode::kZeroCrossing:
-      return "zero-crossing";
-  }
-  return "?";
-}
+const char* ToString(HiddenAreaMode mode) { return NameOf(kHiddenAreaModeNames, mode); }
 
 HiddenAreaMode ParseHiddenAreaMode(const std::string& name) {
-  if (name == "paper") return HiddenAreaMode::kPaper;
-  if (name == "zero-crossing") return HiddenAreaMode::kZeroCrossing;
-  throw InputError("mode \"" + name + "\": expected paper or zero-crossing");
+  if (const std::optional<HiddenAreaMode> mode = ValueNamed(kHiddenAreaModeNames, name)) return *mode;
+  throw InputError("mode \"" + name + "\": expected " + NameChoice(kHiddenAreaModeNames));
 }
 
-const char* ToString(CoverClass c) {
-  switch (c) {
-    case CoverClass::kNotArm:
-      return "not_arm";
-    case CoverClass::kOwnSide:
-      return "green_own_side";
-    case CoverClass::kLeftFromRight:
-      return "red_left_half_from_right";
-    case CoverClass::kRightFromLeft:
-      return "blue_right_half_from_left";
-    case CoverClass::kPast:
-      return "yellow_past_image";
-    case CoverClass::kForeground:
-      return "magenta_foreground_kept";
-    case CoverClass::kStale:
-      return "orange_stale_memory";
-  }
-  return "?";
-}
+const char* ToString(CoverClass c) { return NameOf(kCoverClassNames, c); }
 
 }  // namespace halfdr

@@ -20,19 +20,7 @@ namespace halfdr {
 
 namespace fs = std::filesystem;
 
-const char* ToString(JointType type) {
-  switch (type) {
-    case JointType::kRevolute:
-      return "revolute";
-    case JointType::kContinuous:
-      return "continuous";
-    case JointType::kPrismatic:
-      return "prismatic";
-    case JointType::kFixed:
-      return "fixed";
-  }
-  return "?";
-}
+const char* ToString(JointType type) { return NameOf(kJointTypeNames, type); }
 
 namespace {
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "halfdr/common/files.h"
 #include "halfdr/common/random.h"
 #include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
@@ -134,12 +135,6 @@ std::string UnitCylinderObj() {
   return obj.str();
 }
 
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw InputError(path.string() + ": cannot open the file for writing");
-  file << text;
-  if (!file) throw InputError(path.string() + ": cannot write the file");
-}
 
 // A halfdr:// name as it is; a file path relative to the scene's directory.
 std::string Relative(const fs::path& target, const fs::path& dir) {
@@ -256,7 +251,7 @@ std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed,
     scatter = {2, small_block, {x0, -0.15}, {x0 + 3 * depth, 0.15}, 0.3};
   } else if (kind == "pipes") {
     const fs::path mesh = out.parent_path() / (out.stem().string() + "_pipe.obj");
-    WriteFile(mesh, UnitCylinderObj());
+    WriteTextFile(mesh, UnitCylinderObj());
     written.push_back(mesh);
     const std::string mesh_name = mesh.filename().string();
     const double length = 0.7;
@@ -334,7 +329,7 @@ std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed,
   // seed for each retry, so the same kind and seed still give the same file.
   constexpr int kMaxDrops = 32;
   for (int drop = 0;; ++drop) {
-    WriteFile(out, SceneYaml(kind, seed, hard, assets, dir, bodies, scatter));
+    WriteTextFile(out, SceneYaml(kind, seed, hard, assets, dir, bodies, scatter));
     if (scatter.count == 0) break;
     const Scene scene = Scene::Load(out);
     if (std::all_of(scene.debris.begin(), scene.debris.end(), InWorkArea)) break;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/random.h"
 #include "halfdr/common/yaml_fields.h"
@@ -105,7 +106,7 @@ SensorModel SensorPreset(const std::string& name) {
     model.noise = XtionNoise(name == "xtion" ? NoiseComposition::kTotal : NoiseComposition::kStacked);
     model.unsynchronized = true;
   } else if (name != "perfect") {
-    throw InputError("sensor model \"" + name + "\": expected " + kSensorPresetNames);
+    throw InputError("sensor model \"" + name + "\": expected " + ChoiceText(SensorPresets()));
   }
   return model;
 }

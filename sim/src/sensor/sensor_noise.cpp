@@ -366,17 +366,7 @@ void NoisyColor(const SensorNoise& noise, std::uint64_t seed, int frame, CameraR
 
 }  // namespace
 
-const char* ToString(AxialNoise model) {
-  switch (model) {
-    case AxialNoise::kNone:
-      return "none";
-    case AxialNoise::kKhoshelham:
-      return "khoshelham";
-    case AxialNoise::kNguyen:
-      return "nguyen";
-  }
-  return "?";
-}
+const char* ToString(AxialNoise model) { return NameOf(kAxialNoiseNames, model); }
 
 AxialNoise ParseAxialNoise(const std::string& text, const std::string& what) {
   for (AxialNoise model : {AxialNoise::kNone, AxialNoise::kKhoshelham, AxialNoise::kNguyen}) {
@@ -387,15 +377,11 @@ AxialNoise ParseAxialNoise(const std::string& text, const std::string& what) {
 
 double NormalFromKey(std::uint64_t key) { return NormalQuantiles()[SplitMix64(key) >> 48]; }
 
-const char* ToString(NoiseComposition composition) {
-  return composition == NoiseComposition::kTotal ? "total" : "stacked";
-}
+const char* ToString(NoiseComposition composition) { return NameOf(kNoiseCompositionNames, composition); }
 
 NoiseComposition ParseNoiseComposition(const std::string& text, const std::string& what) {
-  for (NoiseComposition c : {NoiseComposition::kTotal, NoiseComposition::kStacked}) {
-    if (text == ToString(c)) return c;
-  }
-  throw InputError(what + " (\"" + text + "\") should be total or stacked");
+  if (const std::optional<NoiseComposition> c = ValueNamed(kNoiseCompositionNames, text)) return *c;
+  throw InputError(what + " (\"" + text + "\") should be " + NameChoice(kNoiseCompositionNames));
 }
 
 SensorNoise XtionNoise(NoiseComposition composition) {

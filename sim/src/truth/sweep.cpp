@@ -9,7 +9,9 @@
 
 #include <unistd.h>
 
+#include "halfdr/common/data_path.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/json_lines.h"
 #include "halfdr/common/limits.h"
 #include "halfdr/common/format.h"
 #include "halfdr/common/yaml_fields.h"
@@ -140,11 +142,9 @@ fs::path GeneratedScene(const std::string& kind, std::uint64_t seed) {
   return scene;
 }
 
-// A path as the grid file gives it: found from the grid file's directory when relative.
-fs::path FromGridFile(const fs::path& file, const std::string& as_written) {
-  const fs::path path(as_written);
-  return path.is_absolute() ? path : file.parent_path() / path;
-}
+// A path as the grid file gives it: halfdr:// for the shipped data, else found from the
+// grid file's directory when relative (ResolvePath, as every file's paths are).
+fs::path FromGridFile(const fs::path& file, const std::string& as_written) { return ResolvePath(as_written, file.parent_path()); }
 
 }  // namespace
 
@@ -333,38 +333,32 @@ std::map<std::string, DoneLine> ReadDone(const fs::path& out, const Notify& noti
   in.close();
   ProblemList problems;
   std::optional<std::size_t> cut;  // where the cut last line starts
-  std::size_t start = 0;
-  for (int number = 1; start < content.size(); ++number) {
-    const std::size_t end = content.find('\n', start);
-    const bool terminated = end != std::string::npos;
-    const std::string text = content.substr(start, terminated ? end - start : std::string::npos);
-    const bool last = !terminated || end + 1 == content.size();
-    const std::string where = out.string() + ":" + std::to_string(number);
-    nlohmann::json line = nlohmann::json::parse(text, nullptr, false);
+  ForEachJsonLine(content, [&](const JsonLine& entry) {
+    const nlohmann::json& line = entry.value;
+    const std::string where = out.string() + ":" + std::to_string(entry.number);
     const bool valid = line.is_object() && line.contains("run") && line["run"].is_string() && line.contains("figures");
-    if (last && (!terminated || line.is_discarded())) {
-      cut = start;
-      break;
+    if (entry.last && (!entry.terminated || line.is_discarded())) {
+      cut = entry.start;
+      return false;
     }
     if (!valid) {
       problems.Add(where + ": not a sweep result line (expected a JSON object with \"run\" and \"figures\"); "
                    "is this file a halfdr sweep output?");
-    } else {
-      const std::string id = line["run"].get<std::string>();
-      DoneLine entry;
-      entry.line = number;
-      if (line.contains("frames") && line["frames"].is_string()) entry.frames = line["frames"].get<std::string>();
-      if (line.contains("every")) entry.every = line["every"];
-      if (line.contains("parameters") && line["parameters"].is_string()) entry.parameters = line["parameters"].get<std::string>();
-      const auto [it, inserted] = done.emplace(id, entry);
-      if (!inserted) {
-        problems.Add(where + ": run \"" + id + "\" is also on line " + std::to_string(it->second.line) +
-                     "; did two sweeps write to this file?");
-      }
+      return true;
     }
-    if (!terminated) break;
-    start = end + 1;
-  }
+    const std::string id = line["run"].get<std::string>();
+    DoneLine done_line;
+    done_line.line = entry.number;
+    if (line.contains("frames") && line["frames"].is_string()) done_line.frames = line["frames"].get<std::string>();
+    if (line.contains("every")) done_line.every = line["every"];
+    if (line.contains("parameters") && line["parameters"].is_string()) done_line.parameters = line["parameters"].get<std::string>();
+    const auto [it, inserted] = done.emplace(id, done_line);
+    if (!inserted) {
+      problems.Add(where + ": run \"" + id + "\" is also on line " + std::to_string(it->second.line) +
+                   "; did two sweeps write to this file?");
+    }
+    return true;
+  });
   problems.ThrowIfAny();
   if (cut) {
     fs::resize_file(out, *cut, error);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "halfdr/common/format.h"
+#include "halfdr/common/json_lines.h"
 #include "halfdr/eval/figure_text.h"
 
 namespace halfdr::sim {
@@ -60,21 +61,16 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
     return;
   }
   const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::size_t start = 0;
-  for (int number = 1; start < content.size(); ++number) {
-    const std::size_t end = content.find('\n', start);
-    const bool terminated = end != std::string::npos;
-    const std::string text = content.substr(start, terminated ? end - start : std::string::npos);
-    start = terminated ? end + 1 : content.size();
-    const std::string where = file + ":" + std::to_string(number);
-    const nlohmann::json line = nlohmann::json::parse(text, nullptr, false);
+  ForEachJsonLine(content, [&](const JsonLine& entry) {
+    const std::string where = file + ":" + std::to_string(entry.number);
+    const nlohmann::json& line = entry.value;
     if (line.is_discarded()) {
-      if (!terminated) {
+      if (!entry.terminated) {
         if (notify) notify(where + ": skipped a cut last line (a sweep still running or interrupted)");
       } else {
         problems->Add(where + ": not valid JSON; expected one halfdr sweep result per line");
       }
-      continue;
+      return true;
     }
     std::vector<std::string> wrong;
     const auto need = [&](const char* key, bool ok, const char* what) {
@@ -86,7 +82,7 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
     };
     if (!line.is_object()) {
       problems->Add(where + ": expected a JSON object (a halfdr sweep result), found " + line.dump().substr(0, 40));
-      continue;
+      return true;
     }
     const auto is = [&](const char* key, bool (nlohmann::json::*test)() const noexcept) {
       return line.contains(key) && (line[key].*test)();
@@ -102,7 +98,7 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
       std::string message = where + ": not a halfdr sweep result: ";
       for (std::size_t i = 0; i < wrong.size(); ++i) message += (i > 0 ? ", " : "") + wrong[i];
       problems->Add(message);
-      continue;
+      return true;
     }
     Result r;
     r.where = where;
@@ -123,7 +119,8 @@ void ReadResults(const std::string& file, std::vector<Result>* results, ProblemL
     r.every = line.contains("every") ? line["every"].dump() : "";
     r.figures = line["figures"];
     results->push_back(std::move(r));
-  }
+    return true;
+  });
 }
 
 std::vector<std::string> AxisValues(const std::vector<Result>& results, std::size_t a) {

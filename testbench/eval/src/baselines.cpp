@@ -14,19 +14,7 @@
 
 namespace halfdr {
 
-const char* ToString(CoverMethod method) {
-  switch (method) {
-    case CoverMethod::kPipeline:
-      return "pipeline";
-    case CoverMethod::kPastOnly:
-      return "past_only";
-    case CoverMethod::kHomography:
-      return "homography";
-    case CoverMethod::kInpaint:
-      return "inpaint";
-  }
-  return "?";
-}
+const char* ToString(CoverMethod method) { return NameOf(kCoverMethodNames, method); }
 
 namespace {
 

@@ -11,6 +11,7 @@
 #include "halfdr/common/format.h"
 #include "halfdr/common/markup.h"
 #include "halfdr/common/yaml_fields.h"
+#include "halfdr/method/hidden_area.h"
 
 namespace halfdr {
 
@@ -150,8 +151,8 @@ GateFile GateFile::Load(const std::filesystem::path& path) {
                                 "flicker.levels, ... (docs/commands.md, \"halfdr gate\")");
       }
       gate.figure = normalized;
-      if (!gate.mode.empty() && gate.mode != "paper" && gate.mode != "zero-crossing") {
-        g.Problem("mode", "mode \"" + gate.mode + "\": expected paper or zero-crossing");
+      if (!gate.mode.empty() && !ValueNamed(kHiddenAreaModeNames, gate.mode)) {
+        g.Problem("mode", "mode \"" + gate.mode + "\": expected " + NameChoice(kHiddenAreaModeNames));
       }
       if (!gate.beats.empty() && (!In(kMethods, gate.beats) || gate.beats == "pipeline")) {
         g.Problem("beats", "beats \"" + gate.beats + "\": expected past_only, homography or inpaint");

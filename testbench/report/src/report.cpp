@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/format.h"
 #include "halfdr/display/palette.h"
 #include "halfdr/eval/figure_text.h"
@@ -93,8 +94,7 @@ struct Series {
 // The per-frame CSV ("n/a" for an undefined figure, "inf" for an exact PSNR), and the
 // series the charts draw.
 Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eval) {
-  std::ofstream csv(dir / "per_frame.csv");
-  if (!csv) throw InputError((dir / "per_frame.csv").string() + ": cannot write the file");
+  std::ostringstream csv;
   const std::array<const char*, 7> kCsvFigures = {"precision",          "recall",           "class_c_detection",
                                                   "psnr_db.pipeline",   "psnr_db.past_only", "psnr_db.homography",
                                                   "psnr_db.inpaint"};
@@ -136,6 +136,7 @@ Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eva
       }
     }
   }
+  WriteTextFile(dir / "per_frame.csv", csv.str());
   return series;
 }
 
@@ -247,9 +248,7 @@ void WriteReport(const std::filesystem::path& dir, const nlohmann::json& eval, c
   }
   html << "<p>Per-frame figures: <a href=\"per_frame.csv\">per_frame.csv</a> (n/a: undefined; inf: an exact PSNR).</p>"
           "</body></html>\n";
-  std::ofstream page(dir / "index.html");
-  if (!page) throw InputError((dir / "index.html").string() + ": cannot write the file");
-  page << html.str();
+  WriteTextFile(dir / "index.html", html.str());
 }
 
 }  // namespace halfdr

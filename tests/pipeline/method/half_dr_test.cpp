@@ -185,7 +185,7 @@ TEST(HalfDrPipelineTest, BadFramesAreNamed) {
   HalfDrParams opaque_beyond_one;
   opaque_beyond_one.alpha = 1.5;
   EXPECT_INPUT_ERROR(HalfDrPipeline(SmallRig(), nullptr, Eigen::Isometry3d::Identity(), opaque_beyond_one),
-                     "alpha (1.5) should be in [0, 1]");
+                     "alpha (1.5): expected a number in [0, 1]");
 }
 
 TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -28,6 +29,11 @@ struct StreamServerOptions {
   int port = 8080;        // 0: any free port (port() says which)
   int max_clients = 4;    // streams at once
   std::string token;      // when not empty, required of every request
+  // What the server's user accepts for a control ("alpha" with a number, "mode" with a
+  // name, as text): empty when it takes it, else why not, which the request is refused
+  // with. None: every number and name is handed on. The ranges and names are the user's
+  // (halfdr serve gives the parameter table's, params.h), not the server's.
+  std::function<std::string(const std::string& key, const std::string& value)> check_control;
 };
 
 // Throws InputError naming the option for a bind address that is not an IP address, a

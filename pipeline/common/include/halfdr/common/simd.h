@@ -5,6 +5,8 @@
 // HALFDR_SIMD=baseline asks for the build every x86-64 processor runs (for comparisons and
 // tests), and HALFDR_SIMD=avx2 for nothing beyond AVX2.
 
+#include "halfdr/common/enum_names.h"
+
 namespace halfdr {
 
 // The instruction sets halfdr's vector code is built for, in Highway's groups: AVX2 with
@@ -15,6 +17,13 @@ enum class SimdLevel { kBaseline, kAvx2, kAvx512, kAvx512Dl };
 // The widest level the processor and its operating system run, lowered by HALFDR_SIMD
 // (read on every call, so that a test can set it).
 SimdLevel ChosenSimdLevel();
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<SimdLevel>, 4> kSimdLevelNames{{
+    {SimdLevel::kBaseline, "baseline"},
+    {SimdLevel::kAvx2, "avx2"},
+    {SimdLevel::kAvx512, "avx512"},
+    {SimdLevel::kAvx512Dl, "avx512-dl"},
+}};
 const char* ToString(SimdLevel level);
 
 // Whether ChosenSimdLevel is the baseline.

@@ -13,12 +13,20 @@
 #include <string_view>
 #include <utility>
 
+#include "halfdr/common/enum_names.h"
+
 namespace halfdr {
 
 enum class CameraRole { kLeft = 0, kCenter = 1, kRight = 2 };
 inline constexpr std::array<CameraRole, 3> kCameraRoles = {CameraRole::kLeft, CameraRole::kCenter,
                                                            CameraRole::kRight};
 inline constexpr std::array<CameraRole, 2> kSideRoles = {CameraRole::kLeft, CameraRole::kRight};
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<CameraRole>, 3> kCameraRoleNames{{
+    {CameraRole::kLeft, "left"},
+    {CameraRole::kCenter, "center"},
+    {CameraRole::kRight, "right"},
+}};
 // "left", "center", "right".
 const char* ToString(CameraRole role);
 // The role ToString names as `text`; none for any other text.

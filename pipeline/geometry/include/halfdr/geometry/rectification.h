@@ -25,11 +25,17 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/geometry/rig.h"
 
 namespace halfdr {
 
 enum class RigService { kAsIs, kRectified };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<RigService>, 2> kRigServiceNames{{
+    {RigService::kAsIs, "as it is"},
+    {RigService::kRectified, "rectified"},
+}};
 const char* ToString(RigService service);
 
 // Resampling maps from a rectified image into a camera's real image (lens included).

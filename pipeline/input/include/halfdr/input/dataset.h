@@ -133,10 +133,6 @@ RgbdView ReadPastView(const std::filesystem::path& color_path, const std::filesy
 // killed while writing them), sorted.
 std::vector<std::filesystem::path> IncompleteFrames(const std::filesystem::path& dataset_dir);
 
-// Writes an image as PNG, fast (OpenCV's speed setting), or throws InputError naming the
-// file: the images of datasets and of halfdr run.
-void WritePng(const std::filesystem::path& path, const cv::Mat& image);
-
 // frames/NNNNNN for a frame index.
 std::string FrameDirectoryName(int index);
 

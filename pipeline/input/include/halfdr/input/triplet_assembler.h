@@ -19,12 +19,18 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/geometry/rig.h"
 
 namespace halfdr {
 
 enum class StreamKind { kDepth = 0, kColor = 1 };
 // "depth", "color".
+// The names of the values (enum_names.h).
+inline constexpr std::array<EnumName<StreamKind>, 2> kStreamKindNames{{
+    {StreamKind::kDepth, "depth"},
+    {StreamKind::kColor, "color"},
+}};
 const char* ToString(StreamKind kind);
 inline constexpr int kNumStreams = 6;
 inline int StreamId(CameraRole role, StreamKind kind) { return 2 * static_cast<int>(role) + static_cast<int>(kind); }

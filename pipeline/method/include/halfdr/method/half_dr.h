@@ -89,7 +89,8 @@ class HalfDrPipeline {
   const RigRectification& rectification() const { return rectification_; }
   const HalfDrParams& params() const { return params_; }
   // Changes the arm's opacity between frames (a live view's keys); clamped to [0, 1].
-  void set_alpha(double alpha) { params_.alpha = alpha < 0 ? 0 : (alpha > 1 ? 1 : alpha); }
+  // Throws InputError for an alpha outside the parameter table's range (params.h).
+  void set_alpha(double alpha);
   // The hidden-area mode of the frames to come (halfdr serve's control).
   void set_mode(HiddenAreaMode mode) { params_.hidden.mode = mode; }
 

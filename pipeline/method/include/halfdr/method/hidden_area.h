@@ -33,11 +33,17 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/geometry/rectification.h"
 
 namespace halfdr {
 
 enum class HiddenAreaMode { kPaper, kZeroCrossing };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<HiddenAreaMode>, 2> kHiddenAreaModeNames{{
+    {HiddenAreaMode::kPaper, "paper"},
+    {HiddenAreaMode::kZeroCrossing, "zero-crossing"},
+}};
 const char* ToString(HiddenAreaMode mode);
 // "paper" or "zero-crossing"; throws InputError naming the value otherwise.
 HiddenAreaMode ParseHiddenAreaMode(const std::string& name);
@@ -95,6 +101,16 @@ enum class CoverClass : std::uint8_t {
 };
 // kPast or kStale: filled from what was seen before, not recovered this frame.
 inline bool IsFilled(CoverClass c) { return c == CoverClass::kPast || c == CoverClass::kStale; }
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<CoverClass>, 7> kCoverClassNames{{
+    {CoverClass::kNotArm, "not_arm"},
+    {CoverClass::kOwnSide, "green_own_side"},
+    {CoverClass::kLeftFromRight, "red_left_half_from_right"},
+    {CoverClass::kRightFromLeft, "blue_right_half_from_left"},
+    {CoverClass::kPast, "yellow_past_image"},
+    {CoverClass::kForeground, "magenta_foreground_kept"},
+    {CoverClass::kStale, "orange_stale_memory"},
+}};
 const char* ToString(CoverClass c);
 
 // One side camera's images; empty images mean the camera is missing.

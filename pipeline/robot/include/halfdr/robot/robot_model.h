@@ -21,11 +21,19 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/robot/triangle_mesh.h"
 
 namespace halfdr {
 
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<JointType>, 4> kJointTypeNames{{
+    {JointType::kRevolute, "revolute"},
+    {JointType::kContinuous, "continuous"},
+    {JointType::kPrismatic, "prismatic"},
+    {JointType::kFixed, "fixed"},
+}};
 const char* ToString(JointType type);
 
 struct Joint {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "halfdr/geometry/per_camera.h"
 #include "halfdr/sim/sensor/sensor_noise.h"
@@ -36,8 +37,11 @@ struct SensorModel {
   static SensorModel Read(yaml::MapReader& sensor);
 };
 
-// The presets' names, for messages.
-inline constexpr const char* kSensorPresetNames = "perfect, xtion or xtion_stacked";
+// The presets' names: the command line's choices (SensorPresets) and messages.
+inline const std::vector<std::string>& SensorPresets() {
+  static const std::vector<std::string> names = {"perfect", "xtion", "xtion_stacked"};
+  return names;
+}
 
 // The named sensor models "perfect", "xtion" and "xtion_stacked"; throws InputError for any
 // other name.

@@ -42,17 +42,29 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/geometry/camera.h"
 #include "halfdr/geometry/rig.h"
 
 namespace halfdr::sim {
 
 enum class AxialNoise { kNone, kKhoshelham, kNguyen };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<AxialNoise>, 3> kAxialNoiseNames{{
+    {AxialNoise::kNone, "none"},
+    {AxialNoise::kKhoshelham, "khoshelham"},
+    {AxialNoise::kNguyen, "nguyen"},
+}};
 const char* ToString(AxialNoise model);
 // "none", "khoshelham" or "nguyen"; throws InputError naming `what` otherwise.
 AxialNoise ParseAxialNoise(const std::string& text, const std::string& what);
 
 enum class NoiseComposition { kTotal, kStacked };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<NoiseComposition>, 2> kNoiseCompositionNames{{
+    {NoiseComposition::kTotal, "total"},
+    {NoiseComposition::kStacked, "stacked"},
+}};
 const char* ToString(NoiseComposition composition);
 // "total" or "stacked"; throws InputError naming `what` otherwise.
 NoiseComposition ParseNoiseComposition(const std::string& text, const std::string& what);

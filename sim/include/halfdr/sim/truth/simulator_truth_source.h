@@ -35,6 +35,7 @@ class SimulatorTruthSource final : public TruthSource {
   bool Next(Triplet* triplet, TruthFrame* truth) override;
 
   const Scene& scene() const { return scene_; }
+  const RobotModel* robot() const override { return &scene_.robot; }
   const SimulatedFrame& last() const { return frames_.last(); }
 
  private:

@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/eval/truth.h"
 #include "halfdr/input/frame_source.h"
 
@@ -17,6 +18,13 @@ namespace halfdr {
 enum class CoverMethod { kPipeline, kPastOnly, kHomography, kInpaint };
 inline constexpr std::array<CoverMethod, 4> kCoverMethods = {CoverMethod::kPipeline, CoverMethod::kPastOnly,
                                                              CoverMethod::kHomography, CoverMethod::kInpaint};
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<CoverMethod>, 4> kCoverMethodNames{{
+    {CoverMethod::kPipeline, "pipeline"},
+    {CoverMethod::kPastOnly, "past_only"},
+    {CoverMethod::kHomography, "homography"},
+    {CoverMethod::kInpaint, "inpaint"},
+}};
 const char* ToString(CoverMethod method);
 
 struct Baselines {

@@ -37,6 +37,7 @@ class DatasetTruthSource final : public TruthSource {
   bool Next(Triplet* triplet, TruthFrame* truth) override;
 
   std::filesystem::path urdf_path() const { return frames_.urdf_path(); }
+  std::filesystem::path robot_urdf() const override { return urdf_path(); }
   const DatasetReader& reader() const { return frames_.reader(); }
 
  private:

@@ -16,16 +16,19 @@
 //                         (optional)
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
+#include "halfdr/common/enum_names.h"
 #include "halfdr/geometry/per_camera.h"
 #include "halfdr/geometry/rig.h"
 #include "halfdr/input/dataset.h"
 #include "halfdr/input/frame_source.h"
+#include "halfdr/robot/robot_model.h"
 
 namespace halfdr {
 
@@ -38,6 +41,15 @@ enum class OcclusionClass : std::uint8_t {
   kNeither = 4,       // class c
   kNoBackground = 5,  // no true background depth: nothing within the sensor's range, or unknown
 };
+// The names of the values (enum_names.h): ToString, parsing and the listed choices.
+inline constexpr std::array<EnumName<OcclusionClass>, 6> kOcclusionClassNames{{
+    {OcclusionClass::kNotArm, "not_arm"},
+    {OcclusionClass::kLeftOnly, "a_left_only"},
+    {OcclusionClass::kRightOnly, "b_right_only"},
+    {OcclusionClass::kBoth, "both"},
+    {OcclusionClass::kNeither, "c_neither"},
+    {OcclusionClass::kNoBackground, "no_background"},
+}};
 const char* ToString(OcclusionClass c);
 
 // The dataset names of the truth images above.
@@ -93,6 +105,12 @@ class TruthSource {
   // Whether the background may change after the past image (a changed region may exist);
   // false only when it is known not to.
   virtual bool MayChange() const = 0;
+  // The robot model the frames were made with, when the source holds it (the simulator's);
+  // null otherwise.
+  virtual const RobotModel* robot() const { return nullptr; }
+  // The URDF of the robot the frames were recorded with, when the source names one (a
+  // dataset's robot: section); empty otherwise.
+  virtual std::filesystem::path robot_urdf() const { return {}; }
   // The next input frame and its truth; false at the end. Throws InputError naming the
   // file or the frame when the truth does not fit the frame.
   virtual bool Next(Triplet* triplet, TruthFrame* truth) = 0;
