@@ -268,11 +268,8 @@ set(functions_over_80_lines
   testbench/eval/src/metrics.cpp:Scores::ToJson
   testbench/eval/src/metrics.cpp:ScoreFrame
   testbench/eval/src/stereo_import.cpp:ImportStereoPair
-  tools/halfdr_main.cpp:Run
   tools/record_command.cpp:AddRecordCommand
   tools/render_command.cpp:AddRenderCommand
-  tools/rig_command.cpp:AddRigCommand
-  tools/robot_command.cpp:AddRobotCommand
   tools/serve_command.cpp:Serve
   testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string_view>
 
@@ -43,40 +44,63 @@ std::filesystem::path BinaryDataDirectory() {
 
 namespace {
 
-int Run(int argc, char** argv) {
-  halfdr::SetDataDirectory(halfdr::cli::BinaryDataDirectory());
-  CLI::App app{
+// The command line: every command, the version, --threads.
+std::unique_ptr<CLI::App> MakeApp() {
+  auto app = std::make_unique<CLI::App>(
       "halfdr: half-diminished reality for robot teleoperation with three RGB-D sensors.\n"
       "Draws the robot arm translucent over the background it hides, recovered from the\n"
-      "left and right sensors' depth and color, and simulates the rig to validate it."};
-  app.name("halfdr");
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "halfdr " + halfdr::VersionText());
+      "left and right sensors' depth and color, and simulates the rig to validate it.");
+  app->name("halfdr");
+  app->require_subcommand(1);
+  app->set_version_flag("--version", "halfdr " + halfdr::VersionText());
   // Before any command runs: the limit holds for all its parallel loops.
-  app.add_option_function<int>("--threads", [](int threads) { halfdr::LimitWorkerThreads(threads); },
+  app->add_option_function<int>("--threads", [](int threads) { halfdr::LimitWorkerThreads(threads); },
                                "At most N threads for the parallel loops (0: one per processor, the default); "
                                "the results are the same for any N")
       ->check(halfdr::cli::InRange(0, 1024, true));
-  halfdr::cli::AddRobotCommand(app);
-  halfdr::cli::AddRigCommand(app);
-  halfdr::cli::AddOrbitCommand(app);
-  halfdr::cli::AddDemoCommand(app);
-  halfdr::cli::AddRenderCommand(app);
-  halfdr::cli::AddRunCommand(app);
-  halfdr::cli::AddServeCommand(app);
-  halfdr::cli::AddViewCommand(app);
-  halfdr::cli::AddGateCommand(app);
-  halfdr::cli::AddRecordCommand(app);
-  halfdr::cli::AddEvalCommand(app);
-  halfdr::cli::AddSweepCommand(app);
-  halfdr::cli::AddReportCommand(app);
-  halfdr::cli::AddImportCommand(app);
-  halfdr::cli::AddCalibrateCommand(app);
-  halfdr::cli::AddSceneCommand(app);
-  halfdr::cli::AddSensorCommand(app);
-  halfdr::cli::AddTextureCommand(app);
-  halfdr::cli::AddBenchCommand(app);
-  halfdr::cli::RejectNonFiniteNumbers(app);
+  halfdr::cli::AddRobotCommand(*app);
+  halfdr::cli::AddRigCommand(*app);
+  halfdr::cli::AddOrbitCommand(*app);
+  halfdr::cli::AddDemoCommand(*app);
+  halfdr::cli::AddRenderCommand(*app);
+  halfdr::cli::AddRunCommand(*app);
+  halfdr::cli::AddServeCommand(*app);
+  halfdr::cli::AddViewCommand(*app);
+  halfdr::cli::AddGateCommand(*app);
+  halfdr::cli::AddRecordCommand(*app);
+  halfdr::cli::AddEvalCommand(*app);
+  halfdr::cli::AddSweepCommand(*app);
+  halfdr::cli::AddReportCommand(*app);
+  halfdr::cli::AddImportCommand(*app);
+  halfdr::cli::AddCalibrateCommand(*app);
+  halfdr::cli::AddSceneCommand(*app);
+  halfdr::cli::AddSensorCommand(*app);
+  halfdr::cli::AddTextureCommand(*app);
+  halfdr::cli::AddBenchCommand(*app);
+  halfdr::cli::RejectNonFiniteNumbers(*app);
+  return app;
+}
+
+// "halfdr COMMAND SUBCOMMAND" as far as argv names commands, for the usage error's pointer.
+std::string CommandNamed(const CLI::App& app, int argc, char** argv) {
+  std::string command = "halfdr";
+  const CLI::App* at = &app;
+  for (int i = 1; i < argc; ++i) {
+    const CLI::App* sub = nullptr;
+    for (const CLI::App* candidate : at->get_subcommands({})) {
+      if (candidate->get_name() == argv[i]) sub = candidate;
+    }
+    if (sub == nullptr) break;
+    command += " " + sub->get_name();
+    at = sub;
+  }
+  return command;
+}
+
+int Run(int argc, char** argv) {
+  halfdr::SetDataDirectory(halfdr::cli::BinaryDataDirectory());
+  const std::unique_ptr<CLI::App> made = MakeApp();
+  CLI::App& app = *made;
   // Bare `halfdr`: what it does and its commands, as --help gives them.
   if (argc == 1) {
     std::cout << app.help();
@@ -105,17 +129,7 @@ int Run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One line in halfdr's own form, and the exit status of a usage error.
-    std::string command = "halfdr";
-    const CLI::App* at = &app;
-    for (int i = 1; i < argc; ++i) {
-      const CLI::App* sub = nullptr;
-      for (const CLI::App* candidate : at->get_subcommands({})) {
-        if (candidate->get_name() == argv[i]) sub = candidate;
-      }
-      if (sub == nullptr) break;
-      command += " " + sub->get_name();
-      at = sub;
-    }
+    const std::string command = CommandNamed(app, argc, argv);
     std::cerr << "halfdr: error: " << e.what() << " (see " << command << " --help)\n";
     return 2;
   } catch (const halfdr::cli::GatesFailed& e) {

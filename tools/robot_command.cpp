@@ -58,20 +58,87 @@ void PrintCheck(const RobotModel& robot) {
 
 }  // namespace
 
+namespace {
+
+struct RobotOptions {
+  std::string urdf = DataPath("robots/hp3j/hp3j.urdf").string();
+  std::vector<double> q_deg;
+  std::string orbit;
+  double t_s = 0;
+  std::vector<double> base_xyz_m = {0, 0, 0};
+  std::vector<double> base_rpy_deg = {0, 0, 0};
+  bool json = false;
+};
+
+// The joint positions robot pose asks for: an orbit's at --t, or --q-deg; *source says which.
+Eigen::VectorXd PosePositions(const RobotModel& robot, const RobotOptions& options, std::string* source) {
+  if (!options.orbit.empty()) {
+    const JointTrajectory orbit = JointTrajectory::Load(options.orbit);
+    orbit.CheckAgainst(robot, options.orbit);
+    if (!(options.t_s >= orbit.start_s() && options.t_s <= orbit.end_s())) {
+      throw InputError("--t: " + FormatNumber(options.t_s) + " s is not on the orbit " + options.orbit +
+                       "; expected a time in [" + FormatNumber(orbit.start_s()) + ", " + FormatNumber(orbit.end_s()) +
+                       "] s");
+    }
+    *source = options.orbit + " at t = " + std::to_string(options.t_s) + " s";
+    return orbit.RobotPositions(robot, options.t_s);
+  }
+  if (options.q_deg.empty()) {
+    throw InputError("robot pose: give joint angles with --q-deg (" + std::to_string(robot.num_positions()) +
+                     " values) or a time on an orbit with --orbit FILE --t SEC");
+  }
+  Eigen::VectorXd q(static_cast<Eigen::Index>(options.q_deg.size()));
+  for (std::size_t i = 0; i < options.q_deg.size(); ++i) q[static_cast<Eigen::Index>(i)] = DegToRad(options.q_deg[i]);
+  *source = "--q-deg";
+  return q;
+}
+
+// robot pose: every link's pose in the world, as a table or JSON.
+void RunPose(const RobotOptions& options) {
+  const RobotModel robot = RobotModel::Load(options.urdf);
+  std::string source;
+  const Eigen::VectorXd q = PosePositions(robot, options, &source);
+  robot.CheckPositions(q, source);
+  const Eigen::Isometry3d X_WB = PoseFromXyzRpy(
+      {options.base_xyz_m[0], options.base_xyz_m[1], options.base_xyz_m[2]},
+      {DegToRad(options.base_rpy_deg[0]), DegToRad(options.base_rpy_deg[1]),
+       DegToRad(options.base_rpy_deg[2])});
+  const std::vector<Eigen::Isometry3d> X_WL = robot.ForwardKinematics(q, X_WB);
+  if (options.json) {
+    nlohmann::json out;
+    StampVersion(&out);
+    out["robot"] = robot.name();
+    for (int i = 0; i < robot.num_positions(); ++i) {
+      out["q_deg"][robot.position_joint(i).name] = RadToDeg(q[i]);
+    }
+    for (std::size_t i = 0; i < X_WL.size(); ++i) {
+      const Eigen::Vector3d p = X_WL[i].translation();
+      const Eigen::Vector3d rpy = RpyFromRotation(X_WL[i].linear());
+      out["links"][robot.links()[i].name] = {
+          {"xyz_m", {p.x(), p.y(), p.z()}},
+          {"rpy_deg", {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())}}};
+    }
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  std::printf("robot \"%s\", %s\n", robot.name().c_str(), source.c_str());
+  std::printf("  %-12s %9s %9s %9s   %8s %8s %8s\n", "link", "x m", "y m", "z m", "roll", "pitch",
+              "yaw");
+  for (std::size_t i = 0; i < X_WL.size(); ++i) {
+    const Eigen::Vector3d p = X_WL[i].translation();
+    const Eigen::Vector3d rpy = RpyFromRotation(X_WL[i].linear());
+    std::printf("  %-12s %9.4f %9.4f %9.4f   %8.2f %8.2f %8.2f\n", robot.links()[i].name.c_str(),
+                p.x(), p.y(), p.z(), RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z()));
+  }
+}
+
+}  // namespace
+
 void AddRobotCommand(CLI::App& app) {
   CLI::App* robot_app = app.add_subcommand("robot", "Inspect a robot model (URDF) and its kinematics");
   robot_app->require_subcommand(1);
 
-  struct Options {
-    std::string urdf = DataPath("robots/hp3j/hp3j.urdf").string();
-    std::vector<double> q_deg;
-    std::string orbit;
-    double t_s = 0;
-    std::vector<double> base_xyz_m = {0, 0, 0};
-    std::vector<double> base_rpy_deg = {0, 0, 0};
-    bool json = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<RobotOptions>();
 
   CLI::App* check = robot_app->add_subcommand(
       "check", "Load a URDF with its meshes and report its links, joints and limits");
@@ -95,63 +162,7 @@ void AddRobotCommand(CLI::App& app) {
       ->expected(3);
   pose->add_flag("--json", options->json, "Print JSON instead of a table");
   pose->callback([options] {
-    const RobotModel robot = RobotModel::Load(options->urdf);
-    Eigen::VectorXd q;
-    std::string source;
-    if (!options->orbit.empty()) {
-      const JointTrajectory orbit = JointTrajectory::Load(options->orbit);
-      orbit.CheckAgainst(robot, options->orbit);
-      if (!(options->t_s >= orbit.start_s() && options->t_s <= orbit.end_s())) {
-        throw InputError("--t: " + FormatNumber(options->t_s) + " s is not on the orbit " + options->orbit +
-                         "; expected a time in [" + FormatNumber(orbit.start_s()) + ", " + FormatNumber(orbit.end_s()) +
-                         "] s");
-      }
-      q = orbit.RobotPositions(robot, options->t_s);
-      source = options->orbit + " at t = " + std::to_string(options->t_s) + " s";
-    } else {
-      if (options->q_deg.empty()) {
-        throw InputError("robot pose: give joint angles with --q-deg (" +
-                         std::to_string(robot.num_positions()) +
-                         " values) or a time on an orbit with --orbit FILE --t SEC");
-      }
-      q.resize(static_cast<Eigen::Index>(options->q_deg.size()));
-      for (std::size_t i = 0; i < options->q_deg.size(); ++i) {
-        q[static_cast<Eigen::Index>(i)] = DegToRad(options->q_deg[i]);
-      }
-      source = "--q-deg";
-    }
-    robot.CheckPositions(q, source);
-    const Eigen::Isometry3d X_WB = PoseFromXyzRpy(
-        {options->base_xyz_m[0], options->base_xyz_m[1], options->base_xyz_m[2]},
-        {DegToRad(options->base_rpy_deg[0]), DegToRad(options->base_rpy_deg[1]),
-         DegToRad(options->base_rpy_deg[2])});
-    const std::vector<Eigen::Isometry3d> X_WL = robot.ForwardKinematics(q, X_WB);
-    if (options->json) {
-      nlohmann::json out;
-      StampVersion(&out);
-      out["robot"] = robot.name();
-      for (int i = 0; i < robot.num_positions(); ++i) {
-        out["q_deg"][robot.position_joint(i).name] = RadToDeg(q[i]);
-      }
-      for (std::size_t i = 0; i < X_WL.size(); ++i) {
-        const Eigen::Vector3d p = X_WL[i].translation();
-        const Eigen::Vector3d rpy = RpyFromRotation(X_WL[i].linear());
-        out["links"][robot.links()[i].name] = {
-            {"xyz_m", {p.x(), p.y(), p.z()}},
-            {"rpy_deg", {RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z())}}};
-      }
-      std::cout << out.dump(2) << "\n";
-      return;
-    }
-    std::printf("robot \"%s\", %s\n", robot.name().c_str(), source.c_str());
-    std::printf("  %-12s %9s %9s %9s   %8s %8s %8s\n", "link", "x m", "y m", "z m", "roll", "pitch",
-                "yaw");
-    for (std::size_t i = 0; i < X_WL.size(); ++i) {
-      const Eigen::Vector3d p = X_WL[i].translation();
-      const Eigen::Vector3d rpy = RpyFromRotation(X_WL[i].linear());
-      std::printf("  %-12s %9.4f %9.4f %9.4f   %8.2f %8.2f %8.2f\n", robot.links()[i].name.c_str(),
-                  p.x(), p.y(), p.z(), RadToDeg(rpy.x()), RadToDeg(rpy.y()), RadToDeg(rpy.z()));
-    }
+    RunPose(*options);
   });
 }
 
