@@ -268,7 +268,6 @@ set(functions_over_80_lines
   testbench/eval/src/metrics.cpp:Scores::ToJson
   testbench/eval/src/metrics.cpp:ScoreFrame
   testbench/eval/src/stereo_import.cpp:ImportStereoPair
-  tools/record_command.cpp:AddRecordCommand
   tools/serve_command.cpp:Serve
   testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)
