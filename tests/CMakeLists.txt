@@ -259,7 +259,6 @@ add_test(NAME sources.at_most_500_lines
 set(functions_over_80_lines
   pipeline/geometry/src/rectification.cpp:RectifySide
   pipeline/input/src/dataset.cpp:DatasetReader::DatasetReader
-  pipeline/robot/src/joint_state.cpp:ReadJointStates
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl

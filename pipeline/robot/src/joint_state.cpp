@@ -131,6 +131,41 @@ std::string ReadHeader(const std::vector<std::string>& fields, const std::vector
   return "";
 }
 
+// A line's fields: what comes before a '#', split at commas and spaces (CSV as well as
+// whitespace); the line keeps only that part, for messages.
+std::vector<std::string> SplitFields(std::string* line) {
+  const std::size_t hash = line->find('#');
+  if (hash != std::string::npos) line->resize(hash);
+  std::string spaced = *line;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream split(spaced);
+  std::vector<std::string> fields;
+  for (std::string field; split >> field;) fields.push_back(field);
+  return fields;
+}
+
+// t_s and the joint positions (each in degrees where `degrees` says so) as a sample; empty
+// on success, else what is wrong, after `where`.
+std::string ToSample(const std::vector<double>& values, const std::vector<bool>& degrees, const std::string& where,
+                     StreamJointSource::Shared::Sample* sample) {
+  if (!(std::abs(values[0]) <= kMaxStreamSeconds)) {
+    return where + "t_s " + FormatNumber(values[0]) + " should be within " + FormatNumber(-kMaxStreamSeconds) + " and " +
+           FormatNumber(kMaxStreamSeconds) + " s (microseconds in 64 bits)";
+  }
+  const int num_joints = static_cast<int>(degrees.size());
+  *sample = {std::llround(values[0] * 1e6), Eigen::VectorXd(num_joints)};
+  for (int j = 0; j < num_joints; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const double given = values[k + 1];
+    sample->q[j] = degrees[k] ? DegToRad(given) : given;
+    if (!std::isfinite(sample->q[j])) {
+      return where + "joint position " + std::to_string(j + 1) + " (" + FormatNumber(given) +
+             (degrees[k] ? " degrees" : "") + ") is too large: not a finite number of radians";
+    }
+  }
+  return "";
+}
+
 void ReadJointStates(std::istream& in, const std::string& name, const std::vector<std::string>& joint_names,
                      StreamJointSource::Shared& shared) {
   const int num_joints = static_cast<int>(joint_names.size());
@@ -140,12 +175,7 @@ void ReadJointStates(std::istream& in, const std::string& name, const std::vecto
   bool first = true;
   while (std::getline(in, line)) {
     ++number;
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::replace(line.begin(), line.end(), ',', ' ');  // CSV as well as spaces
-    std::istringstream split(line);
-    std::vector<std::string> fields;
-    for (std::string field; split >> field;) fields.push_back(field);
+    const std::vector<std::string> fields = SplitFields(&line);
     if (fields.empty()) continue;
     std::vector<double> values;
     bool clean = true;
@@ -188,21 +218,8 @@ void ReadJointStates(std::istream& in, const std::string& name, const std::vecto
                      ", got \"" + line + "\"";
       break;
     }
-    if (!(std::abs(values[0]) <= kMaxStreamSeconds)) {
-      shared.error = where + "t_s " + FormatNumber(values[0]) + " should be within " + FormatNumber(-kMaxStreamSeconds) +
-                     " and " + FormatNumber(kMaxStreamSeconds) + " s (microseconds in 64 bits)";
-      break;
-    }
-    StreamJointSource::Shared::Sample sample{std::llround(values[0] * 1e6), Eigen::VectorXd(num_joints)};
-    for (int j = 0; j < num_joints && shared.error.empty(); ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      const double given = values[k + 1];
-      sample.q[j] = degrees[k] ? DegToRad(given) : given;
-      if (!std::isfinite(sample.q[j])) {
-        shared.error = where + "joint position " + std::to_string(j + 1) + " (" + FormatNumber(given) +
-                       (degrees[k] ? " degrees" : "") + ") is too large: not a finite number of radians";
-      }
-    }
+    StreamJointSource::Shared::Sample sample;
+    shared.error = ToSample(values, degrees, where, &sample);
     if (!shared.error.empty()) break;
     if (!shared.samples.empty() && sample.t_us <= shared.samples.back().t_us) {
       shared.error = name + " line " + std::to_string(number) + ": t_s " + FormatNumber(values[0]) +
