@@ -258,7 +258,6 @@ add_test(NAME sources.at_most_500_lines
 # no longer over it (so that the list only shrinks).
 set(functions_over_80_lines
   pipeline/geometry/src/rectification.cpp:RectifySide
-  pipeline/input/src/dataset.cpp:DatasetReader::DatasetReader
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl

@@ -178,6 +178,45 @@ void DatasetWriter::WriteFrame(const FrameRecord& record,
   ++frames_written_;
 }
 
+namespace {
+
+// The labels: and truth_classes: tables of dataset.yaml (pixel values to names) into info.
+void ReadValueNames(yaml::MapReader& d, const fs::path& yaml_path, DatasetInfo* info, ProblemList* problems) {
+  for (const char* table : {"labels", "truth_classes"}) {
+    const YAML::Node node = d.Child(table);
+    if (!node.IsDefined()) continue;
+    if (!node.IsMap()) {
+      d.Problem(table, std::string(table) + " should be a mapping of values to names");
+      continue;
+    }
+    // The keys are pixel values of 16-bit label or 8-bit truth_class images; one beyond
+    // that would wrap around onto another key.
+    const bool labels = std::string(table) == "labels";
+    const long long max = labels ? 65535 : 255;
+    for (const auto& entry : node) {
+      long long value = -1;
+      try {
+        value = entry.first.as<long long>();
+      } catch (const YAML::Exception&) {
+      }
+      if (value < 0 || value > max) {
+        problems->Add(yaml::Where(yaml_path.string(), entry.first) + ": " + table + " key " + yaml::Describe(entry.first) +
+                     " should be a whole number in [0, " + std::to_string(max) + "] (a value of the " +
+                     (labels ? "16-bit label" : "8-bit truth_class") + " images)");
+        continue;
+      }
+      const std::string name = entry.second.Scalar();
+      if (labels) {
+        info->labels[static_cast<std::uint16_t>(value)] = name;
+      } else {
+        info->truth_classes[static_cast<std::uint8_t>(value)] = name;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
   const fs::path yaml_path = dir_ / "dataset.yaml";
   if (!fs::exists(yaml_path)) {
@@ -222,37 +261,7 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
     robot.RejectUnknownKeys();
   }
   if (d.Has("images")) info_.images = d.Strings("images");
-  for (const char* table : {"labels", "truth_classes"}) {
-    const YAML::Node node = d.Child(table);
-    if (!node.IsDefined()) continue;
-    if (!node.IsMap()) {
-      d.Problem(table, std::string(table) + " should be a mapping of values to names");
-      continue;
-    }
-    // The keys are pixel values of 16-bit label or 8-bit truth_class images; one beyond
-    // that would wrap around onto another key.
-    const bool labels = std::string(table) == "labels";
-    const long long max = labels ? 65535 : 255;
-    for (const auto& entry : node) {
-      long long value = -1;
-      try {
-        value = entry.first.as<long long>();
-      } catch (const YAML::Exception&) {
-      }
-      if (value < 0 || value > max) {
-        problems.Add(yaml::Where(yaml_path.string(), entry.first) + ": " + table + " key " + yaml::Describe(entry.first) +
-                     " should be a whole number in [0, " + std::to_string(max) + "] (a value of the " +
-                     (labels ? "16-bit label" : "8-bit truth_class") + " images)");
-        continue;
-      }
-      const std::string name = entry.second.Scalar();
-      if (labels) {
-        info_.labels[static_cast<std::uint16_t>(value)] = name;
-      } else {
-        info_.truth_classes[static_cast<std::uint8_t>(value)] = name;
-      }
-    }
-  }
+  ReadValueNames(d, yaml_path, &info_, &problems);
   d.RejectUnknownKeys();
   top.RejectUnknownKeys();
   problems.ThrowIfAny();
