@@ -257,7 +257,6 @@ add_test(NAME sources.at_most_500_lines
 # it are listed, each to be split; the test fails on any other, and on a listed one that is
 # no longer over it (so that the list only shrinks).
 set(functions_over_80_lines
-  pipeline/geometry/src/rectification.cpp:RectifySide
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl

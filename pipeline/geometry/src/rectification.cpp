@@ -122,11 +122,10 @@ RectifyingMap MakeMap(const CameraIntrinsics& k, const Eigen::Matrix3d& R_KR, co
   return map;
 }
 
-SideRectification RectifySide(const Rig& rig, CameraRole role) {
-  const PinholeCamera& center = rig.center();
-  const PinholeCamera& side = rig.camera(role);
-  const std::string who = std::string("the ") + ToString(role) + " camera";
-  const Eigen::Isometry3d X_CS = center.X_CW() * side.X_WC();
+// The rectified pair's rotation in the center camera's frame, R_CR: x along the baseline
+// (from the left camera toward the right one), z the mean of the two optical axes made
+// square to it. Throws InputError naming `who` for a side camera no rectification serves.
+Eigen::Matrix3d RectifiedRotation(const Eigen::Isometry3d& X_CS, CameraRole role, const std::string& who) {
   const Eigen::Vector3d t = X_CS.translation();
   const double b = t.norm();
   if (!(b > 1e-6)) throw InputError("rig: " + who + " sits where the center camera is; a side camera needs a baseline");
@@ -147,6 +146,16 @@ SideRectification RectifySide(const Rig& rig, CameraRole role) {
   const Eigen::Vector3d y = z.cross(x);
   Eigen::Matrix3d R_CR;
   R_CR << x, y, z;
+  return R_CR;
+}
+
+SideRectification RectifySide(const Rig& rig, CameraRole role) {
+  const PinholeCamera& center = rig.center();
+  const PinholeCamera& side = rig.camera(role);
+  const std::string who = std::string("the ") + ToString(role) + " camera";
+  const Eigen::Isometry3d X_CS = center.X_CW() * side.X_WC();
+  const Eigen::Matrix3d R_CR = RectifiedRotation(X_CS, role, who);
+  const double b = X_CS.translation().norm();
   const Eigen::Matrix3d R_SR = X_CS.linear().transpose() * R_CR;
 
   SideRectification out;
