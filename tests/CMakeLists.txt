@@ -264,7 +264,6 @@ set(functions_over_80_lines
   testbench/eval/src/gates.cpp:CheckGates
   testbench/eval/src/metrics.cpp:Scores::ToJson
   testbench/eval/src/metrics.cpp:ScoreFrame
-  testbench/eval/src/stereo_import.cpp:ImportStereoPair
   tools/serve_command.cpp:Serve
   testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)

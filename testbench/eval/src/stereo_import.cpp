@@ -97,16 +97,8 @@ void CheckOptions(const StereoImportOptions& o) {
 
 }  // namespace
 
-StereoImportReport ImportStereoPair(const StereoImportOptions& o) {
-  CheckOptions(o);
-  const cv::Mat left = ReadImage(o.left_image, cv::IMREAD_COLOR, "left view");
-  const cv::Mat right = ReadImage(o.right_image, cv::IMREAD_COLOR, "right view");
-  if (left.size() != right.size()) {
-    throw InputError(o.left_image.string() + ": " + SizeText(left) + " pixels; the right view " +
-                     o.right_image.string() + " is " + SizeText(right) + " (rectified views have one size)");
-  }
-  const cv::Mat left_disparity = ReadDisparity(o.left_disparity, left, o.left_image, o.disparity_scale);
-  const cv::Mat right_disparity = ReadDisparity(o.right_disparity, right, o.right_image, o.disparity_scale);
+// The arm mask the options give (their file, 255 on the arm), or the synthetic arm.
+cv::Mat ImportedArm(const StereoImportOptions& o, const cv::Mat& right) {
   cv::Mat arm;
   if (!o.arm_mask.empty()) {
     arm = ReadImage(o.arm_mask, cv::IMREAD_UNCHANGED, "arm mask");
@@ -118,19 +110,38 @@ StereoImportReport ImportStereoPair(const StereoImportOptions& o) {
   } else {
     arm = SyntheticArm(right.size(), o.seed);
   }
+  return arm;
+}
+
+// The imported pair's rig: the center (right view) at the origin, the left camera b to its
+// left, one focal length for both.
+Rig ImportedRig(const StereoImportOptions& o, const cv::Size& size) {
+  CameraIntrinsics k{size.width, size.height, o.focal_px, o.focal_px, 0.5 * (size.width - 1), 0.5 * (size.height - 1), {}};
+  const Eigen::Isometry3d X_WCenter = PoseFromXyzRpy({0, 0, 0}, {0, 0, 0});
+  const Eigen::Isometry3d X_WLeft = PoseFromXyzRpy({0, 1e-3 * o.baseline_mm, 0}, {0, 0, 0});
+  return Rig(PerCamera<CameraIntrinsics>(k, k, k), PerCamera<Eigen::Isometry3d>(X_WLeft, X_WCenter, X_WLeft))
+      .WithoutSide(CameraRole::kRight);
+}
+
+StereoImportReport ImportStereoPair(const StereoImportOptions& o) {
+  CheckOptions(o);
+  const cv::Mat left = ReadImage(o.left_image, cv::IMREAD_COLOR, "left view");
+  const cv::Mat right = ReadImage(o.right_image, cv::IMREAD_COLOR, "right view");
+  if (left.size() != right.size()) {
+    throw InputError(o.left_image.string() + ": " + SizeText(left) + " pixels; the right view " +
+                     o.right_image.string() + " is " + SizeText(right) + " (rectified views have one size)");
+  }
+  const cv::Mat left_disparity = ReadDisparity(o.left_disparity, left, o.left_image, o.disparity_scale);
+  const cv::Mat right_disparity = ReadDisparity(o.right_disparity, right, o.right_image, o.disparity_scale);
+  const cv::Mat arm = ImportedArm(o, right);
   StereoImportReport report;
   report.width = right.cols;
   report.height = right.rows;
   report.arm_pixels = cv::countNonZero(arm);
   if (report.arm_pixels == 0) throw InputError(o.arm_mask.string() + ": no arm pixels (all zero); expected a mask with 255 on the arm");
 
-  // The rig: the center (right view) at the origin, the left camera b to its left.
   const double fb = o.focal_px * o.baseline_mm;
-  CameraIntrinsics k{right.cols, right.rows, o.focal_px, o.focal_px, 0.5 * (right.cols - 1), 0.5 * (right.rows - 1), {}};
-  const Eigen::Isometry3d X_WCenter = PoseFromXyzRpy({0, 0, 0}, {0, 0, 0});
-  const Eigen::Isometry3d X_WLeft = PoseFromXyzRpy({0, 1e-3 * o.baseline_mm, 0}, {0, 0, 0});
-  const Rig rig = Rig(PerCamera<CameraIntrinsics>(k, k, k), PerCamera<Eigen::Isometry3d>(X_WLeft, X_WCenter, X_WLeft))
-                      .WithoutSide(CameraRole::kRight);
+  const Rig rig = ImportedRig(o, right.size());
 
   // The arm: nearer than everything it covers by the margin.
   double max_disparity = 0;
