@@ -244,102 +244,137 @@ void CheckGatesFit(const GateFile& file, const std::vector<RunFacts>& runs, cons
   problems.ThrowIfAny();
 }
 
+namespace {
+
+// One gate checked on one mode's figures: each of its checks adds a result.
+class ModeCheck {
+ public:
+  ModeCheck(const Gate& gate, const std::string& mode, const nlohmann::json& figures, std::vector<GateResult>* out)
+      : g_(gate), figures_(figures), out_(out), value_(LookUpFigure(figures, gate.figure)), what_(mode + " " + gate.figure),
+        undefined_(!value_.defined() && !value_.exact), why_(undefined_ ? WhyUndefined(figures, gate.figure) : ""),
+        v_(value_.exact ? INFINITY : value_.value) {}
+
+  // min: and max:.
+  void Bounds() const {
+    if (g_.min) {
+      const std::string check = ">= " + Number(*g_.min);
+      if (undefined_) {
+        Undefined(check);
+      } else {
+        Add(check, v_ >= *g_.min, value_.exact ? "margin infinite" : MarginText(g_, figures_, v_ - *g_.min));
+      }
+    }
+    if (g_.max) {
+      const std::string check = "<= " + Number(*g_.max);
+      if (undefined_) {
+        Undefined(check);
+      } else {
+        Add(check, v_ <= *g_.max, value_.exact ? "infinite" : MarginText(g_, figures_, *g_.max - v_));
+      }
+    }
+  }
+
+  // beats: METHOD by: DB, the same figure of another method.
+  void Beats() const {
+    if (g_.beats.empty()) return;
+    std::vector<std::string> parts = Split(g_.figure);
+    std::replace(parts.begin(), parts.end(), std::string("pipeline"), g_.beats);
+    std::string other_path;
+    for (const std::string& p : parts) other_path += (other_path.empty() ? "" : ".") + p;
+    const FigureValue other = LookUpFigure(figures_, other_path);
+    const std::string check = "beats " + g_.beats + " by " + Number(g_.by);
+    if (undefined_ || (!other.defined() && !other.exact)) {
+      Add(check, false, "undefined: " + (undefined_ ? why_ : g_.beats + " " + WhyUndefined(figures_, other_path)), other);
+    } else if (other.exact) {
+      Add(check, false, g_.beats + " is exact", other);
+    } else {
+      Add(check, v_ - other.value >= g_.by,
+          g_.beats + " " + Number(other.value) + (value_.exact ? "" : ", " + MarginText(g_, figures_, v_ - other.value - g_.by)),
+          other);
+    }
+  }
+
+  // max_drop: and max_drop_relative: against the baseline's figures of the same mode.
+  void Drops(const nlohmann::json& base_figures) const {
+    const FigureValue base = LookUpFigure(base_figures, g_.figure);
+    const auto drop_check = [&](const std::string& check, double allowed, bool relative) {
+      if (undefined_ || (!base.defined() && !base.exact)) {
+        Add(check, false, undefined_ ? "undefined: " + why_ : "the baseline has no value", base);
+        return;
+      }
+      if (base.exact) {
+        Add(check, value_.exact, "the baseline is exact", base);
+        return;
+      }
+      const double drop = value_.exact ? -INFINITY : base.value - v_;
+      const double measure = relative ? drop / std::abs(base.value) : drop;
+      Add(check, measure <= allowed, "baseline " + Number(base.value) + ", drop " + Number(measure), base);
+    };
+    if (g_.max_drop) drop_check("drops at most " + Number(*g_.max_drop) + " from the baseline", *g_.max_drop, false);
+    if (g_.max_drop_relative) {
+      drop_check("drops at most " + Number(100 * *g_.max_drop_relative) + " % from the baseline", *g_.max_drop_relative, true);
+    }
+  }
+
+ private:
+  void Add(const std::string& check, bool passed, const std::string& detail,
+           std::optional<FigureValue> reference = std::nullopt) const {
+    GateResult r;
+    r.name = what_ + " " + check;
+    r.where = g_.where;
+    r.value = value_;
+    r.reference = reference;
+    r.passed = passed;
+    r.message = what_ + " = " + Shown(value_) + " (gate " + check + (detail.empty() ? "" : ", " + detail) + "): " +
+                (passed ? "passed" : "FAILED");
+    out_->push_back(r);
+  }
+  void Undefined(const std::string& check) const {
+    Add(check, !g_.undefined_ok.empty(), "undefined: " + why_ + (g_.undefined_ok.empty() ? "" : "; allowed: " + g_.undefined_ok));
+  }
+
+  const Gate& g_;
+  const nlohmann::json& figures_;
+  std::vector<GateResult>* out_;
+  const FigureValue value_;
+  const std::string what_;
+  const bool undefined_;
+  const std::string why_;
+  const double v_;
+};
+
+// The modes a gate is checked in: its own (when the run evaluated it), else every one.
+std::vector<std::string> GateModes(const Gate& g, const nlohmann::json& eval) {
+  std::vector<std::string> modes;
+  if (!g.mode.empty()) {
+    // A run that does not evaluate the gate's mode (a sweep's run of another mode) is not
+    // its business; CheckGatesFit says so before a run that should have.
+    if (eval.contains("modes") && eval["modes"].contains(g.mode)) modes.push_back(g.mode);
+  } else if (eval.contains("modes")) {
+    for (const auto& [name, figures] : eval["modes"].items()) modes.push_back(name);
+  }
+  return modes;
+}
+
+}  // namespace
+
 std::vector<GateResult> CheckGates(const GateFile& file, const nlohmann::json& eval, const nlohmann::json* baseline) {
   std::vector<GateResult> out;
   const std::string scene = eval.value("scene", "");
   const std::string sensor = eval.contains("sensor") && eval["sensor"].is_string() ? eval["sensor"].get<std::string>() : "";
   // A sweep's pooled figures (PooledEval) carry their group as "pool".
   const std::string pool = eval.value("pool", "");
+  const nlohmann::json none = nlohmann::json::object();
   for (const Gate& g : file.gates) {
     const bool applies = pool.empty() ? GateApplies(g, scene, sensor) : g.pool == pool && (g.sensor.empty() || g.sensor == sensor);
     if (!applies) continue;
-    std::vector<std::string> modes;
-    if (!g.mode.empty()) {
-      // A run that does not evaluate the gate's mode (a sweep's run of another mode) is not
-      // its business; CheckGatesFit says so before a run that should have.
-      if (eval.contains("modes") && eval["modes"].contains(g.mode)) modes.push_back(g.mode);
-    } else if (eval.contains("modes")) {
-      for (const auto& [name, figures] : eval["modes"].items()) modes.push_back(name);
-    }
-    for (const std::string& mode : modes) {
-      const nlohmann::json none = nlohmann::json::object();
+    for (const std::string& mode : GateModes(g, eval)) {
       const nlohmann::json& figures = eval.contains("modes") && eval["modes"].contains(mode) ? eval["modes"][mode] : none;
-      const FigureValue value = LookUpFigure(figures, g.figure);
-      const std::string what = mode + " " + g.figure;
-      const auto add = [&](const std::string& check, bool passed, const std::string& detail,
-                           std::optional<FigureValue> reference = std::nullopt) {
-        GateResult r;
-        r.name = what + " " + check;
-        r.where = g.where;
-        r.value = value;
-        r.reference = reference;
-        r.passed = passed;
-        r.message = what + " = " + Shown(value) + " (gate " + check + (detail.empty() ? "" : ", " + detail) + "): " +
-                    (passed ? "passed" : "FAILED");
-        out.push_back(r);
-      };
-      const bool undefined = !value.defined() && !value.exact;
-      const std::string why = undefined ? WhyUndefined(figures, g.figure) : "";
-      const auto undefined_result = [&](const std::string& check) {
-        add(check, !g.undefined_ok.empty(),
-            "undefined: " + why + (g.undefined_ok.empty() ? "" : "; allowed: " + g.undefined_ok));
-      };
-      const double v = value.exact ? INFINITY : value.value;
-      if (g.min) {
-        const std::string check = ">= " + Number(*g.min);
-        if (undefined) {
-          undefined_result(check);
-        } else {
-          add(check, v >= *g.min, value.exact ? "margin infinite" : MarginText(g, figures, v - *g.min));
-        }
-      }
-      if (g.max) {
-        const std::string check = "<= " + Number(*g.max);
-        if (undefined) {
-          undefined_result(check);
-        } else {
-          add(check, v <= *g.max, value.exact ? "infinite" : MarginText(g, figures, *g.max - v));
-        }
-      }
-      if (!g.beats.empty()) {
-        std::vector<std::string> parts = Split(g.figure);
-        std::replace(parts.begin(), parts.end(), std::string("pipeline"), g.beats);
-        std::string other_path;
-        for (const std::string& p : parts) other_path += (other_path.empty() ? "" : ".") + p;
-        const FigureValue other = LookUpFigure(figures, other_path);
-        const std::string check = "beats " + g.beats + " by " + Number(g.by);
-        if (undefined || (!other.defined() && !other.exact)) {
-          add(check, false, "undefined: " + (undefined ? why : g.beats + " " + WhyUndefined(figures, other_path)), other);
-        } else if (other.exact) {
-          add(check, false, g.beats + " is exact", other);
-        } else {
-          add(check, v - other.value >= g.by,
-              g.beats + " " + Number(other.value) + (value.exact ? "" : ", " + MarginText(g, figures, v - other.value - g.by)),
-              other);
-        }
-      }
+      const ModeCheck check(g, mode, figures, &out);
+      check.Bounds();
+      check.Beats();
       if ((g.max_drop || g.max_drop_relative) && baseline != nullptr) {
-        const nlohmann::json& base_figures =
-            baseline->contains("modes") && (*baseline)["modes"].contains(mode) ? (*baseline)["modes"][mode] : none;
-        const FigureValue base = LookUpFigure(base_figures, g.figure);
-        const auto drop_check = [&](const std::string& check, double allowed, bool relative) {
-          if (undefined || (!base.defined() && !base.exact)) {
-            add(check, false, undefined ? "undefined: " + why : "the baseline has no value", base);
-            return;
-          }
-          if (base.exact) {
-            add(check, value.exact, "the baseline is exact", base);
-            return;
-          }
-          const double drop = value.exact ? -INFINITY : base.value - v;
-          const double measure = relative ? drop / std::abs(base.value) : drop;
-          add(check, measure <= allowed, "baseline " + Number(base.value) + ", drop " + Number(measure), base);
-        };
-        if (g.max_drop) drop_check("drops at most " + Number(*g.max_drop) + " from the baseline", *g.max_drop, false);
-        if (g.max_drop_relative) {
-          drop_check("drops at most " + Number(100 * *g.max_drop_relative) + " % from the baseline", *g.max_drop_relative,
-                     true);
-        }
+        check.Drops(baseline->contains("modes") && (*baseline)["modes"].contains(mode) ? (*baseline)["modes"][mode] : none);
       }
     }
   }
