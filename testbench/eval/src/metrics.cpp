@@ -151,6 +151,61 @@ class Figures {
 
 }  // namespace
 
+namespace {
+
+// Each method's color errors, over the arm and (with every frame's classes) per true class.
+void ColorFigures(const Scores& s, bool all_classes, Figures& figures) {
+  for (CoverMethod m : kCoverMethods) {
+    const std::string method = ToString(m);
+    const ColorError& e = s.color[static_cast<int>(m)];
+    const bool missing = (m == CoverMethod::kPastOnly && !s.past_absent.empty()) ||
+                         ((m == CoverMethod::kHomography || m == CoverMethod::kInpaint) && !s.baselines_absent.empty());
+    const std::string why_missing = m == CoverMethod::kPastOnly ? s.past_absent : s.baselines_absent;
+    if (missing) {
+      figures.Set("psnr_db." + method, NAN, why_missing);
+      figures.Set("color_mae." + method, NAN, why_missing);
+    } else {
+      figures.Psnr("psnr_db." + method, e, "arm pixels");
+      figures.Mae("color_mae." + method, e, "arm pixels");
+    }
+    if (!all_classes) continue;
+    for (OcclusionClass c : kTrueClasses) {
+      const ColorError& ec = s.color_by_class[static_cast<int>(m)][static_cast<int>(c)];
+      const std::string at = method + "." + ToString(c);
+      if (missing) {
+        figures.Set("psnr_db_by_true_class." + at, NAN, why_missing);
+        figures.Set("color_mae_by_true_class." + at, NAN, why_missing);
+      } else {
+        figures.Psnr("psnr_db_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
+        figures.Mae("color_mae_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
+      }
+    }
+  }
+}
+
+// The changed region's figures and the arm area's, where there are any.
+void ChangeAndArmFigures(const Scores& s, nlohmann::json& out, Figures& figures) {
+  if (s.changed > 0) {
+    out["changed"]["pixels"] = s.changed;
+    out["changed"]["pipeline_from_past"] = Scores::Ratio(s.changed_from_past, s.changed);
+    out["changed"]["pipeline_from_stale"] = Scores::Ratio(s.changed_from_stale, s.changed);
+    out["changed"]["unseen_since_change"] = Scores::Ratio(s.changed_unseen, s.changed);
+    for (CoverMethod m : kCoverMethods) {
+      figures.Psnr(std::string("changed.psnr_db.") + ToString(m), s.color_changed[static_cast<int>(m)], "changed arm pixels");
+    }
+  }
+  if (s.arm_true + s.arm_pipeline > 0) {
+    out["arm_area"] = {{"iou", s.arm_iou()},
+                       {"true_pixels", s.arm_true},
+                       {"pipeline_pixels", s.arm_pipeline},
+                       {"hidden_by_foreground_pixels", s.arm_hidden},
+                       {"foreground_kept_pixels", s.arm_hidden_kept}};
+    figures.Set("arm_area.foreground_kept", Scores::Ratio(s.arm_hidden_kept, s.arm_hidden), "no arm pixel is hidden by a foreground");
+  }
+}
+
+}  // namespace
+
 nlohmann::json Scores::ToJson() const {
   nlohmann::json out;
   Figures figures(&out);
@@ -171,32 +226,7 @@ nlohmann::json Scores::ToJson() const {
   out["correct_pixels"] = correct;
   out["recoverable_pixels"] = recoverable;
   out["class_c_pixels"] = class_c;
-  for (CoverMethod m : kCoverMethods) {
-    const std::string method = ToString(m);
-    const ColorError& e = color[static_cast<int>(m)];
-    const bool missing = (m == CoverMethod::kPastOnly && !past_absent.empty()) ||
-                         ((m == CoverMethod::kHomography || m == CoverMethod::kInpaint) && !baselines_absent.empty());
-    const std::string why_missing = m == CoverMethod::kPastOnly ? past_absent : baselines_absent;
-    if (missing) {
-      figures.Set("psnr_db." + method, NAN, why_missing);
-      figures.Set("color_mae." + method, NAN, why_missing);
-    } else {
-      figures.Psnr("psnr_db." + method, e, "arm pixels");
-      figures.Mae("color_mae." + method, e, "arm pixels");
-    }
-    if (!all_classes) continue;
-    for (OcclusionClass c : kTrueClasses) {
-      const ColorError& ec = color_by_class[static_cast<int>(m)][static_cast<int>(c)];
-      const std::string at = method + "." + ToString(c);
-      if (missing) {
-        figures.Set("psnr_db_by_true_class." + at, NAN, why_missing);
-        figures.Set("color_mae_by_true_class." + at, NAN, why_missing);
-      } else {
-        figures.Psnr("psnr_db_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
-        figures.Mae("color_mae_by_true_class." + at, ec, std::string("pixels of true class ") + ToString(c));
-      }
-    }
-  }
+  ColorFigures(*this, all_classes, figures);
   if (all_classes) {
     for (CoverClass p : kPipelineClasses) {
       for (OcclusionClass c : kTrueClasses) {
@@ -209,23 +239,7 @@ nlohmann::json Scores::ToJson() const {
       out["absent"][key] = no_classes;
     }
   }
-  if (changed > 0) {
-    out["changed"]["pixels"] = changed;
-    out["changed"]["pipeline_from_past"] = Scores::Ratio(changed_from_past, changed);
-    out["changed"]["pipeline_from_stale"] = Scores::Ratio(changed_from_stale, changed);
-    out["changed"]["unseen_since_change"] = Scores::Ratio(changed_unseen, changed);
-    for (CoverMethod m : kCoverMethods) {
-      figures.Psnr(std::string("changed.psnr_db.") + ToString(m), color_changed[static_cast<int>(m)], "changed arm pixels");
-    }
-  }
-  if (arm_true + arm_pipeline > 0) {
-    out["arm_area"] = {{"iou", arm_iou()},
-                       {"true_pixels", arm_true},
-                       {"pipeline_pixels", arm_pipeline},
-                       {"hidden_by_foreground_pixels", arm_hidden},
-                       {"foreground_kept_pixels", arm_hidden_kept}};
-    figures.Set("arm_area.foreground_kept", Scores::Ratio(arm_hidden_kept, arm_hidden), "no arm pixel is hidden by a foreground");
-  }
+  ChangeAndArmFigures(*this, out, figures);
   const std::int64_t wrong = recovered - correct;
   out["rejected_behind_pixels"] = rejected_behind;
   if (filled_age.total() > 0) out["filled_age"] = filled_age.ToJson();
