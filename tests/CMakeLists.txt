@@ -261,7 +261,6 @@ set(functions_over_80_lines
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
   sim/src/truth/sweep.cpp:LoadGrid
-  testbench/eval/src/metrics.cpp:ScoreFrame
   tools/serve_command.cpp:Serve
   testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)

@@ -261,43 +261,55 @@ nlohmann::json Scores::ToJson() const {
   return out;
 }
 
-Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Baselines& baselines,
-                  const std::array<double, 2>& side_fb_mm_px) {
+namespace {
+
+// The center's arm area against the true one (the arm pixels the simulator saw), into s.
+void ScoreArmArea(const cv::Mat& arm_mask, const cv::Mat& pipeline_arm, const cv::Mat& class_map, Scores* s) {
+  for (int v = 0; v < arm_mask.rows; ++v) {
+    const auto* t = arm_mask.ptr<std::uint8_t>(v);
+    const auto* p = pipeline_arm.ptr<std::uint8_t>(v);
+    const auto* cls = class_map.ptr<std::uint8_t>(v);
+    for (int u = 0; u < arm_mask.cols; ++u) {
+      const bool kept = cls[u] == static_cast<std::uint8_t>(CoverClass::kForeground);
+      s->arm_true += t[u] != 0;
+      s->arm_pipeline += p[u] != 0;
+      s->arm_both += t[u] != 0 && p[u] != 0;
+      // The model's arm, where the truth sees something else: hidden by a nearer surface.
+      if ((p[u] != 0 || kept) && t[u] == 0) {
+        ++s->arm_hidden;
+        s->arm_hidden_kept += kept;
+      }
+    }
+  }
+}
+
+// One frame's scores before its pixels: the counts, the timings, and what is absent.
+Scores FrameScores(const TruthFrame& truth, const HalfDrResult& result, const Baselines& baselines) {
   Scores s;
   s.frames = 1;
   s.times = result.times;
   s.rejected_behind = result.rejected_behind_px;
-  const bool classes = !truth.truth_class.empty();
-  if (classes) {
+  if (!truth.truth_class.empty()) {
     s.frames_with_classes = 1;
   } else {
     s.classes_absent = truth.classes_absent.empty() ? "no true classes" : truth.classes_absent;
   }
   if (baselines.past_only.empty()) s.past_absent = "no past image";
   s.baselines_absent = baselines.not_computed;
+  return s;
+}
+
+}  // namespace
+
+Scores ScoreFrame(const TruthFrame& truth, const HalfDrResult& result, const Baselines& baselines,
+                  const std::array<double, 2>& side_fb_mm_px) {
+  Scores s = FrameScores(truth, result, baselines);
+  const bool classes = !truth.truth_class.empty();
   const cv::Mat& truth_color = truth.arm_free_bgr;
   const cv::Mat& arm_mask = truth.arm_mask.center();
   HALFDR_CHECK(!truth_color.empty() && (classes || !arm_mask.empty()));
   // The center's arm area against the true one (the arm pixels the simulator saw).
-  const cv::Mat& pipeline_arm = result.arm.center().mask;
-  if (!arm_mask.empty() && !pipeline_arm.empty()) {
-    for (int v = 0; v < arm_mask.rows; ++v) {
-      const auto* t = arm_mask.ptr<std::uint8_t>(v);
-      const auto* p = pipeline_arm.ptr<std::uint8_t>(v);
-      const auto* cls = result.class_map.ptr<std::uint8_t>(v);
-      for (int u = 0; u < arm_mask.cols; ++u) {
-        const bool kept = cls[u] == static_cast<std::uint8_t>(CoverClass::kForeground);
-        s.arm_true += t[u] != 0;
-        s.arm_pipeline += p[u] != 0;
-        s.arm_both += t[u] != 0 && p[u] != 0;
-        // The model's arm, where the truth sees something else: hidden by a nearer surface.
-        if ((p[u] != 0 || kept) && t[u] == 0) {
-          ++s.arm_hidden;
-          s.arm_hidden_kept += kept;
-        }
-      }
-    }
-  }
+  if (!arm_mask.empty() && !result.arm.center().mask.empty()) ScoreArmArea(arm_mask, result.arm.center().mask, result.class_map, &s);
   const std::array<const cv::Mat*, 4> covers = {&result.cover_bgr, &baselines.past_only, &baselines.homography,
                                                 &baselines.inpaint};
   for (int v = 0; v < truth_color.rows; ++v) {
