@@ -262,7 +262,6 @@ set(functions_over_80_lines
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
   sim/src/truth/sweep.cpp:LoadGrid
   tools/serve_command.cpp:Serve
-  testbench/report/src/svg_chart.cpp:ChartSvg
   tools/sweep_command.cpp:RunSweep)
 add_test(NAME sources.functions_at_most_80_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"
