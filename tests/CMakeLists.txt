@@ -20,6 +20,7 @@ add_executable(pipeline_tests
   pipeline/geometry/rig_formats_test.cpp
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp
+  pipeline/input/playback_clock_test.cpp
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/background_memory_test.cpp
   pipeline/method/color_transfer_test.cpp
@@ -261,7 +262,6 @@ set(functions_over_80_lines
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
   sim/src/truth/sweep.cpp:LoadGrid
-  tools/serve_command.cpp:Serve
   tools/sweep_command.cpp:RunSweep)
 add_test(NAME sources.functions_at_most_80_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"

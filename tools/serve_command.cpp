@@ -20,6 +20,7 @@
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
 #include "halfdr/display/palette.h"
+#include "halfdr/input/playback_clock.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/params.h"
 #include "halfdr/sim/render/simulator_frame_source.h"
@@ -111,6 +112,52 @@ std::string Status(const Triplet& triplet, const HalfDrResult& result, const Hal
   return status.dump();
 }
 
+// The browser's controls, checked as the command line's options are: alpha's range from
+// the parameter table, the mode by its name.
+std::string CheckControl(const std::string& key, const std::string& value) {
+  if (key == "mode") {
+    try {
+      ParseHiddenAreaMode(value);
+      return "";
+    } catch (const InputError& e) {
+      return e.what();
+    }
+  }
+  for (const NumericParam& p : NumericParams()) {
+    if (key == p.name) return p.Problem(std::stod(value)).empty() ? "" : "expected a number in " + p.range();
+  }
+  return "not a control of halfdr serve";
+}
+
+// Where the page is, and the port in --port-file when asked.
+void Announce(const StreamServer& server, const ServeOptions& options) {
+  Announce(server, options);
+}
+
+// Frames per second over the last second of publish times (now appended), which it trims.
+double PublishRate(std::deque<Clock::time_point>* recent) {
+  recent->push_back(Clock::now());
+  while (recent->front() < recent->back() - std::chrono::seconds(1)) recent->pop_front();
+  const double span_s = std::chrono::duration<double>(recent->back() - recent->front()).count();
+  return recent->size() > 1 && span_s > 0 ? static_cast<double>(recent->size() - 1) / span_s : 0.0;
+}
+
+// The browser's controls, in the order they came, on the pipeline.
+void ApplyControls(const std::vector<StreamControl>& controls, HalfDrPipeline* pipeline) {
+  for (const StreamControl& control : controls) {
+    if (control.key == "alpha") pipeline->set_alpha(std::stod(control.value));
+    if (control.key == "mode") pipeline->set_mode(ParseHiddenAreaMode(control.value));
+  }
+}
+
+// What the live input said since the last frame: on stderr, and kept for the page.
+void KeepMessages(LiveFrameSource* live, std::vector<std::string>* messages) {
+  for (std::string& m : live->TakeMessages()) {
+    std::fprintf(stderr, "halfdr: %s\n", m.c_str());
+    messages->push_back(std::move(m));
+  }
+}
+
 void Serve(ServeOptions& options) {
   const StopOnSignals stop_early;
   CheckRunInputOptions(options.run, "serve");
@@ -119,22 +166,7 @@ void Serve(ServeOptions& options) {
     throw InputError("--quality " + std::to_string(options.quality) + ": expected a JPEG quality from 1 to 100");
   }
   if (!IsLoopback(options.server.bind) && options.server.token.empty()) options.server.token = RandomToken();
-  // The browser's controls, checked as the command line's options are: alpha's range from
-  // the parameter table, the mode by its name.
-  options.server.check_control = [](const std::string& key, const std::string& value) -> std::string {
-    if (key == "mode") {
-      try {
-        ParseHiddenAreaMode(value);
-        return "";
-      } catch (const InputError& e) {
-        return e.what();
-      }
-    }
-    for (const NumericParam& p : NumericParams()) {
-      if (key == p.name) return p.Problem(std::stod(value)).empty() ? "" : "expected a number in " + p.range();
-    }
-    return "not a control of halfdr serve";
-  };
+  options.server.check_control = CheckControl;
   const HalfDrParams params = ResolvePipelineParams(options.run.pipeline).params;
   RunInput in = OpenRunInput(options.run);
   HalfDrPipeline pipeline(in.source->rig(), in.robot.get(), in.source->X_WBase(), params);
@@ -156,12 +188,8 @@ void Serve(ServeOptions& options) {
   std::deque<Clock::time_point> recent;  // publish times of the last second, for the rate
   std::vector<std::string> messages;     // what the live input said, kept for the page
   std::int64_t sequence = 0;
-  // A dataset or a scene plays at its own rate: each frame is handed on at its timestamp,
-  // and a loop starts again one frame period after its last frame.
-  std::optional<Clock::time_point> origin;  // when the frame with timestamp origin_us is due
-  std::int64_t origin_us = 0, last_us = 0;
-  Clock::time_point last_due;
-  std::int64_t period_us = in.scene ? std::llround(1e6 / in.scene->orbit.rate_hz()) : 33333;
+  // A dataset or a scene plays at its own rate (playback_clock.h).
+  PlaybackClock playback(in.scene ? std::llround(1e6 / in.scene->orbit.rate_hz()) : 33333);
   bool restarted = false;
   bool ended = false;
   bool class_sent = false;  // whether the last frame went out with its class map
@@ -187,34 +215,17 @@ void Serve(ServeOptions& options) {
         continue;
       }
     } else if (in.live == nullptr) {
-      if (!origin || restarted) {
-        origin = restarted ? last_due + std::chrono::microseconds(period_us) : Clock::now();
-        origin_us = triplet.timestamp_us;
-      } else if (triplet.timestamp_us > last_us) {
-        period_us = triplet.timestamp_us - last_us;
-      }
+      playback.WaitFor(triplet.timestamp_us, restarted);
       restarted = false;
-      last_us = triplet.timestamp_us;
-      last_due = *origin + std::chrono::microseconds(triplet.timestamp_us - origin_us);
-      std::this_thread::sleep_until(last_due);
     } else {
-      for (std::string& m : in.live->TakeMessages()) {
-        std::fprintf(stderr, "halfdr: %s\n", m.c_str());
-        messages.push_back(std::move(m));
-      }
+      KeepMessages(in.live, &messages);
     }
     auto frame = std::make_shared<StreamFrame>();
     frame->arrived = Clock::now();
     for (StreamControl& control : server.TakeControls()) controls.push_back(std::move(control));
-    for (const StreamControl& control : controls) {
-      if (control.key == "alpha") pipeline.set_alpha(std::stod(control.value));
-      if (control.key == "mode") pipeline.set_mode(ParseHiddenAreaMode(control.value));
-    }
+    ApplyControls(controls, &pipeline);
     pipeline.Process(triplet, in.past, &result);
-    recent.push_back(Clock::now());
-    while (recent.front() < recent.back() - std::chrono::seconds(1)) recent.pop_front();
-    const double span_s = std::chrono::duration<double>(recent.back() - recent.front()).count();
-    const double fps = recent.size() > 1 && span_s > 0 ? static_cast<double>(recent.size() - 1) / span_s : 0.0;
+    const double fps = PublishRate(&recent);
     frame->sequence = ++sequence;
     frame->status_json = Status(triplet, result, pipeline, in.live, fps, messages);
     frame->half_dr_jpeg = Jpeg(result.half_dr_bgr, options.quality);
