@@ -142,6 +142,21 @@ void ApplySweepGates(const SweepGates& gates, const GateOptions& options, const 
   ApplyGates(gates.file, options, gated);
 }
 
+// The evaluation a run of the grid asks for.
+EvalOptions RunOptions(const Run& run, const Grid& grid) {
+  EvalOptions options;
+  options.scene = run.scene->path.string();
+  options.frames = grid.frames;
+  options.every = grid.every;
+  options.pipeline.mode = run.mode;
+  options.pipeline.params_file = grid.parameters_path.string();
+  options.sensor = run.sensor;
+  options.noise_level = run.noise_level;
+  options.seed = run.seed;
+  options.progress = false;
+  return options;
+}
+
 void RunSweep(const std::string& grid_file, const std::string& out_file, const std::string& shard_text, bool list,
               const GateOptions& gate_options) {
   const Shard shard = shard_text.empty() ? Shard{} : sim::ParseShard(shard_text);
@@ -163,32 +178,9 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
 
   const std::map<std::string, DoneLine> done =
       sim::ReadDone(out_file, [](const std::string& message) { std::printf("%s\n", message.c_str()); });
-  ProblemList problems;
-  std::vector<const Run*> todo;
+  const std::vector<const Run*> todo = sim::RunsToDo(grid, mine, done, out_file);
   std::set<std::string> mine_ids;
-  for (const Run* run : mine) {
-    mine_ids.insert(run->id);
-    const auto found = done.find(run->id);
-    if (found == done.end()) {
-      todo.push_back(run);
-      continue;
-    }
-    const DoneLine& line = found->second;
-    if (line.frames != run->scene->frames || line.every != nlohmann::json(grid.every)) {
-      problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with frames " +
-                   (line.frames.empty() ? "?" : line.frames) + ", every " + line.every.dump() +
-                   "; the grid asks for frames " + run->scene->frames + ", every " + std::to_string(grid.every) +
-                   ": write to a new --out file");
-    } else if (line.parameters != grid.parameters) {
-      const auto named = [](const std::string& file) {
-        return file.empty() ? std::string("the default parameters") : "parameters \"" + file + "\"";
-      };
-      problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with " +
-                   named(line.parameters) + "; the grid asks for " + named(grid.parameters) +
-                   ": write to a new --out file");
-    }
-  }
-  problems.ThrowIfAny();
+  for (const Run* run : mine) mine_ids.insert(run->id);
   int foreign = 0;
   for (const auto& [id, line] : done) foreign += mine_ids.count(id) == 0 ? 1 : 0;
   if (foreign > 0) {
@@ -208,19 +200,9 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
   int count = 0;
   const StopOnSignals stop_on_signals;
   for (const Run* run : todo) {
-    EvalOptions options;
-    options.scene = run->scene->path.string();
-    options.frames = grid.frames;
-    options.every = grid.every;
-    options.pipeline.mode = run->mode;
-    options.pipeline.params_file = grid.parameters_path.string();
-    options.sensor = run->sensor;
-    options.noise_level = run->noise_level;
-    options.seed = run->seed;
-    options.progress = false;
     nlohmann::json figures;
     try {
-      figures = sim::Figures(Evaluate(options));
+      figures = sim::Figures(Evaluate(RunOptions(*run, grid)));
     } catch (const InputError& e) {
       throw InputError("sweep run \"" + run->id + "\": " + e.what());
     } catch (const Interrupted& e) {

@@ -323,6 +323,35 @@ nlohmann::ordered_json ResultLine(const Run& run, int every, const nlohmann::jso
   return line;
 }
 
+std::vector<const Run*> RunsToDo(const Grid& grid, const std::vector<const Run*>& mine,
+                                 const std::map<std::string, DoneLine>& done, const std::string& out_file) {
+  ProblemList problems;
+  std::vector<const Run*> todo;
+  for (const Run* run : mine) {
+    const auto found = done.find(run->id);
+    if (found == done.end()) {
+      todo.push_back(run);
+      continue;
+    }
+    const DoneLine& line = found->second;
+    if (line.frames != run->scene->frames || line.every != nlohmann::json(grid.every)) {
+      problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with frames " +
+                   (line.frames.empty() ? "?" : line.frames) + ", every " + line.every.dump() +
+                   "; the grid asks for frames " + run->scene->frames + ", every " + std::to_string(grid.every) +
+                   ": write to a new --out file");
+    } else if (line.parameters != grid.parameters) {
+      const auto named = [](const std::string& file) {
+        return file.empty() ? std::string("the default parameters") : "parameters \"" + file + "\"";
+      };
+      problems.Add(out_file + ":" + std::to_string(line.line) + ": run \"" + run->id + "\" was made with " +
+                   named(line.parameters) + "; the grid asks for " + named(grid.parameters) +
+                   ": write to a new --out file");
+    }
+  }
+  problems.ThrowIfAny();
+  return todo;
+}
+
 std::map<std::string, DoneLine> ReadDone(const fs::path& out, const Notify& notify) {
   std::map<std::string, DoneLine> done;
   std::error_code error;

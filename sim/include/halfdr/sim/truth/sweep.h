@@ -120,6 +120,12 @@ using Notify = std::function<void(const std::string& message)>;
 // an InputError naming the file and line.
 std::map<std::string, DoneLine> ReadDone(const std::filesystem::path& out, const Notify& notify);
 
+// Of `mine`, the runs not yet in out_file (its lines, `done`). A run there made with other
+// frames, another every or other parameters than the grid's is an InputError naming its
+// line: the results would not be one sweep's.
+std::vector<const Run*> RunsToDo(const Grid& grid, const std::vector<const Run*>& mine,
+                                 const std::map<std::string, DoneLine>& done, const std::string& out_file);
+
 // Whether a key of eval's JSON is about time taken, which changes from run to run: such
 // figures would make two sweeps of the same grid differ.
 bool IsTimingKey(const std::string& key);
