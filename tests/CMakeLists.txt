@@ -261,7 +261,7 @@ set(functions_over_80_lines
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
   sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
-  sim/src/truth/sweep.cpp:LoadGrid)
+)
 add_test(NAME sources.functions_at_most_80_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_limits.cmake)

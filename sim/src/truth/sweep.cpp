@@ -148,17 +148,14 @@ fs::path FromGridFile(const fs::path& file, const std::string& as_written) { ret
 
 }  // namespace
 
-Grid LoadGrid(const fs::path& file) {
-  const YAML::Node root = yaml::LoadFile(file);
-  ProblemList problems;
-  yaml::MapReader top(root, file.string(), "", &problems);
-  yaml::MapReader s = top.Map("sweep", "sweep");
-  top.RejectUnknownKeys();
-  Grid grid;
+namespace {
 
-  const std::string frames = s.String("frames", "");
-  // Loads a scene now, so that a bad scene or frame range stops the sweep before its first
-  // run; `problem` reports what is wrong with it where the grid names it.
+// The grid's scenes: the files it lists and the generated ones. Each scene is loaded now,
+// so that a bad scene or frame range stops the sweep before its first run.
+void ReadGridScenes(yaml::MapReader& s, const fs::path& file, const std::string& frames, const ProblemList& problems,
+                    Grid* out) {
+  Grid& grid = *out;
+  // `problem` reports what is wrong with a scene where the grid names it.
   const auto add_scene = [&](Grid::SceneEntry entry, const std::function<void(const std::string&)>& problem) {
     std::optional<Scene> scene;
     try {
@@ -216,6 +213,11 @@ Grid LoadGrid(const fs::path& file) {
     }
   }
 
+}
+
+// The grid's other axes: sensors, noise levels, modes and seeds.
+void ReadGridAxes(yaml::MapReader& s, Grid* out) {
+  Grid& grid = *out;
   grid.sensors = s.Strings("sensors");
   if (CheckList(s, "sensors", "sensor preset (perfect, xtion or xtion_stacked)")) {
     CheckEach(s, "sensors", grid.sensors, [](const std::string& sensor) { SensorPreset(sensor); });
@@ -243,6 +245,21 @@ Grid LoadGrid(const fs::path& file) {
 
   if (s.Has("seeds")) ReadSeeds(s, "seeds", &grid.seeds);
 
+}
+
+}  // namespace
+
+Grid LoadGrid(const fs::path& file) {
+  const YAML::Node root = yaml::LoadFile(file);
+  ProblemList problems;
+  yaml::MapReader top(root, file.string(), "", &problems);
+  yaml::MapReader s = top.Map("sweep", "sweep");
+  top.RejectUnknownKeys();
+  Grid grid;
+
+  const std::string frames = s.String("frames", "");
+  ReadGridScenes(s, file, frames, problems, &grid);
+  ReadGridAxes(s, &grid);
   grid.frames = frames;
   grid.every = s.Integer("every", 1, 1, static_cast<int>(limits::kMaxFrames));
   grid.parameters = s.String("parameters", "");
