@@ -259,7 +259,6 @@ add_test(NAME sources.at_most_500_lines
 # no longer over it (so that the list only shrinks).
 set(functions_over_80_lines
   sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
-  sim/src/scene/scene_generator.cpp:GenerateScene
   sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
 )
 add_test(NAME sources.functions_at_most_80_lines

@@ -210,120 +210,186 @@ std::string KindDescription(const std::string& kind) {
   throw InputError("scene kind \"" + kind + "\": expected one of " + known);
 }
 
+// One generated scene's bodies and scatter, kind by kind. Each kind draws its numbers from
+// the scene's stream in its own order: the same kind and seed give the same scene.
+class KindBuilder {
+ public:
+  KindBuilder(std::uint64_t seed, const fs::path& out) : draw_(seed), out_(out) {}
+
+  void Build(const std::string& kind) {
+    if (kind == "u_channel") {
+      UChannel();
+    } else if (kind == "bin") {
+      Bin();
+    } else if (kind == "stairs") {
+      Stairs();
+    } else if (kind == "pipes") {
+      Pipes();
+    } else if (kind == "debris_pile") {
+      DebrisPile();
+    } else if (kind == "overhang") {
+      Overhang();
+    } else if (kind == "arm_close") {
+      ArmClose();
+    } else if (kind == "debris_near_board") {
+      DebrisNearBoard();
+    } else if (kind == "tower") {
+      Tower();
+    } else if (kind == "pile") {
+      Pile();
+    } else if (kind == "rods") {
+      Rods();
+    } else {  // plates
+      Plates();
+    }
+  }
+
+  Bodies bodies_;
+  Scatter scatter_;
+  std::vector<fs::path> written_;
+
+ private:
+  void UChannel() {
+    const double length = draw_.Jitter(0.34, 0.1), width = draw_.Jitter(0.26, 0.1), height = draw_.Jitter(0.22, 0.15);
+    const double t = 0.02;
+    const Eigen::Vector3d origin(draw_.Jitter(0.42, 0.05), draw_(-0.03, 0.03), 0);
+    const double yaw = draw_(-8, 8);
+    bodies_.Box("wall_left", {length, t, height}, {0, width / 2 + t / 2, height / 2}, origin, yaw, "steel");
+    bodies_.Box("wall_right", {length, t, height}, {0, -width / 2 - t / 2, height / 2}, origin, yaw, "steel");
+    bodies_.Box("wall_back", {t, width + 2 * t, height}, {length / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
+    scatter_ = {2, kSmallBlock, {origin.x() - 0.08, origin.y() - 0.04}, {origin.x() + 0.08, origin.y() + 0.04}, 0.05};
+  }
+
+  void Bin() {
+    const double side = draw_.Jitter(0.32, 0.08), height = draw_.Jitter(0.17, 0.15), t = 0.02;
+    const Eigen::Vector3d origin(draw_.Jitter(0.42, 0.05), draw_(-0.03, 0.03), 0);
+    const double yaw = draw_(-10, 10);
+    bodies_.Box("bin_left", {side + 2 * t, t, height}, {0, side / 2 + t / 2, height / 2}, origin, yaw, "steel");
+    bodies_.Box("bin_right", {side + 2 * t, t, height}, {0, -side / 2 - t / 2, height / 2}, origin, yaw, "steel");
+    bodies_.Box("bin_front", {t, side, height}, {-side / 2 - t / 2, 0, height / 2}, origin, yaw, "steel");
+    bodies_.Box("bin_back", {t, side, height}, {side / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
+    scatter_ = {3, kSmallBlock, {origin.x() - 0.07, origin.y() - 0.07}, {origin.x() + 0.07, origin.y() + 0.07}, 0.05};
+  }
+
+  void Stairs() {
+    const double depth = draw_.Jitter(0.08, 0.1), rise = draw_.Jitter(0.07, 0.15), width = draw_.Jitter(0.55, 0.1);
+    const double x0 = draw_.Jitter(0.32, 0.05);
+    const double yaw = draw_(-6, 6);
+    for (int k = 0; k < 4; ++k) {
+      const double h = rise * (k + 1);
+      bodies_.Box("step_" + std::to_string(k), {depth, width, h}, {x0 + (k + 0.5) * depth, 0, h / 2}, kOrigin, yaw, "steel");
+    }
+    scatter_ = {2, kSmallBlock, {x0, -0.15}, {x0 + 3 * depth, 0.15}, 0.3};
+  }
+
+  void Pipes() {
+    const fs::path mesh = out_.parent_path() / (out_.stem().string() + "_pipe.obj");
+    WriteTextFile(mesh, UnitCylinderObj());
+    written_.push_back(mesh);
+    const std::string mesh_name = mesh.filename().string();
+    const double length = 0.7;
+    const double yaw = draw_(-10, 10);
+    const double xs[3] = {0.30, 0.43, 0.57};
+    for (int k = 0; k < 3; ++k) {
+      const double r = draw_(0.035, 0.06);
+      const double raised = k == 1 ? draw_(0.12, 0.18) : 0.0;
+      const Eigen::Vector3d center(draw_.Jitter(xs[k], 0.03), draw_(-0.03, 0.03), r + raised);
+      bodies_.Mesh("pipe_" + std::to_string(k), mesh_name, {r, length, r}, center, yaw, "steel");
+      if (raised > 0) {
+        for (double y : {-0.25, 0.25}) {
+          bodies_.Box("support_" + std::to_string(y > 0 ? 1 : 0), {0.06, 0.04, raised}, {center.x(), y, raised / 2}, kOrigin, yaw, "steel");
+        }
+      }
+    }
+    scatter_ = {2, kSmallBlock, {0.34, -0.2}, {0.52, 0.2}, 0.3};
+  }
+
+  void DebrisPile() {
+    const double x0 = draw_.Jitter(0.37, 0.05), y0 = draw_(-0.03, 0.03);
+    scatter_ = {7, Eigen::Vector3d(draw_.Jitter(0.14, 0.1), draw_.Jitter(0.11, 0.1), draw_.Jitter(0.07, 0.1)),
+               {x0 - 0.04, y0 - 0.05}, {x0 + 0.04, y0 + 0.05}, 0.02};
+  }
+
+  void Overhang() {
+    const double height = draw_(0.40, 0.46), depth = draw_.Jitter(0.28, 0.1), x0 = draw_.Jitter(0.53, 0.04);
+    const double yaw = draw_(-6, 6);
+    bodies_.Box("shelf", {depth, 0.70, 0.02}, {x0, 0, height + 0.01}, kOrigin, yaw, "steel");
+    for (double y : {-0.34, 0.34}) {
+      bodies_.Box(y < 0 ? "post_right" : "post_left", {0.03, 0.03, height}, {x0, y, height / 2}, kOrigin, yaw, "steel");
+    }
+    scatter_ = {3, Eigen::Vector3d(0.2, 0.2, 0.1), {0.34, -0.2}, {0.55, 0.2}, 0.06};
+  }
+
+  void ArmClose() {
+    // The orbit's gripper comes down to about z = 0.3 m at x = 0.34 m (tool0): a block whose
+    // top is 10-14 cm below it.
+    const double top = draw_(0.16, 0.20);
+    const Eigen::Vector3d size(draw_.Jitter(0.16, 0.1), draw_.Jitter(0.30, 0.1), top);
+    bodies_.Box("pedestal", size, {draw_.Jitter(0.36, 0.03), draw_(-0.02, 0.02), top / 2}, kOrigin, draw_(-8, 8), "debris");
+    scatter_ = {2, kSmallBlock, {0.45, -0.25}, {0.55, 0.25}, 0.06};
+  }
+
+  void DebrisNearBoard() {
+    scatter_ = {5, Eigen::Vector3d(0.2, 0.2, 0.1), {0.50, -0.3}, {draw_(0.54, 0.57), 0.3}, 0.06};
+  }
+
+  void Tower() {
+    const int count = 4 + static_cast<int>(draw_(0, 9));  // 4 to 12
+    const double x0 = draw_(0.45, 0.58), y0 = draw_(-0.06, 0.06);
+    scatter_ = {count, Eigen::Vector3d(draw_.Jitter(0.12, 0.15), draw_.Jitter(0.10, 0.15), draw_.Jitter(0.07, 0.15)),
+               {x0 - 0.015, y0 - 0.015}, {x0 + 0.015, y0 + 0.015}, 0.02};
+  }
+
+  void Pile() {
+    const int count = 6 + static_cast<int>(draw_(0, 7));  // 6 to 12
+    const double x0 = draw_(0.38, 0.50), y0 = draw_(-0.05, 0.05);
+    scatter_ = {count, Eigen::Vector3d(draw_.Jitter(0.11, 0.15), draw_.Jitter(0.09, 0.15), draw_.Jitter(0.06, 0.15)),
+               {x0 - 0.09, y0 - 0.14}, {x0 + 0.09, y0 + 0.14}, 0.03};
+  }
+
+  void Rods() {
+    const int count = 6 + static_cast<int>(draw_(0, 5));  // 6 to 10
+    const double x0 = draw_(0.45, 0.56), spacing = draw_(0.045, 0.07), yaw = draw_(-10, 10);
+    for (int k = 0; k < count; ++k) {
+      const double side = draw_(0.010, 0.018), height = draw_(0.18, 0.38);
+      const double y = (k - 0.5 * (count - 1)) * spacing;
+      bodies_.Box("rod_" + std::to_string(k), {side, side, height}, {draw_(-0.01, 0.01), y, height / 2},
+                 Eigen::Vector3d(x0, 0, 0), yaw, "steel");
+    }
+  }
+
+  void Plates() {
+    const int count = 3 + static_cast<int>(draw_(0, 3));  // 3 to 5 on edge
+    for (int k = 0; k < count; ++k) {
+      const double length = draw_(0.16, 0.28), thickness = draw_(0.006, 0.012), height = draw_(0.10, 0.26);
+      const Eigen::Vector3d at(draw_(0.36, 0.60), draw_(-0.28, 0.28), 0);
+      bodies_.Box("plate_" + std::to_string(k), {length, thickness, height}, {0, 0, height / 2}, at, draw_(-80, 80), "steel");
+    }
+    const double top = draw_(0.12, 0.2), x0 = draw_(0.42, 0.52);
+    bodies_.Box("table_top", {draw_(0.16, 0.22), draw_(0.22, 0.32), 0.008}, {0, 0, top + 0.004}, Eigen::Vector3d(x0, 0, 0),
+               draw_(-15, 15), "debris");
+    for (double y : {-0.09, 0.09}) {
+      bodies_.Box(y < 0 ? "table_post_right" : "table_post_left", {0.012, 0.012, top}, {0, y, top / 2},
+                 Eigen::Vector3d(x0, 0, 0), 0, "steel");
+    }
+  }
+
+  inline static const Eigen::Vector3d kOrigin = Eigen::Vector3d::Zero();
+  inline static const Eigen::Vector3d kSmallBlock{0.12, 0.12, 0.08};
+  Draw draw_;
+  const fs::path& out_;
+};
+
 std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed, const fs::path& out,
                                     const SceneAssets& assets) {
   const std::string hard = KindDescription(kind);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw InputError(out.string() + ": the directory " + dir.string() + " does not exist");
-  std::vector<fs::path> written;
-  Draw draw(seed);
-  Bodies bodies;
-  Scatter scatter;
-  const Eigen::Vector3d origin0 = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d small_block(0.12, 0.12, 0.08);
-
-  if (kind == "u_channel") {
-    const double length = draw.Jitter(0.34, 0.1), width = draw.Jitter(0.26, 0.1), height = draw.Jitter(0.22, 0.15);
-    const double t = 0.02;
-    const Eigen::Vector3d origin(draw.Jitter(0.42, 0.05), draw(-0.03, 0.03), 0);
-    const double yaw = draw(-8, 8);
-    bodies.Box("wall_left", {length, t, height}, {0, width / 2 + t / 2, height / 2}, origin, yaw, "steel");
-    bodies.Box("wall_right", {length, t, height}, {0, -width / 2 - t / 2, height / 2}, origin, yaw, "steel");
-    bodies.Box("wall_back", {t, width + 2 * t, height}, {length / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
-    scatter = {2, small_block, {origin.x() - 0.08, origin.y() - 0.04}, {origin.x() + 0.08, origin.y() + 0.04}, 0.05};
-  } else if (kind == "bin") {
-    const double side = draw.Jitter(0.32, 0.08), height = draw.Jitter(0.17, 0.15), t = 0.02;
-    const Eigen::Vector3d origin(draw.Jitter(0.42, 0.05), draw(-0.03, 0.03), 0);
-    const double yaw = draw(-10, 10);
-    bodies.Box("bin_left", {side + 2 * t, t, height}, {0, side / 2 + t / 2, height / 2}, origin, yaw, "steel");
-    bodies.Box("bin_right", {side + 2 * t, t, height}, {0, -side / 2 - t / 2, height / 2}, origin, yaw, "steel");
-    bodies.Box("bin_front", {t, side, height}, {-side / 2 - t / 2, 0, height / 2}, origin, yaw, "steel");
-    bodies.Box("bin_back", {t, side, height}, {side / 2 + t / 2, 0, height / 2}, origin, yaw, "steel");
-    scatter = {3, small_block, {origin.x() - 0.07, origin.y() - 0.07}, {origin.x() + 0.07, origin.y() + 0.07}, 0.05};
-  } else if (kind == "stairs") {
-    const double depth = draw.Jitter(0.08, 0.1), rise = draw.Jitter(0.07, 0.15), width = draw.Jitter(0.55, 0.1);
-    const double x0 = draw.Jitter(0.32, 0.05);
-    const double yaw = draw(-6, 6);
-    for (int k = 0; k < 4; ++k) {
-      const double h = rise * (k + 1);
-      bodies.Box("step_" + std::to_string(k), {depth, width, h}, {x0 + (k + 0.5) * depth, 0, h / 2}, origin0, yaw, "steel");
-    }
-    scatter = {2, small_block, {x0, -0.15}, {x0 + 3 * depth, 0.15}, 0.3};
-  } else if (kind == "pipes") {
-    const fs::path mesh = out.parent_path() / (out.stem().string() + "_pipe.obj");
-    WriteTextFile(mesh, UnitCylinderObj());
-    written.push_back(mesh);
-    const std::string mesh_name = mesh.filename().string();
-    const double length = 0.7;
-    const double yaw = draw(-10, 10);
-    const double xs[3] = {0.30, 0.43, 0.57};
-    for (int k = 0; k < 3; ++k) {
-      const double r = draw(0.035, 0.06);
-      const double raised = k == 1 ? draw(0.12, 0.18) : 0.0;
-      const Eigen::Vector3d center(draw.Jitter(xs[k], 0.03), draw(-0.03, 0.03), r + raised);
-      bodies.Mesh("pipe_" + std::to_string(k), mesh_name, {r, length, r}, center, yaw, "steel");
-      if (raised > 0) {
-        for (double y : {-0.25, 0.25}) {
-          bodies.Box("support_" + std::to_string(y > 0 ? 1 : 0), {0.06, 0.04, raised}, {center.x(), y, raised / 2}, origin0, yaw, "steel");
-        }
-      }
-    }
-    scatter = {2, small_block, {0.34, -0.2}, {0.52, 0.2}, 0.3};
-  } else if (kind == "debris_pile") {
-    const double x0 = draw.Jitter(0.37, 0.05), y0 = draw(-0.03, 0.03);
-    scatter = {7, Eigen::Vector3d(draw.Jitter(0.14, 0.1), draw.Jitter(0.11, 0.1), draw.Jitter(0.07, 0.1)),
-               {x0 - 0.04, y0 - 0.05}, {x0 + 0.04, y0 + 0.05}, 0.02};
-  } else if (kind == "overhang") {
-    const double height = draw(0.40, 0.46), depth = draw.Jitter(0.28, 0.1), x0 = draw.Jitter(0.53, 0.04);
-    const double yaw = draw(-6, 6);
-    bodies.Box("shelf", {depth, 0.70, 0.02}, {x0, 0, height + 0.01}, origin0, yaw, "steel");
-    for (double y : {-0.34, 0.34}) {
-      bodies.Box(y < 0 ? "post_right" : "post_left", {0.03, 0.03, height}, {x0, y, height / 2}, origin0, yaw, "steel");
-    }
-    scatter = {3, Eigen::Vector3d(0.2, 0.2, 0.1), {0.34, -0.2}, {0.55, 0.2}, 0.06};
-  } else if (kind == "arm_close") {
-    // The orbit's gripper comes down to about z = 0.3 m at x = 0.34 m (tool0): a block whose
-    // top is 10-14 cm below it.
-    const double top = draw(0.16, 0.20);
-    const Eigen::Vector3d size(draw.Jitter(0.16, 0.1), draw.Jitter(0.30, 0.1), top);
-    bodies.Box("pedestal", size, {draw.Jitter(0.36, 0.03), draw(-0.02, 0.02), top / 2}, origin0, draw(-8, 8), "debris");
-    scatter = {2, small_block, {0.45, -0.25}, {0.55, 0.25}, 0.06};
-  } else if (kind == "debris_near_board") {
-    scatter = {5, Eigen::Vector3d(0.2, 0.2, 0.1), {0.50, -0.3}, {draw(0.54, 0.57), 0.3}, 0.06};
-  } else if (kind == "tower") {
-    const int count = 4 + static_cast<int>(draw(0, 9));  // 4 to 12
-    const double x0 = draw(0.45, 0.58), y0 = draw(-0.06, 0.06);
-    scatter = {count, Eigen::Vector3d(draw.Jitter(0.12, 0.15), draw.Jitter(0.10, 0.15), draw.Jitter(0.07, 0.15)),
-               {x0 - 0.015, y0 - 0.015}, {x0 + 0.015, y0 + 0.015}, 0.02};
-  } else if (kind == "pile") {
-    const int count = 6 + static_cast<int>(draw(0, 7));  // 6 to 12
-    const double x0 = draw(0.38, 0.50), y0 = draw(-0.05, 0.05);
-    scatter = {count, Eigen::Vector3d(draw.Jitter(0.11, 0.15), draw.Jitter(0.09, 0.15), draw.Jitter(0.06, 0.15)),
-               {x0 - 0.09, y0 - 0.14}, {x0 + 0.09, y0 + 0.14}, 0.03};
-  } else if (kind == "rods") {
-    const int count = 6 + static_cast<int>(draw(0, 5));  // 6 to 10
-    const double x0 = draw(0.45, 0.56), spacing = draw(0.045, 0.07), yaw = draw(-10, 10);
-    for (int k = 0; k < count; ++k) {
-      const double side = draw(0.010, 0.018), height = draw(0.18, 0.38);
-      const double y = (k - 0.5 * (count - 1)) * spacing;
-      bodies.Box("rod_" + std::to_string(k), {side, side, height}, {draw(-0.01, 0.01), y, height / 2},
-                 Eigen::Vector3d(x0, 0, 0), yaw, "steel");
-    }
-  } else {  // plates
-    const int count = 3 + static_cast<int>(draw(0, 3));  // 3 to 5 on edge
-    for (int k = 0; k < count; ++k) {
-      const double length = draw(0.16, 0.28), thickness = draw(0.006, 0.012), height = draw(0.10, 0.26);
-      const Eigen::Vector3d at(draw(0.36, 0.60), draw(-0.28, 0.28), 0);
-      bodies.Box("plate_" + std::to_string(k), {length, thickness, height}, {0, 0, height / 2}, at, draw(-80, 80), "steel");
-    }
-    const double top = draw(0.12, 0.2), x0 = draw(0.42, 0.52);
-    bodies.Box("table_top", {draw(0.16, 0.22), draw(0.22, 0.32), 0.008}, {0, 0, top + 0.004}, Eigen::Vector3d(x0, 0, 0),
-               draw(-15, 15), "debris");
-    for (double y : {-0.09, 0.09}) {
-      bodies.Box(y < 0 ? "table_post_right" : "table_post_left", {0.012, 0.012, top}, {0, y, top / 2},
-                 Eigen::Vector3d(x0, 0, 0), 0, "steel");
-    }
-  }
+  KindBuilder builder(seed, out);
+  builder.Build(kind);
+  std::vector<fs::path> written = std::move(builder.written_);
+  Bodies& bodies = builder.bodies_;
+  Scatter& scatter = builder.scatter_;
 
   // Drops whose blocks all settle in the work area: another scatter stream of the same
   // seed for each retry, so the same kind and seed still give the same file.
