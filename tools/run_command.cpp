@@ -87,12 +87,7 @@ struct RunTally {
     }
     for (std::size_t k = 0; k < counts.size(); ++k) class_pixels[k] += counts[k];
     rejected_behind += result.rejected_behind_px;
-    total.arm_area_ms += result.times.arm_area_ms;
-    total.hidden_area_ms += result.times.hidden_area_ms;
-    total.fill_blend_ms += result.times.fill_blend_ms;
-    total.class_image_ms += result.times.class_image_ms;
-    total.memory_ms += result.times.memory_ms;
-    total.color_ms += result.times.color_ms;
+    total += result.times;
     for (const std::string& note : result.notes) {
       if (std::find(notes_seen.begin(), notes_seen.end(), note) == notes_seen.end()) {
         notes_seen.push_back(note);

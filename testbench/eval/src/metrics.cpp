@@ -103,12 +103,7 @@ void Scores::Add(const Scores& o) {
   flicker_absolute += o.flicker_absolute;
   flicker_pixels += o.flicker_pixels;
   for (std::size_t m = 0; m < color_changed.size(); ++m) color_changed[m].Add(o.color_changed[m]);
-  times.arm_area_ms += o.times.arm_area_ms;
-  times.hidden_area_ms += o.times.hidden_area_ms;
-  times.fill_blend_ms += o.times.fill_blend_ms;
-  times.class_image_ms += o.times.class_image_ms;
-  times.memory_ms += o.times.memory_ms;
-  times.color_ms += o.times.color_ms;
+  times += o.times;
   frames += o.frames;
   frames_with_classes += o.frames_with_classes;
   if (classes_absent.empty()) classes_absent = o.classes_absent;

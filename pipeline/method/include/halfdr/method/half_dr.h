@@ -52,6 +52,16 @@ struct StageTimes {
   double total_ms() const {
     return arm_area_ms + hidden_area_ms + fill_blend_ms + class_image_ms + memory_ms + color_ms;
   }
+  // Sums each stage's time (over frames).
+  StageTimes& operator+=(const StageTimes& o) {
+    arm_area_ms += o.arm_area_ms;
+    hidden_area_ms += o.hidden_area_ms;
+    fill_blend_ms += o.fill_blend_ms;
+    class_image_ms += o.class_image_ms;
+    memory_ms += o.memory_ms;
+    color_ms += o.color_ms;
+    return *this;
+  }
 };
 
 struct HalfDrResult {
