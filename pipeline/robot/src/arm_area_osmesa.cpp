@@ -194,13 +194,19 @@ class OsMesaRasterizer final : public ArmRasterizer {
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl_.ReadPixels(box.x, box.y, box.width, box.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth_.data);
     gl_.Finish();
+    ReadBack(box, A, B, area);
+  }
+
+ private:
+  // The depth read back (depth_, the box's window depths) into the arm area: the mask where
+  // something was drawn, its depth from the window depth (z_ndc = 2 z_w - 1 = A + B / z).
+  void ReadBack(const cv::Rect& box, double A, double B, ArmArea* area) const {
     for (int r = 0; r < box.height; ++r) {
       const float* window_z = depth_.ptr<float>(r);
       std::uint8_t* mask = area->mask.ptr<std::uint8_t>(box.y + r) + box.x;
       float* depth = area->depth_m.ptr<float>(box.y + r) + box.x;
       for (int c = 0; c < box.width; ++c) {
         if (window_z[c] >= 1.0f) continue;
-        // Window depth back to z: z_ndc = 2 z_w - 1 = A + B / z.
         const double z_ndc = 2.0 * window_z[c] - 1.0;
         mask[c] = 255;
         depth[c] = static_cast<float>(B / (z_ndc - A));
@@ -208,7 +214,6 @@ class OsMesaRasterizer final : public ArmRasterizer {
     }
   }
 
- private:
   OSMesaContext context_ = nullptr;
   OsMesaGl gl_;  // OSMesa's entry points (looked up by name; no context is needed for it)
   std::vector<std::uint8_t> color_;
