@@ -9,6 +9,7 @@ add_library(halfdr_sim SHARED
   src/render/ground_truth.cpp
   src/render/shade_lanes.cpp
   src/render/shading.cpp
+  src/render/tile_tracer.cpp
   src/calibration/board_views.cpp
   src/render/simulator.cpp
   src/render/simulator_frame_source.cpp

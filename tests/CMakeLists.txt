@@ -254,16 +254,23 @@ add_test(NAME sources.at_most_500_lines
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=500
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/source_limits.cmake)
 
-# No function over 80 lines (tests/tools/function_limits.cmake). The functions still over
-# it are listed, each to be split; the test fails on any other, and on a listed one that is
-# no longer over it (so that the list only shrinks).
-set(functions_over_80_lines
-  sim/src/render/simulator.cpp:Simulator::Impl::TraceTile
-  sim/src/sensor/noise_lanes.cpp:NoisyDepthRowImpl
-)
+# No function over 80 lines, class members included (tests/tools/function_limits.cmake).
 add_test(NAME sources.functions_at_most_80_lines
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80 "-DKNOWN=${functions_over_80_lines}"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${HALFDR_SOURCE_DIR} -DMAX_LINES=80
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_limits.cmake)
+# ... and the check sees a member defined in its class's body: a tree whose one header
+# holds an 81-line member must fail it, by that member's name.
+set(long_member "struct Long {\n  int Count() const {\n")
+foreach(i RANGE 1 78)
+  string(APPEND long_member "    // line ${i}\n")
+endforeach()
+string(APPEND long_member "    return 0;\n  }\n};\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/function_limits_case/pipeline/long.h "${long_member}")
+add_test(NAME sources.function_limits_sees_class_members
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_BINARY_DIR}/function_limits_case -DMAX_LINES=80
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/function_limits.cmake)
+set_tests_properties(sources.function_limits_sees_class_members PROPERTIES
+                     PASS_REGULAR_EXPRESSION "pipeline/long.h:Count: 81 lines")
 
 # The documentation: docs/cli.md is what the command line's help says now, and every
 # citation of README.md or docs/ in the tree, and every link between them, resolves.

@@ -12,62 +12,11 @@
 
 #include "camera_rays.h"
 #include "embree_scene.h"
-#include "ground_truth.h"
 #include "shading.h"
+#include "tile_tracer.h"
 #include "halfdr/common/error.h"
 
 namespace halfdr::sim {
-
-namespace {
-
-constexpr float kInfinity = std::numeric_limits<float>::infinity();
-
-// Primary rays have a direction whose z in the camera frame is 1 (CameraRays), so the ray
-// parameter of a hit is its depth z (metres), not its range.
-double DepthFromRayParameter(float t) { return static_cast<double>(t); }
-
-}  // namespace
-
-namespace {
-
-// One camera's trace: its rays, what must be traced, and where the result goes (the
-// images' first pixels, row-major).
-struct CameraTrace {
-  explicit CameraTrace(const CameraRays& camera_rays) : rays(camera_rays) {}
-  const CameraRays& rays;
-  PixelBox arm_box;
-  bool from_cache = false;  // the arm-free views are already there; trace the arm only
-  bool center = false;      // the center camera: its ground truth too
-  double min_depth_m = 0;
-  double max_depth_m = 0;
-  cv::Vec3b* view_color = nullptr;
-  std::uint16_t* view_depth = nullptr;
-  std::uint16_t* view_label = nullptr;
-  cv::Vec3b* free_color = nullptr;
-  std::uint16_t* free_depth = nullptr;
-  std::uint16_t* free_label = nullptr;
-  float* static_t = nullptr;  // the static hit's ray parameter, +inf for none
-  std::uint8_t* mask = nullptr;
-  std::uint8_t* truth = nullptr;  // center only
-
-  // The sensor's depth of a hit: millimetres within its range, else no return.
-  std::uint16_t ToMm(float t) const {
-    const double z = DepthFromRayParameter(t);
-    return (z >= min_depth_m && z <= max_depth_m) ? DepthMToMm(z) : kNoDepth;
-  }
-};
-
-// Packets reused from tile to tile by one thread.
-struct TileScratch {
-  alignas(64) RayHitPacket hits{};
-  alignas(64) RayHitPacket arm_hits{};
-  PacketLights lit_free{};
-  PacketLights lit_arm{};
-  PendingPixels pending;
-  TexturedPacket textured;  // the static hits on a textured material, shaded lane-parallel
-};
-
-}  // namespace
 
 struct Simulator::Impl {
   const Scene& scene;
@@ -94,8 +43,6 @@ struct Simulator::Impl {
 
   // One camera's views, arm mask and (center) ground truth of the frame.
   void RenderCamera(CameraRole role, bool from_cache, SimulatedFrame* frame);
-  // The 4 x 4 pixels of one packet whose first pixel is (u0, v0).
-  void TraceTile(const CameraTrace& trace, int u0, int v0, TileScratch* scratch) const;
 
   explicit Impl(const Scene& s)
       : scene(s), shader(s), frame_offsets(FrameOffsets(s.sensor, s.seed, s.orbit.rate_hz())) {
@@ -372,128 +319,17 @@ void Simulator::Impl::RenderCamera(CameraRole role, bool from_cache, SimulatedFr
   const int end_column = from_cache ? std::min(w, arm_box.u1 + 1) : w;
   if (from_cache && (arm_box.u1 < arm_box.u0 || arm.empty())) return;
 
+  const TileTracer tracer{scene, statics, arm, static_surfaces, arm_surfaces, shader};
   tbb::parallel_for(tbb::blocked_range<int>(first_row, end_row), [&](const tbb::blocked_range<int>& tile_rows) {
     TileScratch scratch;
     for (int tile_row = tile_rows.begin(); tile_row != tile_rows.end(); ++tile_row) {
-      for (int u0 = first_column; u0 < end_column; u0 += kTile) TraceTile(trace, u0, tile_row * kTile, &scratch);
+      for (int u0 = first_column; u0 < end_column; u0 += kTile) tracer.Trace(trace, u0, tile_row * kTile, &scratch);
     }
   });
   if (!from_cache) {
     free.color_bgr.copyTo(cached.color_bgr);
     free.depth_mm.copyTo(cached.depth_mm);
     free.label.copyTo(cached.label);
-  }
-}
-
-void Simulator::Impl::TraceTile(const CameraTrace& trace, int u0, int v0, TileScratch* scratch) const {
-  const CameraRays& rays = trace.rays;
-  const int w = rays.width;
-  const int h = rays.height;
-  const bool from_cache = trace.from_cache;
-  RayHitPacket& hits = scratch->hits;
-  RayHitPacket& arm_hits = scratch->arm_hits;
-  LaneMask valid{};
-  PrepareRayHits(&hits);
-  for (int i = 0; i < kPacketSize; ++i) {
-    const int u = u0 + i % kTile;
-    const int v = v0 + i / kTile;
-    valid[i] = (u < w && v < h) ? -1 : 0;
-    const int uc = std::min(u, w - 1);
-    const int vc = std::min(v, h - 1);
-    SetRay(&hits.ray, i, rays.origin, rays.Direction(uc, vc), 0.0f,
-           from_cache ? trace.static_t[vc * w + uc] : kInfinity);
-    // From the cache, a finite distance stands for the static hit.
-    if (from_cache && std::isfinite(hits.ray.tfar[i])) hits.hit.geomID[i] = 0;
-  }
-  if (!from_cache) statics.Intersect(valid, &hits);
-  // The arm only where it can be, and only nearer than the static hit (tfar).
-  const bool arm_possible = trace.arm_box.Overlaps(u0, v0) && !arm.empty();
-  if (arm_possible) {
-    arm_hits = hits;
-    PrepareRayHits(&arm_hits);
-    arm.Intersect(valid, &arm_hits);
-  }
-  if (!from_cache) {
-    shader.CastShadows(statics, arm, valid, hits, arm_possible ? &arm_hits : nullptr, &scratch->lit_free,
-                       &scratch->lit_arm);
-  }
-
-  TexturedPacket& textured = scratch->textured;
-  textured.slot.fill(-1);
-  if (!from_cache && shader.flat_lighting()) shader.ShadeTexturedHits(static_surfaces, rays.origin, rays.fx, valid, hits, &textured);
-
-  // The images through local pointers that alias nothing: a byte store through a member
-  // pointer would make the compiler load every pointer again.
-  cv::Vec3b* __restrict free_color = trace.free_color;
-  std::uint16_t* __restrict free_depth = trace.free_depth;
-  std::uint16_t* __restrict free_label = trace.free_label;
-  float* __restrict static_t = trace.static_t;
-  cv::Vec3b* __restrict view_color = trace.view_color;
-  std::uint16_t* __restrict view_depth = trace.view_depth;
-  std::uint16_t* __restrict view_label = trace.view_label;
-  std::uint8_t* __restrict mask = trace.mask;
-  std::uint8_t* __restrict truth = trace.truth;
-  const bool center = trace.center;
-  const bool shadows = scene.shadows;
-
-  PendingPixels& pending = scratch->pending;
-  pending.count = 0;
-  for (int i = 0; i < kPacketSize; ++i) {
-    if (!valid[i]) continue;
-    const int pixel = (v0 + i / kTile) * w + u0 + i % kTile;
-    const Eigen::Vector3f d(hits.ray.dir_x[i], hits.ray.dir_y[i], hits.ray.dir_z[i]);
-    const bool static_hit = hits.hit.geomID[i] != kNoGeometry;
-    const bool arm_hit = arm_possible && arm_hits.hit.geomID[i] != kNoGeometry;
-    if (!from_cache) {
-      // The arm-free view, and the view with the arm where the arm is not.
-      cv::Vec3b color(0, 0, 0);
-      std::uint16_t depth = kNoDepth;
-      std::uint16_t label = 0;
-      const float t = hits.ray.tfar[i];
-      const Eigen::Vector3f Ng(hits.hit.Ng_x[i], hits.hit.Ng_y[i], hits.hit.Ng_z[i]);
-      if (static_hit) {
-        const Surface& surface = static_surfaces[hits.hit.geomID[i]];
-        const int slot = textured.slot[i];
-        color = slot >= 0 ? cv::Vec3b(textured.bgr[3 * slot], textured.bgr[3 * slot + 1], textured.bgr[3 * slot + 2])
-                          : shader.Shade(surface, hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx,
-                                         scratch->lit_free[i]);
-        depth = trace.ToMm(t);
-        label = surface.label;
-      }
-      free_color[pixel] = color;
-      free_depth[pixel] = depth;
-      free_label[pixel] = label;
-      static_t[pixel] = static_hit ? t : kInfinity;
-      if (!arm_hit) {
-        if (static_hit && shadows) {
-          color = shader.Shade(static_surfaces[hits.hit.geomID[i]], hits.hit.primID[i], rays.origin + t * d, d, Ng, t,
-                               rays.fx, scratch->lit_arm[i]);
-        }
-        view_color[pixel] = color;
-        view_depth[pixel] = depth;
-        view_label[pixel] = label;
-        mask[pixel] = 0;
-        if (center) truth[pixel] = static_cast<std::uint8_t>(OcclusionClass::kNotArm);
-      }
-    }
-    if (!arm_hit) continue;
-    const Surface& surface = arm_surfaces[arm_hits.hit.geomID[i]];
-    const float t = arm_hits.ray.tfar[i];
-    const Eigen::Vector3f Ng(arm_hits.hit.Ng_x[i], arm_hits.hit.Ng_y[i], arm_hits.hit.Ng_z[i]);
-    view_color[pixel] =
-        shader.Shade(surface, arm_hits.hit.primID[i], rays.origin + t * d, d, Ng, t, rays.fx, scratch->lit_arm[i]);
-    view_depth[pixel] = trace.ToMm(t);
-    view_label[pixel] = surface.label;
-    mask[pixel] = 255;
-    if (!center) continue;
-    const bool measurable = static_hit && free_depth[pixel] != kNoDepth;
-    truth[pixel] = static_cast<std::uint8_t>(measurable ? OcclusionClass::kNeither : OcclusionClass::kNoBackground);
-    if (measurable) pending.lane[pending.count++] = i;
-  }
-  // Ground truth of this tile's center arm pixels: can each side camera see X_gt?
-  if (pending.count > 0) {
-    ClassifyHiddenPoints(statics, arm, scene.rig, trace.min_depth_m, trace.max_depth_m, hits, pending,
-                         trace.truth + v0 * w + u0, w);
   }
 }
 

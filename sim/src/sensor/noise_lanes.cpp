@@ -16,6 +16,86 @@ namespace halfdr::sim {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+using LaneInts = hn::ScalableTag<std::int32_t>;
+using LaneFloats = hn::Rebind<float, LaneInts>;
+using IntLanes = hn::Vec<LaneInts>;
+using FloatLanes = hn::Vec<LaneFloats>;
+using DeadMask = hn::Mask<LaneInts>;
+
+// The lanes with no return: those dead already, and those whose source pixel (at; su, sv) is
+// shadowed, an edge pixel whose edge bits drop it, or in a lost window (NoisyDepthPixel).
+HWY_INLINE DeadMask DeadLanes(const NoisyDepthInputs& in, IntLanes at, IntLanes su, IntLanes sv, DeadMask dead,
+                              const std::int32_t* edge_bits) {
+  const LaneInts di;
+  const auto zero = hn::Zero(di);
+  const auto low8 = hn::Set(di, 0xFF);
+  // The images are gathered 4 bytes at a time at their elements' byte offsets.
+  if (in.flags != nullptr) {
+    const auto f = hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(in.flags), at), low8);
+    const auto shadowed = hn::Ne(hn::And(f, hn::Set(di, kShadowed)), zero);
+    const auto edge = hn::Ne(hn::And(f, hn::Set(di, kEdge)), zero);
+    const auto dropped = hn::Lt(hn::Load(di, edge_bits), hn::Set(di, static_cast<std::int32_t>(in.edge_threshold)));
+    dead = hn::Or(dead, hn::Or(shadowed, hn::And(edge, dropped)));
+  }
+  if (in.lost != nullptr) {
+    const auto window = hn::Add(hn::Mul(hn::ShiftRight<2>(sv), hn::Set(di, in.lost_stride)), hn::ShiftRight<2>(su));
+    const auto* lost_words = reinterpret_cast<const std::int32_t*>(in.lost);
+    dead = hn::Or(dead, hn::Ne(hn::And(hn::GatherOffset(di, lost_words, window), low8), zero));
+  }
+  return dead;
+}
+
+// The depth z (mm) with its axial noise: sigma from the tables at z and the angle ratio, less
+// the quantization's own share, times a normal sample (NoisyDepthPixel).
+HWY_INLINE FloatLanes AxialNoise(const NoisyDepthInputs& in, FloatLanes z, FloatLanes angle_ratio,
+                                 const std::int32_t* axial_index) {
+  if (in.sigma_mm == nullptr) return z;
+  const LaneInts di;
+  const LaneFloats df;
+  const auto mm = hn::ConvertTo(di, hn::Min(z, hn::Set(df, static_cast<float>(kDepthTableMm - 1))));
+  auto sigma = hn::GatherIndex(df, in.sigma_mm, mm);
+  if (in.angle_mm != nullptr) sigma = hn::Add(sigma, hn::Mul(hn::Mul(hn::GatherIndex(df, in.angle_mm, mm), angle_ratio), angle_ratio));
+  if (in.step_per_mm2 > 0) {
+    const auto step_mm = hn::Mul(hn::Mul(z, z), hn::Set(df, in.step_per_mm2));
+    const auto variance = hn::Sub(hn::Mul(sigma, sigma), hn::Mul(hn::Mul(step_mm, step_mm), hn::Set(df, 1.0f / 12.0f)));
+    sigma = hn::Sqrt(hn::Max(variance, hn::Zero(df)));
+  }
+  const auto sigma_scale = hn::Set(df, in.sigma_scale);
+  return hn::Add(z, hn::Mul(hn::Mul(sigma_scale, sigma), hn::GatherIndex(df, in.normal, hn::Load(di, axial_index))));
+}
+
+// The depth each lane reports: z quantized to the sensor's steps (from the table, and beyond
+// it one lane at a time as NoisyDepthPixel does) or rounded to whole mm, 0 where dead.
+HWY_INLINE IntLanes QuantizedLanes(const NoisyDepthInputs& in, FloatLanes z, DeadMask dead) {
+  const LaneInts di;
+  const LaneFloats df;
+  const auto zero = hn::Zero(di);
+  const auto half = hn::Set(df, 0.5f);
+  if (in.quantized == nullptr) {
+    const auto in_range = hn::And(hn::Ge(z, half), hn::Lt(z, hn::Set(df, 65535.5f)));
+    return hn::IfThenZeroElse(dead, hn::IfThenElseZero(hn::RebindMask(di, in_range), hn::ConvertTo(di, hn::Add(z, half))));
+  }
+  const auto mm = hn::ConvertTo(di, hn::Add(z, half));
+  const auto positive = hn::Gt(mm, zero);
+  const auto far = hn::And(positive, hn::Gt(mm, hn::Set(di, kDepthTableMm - 1)));
+  const auto tabled = hn::AndNot(far, positive);
+  auto result = hn::IfThenElseZero(tabled, hn::GatherIndex(di, in.quantized, hn::IfThenElseZero(tabled, mm)));
+  result = hn::IfThenZeroElse(dead, result);
+  const auto beyond = hn::AndNot(dead, far);
+  if (hn::AllFalse(di, beyond)) return result;
+  // Beyond the table (16 m and more): one lane at a time.
+  HWY_ALIGN float noisy[hn::MaxLanes(di)];
+  HWY_ALIGN std::int32_t depth[hn::MaxLanes(di)], lane_beyond[hn::MaxLanes(di)];
+  hn::Store(z, df, noisy);
+  hn::Store(result, di, depth);
+  hn::Store(hn::VecFromMask(di, beyond), di, lane_beyond);
+  const int lanes = static_cast<int>(hn::Lanes(di));
+  for (int l = 0; l < lanes; ++l) {
+    if (lane_beyond[l] != 0) depth[l] = QuantizedMm(in.fb, in.step, noisy[l]);
+  }
+  return hn::Load(di, depth);
+}
+
 void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* bits, std::uint16_t* out) {
   const hn::ScalableTag<std::int32_t> di;
   const hn::Rebind<float, decltype(di)> df;
@@ -23,20 +103,15 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
   const int lanes = static_cast<int>(hn::Lanes(di));
   const int w = in.width;
   const std::uint16_t* row = in.perfect + static_cast<std::ptrdiff_t>(v) * w;
-  // The images are gathered 4 bytes at a time at their elements' byte offsets.
+  // The image is gathered 4 bytes at a time at its elements' byte offsets.
   const auto* perfect_words = reinterpret_cast<const std::int32_t*>(in.perfect);
-  const auto* flag_words = reinterpret_cast<const std::int32_t*>(in.flags);
-  const auto* lost_words = reinterpret_cast<const std::int32_t*>(in.lost);
   const float* ratio_row = in.ratio != nullptr ? in.ratio + static_cast<std::ptrdiff_t>(v / kWindow) * in.ratio_stride : nullptr;
   const auto half = hn::Set(df, 0.5f);
   const auto sigma_scale = hn::Set(df, in.sigma_scale);
   const auto zero = hn::Zero(di);
   const auto low16 = hn::Set(di, 0xFFFF);
-  const auto low8 = hn::Set(di, 0xFF);
   HWY_ALIGN std::int32_t axial_index[hn::MaxLanes(di)], jitter_u[hn::MaxLanes(di)], jitter_v[hn::MaxLanes(di)],
       edge_bits[hn::MaxLanes(di)];
-  HWY_ALIGN float noisy[hn::MaxLanes(di)];
-  HWY_ALIGN std::int32_t depth[hn::MaxLanes(di)], lane_beyond[hn::MaxLanes(di)];
   int u0 = 0;
   for (; u0 + lanes <= w; u0 += lanes) {
     for (int l = 0; l < lanes; ++l) {
@@ -69,54 +144,9 @@ void NoisyDepthRowImpl(const NoisyDepthInputs& in, int v, const std::uint64_t* b
       at = hn::Add(hn::Mul(sv, hn::Set(di, w)), su);
       z_mm = hn::IfThenElse(same, own_mm, z_mm);
     }
-    auto dead = hn::Or(hn::Not(has_return), hn::Eq(z_mm, zero));
-    if (in.flags != nullptr) {
-      const auto f = hn::And(hn::GatherOffset(di, flag_words, at), low8);
-      const auto shadowed = hn::Ne(hn::And(f, hn::Set(di, kShadowed)), zero);
-      const auto edge = hn::Ne(hn::And(f, hn::Set(di, kEdge)), zero);
-      const auto dropped = hn::Lt(hn::Load(di, edge_bits), hn::Set(di, static_cast<std::int32_t>(in.edge_threshold)));
-      dead = hn::Or(dead, hn::Or(shadowed, hn::And(edge, dropped)));
-    }
-    if (in.lost != nullptr) {
-      const auto window = hn::Add(hn::Mul(hn::ShiftRight<2>(sv), hn::Set(di, in.lost_stride)), hn::ShiftRight<2>(su));
-      dead = hn::Or(dead, hn::Ne(hn::And(hn::GatherOffset(di, lost_words, window), low8), zero));
-    }
-    auto z = hn::ConvertTo(df, z_mm);
-    if (in.sigma_mm != nullptr) {
-      const auto mm = hn::ConvertTo(di, hn::Min(z, hn::Set(df, static_cast<float>(kDepthTableMm - 1))));
-      auto sigma = hn::GatherIndex(df, in.sigma_mm, mm);
-      if (in.angle_mm != nullptr) sigma = hn::Add(sigma, hn::Mul(hn::Mul(hn::GatherIndex(df, in.angle_mm, mm), angle_ratio), angle_ratio));
-      if (in.step_per_mm2 > 0) {
-        const auto step_mm = hn::Mul(hn::Mul(z, z), hn::Set(df, in.step_per_mm2));
-        const auto variance = hn::Sub(hn::Mul(sigma, sigma), hn::Mul(hn::Mul(step_mm, step_mm), hn::Set(df, 1.0f / 12.0f)));
-        sigma = hn::Sqrt(hn::Max(variance, hn::Zero(df)));
-      }
-      z = hn::Add(z, hn::Mul(hn::Mul(sigma_scale, sigma), hn::GatherIndex(df, in.normal, hn::Load(di, axial_index))));
-    }
-    hn::Vec<decltype(di)> result;
-    if (in.quantized != nullptr) {
-      const auto mm = hn::ConvertTo(di, hn::Add(z, half));
-      const auto positive = hn::Gt(mm, zero);
-      const auto far = hn::And(positive, hn::Gt(mm, hn::Set(di, kDepthTableMm - 1)));
-      const auto tabled = hn::AndNot(far, positive);
-      result = hn::IfThenElseZero(tabled, hn::GatherIndex(di, in.quantized, hn::IfThenElseZero(tabled, mm)));
-      result = hn::IfThenZeroElse(dead, result);
-      const auto beyond = hn::AndNot(dead, far);
-      if (!hn::AllFalse(di, beyond)) {
-        // Beyond the table (16 m and more): as NoisyDepthPixel does, one lane at a time.
-        hn::Store(z, df, noisy);
-        hn::Store(result, di, depth);
-        hn::Store(hn::VecFromMask(di, beyond), di, lane_beyond);
-        for (int l = 0; l < lanes; ++l) {
-          if (lane_beyond[l] != 0) depth[l] = QuantizedMm(in.fb, in.step, noisy[l]);
-        }
-        result = hn::Load(di, depth);
-      }
-    } else {
-      const auto in_range = hn::And(hn::Ge(z, half), hn::Lt(z, hn::Set(df, 65535.5f)));
-      result = hn::IfThenZeroElse(dead, hn::IfThenElseZero(hn::RebindMask(di, in_range), hn::ConvertTo(di, hn::Add(z, half))));
-    }
-    hn::StoreU(hn::DemoteTo(du16, result), du16, out + u0);
+    const auto dead = DeadLanes(in, at, su, sv, hn::Or(hn::Not(has_return), hn::Eq(z_mm, zero)), edge_bits);
+    const auto z = AxialNoise(in, hn::ConvertTo(df, z_mm), angle_ratio, axial_index);
+    hn::StoreU(hn::DemoteTo(du16, QuantizedLanes(in, z, dead)), du16, out + u0);
   }
   // The last pixels of a row that is not a whole number of vectors.
   for (int u = u0; u < w; ++u) out[u] = row[u] == 0 ? kNoDepth : NoisyDepthPixel(in, u, v, bits[u]);
