@@ -20,6 +20,7 @@ add_executable(pipeline_tests
   pipeline/geometry/rig_formats_test.cpp
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp
+  pipeline/input/frame_source_test.cpp
   pipeline/input/playback_clock_test.cpp
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/background_memory_test.cpp
@@ -113,6 +114,7 @@ add_executable(sim_tests
   sim/truth/open_truth_test.cpp
   sim/truth/simulated_dataset_test.cpp
   sim/truth/sweep_results_test.cpp
+  sim/truth/sweep_run_test.cpp
   sim/calibration/board_views_test.cpp
   sim/truth/sweep_test.cpp
   test_main.cpp

@@ -64,8 +64,6 @@ struct EvalOptions {
   GateOptions gates;      // --gate, --baseline, --junit, --summary
   bool progress = true;  // the progress line on stderr
 };
-// Runs the evaluation and returns eval's JSON (docs/commands.md, "halfdr eval"), without writing it.
-nlohmann::json Evaluate(const EvalOptions& options);
 // Evaluate, then the summary table, the JSON file and the report.
 void RunEval(const EvalOptions& options);
 

@@ -107,15 +107,7 @@ std::unique_ptr<TruthSource> OpenTruthSource(const EvalOptions& options) {
 nlohmann::json EvaluateFrames(const EvalOptions& options, std::unique_ptr<TruthSource> source,
                               std::vector<ReportFrame>* report_frames, const std::string& video_path) {
   std::unique_ptr<RobotModel> loaded;
-  const RobotModel* robot = source->robot();
-  if (robot == nullptr && !options.use_masks) {
-    if (source->robot_urdf().empty()) {
-      throw InputError(options.dataset + ": the dataset has no robot (no robot: section in dataset.yaml); evaluate it "
-                       "with --use-masks, on its CAMERA_arm_mask images");
-    }
-    loaded = std::make_unique<RobotModel>(RobotModel::Load(source->robot_urdf()));
-    robot = loaded.get();
-  }
+  const RobotModel* robot = SourceRobot(*source, options.use_masks, options.dataset, &loaded);
   const ResolvedParams resolved = ResolvePipelineParams(options.pipeline);
   EvaluationOptions evaluation;
   evaluation.params = resolved.params;
@@ -170,8 +162,6 @@ nlohmann::json EvaluateFrames(const EvalOptions& options, std::unique_ptr<TruthS
 }
 
 }  // namespace
-
-nlohmann::json Evaluate(const EvalOptions& options) { return EvaluateFrames(options, OpenTruthSource(options), nullptr, ""); }
 
 void RunEval(const EvalOptions& options) {
   std::unique_ptr<TruthSource> source = OpenTruthSource(options);

@@ -57,13 +57,7 @@ RunInput OpenRunInput(const RunOptions& options) {
     const FrameRange range = ParseFrames(options.frames, in.scene->orbit.num_frames());
     in.source = std::make_unique<sim::SimulatorFrameSource>(*in.scene, range.begin, range.end);
   }
-  if (!in.robot && !options.use_masks) {
-    if (in.source->urdf_path().empty()) {
-      throw InputError(options.input + ": the dataset has no robot (no robot: section in dataset.yaml); run it with "
-                       "--use-masks, on its CAMERA_arm_mask images");
-    }
-    in.robot = std::make_unique<RobotModel>(RobotModel::Load(in.source->urdf_path()));
-  }
+  if (!in.robot) in.robot = LoadSourceRobot(in.source->urdf_path(), options.use_masks, options.input, "run");
   // Without a past image the pixels no side camera sees stay black (the pipeline notes it).
   if (!in.past.present() && in.live == nullptr) in.past = in.source->PastView();
   return in;

@@ -25,6 +25,7 @@
 #include "halfdr/eval/figure_text.h"
 #include "halfdr/sim/truth/sweep.h"
 #include "halfdr/sim/truth/sweep_results.h"
+#include "halfdr/sim/truth/sweep_run.h"
 
 namespace halfdr::cli {
 
@@ -142,21 +143,6 @@ void ApplySweepGates(const SweepGates& gates, const GateOptions& options, const 
   ApplyGates(gates.file, options, gated);
 }
 
-// The evaluation a run of the grid asks for.
-EvalOptions RunOptions(const Run& run, const Grid& grid) {
-  EvalOptions options;
-  options.scene = run.scene->path.string();
-  options.frames = grid.frames;
-  options.every = grid.every;
-  options.pipeline.mode = run.mode;
-  options.pipeline.params_file = grid.parameters_path.string();
-  options.sensor = run.sensor;
-  options.noise_level = run.noise_level;
-  options.seed = run.seed;
-  options.progress = false;
-  return options;
-}
-
 void RunSweep(const std::string& grid_file, const std::string& out_file, const std::string& shard_text, bool list,
               const GateOptions& gate_options) {
   const Shard shard = shard_text.empty() ? Shard{} : sim::ParseShard(shard_text);
@@ -202,7 +188,9 @@ void RunSweep(const std::string& grid_file, const std::string& out_file, const s
   for (const Run* run : todo) {
     nlohmann::json figures;
     try {
-      figures = sim::Figures(Evaluate(RunOptions(*run, grid)));
+      std::vector<std::string> warnings;
+      figures = sim::EvaluateRun(*run, grid, [](int) { ThrowIfStopped("nothing of the run written"); }, &warnings);
+      for (const std::string& warning : warnings) std::fprintf(stderr, "halfdr: warning: %s\n", warning.c_str());
     } catch (const InputError& e) {
       throw InputError("sweep run \"" + run->id + "\": " + e.what());
     } catch (const Interrupted& e) {

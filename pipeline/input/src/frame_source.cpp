@@ -32,4 +32,14 @@ bool DatasetFrameSource::Next(Triplet* triplet) {
   return true;
 }
 
+std::unique_ptr<RobotModel> LoadSourceRobot(const std::filesystem::path& urdf_path, bool use_masks,
+                                            const std::string& source, const std::string& command) {
+  if (use_masks) return nullptr;
+  if (urdf_path.empty()) {
+    throw InputError(source + ": the dataset has no robot (no robot: section in dataset.yaml); " + command +
+                     " it with --use-masks, on its CAMERA_arm_mask images");
+  }
+  return std::make_unique<RobotModel>(RobotModel::Load(urdf_path));
+}
+
 }  // namespace halfdr

@@ -8,6 +8,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
+#include "halfdr/input/frame_source.h"
 #include "halfdr/method/params.h"
 
 namespace halfdr {
@@ -20,6 +21,13 @@ std::array<double, 2> SideFocalBaselines(const Rig& rig) {
     if (rig.has(side)) fb[side == CameraRole::kLeft ? 0 : 1] = rig.camera(side).intrinsics().fx * a.baseline_mm;
   }
   return fb;
+}
+
+const RobotModel* SourceRobot(const TruthSource& source, bool use_masks, const std::string& where,
+                              std::unique_ptr<RobotModel>* loaded) {
+  if (source.robot() != nullptr) return source.robot();
+  *loaded = LoadSourceRobot(source.robot_urdf(), use_masks, where, "evaluate");
+  return loaded->get();
 }
 
 EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const EvaluationOptions& options,

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -21,6 +22,7 @@
 #include "halfdr/input/dataset.h"
 #include "halfdr/input/rgbd_view.h"
 #include "halfdr/geometry/rig.h"
+#include "halfdr/robot/robot_model.h"
 
 namespace halfdr {
 
@@ -68,5 +70,12 @@ class DatasetFrameSource final : public FrameSource {
   bool use_masks_;
   int next_ = 0;
 };
+
+// The robot model a source's frames are posed with, loaded from its URDF (urdf_path); none
+// (nullptr) with use_masks, when the frames' arm masks stand in for it. Throws InputError
+// naming `source` when it has no robot and no masks are asked for; `command` is what the
+// message tells the user to do with --use-masks ("run", "evaluate").
+std::unique_ptr<RobotModel> LoadSourceRobot(const std::filesystem::path& urdf_path, bool use_masks,
+                                            const std::string& source, const std::string& command);
 
 }  // namespace halfdr

@@ -5,6 +5,7 @@
 // scores accumulated per mode. What `halfdr eval` and `halfdr sweep` run.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,12 @@ struct EvaluationResult {
 EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const EvaluationOptions& options,
                           const std::function<void(const EvaluatedFrame&)>& on_frame = {},
                           const std::function<void(int)>& on_progress = {});
+
+// The robot a truth source's frames are posed with: its own (TruthSource::robot), else the
+// model its URDF names, loaded into *loaded; none (nullptr) with use_masks. Throws InputError
+// naming `where` (the dataset) when it has neither (LoadSourceRobot).
+const RobotModel* SourceRobot(const TruthSource& source, bool use_masks, const std::string& where,
+                              std::unique_ptr<RobotModel>* loaded);
 
 // When the true background last changed at each center pixel (TruthFrame::last_change_s),
 // from the frames in order: a pixel of the changed region changes at the first frame it is
