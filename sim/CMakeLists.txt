@@ -28,6 +28,7 @@ add_library(halfdr_sim SHARED
   src/truth/simulated_dataset.cpp
   src/truth/sweep.cpp
   src/truth/sweep_results.cpp
+  src/truth/sweep_report.cpp
   src/truth/sweep_run.cpp
 )
 add_library(halfdr::sim ALIAS halfdr_sim)

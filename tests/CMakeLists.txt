@@ -10,6 +10,7 @@ endif()
 
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
+  pipeline/common/csv_test.cpp
   pipeline/common/format_test.cpp
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
@@ -61,6 +62,7 @@ add_executable(testbench_tests
   testbench/eval/reprojection_test.cpp
   testbench/eval/stereo_import_test.cpp
   testbench/report/report_test.cpp
+  testbench/report/speed_targets_test.cpp
   testbench/report/svg_chart_test.cpp
   test_main.cpp
   test_support.cpp
@@ -114,6 +116,7 @@ add_executable(sim_tests
   sim/truth/open_truth_test.cpp
   sim/truth/simulated_dataset_test.cpp
   sim/truth/sweep_results_test.cpp
+  sim/truth/sweep_report_test.cpp
   sim/truth/sweep_run_test.cpp
   sim/calibration/board_views_test.cpp
   sim/truth/sweep_test.cpp

@@ -1,5 +1,5 @@
 add_executable(halfdr halfdr_main.cpp robot_command.cpp rig_command.cpp orbit_command.cpp demo_command.cpp
-  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp scene_command.cpp texture_command.cpp bench_command.cpp bench_targets.cpp
+  render_command.cpp run_command.cpp image_writer.cpp record_command.cpp live_input.cpp live_view.cpp eval_command.cpp scene_command.cpp texture_command.cpp bench_command.cpp
   sensor_command.cpp sweep_command.cpp report_command.cpp pipeline_options.cpp import_command.cpp calibrate_command.cpp cli_checks.cpp stop_signals.cpp
   run_input.cpp serve_command.cpp video_out.cpp view_command.cpp gate_command.cpp gate_output.cpp ${CMAKE_CURRENT_BINARY_DIR}/serve_page.cpp)
 # The command files share one heavy set of headers (CLI11, nlohmann-json, OpenCV, the

@@ -1,6 +1,6 @@
 // halfdr bench: runs the benchmark programs built beside this binary (Google Benchmark),
 // passing every further argument on (for example --benchmark_filter=RenderSet), then prints
-// the table of speed targets (bench_targets.h) from their results.
+// the table of speed targets (halfdr/report/speed_targets.h) from their results.
 
 #include <unistd.h>
 
@@ -14,9 +14,9 @@
 
 #include <sys/wait.h>
 
-#include "bench_targets.h"
 #include "commands.h"
 #include "halfdr/common/error.h"
+#include "halfdr/report/speed_targets.h"
 
 namespace halfdr::cli {
 

@@ -1,11 +1,12 @@
 // halfdr orbit: check an orbit file against a robot and sample it at the sensors' rate.
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "halfdr/common/csv.h"
+#include "halfdr/common/files.h"
 #include "halfdr/common/format.h"
 #include "halfdr/common/error.h"
 #include "halfdr/geometry/pose.h"
@@ -38,26 +39,33 @@ void AddOrbitCommand(CLI::App& app) {
                  options->orbit.c_str(), orbit.keyframes().size(), orbit.start_s(), orbit.end_s(), orbit.num_frames(),
                  orbit.rate_hz());
     if (options->csv.empty()) return;
-    std::ofstream file;
-    if (!to_stdout) {
-      file.open(options->csv);
-      if (!file) throw InputError(options->csv + ": cannot open the file for writing");
-    }
-    std::ostream& csv = to_stdout ? std::cout : file;
-    csv << "frame,t_s";
-    for (const std::string& name : robot.position_names()) csv << "," << name << "_deg";
-    csv << "\n";
-    // Every number in its shortest form that reads back exactly: a frame's time must not
-    // round to after the frame.
+    // To standard output a line at a time (a pipe's reader starts on the first), to a file
+    // whole (WriteTextFile). Every number reads back exactly (CsvNumber): a frame's time
+    // must not round to after the frame.
+    std::string text;
+    const auto emit = [&](const CsvRow& row) {
+      if (to_stdout) {
+        std::cout << row.Line();
+      } else {
+        text += row.Line();
+      }
+    };
+    CsvRow header({"frame", "t_s"});
+    for (const std::string& name : robot.position_names()) header.Text(name + "_deg");
+    emit(header);
     for (int frame = 0; frame < orbit.num_frames(); ++frame) {
       const double t = orbit.FrameTime(frame);
       const Eigen::VectorXd q = orbit.RobotPositions(robot, t);
-      csv << frame << "," << FormatNumber(t);
-      for (Eigen::Index i = 0; i < q.size(); ++i) csv << "," << FormatNumber(RadToDeg(q[i]));
-      csv << "\n";
+      CsvRow row;
+      row.Integer(frame).Number(t);
+      for (Eigen::Index i = 0; i < q.size(); ++i) row.Number(RadToDeg(q[i]));
+      emit(row);
     }
-    csv.flush();
-    if (to_stdout) return;
+    if (to_stdout) {
+      std::cout.flush();
+      return;
+    }
+    WriteTextFile(options->csv, text, "the orbit CSV");
     std::printf("wrote %s\n", options->csv.c_str());
   });
 }

@@ -1,7 +1,7 @@
 # What every part uses: errors, files, formatting, YAML fields, the data path, the version,
 # SIMD dispatch, worker threads.
 halfdr_library(common
-  SOURCES src/data_path.cpp src/error.cpp src/files.cpp src/format.cpp src/images.cpp src/json_lines.cpp src/markup.cpp src/portable_libm.cpp
+  SOURCES src/csv.cpp src/data_path.cpp src/error.cpp src/files.cpp src/format.cpp src/images.cpp src/json_lines.cpp src/markup.cpp src/portable_libm.cpp
           src/simd.cpp src/version.cpp src/worker_threads.cpp src/yaml_fields.cpp
   PUBLIC Eigen3::Eigen yaml-cpp opencv_core nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb opencv_imgcodecs)

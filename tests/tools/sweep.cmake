@@ -226,7 +226,7 @@ elseif(SCENARIO STREQUAL "report")
   expect_file_text("${WORK}/made_up/by_noise_level.csv"
                    "noise_level,runs,${header}\n0.5,2,0.95,0.6,0.75,35,25,20,18,100,28\n2,1,0.8,0.6,0.25,20,15,10,8,300,18\n")
   expect_file_text("${WORK}/made_up/by_sensor.csv"
-                   "sensor,runs,${header}\nxtion,2,0.85,0.65,0.375,25,20,15,13,200,23\nperfect,1,1,0.5,1,40,n/a,20,18,n/a,n/a\n")
+                   "sensor,runs,${header}\nxtion,2,0.8500000000000001,0.6499999999999999,0.375,25,20,15,13,200,23\nperfect,1,1,0.5,1,40,n/a,20,18,n/a,n/a\n")
   file(READ "${WORK}/made_up/index.html" html)
   foreach(text "precision by noise_level</text>" "<polyline" "changed.psnr_db.pipeline by noise_level</text>")
     string(FIND "${html}" "${text}" found)

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "halfdr/common/images.h"
+#include "halfdr/common/csv.h"
 #include "halfdr/common/error.h"
 #include "halfdr/common/files.h"
 #include "halfdr/common/format.h"
@@ -139,9 +140,9 @@ DatasetWriter::DatasetWriter(const fs::path& dir, const Rig& rig, const fs::path
 
   csv_.open(dir_ / "frames.csv");
   if (!csv_) throw InputError((dir_ / "frames.csv").string() + ": cannot write the file");
-  csv_ << "frame,timestamp_us";
-  for (const std::string& joint : info_.joint_names) csv_ << "," << joint << "_rad";
-  csv_ << "\n" << std::flush;
+  CsvRow header({"frame", "timestamp_us"});
+  for (const std::string& joint : info_.joint_names) header.Text(joint + "_rad");
+  csv_ << header.Line() << std::flush;
 }
 
 void DatasetWriter::WritePastView(const RgbdView& past) {
@@ -165,15 +166,10 @@ void DatasetWriter::WriteFrame(const FrameRecord& record,
   for (const auto& [name, image] : images) WritePng(temp_dir / (name + ".png"), *image);
   fs::rename(temp_dir, final_dir, error);
   if (error) throw InputError(final_dir.string() + ": cannot move the frame into place: " + error.message());
-  char line[64];
-  std::snprintf(line, sizeof line, "%d,%lld", record.index, static_cast<long long>(record.timestamp_us));
-  csv_ << line;
-  for (Eigen::Index j = 0; j < record.q.size(); ++j) {
-    char value[32];
-    std::snprintf(value, sizeof value, ",%.17g", record.q[j]);
-    csv_ << value;
-  }
-  csv_ << "\n" << std::flush;
+  CsvRow line;
+  line.Integer(record.index).Integer(record.timestamp_us);
+  for (Eigen::Index j = 0; j < record.q.size(); ++j) line.Number(record.q[j]);
+  csv_ << line.Line() << std::flush;
   if (!csv_) throw InputError((dir_ / "frames.csv").string() + ": cannot write the file");
   ++frames_written_;
 }

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "halfdr/common/csv.h"
 #include "halfdr/common/format.h"
 #include "halfdr/common/json_lines.h"
 #include "halfdr/eval/figure_text.h"
@@ -153,15 +154,6 @@ Mean MeanOf(const std::vector<Result>& results, const Figure& f, std::size_t a, 
   return mean;
 }
 
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-std::string CsvNumber(double v) { return CsvText(v); }
-
 std::vector<Result> ReadAllResults(const std::vector<std::string>& files, const Notify& notify) {
   std::vector<Result> results;
   ProblemList problems;
@@ -211,20 +203,19 @@ std::vector<Figure> ReportFigures(const std::vector<Result>& results) {
 }
 
 std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Figure>& figures) {
-  std::ostringstream csv;
-  csv << "run";
-  for (const Axis& axis : kAxes) csv << "," << axis.key;
-  csv << ",frames,every";
-  for (const Figure& f : figures) csv << "," << f.column;
-  csv << "\n";
+  CsvRow header({"run"});
+  for (const Axis& axis : kAxes) header.Text(axis.key);
+  header.Text("frames").Text("every");
+  for (const Figure& f : figures) header.Text(f.column);
+  std::string csv = header.Line();
   for (const Result& r : results) {
-    csv << CsvField(r.run);
-    for (const std::string& value : r.axis) csv << "," << CsvField(value);
-    csv << "," << CsvField(r.frames) << "," << CsvField(r.every);
-    for (const Figure& f : figures) csv << "," << CsvText(FigureOf(r.figures, f.path));
-    csv << "\n";
+    CsvRow row({r.run});
+    for (const std::string& value : r.axis) row.Text(value);
+    row.Text(r.frames).Text(r.every);
+    for (const Figure& f : figures) row.Text(CsvText(FigureOf(r.figures, f.path)));
+    csv += row.Line();
   }
-  return csv.str();
+  return csv;
 }
 
 }  // namespace halfdr::sim

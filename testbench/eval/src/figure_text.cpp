@@ -1,5 +1,7 @@
 #include "halfdr/eval/figure_text.h"
 
+#include "halfdr/common/csv.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -45,9 +47,7 @@ std::string TableText(double value, int digits) { return TableText(FromDouble(va
 std::string CsvText(const FigureValue& figure) {
   if (figure.exact) return "inf";
   if (!figure.defined()) return "n/a";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", figure.value);
-  return text;
+  return CsvNumber(figure.value);
 }
 
 std::string CsvText(double value) { return CsvText(FromDouble(value)); }

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/csv.h"
 #include "halfdr/common/files.h"
 #include "halfdr/common/format.h"
 #include "halfdr/display/palette.h"
@@ -94,12 +95,14 @@ struct Series {
 // The per-frame CSV ("n/a" for an undefined figure, "inf" for an exact PSNR), and the
 // series the charts draw.
 Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eval) {
-  std::ostringstream csv;
+  std::string csv;
   const std::array<const char*, 7> kCsvFigures = {"precision",          "recall",           "class_c_detection",
                                                   "psnr_db.pipeline",   "psnr_db.past_only", "psnr_db.homography",
                                                   "psnr_db.inpaint"};
-  csv << "frame,t_s,mode,precision,recall,class_c_detection,psnr_pipeline_db,psnr_past_only_db,psnr_homography_db,"
-         "psnr_inpaint_db,green,red,blue,yellow,orange,magenta\n";
+  csv = CsvRow({"frame", "t_s", "mode", "precision", "recall", "class_c_detection", "psnr_pipeline_db",
+                "psnr_past_only_db", "psnr_homography_db", "psnr_inpaint_db", "green", "red", "blue", "yellow", "orange",
+                "magenta"})
+            .Line();
   Series series;
   std::vector<double>& t = series.t;
   std::map<std::string, std::vector<double>>& column = series.column;
@@ -118,10 +121,11 @@ Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eva
         }
         arm += classes[k];
       }
-      csv << f["frame"] << "," << FormatNumber(f.value("t_s", 0.0)) << "," << name;
-      for (const char* figure : kCsvFigures) csv << "," << CsvText(LookUpFigure(m, figure));
-      for (double c : classes) csv << "," << (arm > 0 ? CsvText(c / arm) : "n/a");
-      csv << "\n";
+      CsvRow row;
+      row.Integer(f["frame"].get<std::int64_t>()).Number(f.value("t_s", 0.0)).Text(name);
+      for (const char* figure : kCsvFigures) row.Text(CsvText(LookUpFigure(m, figure)));
+      for (double c : classes) row.Text(arm > 0 ? CsvText(c / arm) : "n/a");
+      csv += row.Line();
       column[name + "/precision"].push_back(LookUpFigure(m, "precision").value);
       column[name + "/recall"].push_back(LookUpFigure(m, "recall").value);
       column[name + "/psnr"].push_back(LookUpFigure(m, "psnr_db.pipeline").value);
@@ -136,7 +140,7 @@ Series WriteFrameCsv(const std::filesystem::path& dir, const nlohmann::json& eva
       }
     }
   }
-  WriteTextFile(dir / "per_frame.csv", csv.str());
+  WriteTextFile(dir / "per_frame.csv", csv);
   return series;
 }
 

@@ -119,8 +119,6 @@ TEST(SweepResultsTest, ResultsCsvHasARowPerRun) {
             "run,scene,sensor,noise_level,mode,seed,frames,every,precision,psnr_past_only_db\n"
             "s.yaml|xtion|0.5|paper|1,\"a,\"\"b\"\".yaml\",xtion,0.5,paper,1,0:10,2,0.25,n/a\n"
             "s.yaml|xtion|1|paper|1,s.yaml,xtion,1,paper,1,,,n/a,inf\n");
-  EXPECT_EQ(CsvNumber(1.0 / 3), "0.3333333333");
-  EXPECT_EQ(CsvField("plain"), "plain");
 }
 
 TEST(SweepResultsTest, ReadResultsReadsTheAxesAndSkipsACutLastLine) {

@@ -26,7 +26,7 @@ TEST(FigureTextTest, AnUndefinedFigureIsExactOrNotAvailable) {
   // Doubles: +infinity is a PSNR without error, NaN undefined.
   EXPECT_EQ(TableText(INFINITY, 1), "exact");
   EXPECT_EQ(TableText(NAN, 1), "n/a");
-  EXPECT_EQ(CsvText(1.0 / 3), "0.3333333333");
+  EXPECT_EQ(CsvText(1.0 / 3), "0.3333333333333333");
   EXPECT_EQ(CsvText(NAN), "n/a");
 }
 

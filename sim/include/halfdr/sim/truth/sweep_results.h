@@ -98,11 +98,6 @@ struct Mean {
 Mean MeanOf(const std::vector<Result>& results, const Figure& f, std::size_t a, const std::string& value,
             std::optional<std::size_t> b = std::nullopt, const std::string& group = "");
 
-// A CSV field: quoted, with its quotes doubled, when it holds a comma, quote or newline.
-std::string CsvField(const std::string& text);
-
-// A number as a CSV field (figure_text.h): to 10 significant digits, "n/a" when undefined.
-std::string CsvNumber(double v);
 
 // results.csv: a header, then one row per run: its id, axes, frames, every and figures.
 std::string ResultsCsv(const std::vector<Result>& results, const std::vector<Figure>& figures);

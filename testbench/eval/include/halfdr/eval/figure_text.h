@@ -25,7 +25,7 @@ FigureValue LookUpFigure(const nlohmann::json& figures, const std::string& path)
 // For tables: the value with `digits` decimals, "exact" or "n/a".
 std::string TableText(const FigureValue& figure, int digits);
 std::string TableText(double value, int digits);
-// For CSV: the value to ten significant digits, "inf" or "n/a".
+// For CSV: the value as CsvNumber writes it (halfdr/common/csv.h), "inf" (an exact figure) or "n/a".
 std::string CsvText(const FigureValue& figure);
 std::string CsvText(double value);
 

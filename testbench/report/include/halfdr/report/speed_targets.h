@@ -1,6 +1,7 @@
 #pragma once
 
-// The speed targets halfdr's benchmarks measure (README, "Measured"): each a figure computed
+// The speed targets halfdr's benchmarks measure (docs/speed.md#speed-targets; `halfdr
+// bench`): each a figure computed
 // from the real times of one or two benchmarks run together (a speed beside its reference
 // from the same run), its goal, and whether it was met.
 
@@ -8,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace halfdr::cli {
+namespace halfdr {
 
 struct TargetResult {
   std::string target;
@@ -29,4 +30,4 @@ std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times);
 // The targets as a table for the terminal.
 std::string FormatTargets(const std::vector<TargetResult>& results);
 
-}  // namespace halfdr::cli
+}  // namespace halfdr

@@ -1,17 +1,16 @@
-#include "bench_targets.h"
+#include "halfdr/report/speed_targets.h"
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <functional>
-#include <iterator>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
 
-namespace halfdr::cli {
+namespace halfdr {
 
 namespace {
 
@@ -117,8 +116,7 @@ double ToMilliseconds(double value, const std::string& unit) {
 }  // namespace
 
 void ReadBenchmarkTimes(const std::string& json_path, BenchmarkTimes* times) {
-  std::ifstream in(json_path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = ReadTextFile(json_path, "Google Benchmark's JSON output");
   // Google Benchmark writes NaN and Infinity bare (a counter's coefficient of variation when
   // it is 0 every time), which JSON has no word for.
   for (const char* word : {"-Infinity", "Infinity", "NaN"}) {
@@ -185,4 +183,4 @@ std::string FormatTargets(const std::vector<TargetResult>& results) {
   return out;
 }
 
-}  // namespace halfdr::cli
+}  // namespace halfdr
