@@ -191,6 +191,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # and scenes from any working directory.
 set(HALFDR_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The libraries compile as unity builds, in batches of 8 files: most of a file's compile time
+# is the headers it shares with its neighbours (OpenCV, Eigen, yaml-cpp, nlohmann-json). A
+# file that includes itself again (Highway's per-target code, HWY_TARGET_INCLUDE) is
+# compiled alone (SKIP_UNITY_BUILD_INCLUSION).
+set(HALFDR_UNITY UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+
 # halfdr_library(NAME SOURCES files... [PUBLIC targets...] [PRIVATE targets...]): one folder
 # of the code (include/halfdr/NAME/ for its headers, src/ for the rest) as the shared library
 # halfdr_NAME, exported as halfdr::NAME. It sees only its own headers and those of the
@@ -200,7 +206,7 @@ function(halfdr_library name)
   cmake_parse_arguments(arg "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(halfdr_${name} SHARED ${arg_SOURCES})
   add_library(halfdr::${name} ALIAS halfdr_${name})
-  set_target_properties(halfdr_${name} PROPERTIES EXPORT_NAME ${name})
+  set_target_properties(halfdr_${name} PROPERTIES EXPORT_NAME ${name} ${HALFDR_UNITY})
   target_include_directories(halfdr_${name}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -42,6 +42,8 @@ target_link_libraries(halfdr_sim
 # (No fused multiply-adds anywhere, as the top-level CMakeLists.txt says: each lane rounds as
 # the scalar shading and noise do, and a hit's distance as ExactHit computes it.)
 target_include_directories(halfdr_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(halfdr_sim PROPERTIES ${HALFDR_UNITY})
+set_source_files_properties(src/sensor/noise_lanes.cpp src/render/shade_lanes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 halfdr_install_rpath(halfdr_sim ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS halfdr_sim EXPORT halfdrTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -6,3 +6,4 @@ halfdr_library(method
           src/rectified_search.cpp src/params.cpp src/visibility.cpp
   PUBLIC halfdr_input
   PRIVATE opencv_imgproc opencv_photo TBB::tbb)
+set_source_files_properties(src/landing_scan.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -14,6 +14,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
+#include "halfdr/geometry/pose.h"
 
 namespace halfdr {
 
@@ -28,7 +29,6 @@ constexpr int kMinViews = 4;            // calibrateCamera with five distortion 
 // and the SVD of a 738 x 738 matrix per step was most of a 120-view calibration's time.
 constexpr int kCalibrationSolver = cv::CALIB_USE_LU;
 constexpr double kFrontalDeg = 10.0;    // views all nearer frontal than this: f is poorly determined
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 std::vector<cv::Point3f> BoardPoints(const Checkerboard& board) {
   std::vector<cv::Point3f> points;

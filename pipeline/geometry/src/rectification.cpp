@@ -12,6 +12,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
+#include "halfdr/geometry/pose.h"
 
 namespace halfdr {
 
@@ -19,7 +20,6 @@ namespace {
 
 constexpr double kMaxViewAngleDeg = 60.0;
 constexpr double kMaxSize = 2.0;  // rectified size over the center image's, per direction
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 
 // The smallest pinhole image, with the real camera's focal lengths, that holds every ray
 // added (as x/z, y/z), with a pixel to spare on each side. Its principal point keeps the

@@ -48,7 +48,7 @@ struct SideRow {
 
 // The rows of the center arm: its mask, and the arm's disparity per pixel for the side
 // camera's baseline (the background must have less).
-struct CenterRow {
+struct CenterArm {
   const std::uint8_t* mask = nullptr;
   const float* arm_depth_m = nullptr;
   const std::uint16_t* measured_depth_mm = nullptr;  // may be null
@@ -100,7 +100,7 @@ bool OneSurface(const SideRow& side, int width, int i, double d0, double d1, dou
          (i + 2 < width && side.Valid(i + 2) && std::abs(disparity(i + 2) - d1 - step) <= agree);
 }
 
-void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
+void ZeroCrossingRow(const CenterArm& center, const SideRow& side, int width, const HiddenAreaParams& params,
                      const ArmSpan& span, RowMatches* out) {
   const double far_disparity = FarDisparity(side, params);
   const std::vector<float>& inverse = InverseDepthTable();
@@ -159,7 +159,7 @@ void ZeroCrossingRow(const CenterRow& center, const SideRow& side, int width, co
   }
 }
 
-void PaperRow(const CenterRow& center, const SideRow& side, int width, const HiddenAreaParams& params,
+void PaperRow(const CenterArm& center, const SideRow& side, int width, const HiddenAreaParams& params,
               FirstLandingFn first_landing, RowMatches* out) {
   const double far_disparity = FarDisparity(side, params);
   const std::vector<float>& inverse = InverseDepthTable();
@@ -253,8 +253,8 @@ void CheckSide(const SideImages& side, const char* name, const cv::Size& size, b
   if (!(side.baseline_m > 0)) problems->Add(prefix + "baseline (" + FormatNumber(side.baseline_m) + " m) should be positive");
 }
 
-CenterRow GridRow(const CenterGrid& grid, int v) {
-  CenterRow row;
+CenterArm GridRow(const CenterGrid& grid, int v) {
+  CenterArm row;
   row.mask = grid.mask.ptr<std::uint8_t>(v);
   row.arm_depth_m = grid.arm_depth_m.empty() ? nullptr : grid.arm_depth_m.ptr<float>(v);
   row.measured_depth_mm = grid.measured_depth_mm.empty() ? nullptr : grid.measured_depth_mm.ptr<std::uint16_t>(v);
@@ -268,7 +268,7 @@ std::vector<RowArm> RowArms(const CenterGrid& grid, const cv::Rect& region) {
   const int w = grid.mask.cols;
   const cv::Rect r = region.empty() ? cv::Rect(0, 0, w, grid.mask.rows) : region & cv::Rect(0, 0, w, grid.mask.rows);
   for (int v = r.y; v < r.y + r.height; ++v) {
-    const CenterRow center = GridRow(grid, v);
+    const CenterArm center = GridRow(grid, v);
     RowArm& row = rows[static_cast<std::size_t>(v)];
     row.first = w;
     for (int u = r.x; u < r.x + r.width; ++u) {
@@ -304,7 +304,7 @@ void MatchSide(const CenterGrid& grid, const std::vector<RowArm>& rows, const Si
                              ? w
                              : focal_px * images.baseline_m * 1e3 / row.nearest_arm_mm;
     matches.Reset(w, span.first, span.last);
-    const CenterRow center = GridRow(grid, v);
+    const CenterArm center = GridRow(grid, v);
     SideRow side;
     side.color = images.color_bgr.ptr<cv::Vec3b>(v);
     side.depth_mm = images.depth_mm.ptr<std::uint16_t>(v);

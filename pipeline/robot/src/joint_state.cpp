@@ -33,7 +33,7 @@ Eigen::VectorXd TrajectoryJointSource::At(std::int64_t timestamp_us) {
 
 struct StreamJointSource::Shared {
   struct Sample {
-    std::int64_t t_us;
+    std::int64_t t_us = 0;
     Eigen::VectorXd q;
   };
   std::mutex mutex;

@@ -210,6 +210,8 @@ std::string KindDescription(const std::string& kind) {
   throw InputError("scene kind \"" + kind + "\": expected one of " + known);
 }
 
+namespace {
+
 // One generated scene's bodies and scatter, kind by kind. Each kind draws its numbers from
 // the scene's stream in its own order: the same kind and seed give the same scene.
 class KindBuilder {
@@ -379,6 +381,8 @@ class KindBuilder {
   Draw draw_;
   const fs::path& out_;
 };
+
+}  // namespace
 
 std::vector<fs::path> GenerateScene(const std::string& kind, std::uint64_t seed, const fs::path& out,
                                     const SceneAssets& assets) {

@@ -13,6 +13,8 @@ namespace halfdr {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
 inline constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
+// Degrees per radian, for angles shown in degrees (a product rounds unlike RadToDeg's quotient).
+inline constexpr double kDegPerRad = 180.0 / kPi;
 
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy_rad);
 // The inverse of RotationFromRpy, with pitch in [-pi/2, pi/2].
