@@ -21,6 +21,7 @@ Grid OneFrameGrid(const ScratchDir& dir, const std::string& extra = "") {
 }
 
 TEST(EvaluateRunTest, EachRunIsScoredInItsOwnModeOverTheGridsFrames) {
+  SKIP_WITHOUT_OSMESA();  // the arm area
   const ScratchDir dir;
   const Grid grid = OneFrameGrid(dir);
   const std::vector<sim::Run> runs = ListRuns(grid);
@@ -41,6 +42,7 @@ TEST(EvaluateRunTest, EachRunIsScoredInItsOwnModeOverTheGridsFrames) {
 }
 
 TEST(EvaluateRunTest, TheGridsParametersFileIsEveryRunsPipeline) {
+  SKIP_WITHOUT_OSMESA();  // the arm area
   const ScratchDir dir;
   dir.Write("off.yaml", "params:\n  margin_px: 40\n");
   const Grid grid = OneFrameGrid(dir);
@@ -52,6 +54,7 @@ TEST(EvaluateRunTest, TheGridsParametersFileIsEveryRunsPipeline) {
 }
 
 TEST(EvaluateRunTest, AProgressCallbackThatThrowsStopsTheRun) {
+  SKIP_WITHOUT_OSMESA();  // the arm area
   const ScratchDir dir;
   const Grid grid = OneFrameGrid(dir);
   std::vector<std::string> warnings;
