@@ -71,6 +71,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(console_bridge REQUIRED)
 # Boost.Beast and Asio (headers only): halfdr serve's HTTP and WebSocket server.
 find_package(Boost 1.74 REQUIRED)

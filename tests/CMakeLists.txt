@@ -12,6 +12,7 @@ endif()
 add_executable(pipeline_tests
   pipeline/common/csv_test.cpp
   pipeline/common/format_test.cpp
+  pipeline/common/images_test.cpp
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp

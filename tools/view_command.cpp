@@ -59,9 +59,7 @@ std::string KindOf(const std::string& path, const ViewOptions& options) {
 }
 
 cv::Mat Read(const std::string& path, const std::string& what) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw InputError(path + ": cannot read the image (missing or not an image file); expected " + what);
-  return image;
+  return ReadImage(path, cv::IMREAD_UNCHANGED, what);
 }
 
 cv::Mat ReadTyped(const std::string& path, int type, const std::string& what) {

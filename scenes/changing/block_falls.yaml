@@ -22,7 +22,8 @@ scene:
       box_m: [0.02, 1.0, 0.8]
       pose: {xyz_m: [0.71, 0, 0.4]}
       material: brick_picture
-  # Three blocks on the floor, and a fourth left above the first,
+  # Three blocks on the floor (none inside another: scene check refuses that), and a fourth
+  # left above the first,
   # 4 cm above it and more than half of it overhanging: it drops onto the edge and
   # topples off the pile once the sequence starts.
   debris:
@@ -32,7 +33,7 @@ scene:
     poses:
       - {xyz_m: [0.333, 0.028, 0.050], rpy_deg: [0, 0, -24.1]}
       - {xyz_m: [0.367, -0.258, 0.050], rpy_deg: [0, 0, 18.1]}
-      - {xyz_m: [0.560, 0.000, 0.050], rpy_deg: [0, 0, 10.0]}
+      - {xyz_m: [0.585, 0.000, 0.050], rpy_deg: [0, 0, 10.0]}
       - {xyz_m: [0.390, 0.156, 0.190], rpy_deg: [0, 0, -24.1]}
   lights:
     - {direction: [0.4, -0.3, -1.0], intensity: 0.6}

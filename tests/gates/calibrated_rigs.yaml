@@ -1,6 +1,8 @@
 # The paper scene, every frame, zero-crossing mode, on rigs the pipeline serves rectified
-# (scenes/rigs: misaligned, toed in, distorted) and on the paper rig's calibration
-# (accuracy.*_rig, accuracy.calibrated_rig; docs/method.md#calibrated-rigs). The goals: at
+# (scenes/rigs: misaligned, toed in, distorted), on a parallel rig with unequal baselines
+# and off-center principal points (unequal: 0.9988 / 0.9944 / 0.9984, 44.8 dB, 24.8 dB over
+# homography, 25.9 over inpainting) and on the paper rig's calibration (accuracy.*_rig,
+# accuracy.calibrated_rig; docs/method.md#calibrated-rigs). The goals: at
 # least 0.99 / 0.985 / 0.95, and no figure more than 0.005 below the ideal rig's on the
 # same frames (0.9956, 0.9940, 0.9920 on all 271 frames): so 0.9906, 0.9890, 0.9870.
 # Measured (worst of the four rigs): 0.99121 (toed in), 0.98996 (distorted), 0.98718 (toed

@@ -30,9 +30,10 @@ if(NOT left STREQUAL "000140")
   message(FATAL_ERROR "after --overwrite ds/frames holds ${left}; expected only 000140")
 endif()
 
-# A post where the gripper comes down on the pile: the arm hits it, and render says when.
+# A post standing on the pile where the gripper comes down (its foot on the top block, at
+# z = 0.2 m): the arm hits it, and render says when.
 file(READ "${SCENE}" scene)
-string(REPLACE "  bodies:\n" "  bodies:\n    - {name: post, box_m: [0.12, 0.12, 0.7], pose: {xyz_m: [0.35, 0.02, 0.35]}, material: debris}\n"
+string(REPLACE "  bodies:\n" "  bodies:\n    - {name: post, box_m: [0.12, 0.12, 0.7], pose: {xyz_m: [0.35, 0.02, 0.55]}, material: debris}\n"
        scene "${scene}")
 file(WRITE "${WORK}/post.yaml" "${scene}")
 halfdr(render --scene post.yaml --frames 120:150 --every 5 --out post)

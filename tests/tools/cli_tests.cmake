@@ -152,11 +152,13 @@ add_test(NAME cli.gate_semantics
 # calibrated-rigs issue's: at least 0.99 / 0.985 / 0.95, and no figure more than 0.005 below
 # the ideal rig's on the same frames (0.9956, 0.9940, 0.9920 on all 271 frames): so 0.9906,
 # 0.9890, 0.9870. Measured: misaligned 0.9914 / 0.9903 / 0.9881, toed in 0.9912 / 0.9905 /
-# 0.9872, distorted 0.9942 / 0.9900 / 0.9913.
+# 0.9872, distorted 0.9942 / 0.9900 / 0.9913. The unequal rig (parallel, its side sensors
+# 0.15 m and 0.26 m from the center, principal points off center) holds each side's own
+# baseline: 0.9988 / 0.9944 / 0.9984, 44.8 dB.
 # Under the sanitizers (the build that looks for memory errors, four times slower) the
-# three rigs run through the same code on frames 130 to 132 without gates; the gates run in
+# rigs run through the same code on frames 130 to 132 without gates; the gates run in
 # the plain build.
-foreach(rig misaligned toed_in distorted)
+foreach(rig misaligned toed_in distorted unequal)
   if(HALFDR_SANITIZE)
     add_test(NAME accuracy.${rig}_rig_runs
              COMMAND $<TARGET_FILE:halfdr> eval --scene ${paper_scene} --frames 130:133 --mode zero-crossing
@@ -171,7 +173,8 @@ foreach(rig misaligned toed_in distorted)
                    -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${rig}_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
-  set_tests_properties(accuracy.${rig}_rig PROPERTIES LABELS accuracy TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
+  # Long (label long), as the calibration gates below: every frame of the paper scene, each.
+  set_tests_properties(accuracy.${rig}_rig PROPERTIES LABELS "accuracy;long" TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 endforeach()
 
 # Calibration from simulated images (docs/method.md#calibration): 120 views of the board

@@ -67,6 +67,14 @@ scatter 20000 >debris_20000.yaml
 scatter 1000000000 >debris_1e9.yaml
 scatter 2.5 >debris_fraction.yaml
 printf 'params:\n  alpha: 0.5\n  alpha: 0.7\n' >params_dup.yaml
+# Values that parse but no rig, lens, sensor or pile can have.
+sed '0,/rpy_deg: \[0, 35, 0\]/s//rpy_deg: [0, 1e30, 0]/' "$rig" >rig_rotation.yaml
+sed '0,/cx: 319.5/s//cx: 1e6/' "$rig" >rig_cx.yaml
+sed '0,/distortion: \[0, 0, 0, 0, 0\]/s//distortion: [1e3, 0, 0, 0, 0]/' "$rig" >rig_distortion.yaml
+sed 's/sensor: {model: perfect}/sensor: {model: perfect, max_depth_m: 1e30}/' scene.yaml >sensor_range.yaml
+sed 's/- {xyz_m: \[0.36708, -0.25834, 0.05\]/- {xyz_m: [0.36708, -0.25834, -0.02]/' scene.yaml >debris_in_floor.yaml
+sed 's/- {xyz_m: \[0.36708, -0.25834, 0.05\], rpy_deg: \[0, 0, 18.1214\]}/- {xyz_m: [0.33271, 0.02797, 0.05], rpy_deg: [0, 0, -24.0634]}/' \
+  scene.yaml >debris_twice.yaml
 
 echo "== files"
 bad urdf_cycle "hp3j/cycle.urdf:223: joint \"joint_loop\": link \"link_s\" already has the parent joint \"joint_s\"; each link has one parent joint (a URDF robot is a tree)" \
@@ -110,6 +118,16 @@ bad floor_huge "floor_huge.yaml:27: floor: half_size_m (1e+30) should be positiv
 bad params_dup "params_dup.yaml:3: duplicate key \"alpha\" (first at line 2)" \
   "$halfdr" eval --scene scene.yaml --frames 0:1 --params params_dup.yaml --json e.json
 bad params_directory "dir: is a directory; expected the file" "$halfdr" eval --scene scene.yaml --frames 0:1 --params dir --json e.json
+bad rig_rotation "rig_rotation.yaml:22: camera \"left\": rpy_deg (0, 1e+30, 0) should each be a number of degrees in [-360, 360]" \
+  "$halfdr" rig check rig_rotation.yaml
+bad rig_cx "rig_cx.yaml:15: camera \"left\": cx (1e+06) should be a number of pixels in [-640, 1280]" "$halfdr" rig check rig_cx.yaml
+bad rig_distortion "camera \"left\": distortion[0] (1000) should be a number in [-100, 100]" \
+  "$halfdr" rig check rig_distortion.yaml
+bad sensor_range "sensor: max_depth_m (1e+30) should be at most 1000 m" "$halfdr" scene check sensor_range.yaml
+bad debris_in_floor "debris_in_floor.yaml:47: debris pose 1: its bottom is 70 mm below the floor (z = 0)" \
+  "$halfdr" scene check debris_in_floor.yaml
+bad debris_twice "debris_twice.yaml:47: debris pose 1: it lies inside debris_0 (the pose listed before it)" \
+  "$halfdr" scene check debris_twice.yaml
 
 echo "== datasets"
 "$halfdr" render --scene scene.yaml --frames 0:3 --out ds >/dev/null 2>&1 || { echo "FAIL: render"; exit 1; }
@@ -128,6 +146,12 @@ bad dataset_rate "ds_rate/dataset.yaml:6: dataset: rate_hz (1e+09) should be a p
   "$halfdr" run --input ds_rate --out o_rate
 bad render_over_dataset "ds: already holds a dataset; choose another directory or overwrite it" \
   "$halfdr" render --scene scene.yaml --frames 0:1 --out ds
+# Damaged images: halfdr's one line, not OpenCV's or libpng's warnings before it.
+cp -r ds ds_cut && f=ds_cut/frames/000001/center_depth.png && head -c 300 ds/frames/000001/center_depth.png >$f
+bad image_cut "ds_cut/frames/000001/center_depth.png: cannot read the image (a PNG cut off at byte 300, in its IDAT chunk); expected a PNG of the dataset" \
+  "$halfdr" run --input ds_cut --use-masks --out o_cut
+cp -r ds ds_gone && rm ds_gone/frames/000001/center_depth.png
+bad image_gone "ds_gone/frames/000001/center_depth.png: cannot read the image (no such file)" "$halfdr" run --input ds_gone --use-masks --out o_gone
 
 echo "== command line"
 bad noise_nan "--noise-level: nan should be a number in [0, 100] (see halfdr eval --help)" \

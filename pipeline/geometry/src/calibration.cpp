@@ -14,6 +14,7 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/format.h"
+#include "halfdr/common/images.h"
 #include "halfdr/geometry/pose.h"
 
 namespace halfdr {
@@ -118,13 +119,19 @@ struct Image {
   std::size_t view;
   CameraRole role;
   std::filesystem::path file;
-  cv::Size size;  // empty: the image could not be read
+  cv::Size size;
+  std::string error;  // why the image could not be read (ReadImage's message), else empty
 };
 
 void FindCorners(cv::Size pattern, Image* image, std::vector<PerCamera<Found>>* found) {
-  const cv::Mat gray = cv::imread(image->file.string(), cv::IMREAD_GRAYSCALE);
+  cv::Mat gray;
+  try {
+    gray = ReadImage(image->file, cv::IMREAD_GRAYSCALE, "a view of the board (PNG)");
+  } catch (const InputError& e) {
+    image->error = e.what();  // thrown, in view order, once every view is read
+    return;
+  }
   image->size = gray.size();
-  if (gray.empty()) return;
   Found& f = (*found)[image->view][image->role];
   f.found = cv::findChessboardCornersSB(gray, pattern, f.corners, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_ACCURACY);
   // A board with an even and an odd count of corners may be found from either end; the
@@ -287,7 +294,7 @@ void FindAllCorners(const std::vector<fs::path>& views, const cv::Size& pattern,
   for (std::size_t i = 0; i < views.size(); ++i) {
     for (CameraRole role : kCameraRoles) {
       const fs::path file = views[i] / (std::string(ToString(role)) + ".png");
-      if (fs::is_regular_file(file)) images.push_back({i, role, file, {}});
+      if (fs::is_regular_file(file)) images.push_back({i, role, file, {}, {}});
     }
   }
   std::vector<PerCamera<Found>>& found = fit->found;
@@ -298,7 +305,7 @@ void FindAllCorners(const std::vector<fs::path>& views, const cv::Size& pattern,
   PerCamera<cv::Size>& size = fit->size;
   PerCamera<fs::path> size_from;
   for (const Image& image : images) {
-    if (image.size.empty()) throw InputError(image.file.string() + ": cannot read the image (expected a PNG)");
+    if (!image.error.empty()) throw InputError(image.error);
     if (size[image.role].empty()) {
       size[image.role] = image.size;
       size_from[image.role] = image.file;

@@ -1,6 +1,7 @@
 #include "halfdr/geometry/camera.h"
 
 #include <cmath>
+#include <tuple>
 #include <sstream>
 
 #include <opencv2/calib3d.hpp>
@@ -46,8 +47,17 @@ std::vector<std::string> CameraIntrinsics::Problems() const {
   }
   if (!(std::isfinite(fx) && fx > 0)) problems.push_back("fx (" + FormatNumber(fx) + ") should be a positive number of pixels");
   if (!(std::isfinite(fy) && fy > 0)) problems.push_back("fy (" + FormatNumber(fy) + ") should be a positive number of pixels");
-  if (!std::isfinite(cx)) problems.push_back("cx (" + FormatNumber(cx) + ") should be a finite number of pixels");
-  if (!std::isfinite(cy)) problems.push_back("cy (" + FormatNumber(cy) + ") should be a finite number of pixels");
+  // A principal point may lie off the image (a shifted lens), but not farther than the
+  // image's own size beyond it: a value beyond that is a unit or a typing error.
+  for (const auto& [name, c, side] : {std::tuple<const char*, double, int>{"cx", cx, width}, {"cy", cy, height}}) {
+    if (!std::isfinite(c)) {
+      problems.push_back(std::string(name) + " (" + FormatNumber(c) + ") should be a finite number of pixels");
+    } else if (side > 0 && side <= limits::kMaxImageSide && !(c >= -side && c <= 2.0 * side)) {
+      problems.push_back(std::string(name) + " (" + FormatNumber(c) + ") should be a number of pixels in [" +
+                         std::to_string(-side) + ", " + std::to_string(2 * side) +
+                         "] (at most the image's own " + (std::string(name) == "cx" ? "width" : "height") + " beyond its edges)");
+    }
+  }
   const std::size_t n = distortion.size();
   if (!(n == 0 || n == 4 || n == 5 || n == 8)) {
     problems.push_back("distortion has " + std::to_string(n) +
@@ -55,9 +65,10 @@ std::vector<std::string> CameraIntrinsics::Problems() const {
                        "(k1, k2, p1, p2[, k3[, k4, k5, k6]])");
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(distortion[i])) {
+    if (!(std::isfinite(distortion[i]) && std::abs(distortion[i]) <= limits::kMaxDistortion)) {
       problems.push_back("distortion[" + std::to_string(i) + "] (" + FormatNumber(distortion[i]) +
-                         ") should be finite");
+                         ") should be a number in [-" + FormatNumber(limits::kMaxDistortion) + ", " +
+                         FormatNumber(limits::kMaxDistortion) + "]");
     }
   }
   return problems;

@@ -17,6 +17,12 @@ Eigen::Isometry3d ReadPose(MapReader& pose, Eigen::Vector3d* rpy_deg) {
                               ") should lie within " + FormatNumber(limits::kMaxExtentM) +
                               " m of the origin on each axis (docs/formats.md, \"Limits\")");
   }
+  // Any rotation is three angles within a turn; beyond that the sines lose their digits.
+  if (std::max({std::abs(rpy[0]), std::abs(rpy[1]), std::abs(rpy[2])}) > 360 ||
+      !std::isfinite(rpy[0] + rpy[1] + rpy[2])) {
+    pose.Problem("rpy_deg", "rpy_deg (" + FormatNumber(rpy[0]) + ", " + FormatNumber(rpy[1]) + ", " + FormatNumber(rpy[2]) +
+                                ") should each be a number of degrees in [-360, 360]");
+  }
   pose.RejectUnknownKeys();
   if (rpy_deg != nullptr) *rpy_deg = {rpy[0], rpy[1], rpy[2]};
   return PoseFromXyzRpy({xyz[0], xyz[1], xyz[2]},

@@ -53,8 +53,12 @@ Rig Rig::Read(yaml::MapReader& rig) {
     const std::string context = std::string("camera \"") + ToString(role) + "\"";
     yaml::MapReader camera = rig.Map(ToString(role), context);
     CameraIntrinsics& k = intrinsics[role];
+    const std::size_t problems_before = camera.problems()->size();
     k.width = camera.Integer("width", 1, limits::kMaxImageSide);
     k.height = camera.Integer("height", 1, limits::kMaxImageSide);
+    // A size that is not one (its problem already listed) leaves the principal point
+    // unchecked: its range is the image's.
+    if (camera.problems()->size() != problems_before) k.width = k.height = limits::kMaxImageSide;
     k.fx = camera.Number("fx");
     k.fy = camera.Number("fy");
     k.cx = camera.Number("cx");

@@ -339,9 +339,7 @@ void DatasetReader::ReadFramesCsv(const fs::path& csv_path) {
 
 cv::Mat DatasetReader::ReadImage(int i, const std::string& name) const {
   const fs::path path = dir_ / "frames" / FrameDirectoryName(record(i).index) / (name + ".png");
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) throw InputError(path.string() + ": cannot read the image (missing or not a PNG)");
-  return image;
+  return halfdr::ReadImage(path, cv::IMREAD_UNCHANGED, "a PNG of the dataset");
 }
 
 bool DatasetReader::HasImage(int i, const std::string& name) const {
@@ -352,12 +350,10 @@ bool DatasetReader::has_past_image() const { return fs::exists(dir_ / "past_cent
 
 RgbdView ReadPastView(const fs::path& color_path, const fs::path& depth_path) {
   RgbdView past;
-  past.color_bgr = cv::imread(color_path.string(), cv::IMREAD_COLOR);
-  if (past.color_bgr.empty()) throw InputError(color_path.string() + ": cannot read the past image (expected a PNG or JPEG)");
+  past.color_bgr = ReadImage(color_path, cv::IMREAD_COLOR, "the past color image (PNG or JPEG)");
   if (depth_path.empty()) return past;
-  past.depth_mm = cv::imread(depth_path.string(), cv::IMREAD_UNCHANGED);
+  past.depth_mm = ReadImage(depth_path, cv::IMREAD_UNCHANGED, "the past depth (a 16-bit PNG)");
   const std::string where = depth_path.string() + ": the past depth ";
-  if (past.depth_mm.empty()) throw InputError(where + "cannot be read (expected a 16-bit PNG)");
   if (past.depth_mm.type() != CV_16UC1) {
     throw InputError(where + "has " + std::to_string(past.depth_mm.channels()) + " channel(s) of " +
                      std::to_string(8 * past.depth_mm.elemSize1()) + " bits; expected one 16-bit channel in millimetres");

@@ -3,7 +3,9 @@
 #include <optional>
 
 #include <cmath>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/limits.h"
@@ -118,6 +120,60 @@ ScatterSpec ReadScatter(yaml::MapReader& sc, const Eigen::Vector3d& size_m, doub
   return spec;
 }
 
+// How deep a posed block may reach into the floor, a body or another block (rounding in the
+// written poses); more is a block placed inside something, which physics would throw out.
+constexpr double kOverlapToleranceM = 0.002;
+
+// Whether two boxes (centers and axes X_WA, X_WB, full sizes) overlap by more than the
+// tolerance along every separating axis of the separating-axis test: the 3 + 3 face normals
+// and the 9 edge cross products.
+bool BoxesOverlap(const Eigen::Isometry3d& X_WA, const Eigen::Vector3d& size_a, const Eigen::Isometry3d& X_WB,
+                  const Eigen::Vector3d& size_b) {
+  const Eigen::Matrix3d A = X_WA.linear();
+  const Eigen::Matrix3d B = X_WB.linear();
+  const Eigen::Vector3d d = X_WB.translation() - X_WA.translation();
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(A.col(i));
+    axes.push_back(B.col(i));
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d cross = A.col(i).cross(B.col(j));
+      if (cross.norm() > 1e-9) axes.push_back(cross.normalized());
+    }
+  }
+  for (const Eigen::Vector3d& axis : axes) {
+    double reach = 0;
+    for (int i = 0; i < 3; ++i) {
+      reach += 0.5 * size_a[i] * std::abs(A.col(i).dot(axis)) + 0.5 * size_b[i] * std::abs(B.col(i).dot(axis));
+    }
+    if (std::abs(d.dot(axis)) >= reach - kOverlapToleranceM) return false;
+  }
+  return true;
+}
+
+// Why a posed block cannot stand where it is (empty when it can): below the floor, or inside
+// a box body or a block posed before it.
+std::string PlacementProblem(const Cuboid& block, const Scene& scene) {
+  const Eigen::Matrix3d R = block.X_WO.linear();
+  double half_height = 0;
+  for (int i = 0; i < 3; ++i) half_height += 0.5 * block.size_m[i] * std::abs(R(2, i));
+  const double bottom = block.X_WO.translation().z() - half_height;
+  if (scene.floor_material && bottom < -kOverlapToleranceM) {
+    return "its bottom is " + FormatNumber(-bottom * 1e3) + " mm below the floor (z = 0); expected it on or above it";
+  }
+  for (const StaticBody& body : scene.bodies) {
+    if (body.box_size_m && BoxesOverlap(block.X_WO, block.size_m, body.X_WO, *body.box_size_m)) {
+      return "it lies inside body \"" + body.name + "\"; expected it beside or on it";
+    }
+  }
+  for (const Cuboid& other : scene.debris) {
+    if (BoxesOverlap(block.X_WO, block.size_m, other.X_WO, other.size_m)) {
+      return "it lies inside " + other.name + " (the pose listed before it); expected it beside or on it";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 void ReadDebris(yaml::MapReader& d, MaterialTable& materials, Scene* scene) {
@@ -145,6 +201,8 @@ void ReadDebris(yaml::MapReader& d, MaterialTable& materials, Scene* scene) {
     block.size_m = size_m;
     block.mass_kg = mass_kg;
     block.X_WO = yaml::ReadPose(pose);
+    const std::string problem = PlacementProblem(block, *scene);
+    if (!problem.empty()) pose.Problem("xyz_m", problem);
     scene->debris.push_back(block);
   });
   if (scattered) {

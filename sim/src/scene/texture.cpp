@@ -9,6 +9,7 @@
 
 #include "halfdr/common/random.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/images.h"
 #include "halfdr/geometry/pose.h"
 
 namespace halfdr::sim {
@@ -350,15 +351,7 @@ Texture::Texture(const cv::Mat& bgr) {
 }
 
 Texture Texture::Load(const std::filesystem::path& path) {
-  // Checking first keeps OpenCV from printing its own warning about a missing file.
-  std::error_code error;
-  const cv::Mat bgr = std::filesystem::is_regular_file(path, error)
-                          ? cv::imread(path.string(), cv::IMREAD_COLOR)
-                          : cv::Mat();
-  if (bgr.empty()) {
-    throw InputError(path.string() + ": cannot read the image (expected a PNG or JPEG file)");
-  }
-  return Texture(bgr);
+  return Texture(ReadImage(path, cv::IMREAD_COLOR, "a texture (PNG or JPEG)"));
 }
 
 cv::Mat GenerateBrickWall(const BrickWallSpec& spec) {

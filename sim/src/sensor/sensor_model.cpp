@@ -5,6 +5,7 @@
 
 #include "halfdr/common/enum_names.h"
 #include "halfdr/common/error.h"
+#include "halfdr/common/limits.h"
 #include "halfdr/common/random.h"
 #include "halfdr/common/yaml_fields.h"
 
@@ -92,6 +93,9 @@ SensorModel SensorModel::Read(yaml::MapReader& sensor) {
   }
   if (!(model.min_depth_m >= 0 && model.max_depth_m > model.min_depth_m)) {
     sensor.Problem("expected 0 <= min_depth_m < max_depth_m");
+  } else if (!(model.max_depth_m <= limits::kMaxExtentM)) {
+    sensor.Problem("max_depth_m", "max_depth_m (" + FormatNumber(model.max_depth_m) + ") should be at most " +
+                                      FormatNumber(limits::kMaxExtentM) + " m, as far as a scene reaches (docs/formats.md, \"Limits\")");
   }
   sensor.RejectUnknownKeys();
   return model;

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/images.h"
 #include "halfdr/common/random.h"
 #include "halfdr/eval/reprojection.h"
 #include "halfdr/eval/truth.h"
@@ -23,10 +24,7 @@ std::string SizeText(const cv::Mat& image) { return std::to_string(image.cols) +
 
 cv::Mat ReadImage(const fs::path& path, int flags, const char* what) {
   if (path.empty()) throw InputError(std::string("import stereo: give the ") + what);
-  if (fs::is_directory(path)) throw InputError(path.string() + ": a directory; expected the " + what + " (an image file)");
-  cv::Mat image = cv::imread(path.string(), flags);
-  if (image.empty()) throw InputError(path.string() + ": cannot read the image; expected the " + what + " (PNG, PGM, ...)");
-  return image;
+  return halfdr::ReadImage(path, flags, std::string("the ") + what + " (PNG, PGM, ...)");
 }
 
 // A disparity map as float pixels (0 unknown), checked against its view.

@@ -36,6 +36,9 @@ cv::Vec3b Texture(double x) {
 struct Layout {
   Surface arm;
   std::vector<Surface> background;  // pieces; with side faces joining their ends (steps)
+  // The side cameras' baselines: the left at x = -left_b, the right at x = +right_b.
+  double left_b = kBaseline;
+  double right_b = kBaseline;
 
   // The first hit of the ray through pixel u of a camera at x = camera_x: depth and x.
   std::optional<std::pair<double, double>> Hit(double camera_x, double u, bool with_arm) const {
@@ -93,10 +96,10 @@ struct Layout {
     input.center_arm_depth_m = cv::Mat::zeros(kHeight, kWidth, CV_32FC1);
     input.center_arm_depth_m.setTo(static_cast<float>(arm.z), center.arm_mask);
     input.focal_px = kFocal;
-    const RgbdView left = View(-kBaseline, true);
-    const RgbdView right = View(kBaseline, true);
-    input.left = {left.color_bgr, left.depth_mm, left.arm_mask, kBaseline};
-    input.right = {right.color_bgr, right.depth_mm, right.arm_mask, kBaseline};
+    const RgbdView left = View(-left_b, true);
+    const RgbdView right = View(right_b, true);
+    input.left = {left.color_bgr, left.depth_mm, left.arm_mask, left_b};
+    input.right = {right.color_bgr, right.depth_mm, right.arm_mask, right_b};
     return input;
   }
 };
@@ -121,8 +124,8 @@ Expectation CheckAgainstLayout(const Layout& layout, const HiddenArea& out, doub
     EXPECT_TRUE(background.has_value());
     const double z = background->first;
     const double x = background->second;
-    const bool left = layout.Sees(-kBaseline, x, z);
-    const bool right = layout.Sees(kBaseline, x, z);
+    const bool left = layout.Sees(-layout.left_b, x, z);
+    const bool right = layout.Sees(layout.right_b, x, z);
     e.left_sees += left;
     e.right_sees += right;
     e.neither += !left && !right;
@@ -182,6 +185,38 @@ TEST(HiddenAreaTest, PaperModeRecoversTheWallBehindABar) {
   const Expectation e = CheckAgainstLayout(layout, out, 0.012, 7, &misses);
   EXPECT_EQ(e.arm_pixels, 60);
   EXPECT_LE(misses, 2);
+}
+
+// A rig whose side cameras stand at different distances from the center (0.12 m left,
+// 0.3 m right): each side's disparities are its own baseline's, in both modes. Taking one
+// side's baseline for both puts the other side's wall 2.5 times too near or too far.
+TEST(HiddenAreaTest, UnequalBaselinesEachSideMatchesWithItsOwn) {
+  Layout layout = WallBehindBar();
+  layout.left_b = 0.12;
+  layout.right_b = 0.3;
+  for (const HiddenAreaMode mode : {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper}) {
+    SCOPED_TRACE(ToString(mode));
+    HiddenAreaParams params;
+    params.mode = mode;
+    HiddenArea out;
+    EstimateHiddenArea(layout.Input(), params, &out);
+    int misses = 0;
+    // As in the equal rigs' tests; the paper mode's half pixel of disparity is
+    // z^2 / (2 f b) = 19 mm at 1.5 m with the shorter baseline.
+    const Expectation e = CheckAgainstLayout(layout, out, mode == HiddenAreaMode::kPaper ? 0.019 : 0.003,
+                                             mode == HiddenAreaMode::kPaper ? 7 : 3, &misses);
+    EXPECT_EQ(e.arm_pixels, 60);
+    EXPECT_GT(e.left_sees, 10);
+    EXPECT_GT(e.right_sees, 10);
+    EXPECT_LE(misses, 3);
+    int from_left = 0, from_right = 0;
+    for (int u = 0; u < kWidth; ++u) {
+      from_left += out.source.at<std::uint8_t>(0, u) == 1;
+      from_right += out.source.at<std::uint8_t>(0, u) == 2;
+    }
+    EXPECT_GT(from_left, 10);
+    EXPECT_GT(from_right, 10);
+  }
 }
 
 TEST(HiddenAreaTest, AConcaveStepLeavesAKnownBandToThePastImage) {

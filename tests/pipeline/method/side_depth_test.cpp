@@ -35,6 +35,46 @@ TEST(SideDepthTest, AGapOnOneSurfaceIsClosedAlongIt) {
   EXPECT_EQ(out.at<std::uint16_t>(0, 12), 0);
 }
 
+TEST(SideDepthTest, AGapIsClosedUpToGapPxAndOnlyBetweenEndsWithinTheStepBound) {
+  SideDepthParams params;
+  params.gap_px = 8;
+  params.max_step_px = 1.0;
+  cv::Mat out;
+  // Exactly gap_px long: closed; one more: open.
+  for (const int n : {8, 9}) {
+    cv::Mat depth = SlantedRow(40, 0.05);
+    depth.colRange(10, 10 + n).setTo(0);
+    EXPECT_EQ(PrepareSideDepth(depth, cv::Mat(), kFb, params, cv::Range::all(), &out).gap_pixels, n == 8 ? 8 : 0) << n;
+  }
+  // Ends 0.9 px of disparity apart: one surface, closed; 1.5 px apart: a depth edge, open
+  // (and still open with max_step_px twice as loose would close it: 1.5 < 2).
+  for (const double step : {0.9, 1.5}) {
+    cv::Mat depth(1, 30, CV_16UC1, cv::Scalar(Mm(90)));
+    depth.colRange(15, 30).setTo(Mm(90 - step));
+    depth.colRange(13, 15).setTo(0);
+    const SideDepthCounts counts = PrepareSideDepth(depth, cv::Mat(), kFb, params, cv::Range::all(), &out);
+    EXPECT_EQ(counts.gap_pixels, step < 1 ? 2 : 0) << step;
+  }
+}
+
+TEST(SideDepthTest, AShadowOnTheArmsRightContinuesTheSurfaceFromTheRight) {
+  // The mirror of the shadow test below: the arm on the gap's left, the surface on its right.
+  cv::Mat depth = SlantedRow(60, 0.04);
+  const cv::Mat truth = depth.clone();
+  cv::Mat arm(1, 60, CV_8UC1, cv::Scalar(0));
+  arm.colRange(10, 20).setTo(255);
+  depth.colRange(10, 20).setTo(Mm(120));  // the arm, nearer
+  depth.colRange(20, 30).setTo(0);        // its shadow, on its right
+  SideDepthParams params;
+  params.shadow_px = 16;
+  cv::Mat out;
+  const SideDepthCounts counts = PrepareSideDepth(depth, arm, kFb, params, cv::Range::all(), &out);
+  EXPECT_EQ(counts.shadow_pixels, 9);
+  for (int u = 21; u < 30; ++u) EXPECT_NEAR(out.at<std::uint16_t>(0, u), truth.at<std::uint16_t>(0, u), 2) << u;
+  EXPECT_EQ(out.at<std::uint16_t>(0, 20), 0);  // next to the arm: left without depth
+  for (int u = 10; u < 20; ++u) EXPECT_EQ(out.at<std::uint16_t>(0, u), Mm(120)) << u;  // the arm as it was
+}
+
 TEST(SideDepthTest, AGapAcrossADepthEdgeOrBesideTheImageStaysOpen) {
   cv::Mat depth(1, 30, CV_16UC1, cv::Scalar(Mm(90)));
   depth.colRange(15, 30).setTo(Mm(85));  // a 5 px step

@@ -191,10 +191,10 @@ TEST(TextureTest, LoadNamesAFileItCannotRead) {
   const ScratchDir scratch;
   const std::filesystem::path missing = scratch.path() / "missing.png";
   EXPECT_INPUT_ERROR(Texture::Load(missing),
-                     missing.string() + ": cannot read the image (expected a PNG or JPEG file)");
+                     missing.string() + ": cannot read the image (no such file); expected a texture (PNG or JPEG)");
   const std::filesystem::path garbage = scratch.Write("garbage.png", "this is not a PNG file\n");
   EXPECT_INPUT_ERROR(Texture::Load(garbage),
-                     garbage.string() + ": cannot read the image (expected a PNG or JPEG file)");
+                     garbage.string() + ": cannot read the image (not an image file OpenCV decodes); expected a texture");
 }
 
 TEST(BrickWallTest, SizeTypeAndDeterminism) {

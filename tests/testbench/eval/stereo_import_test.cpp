@@ -181,7 +181,7 @@ TEST(StereoImportTest, BadInputIsRefusedBeforeAnythingIsWritten) {
   EXPECT_INPUT_ERROR(ImportStereoPair(o), "none.png: no arm pixels");
   o = pair.options;
   o.left_disparity = pair.dir.path() / "missing.pgm";
-  EXPECT_INPUT_ERROR(ImportStereoPair(o), "missing.pgm: cannot read the image; expected the disparity map");
+  EXPECT_INPUT_ERROR(ImportStereoPair(o), "missing.pgm: cannot read the image (no such file); expected the disparity map");
   EXPECT_FALSE(std::filesystem::exists(pair.options.out));
 }
 

@@ -27,6 +27,7 @@ class ProblemList {
  public:
   void Add(std::string problem) { problems_.push_back(std::move(problem)); }
   bool empty() const { return problems_.empty(); }
+  std::size_t size() const { return problems_.size(); }
   const std::vector<std::string>& problems() const { return problems_; }
   // Throws InputError with one problem per line when any were added.
   void ThrowIfAny() const;

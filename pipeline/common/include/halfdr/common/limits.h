@@ -25,4 +25,8 @@ inline constexpr int kMaxDebris = 200;
 inline constexpr std::int64_t kMaxTriangles = 10000000;
 inline constexpr double kMaxExtentM = 1000;
 
+// A lens distortion coefficient's magnitude (OpenCV's k1.., p1, p2): real lenses, the rational
+// model's wide angles included, stay well within it.
+inline constexpr double kMaxDistortion = 100;
+
 }  // namespace halfdr::limits
