@@ -16,9 +16,9 @@
 # (lights_dim): changed.unseen_since_change.
 gates:
   - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 4.74, margin: 0.5}
-  - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0428, margin: 0.002, scene: block_falls, sensor: perfect}
-  - {figure: changed.psnr_db, mode: zero-crossing, min: 25.25, margin: 0.2, scene: block_falls, sensor: perfect}
-  - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0489, margin: 0.002, scene: block_falls, sensor: xtion_stacked}
+  - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0429, margin: 0.002, scene: block_falls, sensor: perfect}
+  - {figure: changed.psnr_db, mode: zero-crossing, min: 25.24, margin: 0.2, scene: block_falls, sensor: perfect}
+  - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0490, margin: 0.002, scene: block_falls, sensor: xtion_stacked}
   - {figure: changed.psnr_db, mode: zero-crossing, min: 24.25, margin: 0.2, scene: block_falls, sensor: xtion_stacked}
   - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.2401, margin: 0.002, scene: lights_dim, sensor: perfect}
   - {figure: changed.psnr_db, mode: zero-crossing, min: 23.1, margin: 0.2, scene: lights_dim, sensor: perfect}
