@@ -106,13 +106,37 @@ TEST_F(ColorTransferRigTest, EachSideIsMappedToTheCentersColors) {
   EXPECT_EQ(hidden.cover_bgr.at<cv::Vec3b>(5, 80), right.Apply(cv::Vec3b(100, 100, 100)));
 }
 
-TEST_F(ColorTransferRigTest, OffOrWithoutPairsNothingIsMapped) {
-  ColorTransfer disabled(rig_, ColorTransferParams{});  // off by default
+TEST_F(ColorTransferRigTest, OffNothingIsFittedNorApplied) {
+  // The settings that fit both sides above (EachSideIsMappedToTheCentersColors), off.
+  ColorTransferParams off;
+  off.stride_px = 4;
+  off.enabled = false;
+  ColorTransfer disabled(rig_, off);
   Fit(&disabled);
   EXPECT_FALSE(disabled.maps()[0].fitted);
+  EXPECT_FALSE(disabled.maps()[1].fitted);
+  HiddenArea hidden;
+  hidden.source = cv::Mat::zeros(120, 160, CV_8UC1);
+  hidden.cover_bgr = cv::Mat::zeros(120, 160, CV_8UC3);
+  hidden.source.at<std::uint8_t>(5, 75) = 1;
+  hidden.cover_bgr.at<cv::Vec3b>(5, 75) = cv::Vec3b(108, 100, 216);
+  disabled.Apply(&hidden);
+  EXPECT_EQ(hidden.cover_bgr.at<cv::Vec3b>(5, 75), cv::Vec3b(108, 100, 216));
+}
+
+TEST_F(ColorTransferRigTest, TooFewPairsOrNoDepthNothingIsMapped) {
+  // On by default; the default grid (8 px) finds fewer pairs than min_pairs in this small
+  // image: counted, not used.
+  ColorTransferParams defaults;
+  ASSERT_TRUE(defaults.enabled);
+  ColorTransfer sparse(rig_, defaults);
+  Fit(&sparse);
+  EXPECT_GT(sparse.maps()[0].pairs, 0);
+  EXPECT_LT(sparse.maps()[0].pairs, defaults.min_pairs);
+  EXPECT_FALSE(sparse.maps()[0].fitted);
   // Depth nowhere: no pairs, no map.
   ColorTransferParams on;
-  on.enabled = true;
+  on.stride_px = 4;
   ColorTransfer transfer(rig_, on);
   const cv::Mat no_depth = cv::Mat::zeros(120, 160, CV_16UC1);
   transfer.Fit(color_.center(), no_depth, arm_, {&color_.left(), &color_.right()}, {&depth_.left(), &depth_.right()},

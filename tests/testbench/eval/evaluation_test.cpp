@@ -52,5 +52,36 @@ TEST(ChangeClockTest, KeepsWhenEachPixelLastChangedAndWhenASensorLastSawIt) {
   EXPECT_TRUE(std::isinf(seen.last_seen_s.at<double>(0, 1)));  // class c there all along
 }
 
+// A frame's cover and the pipeline's arm: the arm over column 1, the cover grey with
+// `bump` added to the blue of pixel (row 2, column 1).
+HalfDrResult Result(int bump) {
+  HalfDrResult result;
+  result.arm.center().mask = cv::Mat::zeros(kSize, CV_8UC1);
+  result.arm.center().mask.col(1).setTo(255);
+  result.cover_bgr = cv::Mat(kSize, CV_8UC3, cv::Scalar(100, 100, 100));
+  result.cover_bgr.at<cv::Vec3b>(2, 1)[0] = static_cast<std::uint8_t>(100 + bump);
+  return result;
+}
+
+TEST(FlickerMeterTest, CountsTheCoversChangeWhereTheArmStaysAndTheBackgroundDoesNot) {
+  FlickerMeter meter;
+  Scores scores;
+  // The first frame has no frame before it: nothing counted.
+  meter.Add(Frame(0.0, false, OcclusionClass::kNeither), Result(0), &scores);
+  EXPECT_EQ(scores.flicker_pixels, 0);
+  // The arm's 3 pixels in both frames; the cover's blue changes by 10 at one of them.
+  meter.Add(Frame(0.1, false, OcclusionClass::kNeither), Result(10), &scores);
+  EXPECT_EQ(scores.flicker_pixels, 3);
+  EXPECT_EQ(scores.flicker_absolute, 10);
+  // The true background changes at (1, 1) (another color): that pixel is left out, and a
+  // pixel the truth says has no background, (1, 1) again in the frame after, too.
+  meter.Add(Frame(0.2, true, OcclusionClass::kNeither), Result(10), &scores);
+  EXPECT_EQ(scores.flicker_pixels, 3 + 2);
+  EXPECT_EQ(scores.flicker_absolute, 10);
+  meter.Add(Frame(0.3, true, OcclusionClass::kNoBackground), Result(4), &scores);
+  EXPECT_EQ(scores.flicker_pixels, 3 + 2 + 2);
+  EXPECT_EQ(scores.flicker_absolute, 10 + 6);
+}
+
 }  // namespace
 }  // namespace halfdr
