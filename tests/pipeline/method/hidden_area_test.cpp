@@ -219,6 +219,56 @@ TEST(HiddenAreaTest, UnequalBaselinesEachSideMatchesWithItsOwn) {
   }
 }
 
+// The number of center arm pixels found (not left to the past image).
+int Found(const HiddenArea& out) {
+  int found = 0;
+  for (int u = 0; u < kWidth; ++u) {
+    const auto cls = static_cast<CoverClass>(out.cover_class.at<std::uint8_t>(0, u));
+    found += cls != CoverClass::kNotArm && cls != CoverClass::kPast;
+  }
+  return found;
+}
+
+TEST(HiddenAreaTest, TheFarLimitLeavesSurfacesBeyondItUnsearched) {
+  const Layout layout = WallBehindBar();  // the wall at 1.5 m
+  for (const HiddenAreaMode mode : {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper}) {
+    SCOPED_TRACE(ToString(mode));
+    HiddenAreaParams params;
+    params.mode = mode;
+    HiddenArea out;
+    params.max_depth_m = 1.6;
+    EstimateHiddenArea(layout.Input(), params, &out);
+    EXPECT_GE(Found(out), 58);
+    params.max_depth_m = 1.4;
+    EstimateHiddenArea(layout.Input(), params, &out);
+    EXPECT_EQ(Found(out), 0);
+  }
+}
+
+// The paper's own thresholds in millimetres of depth. Here one pixel of disparity is
+// z^2 / (f b) = 22.5 mm of depth at 1.5 m, and the wall's disparity, f b / z = 66.67 px,
+// puts the nearest side pixel a third of a pixel from every center pixel: e = 7.5 mm
+// everywhere. So e <= 20 mm (the paper's) and 8 mm take every pixel, 7 mm none.
+TEST(HiddenAreaTest, PaperModeInMillimetresBoundsEInDepth) {
+  const Layout layout = WallBehindBar();
+  HiddenAreaParams params;
+  params.mode = HiddenAreaMode::kPaper;
+  params.max_e_mm = 20;
+  params.max_e_prime_mm = 60;
+  HiddenArea out;
+  EstimateHiddenArea(layout.Input(), params, &out);
+  int misses = 0;
+  const Expectation e = CheckAgainstLayout(layout, out, 0.012, 7, &misses);
+  EXPECT_EQ(e.arm_pixels, 60);
+  EXPECT_LE(misses, 2);
+  params.max_e_mm = 8;
+  EstimateHiddenArea(layout.Input(), params, &out);
+  EXPECT_GE(Found(out), 58);
+  params.max_e_mm = 7;
+  EstimateHiddenArea(layout.Input(), params, &out);
+  EXPECT_EQ(Found(out), 0);
+}
+
 TEST(HiddenAreaTest, AConcaveStepLeavesAKnownBandToThePastImage) {
   // The background steps forward from 1.6 m (x < 0.02) to 1.2 m (x >= 0.02) right behind
   // a bar at 1.0 m: the deep corner beside the step is seen by neither camera.
