@@ -68,6 +68,26 @@ TEST(GatesTest, EachCheckReadsItsFigure) {
   EXPECT_FALSE(r2[1].passed) << r2[1].message;  // nothing beats an exact cover
 }
 
+TEST(GatesTest, AFigureExactlyAtItsBoundPasses) {
+  // Each bound holds with equality, and fails just past it (values a double holds exactly).
+  const ScratchDir dir;
+  const GateFile file = Parse(dir, R"(gates:
+  - {figure: recall, min: 0.25}
+  - {figure: recall, max: 0.25}
+  - {figure: recall, max_drop: 0.25}
+  - {figure: psnr_db, beats: inpaint, by: 21}
+  - {figure: recall, min: 0.2500001}
+  - {figure: recall, max: 0.2499999}
+  - {figure: recall, max_drop: 0.2499999}
+  - {figure: psnr_db, beats: inpaint, by: 21.0000001}
+)");
+  const nlohmann::json baseline = Eval(0.5, nullptr);
+  const std::vector<GateResult> r = CheckGates(file, Eval(0.25, nullptr), &baseline);
+  ASSERT_EQ(r.size(), 8u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(r[i].passed) << r[i].message;
+  for (std::size_t i = 4; i < 8; ++i) EXPECT_FALSE(r[i].passed) << r[i].message;
+}
+
 TEST(GatesTest, ABadGateFileNamesEveryProblem) {
   const ScratchDir dir;
   const std::string message = InputErrorOf([&] {
