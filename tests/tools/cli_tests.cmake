@@ -10,6 +10,10 @@ halfdr_cli_test(robot_pose_orbit ARGS "robot|pose|--orbit|${hp3j}/debris_removal
                 EXPECT "\"tool0\"")
 halfdr_cli_test(rig_check ARGS "rig|check|${paper_rig}" EXPECT "parallel-view: yes")
 halfdr_cli_test(orbit ARGS "orbit|--csv|orbit.csv" EXPECT "271 frames at 30.0 Hz")
+add_test(NAME cli.orbit_csv_reads_back
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/orbit_csv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/orbit_csv.cmake)
+set_tests_properties(cli.orbit_csv_reads_back PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 # The demo (tests/tools/demo.cmake). Under the sanitizers a stretch of the orbit, the arm
 # over the debris: every code path (eval with its baselines and report, the run with its
 # images and video) in 12 frames. In the plain build the whole orbit, which is also the
