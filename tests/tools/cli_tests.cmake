@@ -46,6 +46,11 @@ set(HALFDR_CONES_DIR "${HALFDR_SOURCE_DIR}/../shared/data/middlebury-cones" CACH
 halfdr_cli_test(scene_check ARGS "scene|check|${paper_scene}" EXPECT "debris debris_3")
 halfdr_cli_test(render ARGS "render|--scene|${paper_scene}|--out|ds|--frames|130:136|--every|2"
                 EXPECT "wrote 3 frames of scene \"paper_debris\"")
+add_test(NAME cli.render_reads_back
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/render_reads_back
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/render_reads_back.cmake)
+set_tests_properties(cli.render_reads_back PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 halfdr_cli_test(render_frames FAIL ARGS "render|--scene|${paper_scene}|--out|ds|--frames|9:3"
                 EXPECT "--frames \"9:3\": expected A:B (frames A to B-1, 0 <= A < B <= 271)")
 halfdr_cli_test(render_no_scene FAIL ARGS "render|--scene|absent.yaml|--out|ds" EXPECT "absent.yaml: cannot open the file")
