@@ -400,8 +400,10 @@ add_test(NAME cli.pictures
 set_tests_properties(cli.pictures PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" TIMEOUT 300)
 
 # Validation.
-halfdr_cli_test(eval_report ARGS "eval|--scene|${paper_scene}|--frames|130:140|--mode|zero-crossing|--json|e.json|--report|rep"
-                EXPECT "wrote rep/index.html")
+add_test(NAME cli.eval_report
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/eval_report -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/eval_report.cmake)
+set_tests_properties(cli.eval_report PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 halfdr_cli_test(eval_bad_mode FAIL ARGS "eval|--scene|${paper_scene}|--frames|130:131|--mode|magic|--json|e.json"
                 EXPECT "mode \"magic\": expected paper or zero-crossing")
 

@@ -1,0 +1,46 @@
+# halfdr eval --report, read back: the paper scene's frames 130 to 139 in the zero-crossing
+# mode; per_frame.csv has a row per frame with its frame number and time; index.html shows
+# --report-frames (4) frames with their 8 pictures each (the three inputs, the half-DR
+# image, both class maps, the cover error and the age) and the charts; the video is there.
+#   EXE, SCENE, WORK   the binary, the scene, a scratch directory
+include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND "${EXE}" eval --scene "${SCENE}" --frames 130:140 --mode zero-crossing --json "${WORK}/e.json"
+                        --report "${WORK}/rep"
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0 OR NOT out MATCHES "wrote ${WORK}/rep/index.html")
+  message(FATAL_ERROR "eval --report failed (${code}): ${out}${err}")
+endif()
+file(STRINGS "${WORK}/rep/per_frame.csv" rows)
+list(LENGTH rows count)
+if(NOT count EQUAL 11)
+  message(FATAL_ERROR "per_frame.csv has ${count} lines; expected a header and 10 frames")
+endif()
+set(row 1)
+foreach(frame RANGE 130 139)
+  list(GET rows ${row} line)
+  if(NOT line MATCHES "^${frame},4\\.[0-9]+,zero-crossing,0\\.9[0-9]*,")
+    message(FATAL_ERROR "per_frame.csv line ${row}: \"${line}\"; expected frame ${frame}, its time, the mode and its precision")
+  endif()
+  math(EXPR row "${row} + 1")
+endforeach()
+file(READ "${WORK}/rep/index.html" html)
+string(REGEX MATCHALL "<img " images "${html}")
+string(REGEX MATCHALL "<svg" charts "${html}")
+list(LENGTH images image_count)
+list(LENGTH charts chart_count)
+if(NOT image_count EQUAL 32 OR chart_count LESS 3)
+  message(FATAL_ERROR "index.html shows ${image_count} pictures and ${chart_count} charts; expected 4 frames of 8 and the charts")
+endif()
+foreach(picture "left input" "center input" "right input" "half-DR (zero-crossing)" "pipeline classes" "true classes"
+                "cover error |cover - arm-free|" "age of the filled cover")
+  string(FIND "${html}" "alt=\"${picture}\"" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "index.html has no picture \"${picture}\"")
+  endif()
+endforeach()
+file(SIZE "${WORK}/rep/half_dr.mp4" video_bytes)
+if(video_bytes LESS 1000)
+  message(FATAL_ERROR "half_dr.mp4 holds ${video_bytes} bytes")
+endif()
