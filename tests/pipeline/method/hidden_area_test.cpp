@@ -209,13 +209,8 @@ TEST(HiddenAreaTest, UnequalBaselinesEachSideMatchesWithItsOwn) {
     EXPECT_GT(e.left_sees, 10);
     EXPECT_GT(e.right_sees, 10);
     EXPECT_LE(misses, 3);
-    int from_left = 0, from_right = 0;
-    for (int u = 0; u < kWidth; ++u) {
-      from_left += out.source.at<std::uint8_t>(0, u) == 1;
-      from_right += out.source.at<std::uint8_t>(0, u) == 2;
-    }
-    EXPECT_GT(from_left, 10);
-    EXPECT_GT(from_right, 10);
+    EXPECT_GT(cv::countNonZero(out.source.row(0) == 1), 10);  // from the left camera
+    EXPECT_GT(cv::countNonZero(out.source.row(0) == 2), 10);  // from the right
   }
 }
 
