@@ -199,6 +199,43 @@ TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
   EXPECT_INPUT_ERROR(pipeline.Process(frame, RgbdView{}, &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
 }
 
+// Sides 0.12 m and 0.3 m from the center, each image of the 2 m wall colored by where on
+// the wall each pixel looks (blue rising 100 levels a metre across it): the cover of an
+// arm pixel is the color of the wall point behind it only where each side is searched at
+// its own baseline. At 2 m one center pixel is 33 mm of wall, 3.3 levels; the right side's
+// disparity is 9 px, 5.4 px more than the left baseline would give it.
+TEST(HalfDrPipelineTest, EachSideIsSearchedAtItsOwnBaseline) {
+  PerCamera<CameraIntrinsics> k = PerCamera<CameraIntrinsics>::Filled({64, 48, 60, 60, 31.5, 23.5, {}});
+  const Rig rig(k, {PoseFromXyzRpy({0, 0.12, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
+                    PoseFromXyzRpy({0, -0.3, 1}, {0, 0, 0})});
+  const auto wall_color = [](const Eigen::Vector3d& p_W) {
+    return cv::Vec3b(static_cast<std::uint8_t>(std::lround(std::clamp(110.0 + 100.0 * p_W.y(), 0.0, 255.0))), 90, 120);
+  };
+  Triplet frame = WallFrame();
+  for (const CameraRole role : kCameraRoles) {
+    cv::Mat& color = frame.views[role].color_bgr;
+    for (int v = 0; v < color.rows; ++v) {
+      for (int u = 0; u < color.cols; ++u) color.at<cv::Vec3b>(v, u) = wall_color(rig.camera(role).Unproject({u, v}, 2.0));
+    }
+  }
+  HalfDrParams params;
+  params.colors.enabled = false;  // the sides' colors are the center's already
+  HalfDrPipeline pipeline(rig, nullptr, Eigen::Isometry3d::Identity(), params);
+  HalfDrResult result;
+  pipeline.Process(frame, {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()}, &result);
+  EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kOwnSide)), 8 * 48);
+  int off = 0;
+  for (int v = 0; v < 48; ++v) {
+    for (int u = 28; u < 36; ++u) {
+      const cv::Vec3b want = wall_color(rig.center().Unproject({u, v}, 2.0));
+      off += std::abs(result.cover_bgr.at<cv::Vec3b>(v, u)[0] - want[0]) > 2;
+    }
+  }
+  EXPECT_EQ(off, 0) << "arm pixels whose cover is not the wall point behind them";
+  EXPECT_EQ(cv::countNonZero(result.hidden.source(cv::Rect(28, 0, 4, 48)) == 1), 4 * 48);  // left half: left
+  EXPECT_EQ(cv::countNonZero(result.hidden.source(cv::Rect(32, 0, 4, 48)) == 2), 4 * 48);  // right half: right
+}
+
 TEST(HalfDrPipelineTest, ARigFarFromParallelIsServedRectifiedAndSaysWhy) {
   HalfDrPipeline pipeline(SmallRig(3.0), nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{});
   EXPECT_EQ(pipeline.rectification().service, RigService::kRectified);
