@@ -55,6 +55,7 @@ sed '0,/<origin xyz="[^"]*"/s//<origin xyz="0 inf 0"/' "$urdf" >hp3j/origin_inf.
 sed 's/rate_hz: 30/rate_hz: 1e9/' "$orbit" >orbit_rate.yaml
 sed 's/t_s: 9.0/t_s: 1e30/' "$orbit" >orbit_t.yaml
 sed 's/t_s: 9.0/t_s: 86000/' "$orbit" >orbit_long.yaml
+sed '0,/q_deg: \[0, 26, -12, 0, -45, 0\]/s//q_deg: [0, 260, -12, 0, -45, 0]/' "$orbit" >orbit_beyond_limits.yaml
 sed 's/rate_hz: 30/rate_hz: 30\n  rate_hz: 60/' "$orbit" >orbit_dup.yaml
 sed '0,/width: 640/s//width: 1e9/' "$rig" >rig_width.yaml
 sed '0,/fx: 570.3/s//fx: 570.3\n    fx: 600/' "$rig" >rig_dup.yaml
@@ -94,6 +95,8 @@ bad orbit_rate "orbit_rate.yaml:11: orbit: rate_hz (1e+09) should be a positive 
   "$halfdr" orbit orbit_rate.yaml
 bad orbit_rate_csv "orbit_rate.yaml:11: orbit: rate_hz (1e+09)" "$halfdr" orbit orbit_rate.yaml --csv o.csv
 [ ! -e o.csv ] || { echo "FAIL orbit_rate_csv: wrote o.csv"; failures=$((failures + 1)); }
+bad orbit_beyond_limits "orbit_beyond_limits.yaml:16: keyframe at t_s 4.5: joint \"joint_l\" position 260 deg is outside its limits" \
+  "$halfdr" orbit orbit_beyond_limits.yaml
 bad orbit_t "orbit_t.yaml:11: orbit: keyframe 5 (t_s 1e+30): t_s should be a number of seconds in [-86400, 86400]" \
   "$halfdr" orbit orbit_t.yaml
 bad orbit_frames "orbit_long.yaml:11: orbit: the orbit is 86000 s long at 30 Hz, 2580001 frames; an orbit has at most 1000000 frames" \

@@ -108,6 +108,7 @@ JointTrajectory JointTrajectory::Read(yaml::MapReader& orbit) {
     for (std::size_t k = 0; k < list.size(); ++k) {
       yaml::MapReader entry(list[k], orbit.file(), "keyframe " + std::to_string(k), problems);
       Keyframe frame;
+      frame.where = yaml::Where(orbit.file(), list[k]);
       frame.t_s = entry.Number("t_s");
       const std::vector<double> q_deg = entry.Numbers("q_deg", names.size());
       frame.q.resize(static_cast<Eigen::Index>(q_deg.size()));
@@ -191,7 +192,7 @@ void JointTrajectory::CheckAgainst(const RobotModel& robot, const std::string& s
   problems.ThrowIfAny();
   for (const Keyframe& frame : keyframes_) {
     std::ostringstream what;
-    what << source << ": keyframe at t_s " << frame.t_s;
+    what << (frame.where.empty() ? source : frame.where) << ": keyframe at t_s " << frame.t_s;
     try {
       robot.CheckPositions(RobotPositions(robot, frame.t_s), what.str());
     } catch (const InputError& e) {

@@ -127,7 +127,7 @@ TEST(JointTrajectoryTest, FileErrorsNameFileLineAndValue) {
   }
   const auto limits = dir.Write("limits.yaml", Replace(kOrbit, "[10, 20, 30,", "[10, 120, 30,"));
   EXPECT_INPUT_ERROR(JointTrajectory::Load(limits).CheckAgainst(robot, "limits.yaml"),
-                     "limits.yaml: keyframe at t_s 1: joint \"joint_l\" position 120 deg is outside its limits");
+                     "limits.yaml:6: keyframe at t_s 1: joint \"joint_l\" position 120 deg is outside its limits");
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ class JointTrajectory {
   struct Keyframe {
     double t_s = 0;
     Eigen::VectorXd q;  // radians (metres for prismatic joints), order of joint_names()
+    std::string where;  // "file:line" of the keyframe when it was read from a file, else empty
   };
 
   JointTrajectory() = default;
