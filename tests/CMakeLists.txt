@@ -8,6 +8,11 @@ if(HALFDR_SANITIZE OR HALFDR_FUZZ)
   set(HALFDR_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
 endif()
 
+# Real data beside the repository (../shared/data): the Middlebury stereo pairs and two real
+# .oni recordings. The tests whose data is absent are skipped.
+set(HALFDR_SHARED_DATA_DIR "${HALFDR_SOURCE_DIR}/../shared/data" CACHE PATH
+    "The real data of the accuracy tests (Middlebury pairs) and the .oni reader's tests; tests whose data is absent are skipped")
+
 # Unit tests of pipeline/, one file per source file (tests/ mirrors the sources).
 add_executable(pipeline_tests
   pipeline/common/csv_test.cpp
@@ -23,6 +28,7 @@ add_executable(pipeline_tests
   pipeline/input/dataset_test.cpp
   pipeline/input/device_uri_test.cpp
   pipeline/input/frame_source_test.cpp
+  pipeline/input/oni_file_test.cpp
   pipeline/input/playback_clock_test.cpp
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/background_memory_test.cpp
@@ -46,6 +52,7 @@ target_link_libraries(pipeline_tests PRIVATE halfdr_pipeline halfdr_warnings GTe
 # method/src: the tests of private parts (landing_scan_test.cpp).
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/pipeline/method/src)
 target_compile_definitions(pipeline_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
+                                                  HALFDR_SHARED_DATA_DIR="${HALFDR_SHARED_DATA_DIR}"
                                                   HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
@@ -77,8 +84,6 @@ gtest_discover_tests(testbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
 
 # Real stereo pairs with true disparity (Middlebury Cones and 2006), beside the repository:
 # accuracy gates, skipped where the data is absent.
-set(HALFDR_SHARED_DATA_DIR "${HALFDR_SOURCE_DIR}/../shared/data" CACHE PATH
-    "The real data of the accuracy tests (Middlebury pairs); tests whose data is absent are skipped")
 add_executable(middlebury_tests testbench/eval/middlebury_test.cpp test_main.cpp test_support.cpp)
 target_link_libraries(middlebury_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock opencv_imgproc)
 target_include_directories(middlebury_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include "live_input.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include <opencv2/imgcodecs.hpp>
@@ -16,9 +17,14 @@ namespace halfdr::cli {
 void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
   command->add_option("--driver", options->driver, "Sensors through OpenNI2: openni2 (live devices) or oni (recordings)")
       ->check(CLI::IsMember({"openni2", "oni"}));
-  command->add_option("--uris", options->uris, "openni2: the devices' URIs LEFT,CENTER,RIGHT (default: the rig file's uri or serial)")
-      ->delimiter(',')->expected(3);
-  command->add_option("--files", options->files, "oni: the recordings LEFT.oni,CENTER.oni,RIGHT.oni")->delimiter(',')->expected(3);
+  command->add_option("--uris", options->uris,
+                      "openni2: the devices' URIs LEFT,CENTER,RIGHT, one per rig camera (a one-sided rig: two); default "
+                      "the rig file's uri or serial")
+      ->delimiter(',')->expected(2, 3);
+  command->add_option("--files", options->files,
+                      "oni: the recordings LEFT.oni,CENTER.oni,RIGHT.oni, one per rig camera left to right (a one-sided "
+                      "rig: CENTER.oni,RIGHT.oni or LEFT.oni,CENTER.oni)")
+      ->delimiter(',')->expected(2, 3);
   command->add_option("--rig", options->rig, "Rig file of the sensors (with --driver)");
   command->add_option("--robot", options->robot, "The robot's URDF (with --driver; default the shipped HP3J)");
   command->add_option("--joints", options->joints,
@@ -47,30 +53,58 @@ std::filesystem::path LiveRobotPath(const LiveInputOptions& options) {
   return options.robot.empty() ? DataPath("robots/hp3j/hp3j.urdf") : std::filesystem::path(options.robot);
 }
 
+namespace {
+
+// The rig's cameras, left to right: "left, center, right" or "center, right".
+std::vector<CameraRole> RigRoles(const Rig& rig) {
+  std::vector<CameraRole> roles;
+  for (CameraRole role : kCameraRoles) {
+    if (rig.has(role)) roles.push_back(role);
+  }
+  return roles;
+}
+
+// `given` (one per rig camera, left to right) by camera; throws naming the option when
+// their number is not the rig's. A one-sided rig takes two: the sensors are its cameras.
+PerCamera<std::string> PerRigCamera(const std::vector<std::string>& given, const Rig& rig, const std::string& rig_file,
+                                    const std::string& option, const std::string& what) {
+  const std::vector<CameraRole> roles = RigRoles(rig);
+  if (given.size() != roles.size()) {
+    std::string names, example;
+    for (CameraRole role : roles) {
+      names += std::string(names.empty() ? "" : ", ") + ToString(role);
+      std::string upper = ToString(role);
+      for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      example += (example.empty() ? "" : ",") + upper + (option == "--files" ? ".oni" : "");
+    }
+    throw InputError(option + ": " + std::to_string(given.size()) + " " + what + " given; the rig (" + rig_file +
+                     ") has " + std::to_string(roles.size()) + " cameras (" + names + "): give " + option + " " + example);
+  }
+  PerCamera<std::string> out;
+  for (std::size_t i = 0; i < roles.size(); ++i) out[roles[i]] = given[i];
+  return out;
+}
+
+}  // namespace
+
 std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, const RobotModel* robot,
                                                const RgbdView& past) {
   OpenNi2Options o;
   if (options.rig.empty()) throw InputError("--driver " + options.driver + ": give the sensors' rig file with --rig FILE");
+  // A one-sided rig (the center and one side) opens two sensors; a rig without a side is
+  // refused by Rig::Load.
   o.rig = Rig::Load(options.rig);
-  for (CameraRole side : kSideRoles) {
-    if (!o.rig.has(side)) {
-      throw InputError(options.rig + ": has no " + ToString(side) +
-                       " camera; live input opens three sensors (a sensor that does not answer is left out at run time)");
-    }
-  }
   o.urdf = LiveRobotPath(options);
   o.past = past;
   o.max_skew_us = static_cast<std::int64_t>(options.max_skew_ms * 1000.0);
   if (options.driver == "oni") {
-    if (options.files.size() != 3) throw InputError("--driver oni: give the three recordings with --files LEFT.oni,CENTER.oni,RIGHT.oni");
+    if (options.files.empty()) throw InputError("--driver oni: give the recordings with --files, one .oni per rig camera");
     if (!options.uris.empty()) throw InputError("--uris: only with --driver openni2 (recordings are given with --files)");
     o.input = OpenNi2Options::Input::kFiles;
-    for (CameraRole role : kCameraRoles) o.files[role] = options.files[static_cast<std::size_t>(role)];
+    o.files = PerRigCamera(options.files, o.rig, options.rig, "--files", "recordings");
   } else {
     if (!options.files.empty()) throw InputError("--files: only with --driver oni (live devices are given with --uris)");
-    if (!options.uris.empty()) {
-      for (CameraRole role : kCameraRoles) o.uris[role] = options.uris[static_cast<std::size_t>(role)];
-    }
+    if (!options.uris.empty()) o.uris = PerRigCamera(options.uris, o.rig, options.rig, "--uris", "URIs");
   }
   std::unique_ptr<JointStateSource> joints;
   if (!options.joints.empty()) {

@@ -31,13 +31,14 @@ struct RecordOptions {
 };
 
 // The dataset.yaml facts of a recording: the driver, 30 Hz, the joints when given, every
-// camera's color and depth.
-DatasetInfo RecordedInfo(const LiveInputOptions& in, const RobotModel& robot) {
+// rig camera's color and depth.
+DatasetInfo RecordedInfo(const LiveInputOptions& in, const RobotModel& robot, const Rig& rig) {
   DatasetInfo info;
   info.scene = "recorded with --driver " + in.driver;
   info.rate_hz = 30;
   if (!in.joints.empty()) info.joint_names = robot.position_names();
   for (CameraRole role : kCameraRoles) {
+    if (!rig.has(role)) continue;
     info.images.push_back(std::string(ToString(role)) + "_color");
     info.images.push_back(std::string(ToString(role)) + "_depth");
   }
@@ -52,9 +53,9 @@ void RunRecord(const RecordOptions& options) {
   const RgbdView past = ReadPastViewOption(options.past);
   std::unique_ptr<RobotModel> robot = std::make_unique<RobotModel>(RobotModel::Load(LiveRobotPath(in)));
 
-  const DatasetInfo info = RecordedInfo(in, *robot);
   if (in.rig.empty()) throw InputError("--driver " + in.driver + ": give the sensors' rig file with --rig FILE");
-  DatasetWriter writer(options.out, Rig::Load(in.rig), robot->urdf_path(), info, options.overwrite);
+  const Rig rig = Rig::Load(in.rig);
+  DatasetWriter writer(options.out, rig, robot->urdf_path(), RecordedInfo(in, *robot, rig), options.overwrite);
   if (past.present()) writer.WritePastView(past);
 
   std::unique_ptr<LiveFrameSource> source = OpenLiveInput(in, robot.get(), past);
@@ -71,11 +72,12 @@ void RunRecord(const RecordOptions& options) {
          source->Next(&triplet)) {
     print_messages();
     for (CameraRole role : kCameraRoles) {
-      if (!triplet.views[role].present()) lost = ToString(role);
+      if (rig.has(role) && !triplet.views[role].present()) lost = ToString(role);
     }
     if (!lost.empty()) break;
     std::vector<std::pair<std::string, const cv::Mat*>> images;
     for (CameraRole role : kCameraRoles) {
+      if (!rig.has(role)) continue;
       const RgbdView& view = triplet.views[role];
       images.emplace_back(std::string(ToString(role)) + "_color", &view.color_bgr);
       images.emplace_back(std::string(ToString(role)) + "_depth", &view.depth_mm);
@@ -94,7 +96,11 @@ void RunRecord(const RecordOptions& options) {
     // process is not reliable.
     stop_on_signals.reset();
     WriteOniRecordings(options.out, options.out);
-    std::printf("wrote left.oni, center.oni and right.oni in %s\n", options.out.c_str());
+    std::string files;
+    for (CameraRole role : kCameraRoles) {
+      if (rig.has(role)) files += std::string(files.empty() ? "" : ", ") + ToString(role) + ".oni";
+    }
+    std::printf("wrote %s in %s\n", files.c_str(), options.out.c_str());
   }
 }
 

@@ -92,7 +92,7 @@ std::string Status(const Triplet& triplet, const HalfDrResult& result, const Hal
   nlohmann::json sensors = nlohmann::json::object();
   for (CameraRole role : kCameraRoles) {
     const bool present = !triplet.views[role].color_bgr.empty();
-    const bool active = live == nullptr || live->active()[role];
+    const bool active = live == nullptr || !live->rig().has(role) || live->active()[role];  // a camera the rig lacks is not lost
     sensors[ToString(role)] = !active ? "lost" : present ? "ok" : "absent";
   }
   const StageTimes& t = result.times;

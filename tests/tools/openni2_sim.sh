@@ -116,8 +116,8 @@ case "$scenario" in
     expect_error "no such recording" "$halfdr" run --driver oni --files a.oni,b.oni,c.oni --rig "$rig" \
       --joints "$orbit" --out o
     echo "not an oni" >bad.oni
-    expect_error "bad.oni: cannot play back (expected an OpenNI2 .oni recording)" "$halfdr" run --driver oni \
-      --files bad.oni,bad.oni,bad.oni --rig "$rig" --joints "$orbit" --out o
+    expect_error 'bad.oni: offset 0: found "not "; expected the magic "NI10" of an ONI recording' "$halfdr" run \
+      --driver oni --files bad.oni,bad.oni,bad.oni --rig "$rig" --joints "$orbit" --out o
     # Serial numbers found by enumeration.
     sed -i 's/serial: nosuch/serial: halfdr-sim-right/' serial_rig.yaml
     HALFDR_SIM_FRAMES=100:103 "$halfdr" run --driver openni2 --rig serial_rig.yaml --joints "$orbit" --out by_serial \

@@ -99,6 +99,7 @@ void WriteOniRecordings(const fs::path& dataset_dir, const fs::path& out_dir) {
   const OniClock clock = DatasetClock(dataset);
   const std::shared_ptr<OpenNiSession> session = OpenNiSession::Get();
   for (CameraRole role : kCameraRoles) {
+    if (!dataset.rig().has(role)) continue;  // a one-sided dataset
     const fs::path file = out_dir / (std::string(ToString(role)) + ".oni");
     RecordDevice(DatasetSensorUri(role, dataset_dir), file, 10.0 + dataset.num_frames() / 10.0);
     WriteOniClock(file, clock);

@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kFps = 30;
-
 // OpenNI2 unloads its drivers at shutdown; what they never freed then shows in leak
 // reports as "<unknown module>". Loading them once more with RTLD_NODELETE keeps them
 // mapped for the process's life, so that such reports name the driver (and the test
@@ -76,6 +74,7 @@ std::string FoundText(const std::vector<std::string>& found) {
 [[noreturn]] void ThrowNoDevices(const PerCamera<std::string>& uris, const Rig& rig) {
   std::string tried;
   for (CameraRole role : kCameraRoles) {
+    if (!rig.has(role)) continue;
     const std::string& uri = uris[role];
     const std::string& serial = rig.device(role).serial;
     tried += std::string(tried.empty() ? "" : ", ") + ToString(role) + " " +
@@ -103,11 +102,11 @@ void MatchSerials(const std::vector<std::string>& found, const Rig& rig, PerCame
   const std::string found_text = FoundText(found) + (listing.empty() ? "" : "; " + listing);
   for (CameraRole role : kCameraRoles) {
     std::string& uri = (*uris)[role];
-    if (!uri.empty()) continue;
+    if (!uri.empty() || !rig.has(role)) continue;
     const std::string& serial = rig.device(role).serial;
     if (serial.empty()) {
       throw InputError(std::string("openni2: cannot tell which device is the ") + ToString(role) +
-                       " sensor: give --uris LEFT,CENTER,RIGHT or the rig file's uri: or serial: (" + found_text + ")");
+                       " sensor: give --uris, one per rig camera left to right, or the rig file's uri: or serial: (" + found_text + ")");
     }
     const auto it = by_serial.find(serial);
     if (it == by_serial.end()) {
@@ -118,9 +117,12 @@ void MatchSerials(const std::vector<std::string>& found, const Rig& rig, PerCame
   }
 }
 
-void CheckAllFound(const std::vector<std::string>& found, const PerCamera<std::string>& uris) {
+void CheckAllFound(const std::vector<std::string>& found, const PerCamera<std::string>& uris, const Rig& rig) {
   std::string missing_text;
+  int needed = 0;
   for (CameraRole role : kCameraRoles) {
+    if (!rig.has(role)) continue;
+    ++needed;
     const std::string& uri = uris[role];
     if (std::find(found.begin(), found.end(), uri) == found.end()) {
       missing_text += std::string(missing_text.empty() ? "" : "; ") + ToString(role) + " sensor: no device at URI \"" +
@@ -128,7 +130,7 @@ void CheckAllFound(const std::vector<std::string>& found, const PerCamera<std::s
     }
   }
   if (!missing_text.empty()) {
-    throw InputError("openni2: " + missing_text + " (" + FoundText(found) + ", 3 needed)");
+    throw InputError("openni2: " + missing_text + " (" + FoundText(found) + ", " + std::to_string(needed) + " needed)");
   }
 }
 
@@ -138,7 +140,7 @@ openni::VideoMode WantedMode(StreamKind kind, const PinholeCamera& camera) {
   openni::VideoMode wanted;
   wanted.setPixelFormat(kind == StreamKind::kDepth ? openni::PIXEL_FORMAT_DEPTH_1_MM : openni::PIXEL_FORMAT_RGB888);
   wanted.setResolution(camera.width(), camera.height());
-  wanted.setFps(kFps);
+  wanted.setFps(kSensorFps);
   return wanted;
 }
 
@@ -242,12 +244,13 @@ PerCamera<std::string> FindDeviceUris(const PerCamera<std::string>& given, const
   PerCamera<std::string> uris = given;
   bool need_serials = false;
   for (CameraRole role : kCameraRoles) {
+    if (!rig.has(role)) continue;
     if (uris[role].empty()) uris[role] = rig.device(role).uri;
     if (uris[role].empty()) need_serials = true;
   }
   if (found.empty()) ThrowNoDevices(uris, rig);
   if (need_serials) MatchSerials(found, rig, &uris);
-  CheckAllFound(found, uris);
+  CheckAllFound(found, uris, rig);
   return uris;
 }
 
@@ -258,18 +261,20 @@ void OpenDevice(OpenNiSensor& sensor) {
   }
 }
 
-void OpenRecording(OpenNiSensor& sensor, const fs::path& file) {
+OniFileRecords OpenRecording(OpenNiSensor& sensor, const fs::path& file) {
   sensor.name = file.string();
   if (!fs::is_regular_file(file)) {
     throw InputError(file.string() + ": no such recording (expected the " + ToString(sensor.role) +
                      " sensor's .oni file)");
   }
+  OniFileRecords records = ReadOniFile(file);
   if (sensor.device.open(file.c_str()) != openni::STATUS_OK || !sensor.device.isFile()) {
     throw InputError(file.string() + ": cannot play back (expected an OpenNI2 .oni recording): " + ExtendedError());
   }
   openni::PlaybackControl* control = sensor.device.getPlaybackControl();
   control->setSpeed(-1);  // manual: one frame per read, none dropped
   control->setRepeatEnabled(false);
+  return records;
 }
 
 std::optional<std::string> OpenStreams(OpenNiSensor& sensor, const PinholeCamera& camera) {

@@ -17,8 +17,12 @@
 #include <OpenNI.h>
 
 #include "halfdr/geometry/rig.h"
+#include "halfdr/input/oni_file.h"
 
 namespace halfdr {
+
+// The frame rate halfdr asks of every stream (docs/live.md).
+inline constexpr int kSensorFps = 30;
 
 // OpenNI2 initialized once per process and shut down with the last holder. Its
 // initialize() may change the working directory while it loads drivers; it is put back.
@@ -49,8 +53,9 @@ struct OpenNiSensor {
   std::array<openni::VideoStream, 2> streams;  // by StreamKind
 };
 
-// The URIs of the three live sensors: `given` (all or none), else each rig camera's
-// `uri`, else the enumerated device whose serial number is the rig camera's `serial`.
+// The URIs of the rig's live sensors (three, or two for a one-sided rig; a camera the rig
+// lacks keeps an empty URI): `given` (all or none), else each rig camera's `uri`, else the
+// enumerated device whose serial number is the rig camera's `serial`.
 // Throws InputError when no device is found (saying what was tried), when a sensor has no
 // URI or serial, when no device has the serial, or when a URI names no device found.
 PerCamera<std::string> FindDeviceUris(const PerCamera<std::string>& given, const Rig& rig);
@@ -59,8 +64,10 @@ PerCamera<std::string> FindDeviceUris(const PerCamera<std::string>& given, const
 void OpenDevice(OpenNiSensor& sensor);
 
 // Opens the recording `file` for playback at manual speed (one frame per read, none
-// dropped), without repeating; sets sensor->name to the file.
-void OpenRecording(OpenNiSensor& sensor, const std::filesystem::path& file);
+// dropped), without repeating; sets sensor->name to the file. Its record headers are read
+// first (oni_file.h) and returned: a damaged file is refused with the offset and what is
+// wrong before OpenNI2's player opens it.
+OniFileRecords OpenRecording(OpenNiSensor& sensor, const std::filesystem::path& file);
 
 // Creates the sensor's depth (1 mm) and color (RGB888) streams at the rig camera's size
 // and 30 Hz, unmirrored, with depth registered to color on a live device. A recording

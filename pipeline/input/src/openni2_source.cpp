@@ -44,8 +44,12 @@ cv::Mat ToImage(const openni::VideoFrameRef& frame, StreamKind kind) {
 
 struct Sensor : OpenNiSensor {
   OniClock clock;                    // playback: from the clock file
-  std::array<int, 2> frames_total{}; // playback: from the file
+  OniFileRecords records;            // playback: the file's record headers
+  std::array<int, 2> frames_total{}; // playback: from the records
   std::array<int, 2> frames_read{};
+  std::array<bool, 2> timestamps_differ_noted{};
+  int depth_min_mm = 0;  // playback: the non-zero depth of the frames decoded; 0 before any
+  int depth_max_mm = 0;
   std::atomic<bool> gone{false};
 };
 
@@ -57,6 +61,12 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     for (CameraRole role : kCameraRoles) {
       auto sensor = std::make_unique<Sensor>();
       sensor->role = role;
+      // A camera a one-sided rig lacks has no sensor: its views stay empty from the start.
+      if (options_.rig.has(role)) {
+        present_.push_back(sensor.get());
+      } else {
+        assembler_.SetActive(role, false);
+      }
       sensors_[role] = std::move(sensor);
     }
     if (options_.input == OpenNi2Options::Input::kFiles) {
@@ -74,9 +84,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     if (options_.input == OpenNi2Options::Input::kDevices) {
       openni::OpenNI::removeDeviceDisconnectedListener(this);
     }
-    std::vector<OpenNiSensor*> all;
-    for (auto& sensor : sensors_) all.push_back(sensor.get());
-    CloseSensors(all);
+    CloseSensors(std::vector<OpenNiSensor*>(present_.begin(), present_.end()));
   }
 
   const Rig& rig() const override { return options_.rig; }
@@ -101,7 +109,8 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
 
   std::string Report() const override {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::string text = std::to_string(assembler_.stats().triplets) + " triplets within " +
+    std::string text = options_.input == OpenNi2Options::Input::kFiles ? RecordingsReport() : "";
+    text += std::to_string(assembler_.stats().triplets) + " triplets within " +
                        FormatNumber(static_cast<double>(options_.max_skew_us) / 1000.0) + " ms\n" +
                        assembler_.stats().ToString();
     if (left_by_stop_ > 0) {
@@ -139,6 +148,26 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
  private:
   Sensor& center() { return *sensors_[CameraRole::kCenter]; }
   const Sensor& center() const { return *sensors_[CameraRole::kCenter]; }
+
+  // Per recording and stream, one line: its frames as its records give them and the frames
+  // missing in the recording (oni_file.h), at the rate the recording gives, else 30 Hz.
+  std::string RecordingsReport() const {
+    std::string text;
+    for (const Sensor* sensor : present_) {
+      for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
+        const OniStreamRecords& stream = sensor->records.streams[static_cast<std::size_t>(kind)];
+        const double fps = stream.fps > 0 ? stream.fps : kSensorFps;
+        text += std::string(ToString(sensor->role)) + " " + ToString(kind) + " (" + sensor->name + ", ONI " +
+                sensor->records.version + "): " + DescribeFrames(stream, fps);
+        if (kind == StreamKind::kDepth && sensor->depth_max_mm > 0) {
+          text += "; decoded, non-zero depth " + std::to_string(sensor->depth_min_mm) + " to " +
+                  std::to_string(sensor->depth_max_mm) + " mm";
+        }
+        text += "\n";
+      }
+    }
+    return text;
+  }
 
   // The next triplet for the consumer; none once the input has ended or a stop was asked
   // for. Rethrows what the reader failed with. Playback reads the files here, in the
@@ -225,20 +254,19 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   void OpenDevices() {
     const PerCamera<std::string> uris = FindDeviceUris(options_.uris, options_.rig);
     openni::OpenNI::addDeviceDisconnectedListener(this);
-    for (CameraRole role : kCameraRoles) {
-      Sensor& sensor = *sensors_[role];
-      sensor.name = uris[role];
-      OpenDevice(sensor);
-      OpenSensorStreams(sensor);
+    for (Sensor* sensor : present_) {
+      sensor->name = uris[sensor->role];
+      OpenDevice(*sensor);
+      OpenSensorStreams(*sensor);
     }
-    for (auto& sensor : sensors_) {
+    for (Sensor* sensor : present_) {
       StartStreams(*sensor, "openni2: " + std::string(ToString(sensor->role)) + " sensor (" + sensor->name + ")");
     }
     threads_.emplace_back([this] { ReadDevices(); });
   }
 
   void onDeviceDisconnected(const openni::DeviceInfo* info) override {
-    for (auto& sensor : sensors_) {
+    for (Sensor* sensor : present_) {
       if (sensor->name == info->getUri()) sensor->gone.store(true);
     }
     changed_.notify_all();
@@ -247,10 +275,12 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   // Takes a sensor that has gone out of the triplets, once, and says so. Returns false
   // when it is the center sensor: the input then ends.
   bool LetGo(const Sensor& sensor) {
+    bool other_side_there = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!assembler_.active(sensor.role)) return true;
       assembler_.SetActive(sensor.role, false);
+      other_side_there = sensor.role != CameraRole::kCenter && assembler_.active(Opposite(sensor.role));
     }
     if (sensor.role == CameraRole::kCenter) {
       Message("the center sensor (" + sensor.name + ") disconnected; the input ends");
@@ -260,9 +290,10 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
       changed_.notify_all();
       return false;
     }
-    Message(std::string("the ") + ToString(sensor.role) + " sensor (" + sensor.name +
-            ") disconnected; going on with the center and " + ToString(Opposite(sensor.role)) +
-            " sensors (one-side mode)");
+    Message(std::string("the ") + ToString(sensor.role) + " sensor (" + sensor.name + ") disconnected; " +
+            (other_side_there ? std::string("going on with the center and ") + ToString(Opposite(sensor.role)) +
+                                    " sensors (one-side mode)"
+                              : std::string("going on with the center sensor alone (no side sensor left)")));
     return true;
   }
 
@@ -271,6 +302,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   bool LiveStreams(std::vector<openni::VideoStream*>* streams, std::vector<int>* ids) {
     // The center first: once it has gone the input ends, whatever else has gone too.
     for (CameraRole role : {CameraRole::kCenter, CameraRole::kLeft, CameraRole::kRight}) {
+      if (!options_.rig.has(role)) continue;
       Sensor& sensor = *sensors_[role];
       if (sensor.gone.load()) {
         if (!LetGo(sensor)) return false;
@@ -317,14 +349,12 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
 
   void OpenFiles() {
     bool any_without_clock = false;
-    for (auto& sensor : sensors_) {
+    for (Sensor* sensor : present_) {
       const fs::path file = options_.files[sensor->role];
-      OpenRecording(*sensor, file);
+      sensor->records = OpenRecording(*sensor, file);
       OpenSensorStreams(*sensor);
-      for (StreamKind kind : {StreamKind::kDepth, StreamKind::kColor}) {
-        const int k = static_cast<int>(kind);
-        sensor->frames_total[k] = sensor->device.getPlaybackControl()->getNumberOfFrames(sensor->streams[k]);
-      }
+      // The frames the records hold; a player that hands out fewer ends early (EndCutShort).
+      for (int k = 0; k < 2; ++k) sensor->frames_total[k] = static_cast<int>(sensor->records.streams[k].frames.size());
       if (const auto clock = ReadOniClock(file)) {
         sensor->clock = *clock;
       } else {
@@ -333,9 +363,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
     }
     if (any_without_clock) {
       Message("note: not every recording has its clock file (" + OniClockPath("NAME.oni").string() +
-              "); recordings without one are taken to start at time 0 and frame 1");
+              "); those without one keep the timestamps and frame numbers their records hold");
     }
-    for (auto& sensor : sensors_) StartStreams(*sensor, sensor->name);
+    for (Sensor* sensor : present_) StartStreams(*sensor, sensor->name);
   }
 
   // Playback reads in the consumer's thread. In manual mode the player hands out one more
@@ -345,9 +375,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   // never more than one frame is out, and none is lost. The recordings are read in turn.
   // Returns false when every recording has been read to the end.
   bool ReadNextFileFrame() {
-    for (int tries = 0; tries < 3; ++tries) {
-      Sensor& sensor = *sensors_[kCameraRoles[static_cast<std::size_t>(next_file_)]];
-      next_file_ = (next_file_ + 1) % 3;
+    for (std::size_t tries = 0; tries < present_.size(); ++tries) {
+      Sensor& sensor = *present_[next_file_];
+      next_file_ = (next_file_ + 1) % present_.size();
       std::vector<openni::VideoStream*> streams;
       std::vector<int> kinds;
       for (int k = 0; k < 2; ++k) {
@@ -380,7 +410,9 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   }
 
   // Reads the frame that is ready on one stream of a recording, with the sensor's clock
-  // and frame number put back.
+  // and frame number put back: from the clock file, else the frame number its record holds
+  // (OpenNI2's player numbers the frames it plays 1..N). The player's timestamp is checked
+  // against the record's, which says whether the n-th frame played is the n-th recorded.
   void ReadFileFrame(Sensor& sensor, StreamKind kind) {
     const int k = static_cast<int>(kind);
     openni::VideoFrameRef frame;
@@ -389,17 +421,41 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
                        std::to_string(sensor.frames_read[k] + 1) + ": " + ExtendedError());
     }
     ++sensor.frames_read[k];
-    const std::vector<int>& indices = sensor.clock.frame_indices[k];
     const auto n = static_cast<std::size_t>(sensor.frames_read[k] - 1);
-    Push({StreamId(sensor.role, kind),
-          static_cast<std::int64_t>(frame.getTimestamp()) + sensor.clock.first_timestamp_us[k],
-          n < indices.size() ? indices[n] : frame.getFrameIndex(), ToImage(frame, kind)});
+    const std::vector<OniFrameRecord>& recorded = sensor.records.streams[k].frames;
+    const auto played_us = static_cast<std::int64_t>(frame.getTimestamp());
+    int index = frame.getFrameIndex();
+    if (n < recorded.size()) {
+      index = static_cast<int>(recorded[n].frame_number);
+      if (recorded[n].timestamp_us != played_us && !std::exchange(sensor.timestamps_differ_noted[k], true)) {
+        Message("note: " + sensor.name + ": " + ToString(kind) + " frame " + std::to_string(n + 1) + " plays at " +
+                std::to_string(played_us) + " us, its record says " + std::to_string(recorded[n].timestamp_us) +
+                " us; the player's timestamps are used");
+      }
+    }
+    const std::vector<int>& indices = sensor.clock.frame_indices[k];
+    if (n < indices.size()) index = indices[n];
+    cv::Mat image = ToImage(frame, kind);
+    if (kind == StreamKind::kDepth) NoteDepthRange(sensor, image);
+    Push({StreamId(sensor.role, kind), played_us + sensor.clock.first_timestamp_us[k], index, std::move(image)});
+  }
+
+  // Widens the recording's range of non-zero depth by a decoded frame's, for Report().
+  void NoteDepthRange(Sensor& sensor, const cv::Mat& depth_mm) {
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(depth_mm, &lo, &hi, nullptr, nullptr, depth_mm > 0);
+    if (hi <= 0) return;  // no returns in this frame
+    std::lock_guard<std::mutex> lock(mutex_);  // Report() reads them
+    const bool first = sensor.depth_max_mm == 0;
+    sensor.depth_min_mm = first ? static_cast<int>(lo) : std::min(sensor.depth_min_mm, static_cast<int>(lo));
+    sensor.depth_max_mm = std::max(sensor.depth_max_mm, static_cast<int>(hi));
   }
 
   OpenNi2Options options_;
   std::unique_ptr<JointStateSource> joints_;
   std::shared_ptr<OpenNiSession> session_;
   PerCamera<std::unique_ptr<Sensor>> sensors_;
+  std::vector<Sensor*> present_;  // the rig's cameras' sensors, left to right
   std::vector<std::thread> threads_;
 
   mutable std::mutex mutex_;
@@ -411,7 +467,7 @@ class OpenNi2Source final : public LiveFrameSource, private openni::OpenNI::Devi
   std::vector<std::string> messages_;
   std::exception_ptr error_;
   bool ended_ = false;
-  int next_file_ = 0;
+  std::size_t next_file_ = 0;
   std::atomic<bool> stop_{false};
 };
 

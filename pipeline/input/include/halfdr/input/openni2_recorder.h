@@ -14,7 +14,7 @@
 namespace halfdr {
 
 // Writes one .oni per sensor of a dataset directory (DIR/left.oni, center.oni, right.oni,
-// each with its clock file) through OpenNI2's recorder, losslessly, one sensor after the
+// or the two of a one-sided dataset, each with its clock file) through OpenNI2's recorder, losslessly, one sensor after the
 // other: OpenNI2 2.2's lossless depth codec keeps its value table in one static array, so
 // recorders running at the same time corrupt each other's depth frames. The dataset is
 // served to the recorder by halfdr's simulated-sensor driver (URI

@@ -1,8 +1,10 @@
 #pragma once
 
-// Three RGB-D sensors through OpenNI2 as a frame source: live devices (ASUS Xtion Pro
+// The rig's RGB-D sensors through OpenNI2 as a frame source: live devices (ASUS Xtion Pro
 // Live, or any device an OpenNI2 driver offers, halfdr's simulated sensors among them) or
-// three .oni recordings played back frame by frame.
+// .oni recordings played back frame by frame. Three sensors, or two for a one-sided rig
+// (the center and one side, rig.h): the camera the rig lacks has no sensor and its views
+// stay empty, as after a side sensor's disconnection.
 //
 // Live: each sensor's device is found by the URI given, else the rig file's `uri`, else
 // by the rig file's `serial` among the enumerated devices. Depth is 1 mm and color RGB888,
@@ -11,11 +13,16 @@
 // that disconnects leaves the other two running (one-side mode), the center sensor's
 // disconnection ends the input.
 //
-// Playback: OpenNI2's manual speed (-1) hands out one frame per read, so every recorded
-// frame is read; the end is found by counting frames, since the player does not signal
-// it. OpenNI2's recorder starts every stream's timestamps and frame numbers afresh, so a
-// recording made by halfdr (openni2_recorder.h) keeps the sensor's clock and frame numbers
-// in a file beside each .oni (NAME.oni.clock.yaml); playback puts them back from it.
+// Playback: each recording's record headers are read first (oni_file.h), which refuses a
+// damaged file before OpenNI2 opens it. OpenNI2's manual speed (-1) hands out one frame
+// per read, so every recorded frame is read; the end is found by counting the frames the
+// records hold, since the player does not signal it. The player numbers the frames 1..N;
+// each frame gets the number its record holds instead. OpenNI2's recorder starts every
+// stream's timestamps and frame numbers afresh, so a recording made by halfdr
+// (openni2_recorder.h) keeps the sensor's clock and frame numbers in a file beside each
+// .oni (NAME.oni.clock.yaml); playback puts them back from it. Report() begins with a line
+// per recording and stream: its frames, their timestamps, and the frames missing in the
+// recording as its records show them.
 //
 // Everything OpenNI2 is behind OpenOpenNi2Source: built without OpenNI2 it throws an
 // InputError saying how to enable it.
@@ -36,9 +43,9 @@ namespace halfdr {
 struct OpenNi2Options {
   enum class Input { kDevices, kFiles };
   Input input = Input::kDevices;
-  PerCamera<std::string> uris;   // kDevices: all given or none
-  PerCamera<std::string> files;  // kFiles: .oni recordings
-  Rig rig;
+  PerCamera<std::string> uris;   // kDevices: one for each rig camera, or none
+  PerCamera<std::string> files;  // kFiles: a .oni recording for each rig camera
+  Rig rig;                       // its cameras are the sensors read
   std::filesystem::path urdf;
   Eigen::Isometry3d X_WBase = Eigen::Isometry3d::Identity();
   RgbdView past;  // the past view (color and depth), each may be empty
