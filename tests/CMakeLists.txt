@@ -191,7 +191,7 @@ endif()
 
 # The live OpenNI2 path on halfdr's simulated sensors (tests/tools/openni2_sim.sh).
 if(HALFDR_WITH_OPENNI2)
-  foreach(scenario live_matches_inprocess record_playback faults unplug interrupt stdin_joints)
+  foreach(scenario live_matches_inprocess record_playback one_sided faults unplug interrupt stdin_joints)
     add_test(NAME openni2.${scenario}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/openni2_sim.sh ${scenario} $<TARGET_FILE:halfdr>
                      ${HALFDR_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openni2_work/${scenario})
@@ -200,6 +200,17 @@ if(HALFDR_WITH_OPENNI2)
   endforeach()
   set_tests_properties(openni2.interrupt PROPERTIES RUN_SERIAL TRUE
                        ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT};HALFDR_TEST_STOP_LIMIT_S=${stop_limit_s}")
+  # Two real Kinect recordings (../shared/data/real-oni; skipped where absent), read back
+  # from what record and run write (tests/tools/real_oni.sh).
+  find_program(HALFDR_PYTHON3 python3)
+  foreach(scenario recordings one_sided)
+    add_test(NAME openni2.real_oni_${scenario}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/real_oni.sh ${scenario} $<TARGET_FILE:halfdr>
+                     ${HALFDR_SOURCE_DIR} ${HALFDR_SHARED_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/openni2_work/real_${scenario}
+                     "${HALFDR_PYTHON3}")
+    set_tests_properties(openni2.real_oni_${scenario} PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
+                         LABELS openni2 TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
 endif()
 
 # Bad input of every kind, each with its one-line message (tests/tools/hostile_input.sh).

@@ -92,6 +92,26 @@ case "$scenario" in
     echo "ok: run --driver oni"
     ;;
 
+  one_sided)
+    # A one-sided rig (center and left): two devices, recorded with --oni and played back
+    # bit for bit; the camera the rig lacks is never opened, nor written.
+    sed '/^  right:/,$d' "$rig" >center_left.yaml
+    HALFDR_SIM_FRAMES=100:108 "$halfdr" record --driver openni2 --uris halfdr-sim://left,halfdr-sim://center \
+      --rig center_left.yaml --joints "$orbit" --out rec --oni >out.txt 2>err.txt || { cat err.txt; fail "record"; }
+    grep -q "^wrote left.oni, center.oni in rec" out.txt || { cat out.txt; fail "record --oni did not say what it wrote"; }
+    [ ! -e rec/right.oni ] && [ -z "$(ls rec/frames/*/right_* 2>/dev/null)" ] || fail "the absent right camera was written"
+    "$halfdr" record --driver oni --files rec/left.oni,rec/center.oni --rig rec/rig.yaml --joints "$orbit" --out back \
+      >out.txt 2>err.txt || { cat err.txt; fail "playback"; }
+    cmp rec/frames.csv back/frames.csv || fail "frames.csv differs after playback"
+    diff -r rec/frames back/frames >/dev/null || fail "frames differ after playback"
+    "$halfdr" run --driver oni --files rec/left.oni,rec/center.oni --rig rec/rig.yaml --joints "$orbit" --out run \
+      >/dev/null 2>err.txt || { cat err.txt; fail "run --driver oni one-sided"; }
+    [ "$(ls run/*_half_dr.png | wc -l)" -eq "$(ls rec/frames | wc -l)" ] || fail "run --driver oni skipped frames"
+    echo "ok: $(ls rec/frames | wc -l) frames of a one-sided rig recorded, played back bit for bit and run"
+    expect_error "--uris: 3 URIs given; the rig (center_left.yaml) has 2 cameras (left, center): give --uris LEFT,CENTER" \
+      "$halfdr" run --driver openni2 --uris $uris --rig center_left.yaml --joints "$orbit" --out o
+    ;;
+
   faults)
     expect_error "no devices found" env HALFDR_SIM_SCENE= "$halfdr" run --driver openni2 --rig "$rig" \
       --joints "$orbit" --out o
