@@ -18,13 +18,12 @@ void AddLiveInputOptions(CLI::App* command, LiveInputOptions* options) {
   command->add_option("--driver", options->driver, "Sensors through OpenNI2: openni2 (live devices) or oni (recordings)")
       ->check(CLI::IsMember({"openni2", "oni"}));
   command->add_option("--uris", options->uris,
-                      "openni2: the devices' URIs LEFT,CENTER,RIGHT, one per rig camera (a one-sided rig: two); default "
-                      "the rig file's uri or serial")
-      ->delimiter(',')->expected(2, 3);
+                      "openni2: the devices' URIs, one per rig camera left to right (a one-sided rig: two); default the "
+                      "rig file's uri or serial")
+      ->delimiter(',')->expected(1, 3)->type_name("L,C,R");
   command->add_option("--files", options->files,
-                      "oni: the recordings LEFT.oni,CENTER.oni,RIGHT.oni, one per rig camera left to right (a one-sided "
-                      "rig: CENTER.oni,RIGHT.oni or LEFT.oni,CENTER.oni)")
-      ->delimiter(',')->expected(2, 3);
+                      "oni: the recordings, one .oni per rig camera left to right (a one-sided rig: C,R or L,C)")
+      ->delimiter(',')->expected(1, 3)->type_name("L,C,R");
   command->add_option("--rig", options->rig, "Rig file of the sensors (with --driver)");
   command->add_option("--robot", options->robot, "The robot's URDF (with --driver; default the shipped HP3J)");
   command->add_option("--joints", options->joints,
@@ -67,7 +66,7 @@ std::vector<CameraRole> RigRoles(const Rig& rig) {
 // `given` (one per rig camera, left to right) by camera; throws naming the option when
 // their number is not the rig's. A one-sided rig takes two: the sensors are its cameras.
 PerCamera<std::string> PerRigCamera(const std::vector<std::string>& given, const Rig& rig, const std::string& rig_file,
-                                    const std::string& option, const std::string& what) {
+                                    const std::string& option) {
   const std::vector<CameraRole> roles = RigRoles(rig);
   if (given.size() != roles.size()) {
     std::string names, example;
@@ -77,7 +76,7 @@ PerCamera<std::string> PerRigCamera(const std::vector<std::string>& given, const
       for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       example += (example.empty() ? "" : ",") + upper + (option == "--files" ? ".oni" : "");
     }
-    throw InputError(option + ": " + std::to_string(given.size()) + " " + what + " given; the rig (" + rig_file +
+    throw InputError(option + ": " + std::to_string(given.size()) + " given; the rig (" + rig_file +
                      ") has " + std::to_string(roles.size()) + " cameras (" + names + "): give " + option + " " + example);
   }
   PerCamera<std::string> out;
@@ -101,10 +100,10 @@ std::unique_ptr<LiveFrameSource> OpenLiveInput(const LiveInputOptions& options, 
     if (options.files.empty()) throw InputError("--driver oni: give the recordings with --files, one .oni per rig camera");
     if (!options.uris.empty()) throw InputError("--uris: only with --driver openni2 (recordings are given with --files)");
     o.input = OpenNi2Options::Input::kFiles;
-    o.files = PerRigCamera(options.files, o.rig, options.rig, "--files", "recordings");
+    o.files = PerRigCamera(options.files, o.rig, options.rig, "--files");
   } else {
     if (!options.files.empty()) throw InputError("--files: only with --driver oni (live devices are given with --uris)");
-    if (!options.uris.empty()) o.uris = PerRigCamera(options.uris, o.rig, options.rig, "--uris", "URIs");
+    if (!options.uris.empty()) o.uris = PerRigCamera(options.uris, o.rig, options.rig, "--uris");
   }
   std::unique_ptr<JointStateSource> joints;
   if (!options.joints.empty()) {

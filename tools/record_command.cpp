@@ -1,4 +1,4 @@
-// halfdr record: three sensors read through OpenNI2 (live, or .oni recordings) written as
+// halfdr record: the rig's sensors read through OpenNI2 (live, or .oni recordings) written as
 // a dataset directory, the format `halfdr render` writes, optionally with one .oni file
 // per sensor. Ctrl-C or SIGTERM ends the recording after the frame being written: every
 // frame written is complete and the dataset stays readable.
@@ -109,7 +109,7 @@ void RunRecord(const RecordOptions& options) {
 void AddRecordCommand(CLI::App& app) {
   auto options = std::make_shared<RecordOptions>();
   CLI::App* record = app.add_subcommand(
-      "record", "Record three sensors read through OpenNI2 (or play .oni recordings back) into a dataset directory");
+      "record", "Record the rig's sensors read through OpenNI2 (or play .oni recordings back) into a dataset directory");
   AddLiveInputOptions(record, &options->input);
   record->get_option("--driver")->required();
   record->add_option("--out", options->out, "Output dataset directory")->required();

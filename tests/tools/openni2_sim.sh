@@ -108,7 +108,7 @@ case "$scenario" in
       >/dev/null 2>err.txt || { cat err.txt; fail "run --driver oni one-sided"; }
     [ "$(ls run/*_half_dr.png | wc -l)" -eq "$(ls rec/frames | wc -l)" ] || fail "run --driver oni skipped frames"
     echo "ok: $(ls rec/frames | wc -l) frames of a one-sided rig recorded, played back bit for bit and run"
-    expect_error "--uris: 3 URIs given; the rig (center_left.yaml) has 2 cameras (left, center): give --uris LEFT,CENTER" \
+    expect_error "--uris: 3 given; the rig (center_left.yaml) has 2 cameras (left, center): give --uris LEFT,CENTER" \
       "$halfdr" run --driver openni2 --uris $uris --rig center_left.yaml --joints "$orbit" --out o
     ;;
 

@@ -129,9 +129,9 @@ case "$scenario" in
     [ -f tab/frames/000004/right_depth.png ] && [ ! -e tab/frames/000004/left_depth.png ] || fail "tab: $(ls tab/frames/000004)"
     "$halfdr" run --input tab --out tab_run >/dev/null 2>err.txt || { cat err.txt; fail "run --input on the one-sided recording"; }
     echo "ok: the tabletop recording one-sided, recorded and run"
-    expect_error "--files: 3 recordings given; the rig (center_right.yaml) has 2 cameras (center, right): give --files CENTER.oni,RIGHT.oni" \
+    expect_error "--files: 3 given; the rig (center_right.yaml) has 2 cameras (center, right): give --files CENTER.oni,RIGHT.oni" \
       "$halfdr" run --driver oni --files "$tab,$tab,$tab" --rig center_right.yaml --joints "$orbit" --out o
-    expect_error "--files: 2 recordings given; the rig ($rig) has 3 cameras (left, center, right)" \
+    expect_error "--files: 2 given; the rig ($rig) has 3 cameras (left, center, right)" \
       "$halfdr" run --driver oni --files "$tab,$tab" --rig "$rig" --joints "$orbit" --out o
     sed '/^  right:/,$d' center_right.yaml >center_only.yaml
     expect_error "the rig has neither a left nor a right camera; expected the center and at least one side" \
