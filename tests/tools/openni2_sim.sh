@@ -110,6 +110,15 @@ case "$scenario" in
     echo "ok: $(ls rec/frames | wc -l) frames of a one-sided rig recorded, played back bit for bit and run"
     expect_error "--uris: 3 given; the rig (center_left.yaml) has 2 cameras (left, center): give --uris LEFT,CENTER" \
       "$halfdr" run --driver openni2 --uris $uris --rig center_left.yaml --joints "$orbit" --out o
+    # Its one side sensor lost: the center goes on alone.
+    HALFDR_SIM_FRAMES=100:110 HALFDR_SIM_UNPLUG=left@104 "$halfdr" run --driver openni2 \
+      --uris halfdr-sim://left,halfdr-sim://center --rig center_left.yaml --joints "$orbit" --out alone \
+      >out.txt 2>err.txt || { cat err.txt; fail "run with the one side sensor unplugged"; }
+    grep -q "the left sensor (halfdr-sim://left) disconnected; going on with the center sensor alone" err.txt \
+      || { cat err.txt; fail "no message about the center going on alone"; }
+    last=$(ls alone/*_half_dr.png | tail -1 | xargs basename | cut -c1-6)
+    [ "$((10#$last))" -ge 107 ] || fail "the run did not go on with the center alone (last frame $last)"
+    echo "ok: the center goes on alone"
     ;;
 
   faults)
