@@ -3,7 +3,9 @@
 // class c detection, confusion counts, mean depth errors and per-method / per-class color
 // errors on a hand-built 4x4 frame (the half-pixel depth tolerance z^2 / (2 f b_K) of the
 // source camera, and "correct" needing the source camera to see the pixel); the figures
-// without true classes; Scores::Add and ToJson's absent figures; the changed region.
+// without true classes; Scores::Add and ToJson's absent figures; the changed region, its
+// stale fills and its pixels unseen since their change; the arm area's IoU and the hidden
+// arm pixels the foreground kept.
 #include "halfdr/eval/metrics.h"
 
 #include <algorithm>
@@ -151,6 +153,15 @@ Layout MainLayout() {
              {OC::kNeither, PC::kRightFromLeft, 1, kZ + 20.0, kOff20},
              {OC::kNeither, PC::kPast, 0, 0, kTrue},
              {OC::kNotArm, PC::kNotArm, 0, 0, kBlack}}}}};
+}
+
+// A frame without arm pixels, to set a few by hand.
+Layout EmptyLayout() {
+  Layout layout;
+  for (auto& row : layout) {
+    for (Pixel& p : row) p = {OC::kNotArm, PC::kNotArm, 0, 0, kBlack};
+  }
+  return layout;
 }
 
 struct Frame {
@@ -333,10 +344,7 @@ TEST(ScoreFrameTest, TheToleranceIsTheSourceCamerasHalfPixel) {
   // one by the right. With f b = 100000 (left) and 200000 (right) mm px the tolerances at
   // 1000 mm are 1000^2 / 200000 = 5 mm and 1000^2 / 400000 = 2.5 mm: the left match is
   // correct, the right one wrong. Swapping the rig swaps them.
-  Layout layout = MainLayout();
-  for (auto& row : layout) {
-    for (Pixel& p : row) p = {OC::kNotArm, PC::kNotArm, 0, 0, kBlack};
-  }
+  Layout layout = EmptyLayout();
   layout[1][1] = {OC::kBoth, PC::kOwnSide, 1, kZ + 4.0, kTrue};
   layout[1][2] = {OC::kBoth, PC::kOwnSide, 2, kZ + 4.0, kTrue};
   const Frame f = MakeFrame(layout);
@@ -477,6 +485,129 @@ TEST(ScoreFrameTest, TheChangedRegionHasItsOwnColorErrorsAndPastShare) {
   EXPECT_EQ(twice.changed, 4);
   EXPECT_EQ(twice.changed_from_past, 2);
   EXPECT_EQ(twice.color_changed[I(CoverMethod::kPipeline)].pixels, 4);
+}
+
+
+// A frame whose arm pixels are all changed since the past image: every pixel not arm but
+// the six of rows 1 and 2 (u < 3), scored at t = 10 s. Row 1 and (2, 0) are filled
+// (CoverClass kPast or kStale); (2, 1) and (2, 2) were recovered by the left camera.
+Frame ChangedFrame() {
+  Layout layout = EmptyLayout();
+  for (int u = 0; u < 3; ++u) layout[1][static_cast<std::size_t>(u)] = {OC::kNeither, PC::kPast, 0, 0, kTrue};
+  layout[2][0] = {OC::kNeither, PC::kStale, 0, 0, kTrue};
+  layout[2][1] = {OC::kBoth, PC::kOwnSide, 1, kZ, kTrue};
+  layout[2][2] = {OC::kBoth, PC::kOwnSide, 1, kZ, kTrue};
+  Frame f = MakeFrame(layout);
+  f.truth.t_s = 10.0;
+  f.truth.changed = cv::Mat::zeros(4, 4, CV_8UC1);
+  f.truth.changed(cv::Rect(0, 1, 3, 2)).setTo(255);
+  f.truth.last_change_s = cv::Mat(4, 4, CV_64FC1, cv::Scalar(4.0));  // 6 s before t
+  f.truth.last_seen_s = cv::Mat(4, 4, CV_64FC1, cv::Scalar(9.0));    // seen since, unless set below
+  f.result.age_s = cv::Mat(4, 4, CV_32FC1, cv::Scalar(0.0));
+  return f;
+}
+
+TEST(ScoreFrameTest, FilledContentOlderThanTheChangeIsStaleAndContentFromTheChangeIsNot) {
+  // The pixels changed 6 s ago. Filled ages: (1,0) 5.5 s (fresh), (1,1) exactly 6 s (taken
+  // at the change: not older, fresh), (1,2) 6.5 s (stale); (2,0) -1, the inpainted (never
+  // stale). The recovered (2,1) is not filled, whatever its age. All ages are exact floats.
+  Frame f = ChangedFrame();
+  f.result.age_s.at<float>(1, 0) = 5.5f;
+  f.result.age_s.at<float>(1, 1) = 6.0f;
+  f.result.age_s.at<float>(1, 2) = 6.5f;
+  f.result.age_s.at<float>(2, 0) = -1.0f;
+  f.result.age_s.at<float>(2, 1) = 100.0f;
+  const Scores s = Score(f);
+  EXPECT_EQ(s.changed, 6);
+  EXPECT_EQ(s.changed_from_past, 4);
+  EXPECT_EQ(s.changed_from_stale, 1);
+  EXPECT_DOUBLE_EQ(s.ToJson()["changed"]["pipeline_from_stale"].get<double>(), 1.0 / 6.0);
+  // The past image's own pixels have an unknown age: older than any change.
+  f.result.age_s.at<float>(1, 1) = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(Score(f).changed_from_stale, 2);
+  // Without an age image every filled pixel is the past image's: all four are stale.
+  f.result.age_s = cv::Mat();
+  EXPECT_EQ(Score(f).changed_from_stale, 4);
+}
+
+TEST(ScoreFrameTest, AChangedPixelIsUnseenOnlyWhenNoSensorSawItAtOrAfterItsChange) {
+  // Changed at 4 s. Last seen: (1,0) 3 s (before: unseen); (1,1) 4 s, the frame of the
+  // change itself (ChangeClock stamps both with that frame's t: seen); (1,2) never
+  // (-inf: unseen); the rest 9 s (seen). The unseen count does not depend on the fill.
+  Frame f = ChangedFrame();
+  f.truth.last_seen_s.at<double>(1, 0) = 3.0;
+  f.truth.last_seen_s.at<double>(1, 1) = 4.0;
+  f.truth.last_seen_s.at<double>(1, 2) = -std::numeric_limits<double>::infinity();
+  f.truth.last_seen_s.at<double>(2, 1) = 3.5;  // recovered, but not seen since the change: unseen
+  const Scores s = Score(f);
+  EXPECT_EQ(s.changed, 6);
+  EXPECT_EQ(s.changed_unseen, 3);
+  EXPECT_DOUBLE_EQ(s.ToJson()["changed"]["unseen_since_change"].get<double>(), 3.0 / 6.0);
+  // Outside the changed region nothing counts, however long unseen.
+  f.truth.last_seen_s.at<double>(0, 0) = 0.0;
+  EXPECT_EQ(Score(f).changed_unseen, 3);
+  // Without the clock's images (nothing has changed per ChangeClock) none is unseen.
+  f.truth.last_seen_s = cv::Mat();
+  EXPECT_EQ(Score(f).changed_unseen, 0);
+}
+
+// The arm-area frame: the true arm is rows 1-2, u = 0..2 (6 px); the pipeline's arm mask is
+// rows 1-2, u = 1..3 (6 px), 4 px shared. The pipeline keeps three pixels live
+// (CoverClass kForeground): (0,0) outside both masks, (1,3) in its mask only, (1,0) in the
+// true arm only.
+Frame ArmAreaFrame() {
+  Layout layout = EmptyLayout();
+  for (std::size_t v = 1; v <= 2; ++v) {
+    for (std::size_t u = 0; u < 3; ++u) layout[v][u] = {OC::kBoth, PC::kOwnSide, 1, kZ, kTrue};
+  }
+  layout[0][0].pipeline = PC::kForeground;
+  layout[1][3].pipeline = PC::kForeground;
+  layout[1][0].pipeline = PC::kForeground;
+  Frame f = MakeFrame(layout);
+  f.result.arm.center().mask = cv::Mat::zeros(4, 4, CV_8UC1);
+  f.result.arm.center().mask(cv::Rect(1, 1, 3, 2)).setTo(255);
+  return f;
+}
+
+TEST(ScoreFrameTest, ArmAreaIouAndTheHiddenArmPixelsTheForegroundKept) {
+  const Scores s = Score(ArmAreaFrame());
+  EXPECT_EQ(s.arm_true, 6);
+  EXPECT_EQ(s.arm_pipeline, 6);
+  EXPECT_EQ(s.arm_both, 4);
+  // IoU: 4 shared over 6 + 6 - 4 = 8 in either.
+  EXPECT_DOUBLE_EQ(s.arm_iou(), 0.5);
+  // Hidden: the model's arm (its mask, or kept live) where the truth sees no arm: (1,3),
+  // (2,3) of the mask and (0,0) kept live; kept: (0,0) and (1,3). (1,0) is true arm.
+  EXPECT_EQ(s.arm_hidden, 3);
+  EXPECT_EQ(s.arm_hidden_kept, 2);
+  const nlohmann::json j = s.ToJson();
+  EXPECT_DOUBLE_EQ(j["arm_area"]["iou"].get<double>(), 0.5);
+  EXPECT_EQ(j["arm_area"]["true_pixels"], 6);
+  EXPECT_EQ(j["arm_area"]["pipeline_pixels"], 6);
+  EXPECT_EQ(j["arm_area"]["hidden_by_foreground_pixels"], 3);
+  EXPECT_EQ(j["arm_area"]["foreground_kept_pixels"], 2);
+  EXPECT_DOUBLE_EQ(j["arm_area"]["foreground_kept"].get<double>(), 2.0 / 3.0);
+  // Two frames: the IoU of the sums, still 8 / 16.
+  Scores twice = s;
+  twice.Add(s);
+  EXPECT_EQ(twice.arm_both, 8);
+  EXPECT_DOUBLE_EQ(twice.arm_iou(), 0.5);
+}
+
+TEST(ScoreFrameTest, ArmAreaIouIsOneForTheTrueMaskAndZeroForADisjointOne) {
+  Frame f = ArmAreaFrame();
+  f.result.arm.center().mask = f.truth.arm_mask.center().clone();
+  EXPECT_DOUBLE_EQ(Score(f).arm_iou(), 1.0);
+  f.result.arm.center().mask = 255 - f.truth.arm_mask.center();
+  const Scores disjoint = Score(f);
+  EXPECT_EQ(disjoint.arm_both, 0);
+  EXPECT_EQ(disjoint.arm_pipeline, 10);
+  EXPECT_DOUBLE_EQ(disjoint.arm_iou(), 0.0);
+  // Without the pipeline's arm mask nothing is scored and the JSON has no arm area.
+  f.result.arm.center().mask = cv::Mat();
+  const Scores none = Score(f);
+  EXPECT_EQ(none.arm_true, 0);
+  EXPECT_FALSE(none.ToJson().contains("arm_area"));
 }
 
 }  // namespace
