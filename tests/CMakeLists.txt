@@ -16,6 +16,7 @@ add_executable(pipeline_tests
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
+  pipeline/geometry/calibration_test.cpp
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rectification_test.cpp
   pipeline/geometry/rig_test.cpp

@@ -188,6 +188,40 @@ void ParseBoardSize(const std::string& text, Checkerboard* board) {
   board->inner_rows = rows;
 }
 
+LensCalibration CalibrateLens(const Checkerboard& board, const std::vector<std::vector<Eigen::Vector2d>>& corners_px,
+                              int width, int height) {
+  ProblemList problems;
+  for (std::string& problem : board.Problems()) problems.Add(std::move(problem));
+  const std::size_t corners = static_cast<std::size_t>(board.inner_cols) * static_cast<std::size_t>(board.inner_rows);
+  if (corners_px.size() < static_cast<std::size_t>(kMinViews)) {
+    problems.Add("calibrate lens: " + std::to_string(corners_px.size()) + " views; calibration needs at least " +
+                 std::to_string(kMinViews));
+  }
+  for (std::size_t i = 0; i < corners_px.size(); ++i) {
+    if (corners_px[i].size() == corners) continue;
+    problems.Add("calibrate lens: view " + std::to_string(i) + " has " + std::to_string(corners_px[i].size()) +
+                 " corners; the " + std::to_string(board.inner_cols) + "x" + std::to_string(board.inner_rows) + " board has " +
+                 std::to_string(corners));
+  }
+  problems.ThrowIfAny();
+  const std::vector<std::vector<cv::Point3f>> object(corners_px.size(), BoardPoints(board));
+  std::vector<std::vector<cv::Point2f>> image;
+  for (const std::vector<Eigen::Vector2d>& view : corners_px) {
+    std::vector<cv::Point2f>& points = image.emplace_back();
+    for (const Eigen::Vector2d& p : view) points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  }
+  cv::Mat K, D;
+  std::vector<cv::Mat> rvecs, tvecs;
+  const LensFit fit = FitLens(object, image, cv::Size(width, height), &K, &D, &rvecs, &tvecs);
+  LensCalibration out;
+  out.intrinsics.width = width;
+  out.intrinsics.height = height;
+  SetIntrinsics(K, D, &out.intrinsics);
+  out.rms_px = fit.rms_px;
+  out.zeroed = fit.fixed;
+  return out;
+}
+
 std::vector<fs::path> FindCalibrationViews(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such directory (expected one subdirectory per view)");
   std::vector<fs::path> views;

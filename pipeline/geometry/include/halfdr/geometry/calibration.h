@@ -54,6 +54,23 @@ struct CalibrationReport {
   std::string ToString() const;         // several lines
 };
 
+// One camera's lens fitted to its views of the board: the first stage of CalibrateRig,
+// for inner corners found by other means. All five coefficients (k1 k2 p1 p2 k3) are
+// fitted first; then, highest order first (k3, p1 with p2, k2, k1), one within twice its
+// standard deviation of zero is set to zero and the rest fitted again, until the first
+// significant one (docs/method.md#calibration).
+struct LensCalibration {
+  CameraIntrinsics intrinsics;  // K and the five coefficients, the zeroed ones exactly 0
+  double rms_px = 0;            // reprojection RMS
+  std::string zeroed;           // the coefficients set to zero, in that order ("k3, p1 p2"), or empty
+};
+
+// corners_px[view] holds the board's inner corners in that view's image, row by row from
+// the board's origin (the order of the board frame's x, then y). Throws InputError for an
+// invalid board, fewer than 4 views, or a view without every corner.
+LensCalibration CalibrateLens(const Checkerboard& board, const std::vector<std::vector<Eigen::Vector2d>>& corners_px,
+                              int width, int height);
+
 // The views under a directory: its subdirectories that hold at least one of left.png,
 // center.png, right.png, in name order. Throws InputError when there are none.
 std::vector<std::filesystem::path> FindCalibrationViews(const std::filesystem::path& dir);
