@@ -32,6 +32,7 @@ add_executable(pipeline_tests
   pipeline/method/hidden_area_test.cpp
   pipeline/method/visibility_test.cpp
   pipeline/method/params_test.cpp
+  pipeline/method/rectified_search_test.cpp
   pipeline/method/side_depth_test.cpp
   pipeline/method/inpaint_test.cpp
   pipeline/method/landing_scan_test.cpp
