@@ -244,5 +244,21 @@ TEST(KeepForegroundTest, PixelsNearerThanTheArmByTheMarginAreKeptLive) {
   EXPECT_EQ(KeepForeground(depth, 50.0, &given), 0);
 }
 
+TEST(KeepForegroundTest, APixelExactlyTheMarginNearerStaysArm) {
+  // An arm 2 m away (1 / 2 m is exact in float: the nearest arm depth is 2000 mm exactly),
+  // a margin of 50 mm: 1950 mm is nearer by exactly the margin, not by more, and stays arm;
+  // 1949 mm is nearer by more and is kept live.
+  ArmArea area{cv::Mat(2, 3, CV_8UC1, cv::Scalar(255)), cv::Mat(2, 3, CV_32FC1, cv::Scalar(2.0f)), cv::Mat(), cv::Rect()};
+  cv::Mat depth(2, 3, CV_16UC1, cv::Scalar(2000));
+  depth.at<std::uint16_t>(0, 0) = 1950;
+  depth.at<std::uint16_t>(1, 2) = 1949;
+  EXPECT_EQ(KeepForeground(depth, 50.0, &area), 1);
+  EXPECT_EQ(area.mask.at<std::uint8_t>(0, 0), 255);
+  EXPECT_EQ(area.foreground.at<std::uint8_t>(0, 0), 0);
+  EXPECT_EQ(area.mask.at<std::uint8_t>(1, 2), 0);
+  EXPECT_EQ(area.foreground.at<std::uint8_t>(1, 2), 255);
+  EXPECT_EQ(area.depth_m.at<float>(1, 2), 0.0f);
+}
+
 }  // namespace
 }  // namespace halfdr
