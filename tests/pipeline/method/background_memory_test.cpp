@@ -92,6 +92,24 @@ TEST(BackgroundMemoryTest, NoiseIsAChangeButNoRegionChange) {
   EXPECT_EQ(near.at<std::uint8_t>(0, 14), 255);  // the noise pixel is near the patch
 }
 
+TEST(BackgroundMemoryTest, ARegionIsThreePixelsAcrossBothWays) {
+  // One frame replaces a block 3 wide and 2 high, one 2 wide and 3 high and one 3 x 3,
+  // apart from each other: all 6 + 6 + 9 pixels are changed, and only the 3 x 3 block is
+  // a region (the opening by a 3 x 3 square keeps what holds such a square).
+  BackgroundMemory memory(BackgroundMemoryParams{});
+  memory.Reset(Color({10, 20, 30}), cv::Mat(), kSize);
+  memory.ObserveCenter(Color({10, 20, 30}), Depth(1500), cv::Mat(), 0.0);
+  cv::Mat blocks = Color({10, 20, 30});
+  const cv::Rect wide(1, 1, 3, 2), tall(6, 1, 2, 3), square(11, 3, 3, 3);
+  for (const cv::Rect& block : {wide, tall, square}) blocks(block).setTo(cv::Scalar(60, 60, 60));
+  memory.ObserveCenter(blocks, Depth(1500), cv::Mat(), 0.1);
+  EXPECT_EQ(cv::countNonZero(memory.changed()), 6 + 6 + 9);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()(wide)), 0);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()(tall)), 0);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()(square)), 9);
+  EXPECT_EQ(cv::countNonZero(memory.changed_regions()), 9);
+}
+
 TEST(BackgroundMemoryTest, AgreeingObservationsAreAveragedAndAChangeStartsAfresh) {
   BackgroundMemoryParams params;
   params.max_samples = 4;
