@@ -1,4 +1,4 @@
-// CalibrateLens (calibration.h), the lens-model selection of CalibrateRig's first stage:
+// CalibrateLens (calibration.h), the lens-model selection of CalibrateRig's lens step:
 // which coefficients a fit sets to zero, on board corners projected by OpenCV from a
 // known camera (no images, no corner detection), with a fixed seed's noise.
 #include "halfdr/geometry/calibration.h"

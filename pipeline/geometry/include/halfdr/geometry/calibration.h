@@ -54,8 +54,8 @@ struct CalibrationReport {
   std::string ToString() const;         // several lines
 };
 
-// One camera's lens fitted to its views of the board: the first stage of CalibrateRig,
-// for inner corners found by other means. All five coefficients (k1 k2 p1 p2 k3) are
+// One camera's lens fitted to its views of the board: CalibrateRig's step after finding
+// the corners, for inner corners found by other means. All five coefficients (k1 k2 p1 p2 k3) are
 // fitted first; then, highest order first (k3, p1 with p2, k2, k1), one within twice its
 // standard deviation of zero is set to zero and the rest fitted again, until the first
 // significant one (docs/method.md#calibration).
