@@ -21,6 +21,7 @@ add_executable(pipeline_tests
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
+  pipeline/geometry/calibration_test.cpp
   pipeline/geometry/camera_test.cpp
   pipeline/geometry/rectification_test.cpp
   pipeline/geometry/rig_test.cpp
@@ -37,6 +38,7 @@ add_executable(pipeline_tests
   pipeline/method/hidden_area_test.cpp
   pipeline/method/visibility_test.cpp
   pipeline/method/params_test.cpp
+  pipeline/method/rectified_search_test.cpp
   pipeline/method/side_depth_test.cpp
   pipeline/method/inpaint_test.cpp
   pipeline/method/landing_scan_test.cpp
