@@ -16,6 +16,7 @@
 #include "halfdr/common/format.h"
 #include "halfdr/common/images.h"
 #include "halfdr/geometry/pose.h"
+#include "lens_fit.h"
 
 namespace halfdr {
 
@@ -23,23 +24,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kMinViews = 4;            // calibrateCamera with five distortion coefficients
-// Each Levenberg-Marquardt step of calibrateCamera and stereoCalibrate solves the damped
-// normal equations (18 + 6 x views unknowns for one camera) by LU rather than OpenCV's
-// default SVD: damped, they are symmetric positive definite, so LU finds the same step,
-// and the SVD of a 738 x 738 matrix per step was most of a 120-view calibration's time.
-constexpr int kCalibrationSolver = cv::CALIB_USE_LU;
-constexpr double kFrontalDeg = 10.0;    // views all nearer frontal than this: f is poorly determined
+using lens_fit::BoardPoints;
+using lens_fit::FitLens;
+using lens_fit::kCalibrationSolver;
+using lens_fit::kMinViews;
+using lens_fit::LensFit;
+using lens_fit::SetIntrinsics;
 
-std::vector<cv::Point3f> BoardPoints(const Checkerboard& board) {
-  std::vector<cv::Point3f> points;
-  for (int r = 0; r < board.inner_rows; ++r) {
-    for (int c = 0; c < board.inner_cols; ++c) {
-      points.emplace_back(static_cast<float>(c * board.square_m), static_cast<float>(r * board.square_m), 0.0f);
-    }
-  }
-  return points;
-}
+constexpr double kFrontalDeg = 10.0;    // views all nearer frontal than this: f is poorly determined
 
 // The board's corners in one image, or none.
 struct Found {
@@ -58,60 +50,6 @@ Eigen::Isometry3d PoseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
   X.linear() = R_e;
   X.translation() = t_e;
   return X;
-}
-
-// The lens model fitted to one camera's views. All five coefficients are fitted first;
-// then, highest order first (k3, p1 with p2, k2, k1), a coefficient that is not
-// significant (within twice its standard deviation of zero) is set to zero and the rest
-// fitted again. An insignificant coefficient only trades against the principal point and
-// the others, and costs the relative rotations their accuracy
-// (docs/method.md#calibration).
-struct LensFit {
-  double rms_px = 0;
-  int flags = 0;      // the calib3d flags that hold the zeroed coefficients
-  std::string fixed;  // such as "k3, p1 p2", or empty
-};
-
-LensFit FitLens(const std::vector<std::vector<cv::Point3f>>& object, const std::vector<std::vector<cv::Point2f>>& image,
-                cv::Size size, cv::Mat* K, cv::Mat* D, std::vector<cv::Mat>* rvecs, std::vector<cv::Mat>* tvecs) {
-  struct Term {
-    const char* name;
-    int flag;
-    std::array<int, 2> coefficients;  // in D (k1 k2 p1 p2 k3); the second -1 when one
-    std::array<int, 2> deviations;    // in the deviations (fx fy cx cy k1 k2 p1 p2 k3)
-  };
-  static constexpr std::array<Term, 4> kTerms = {{{"k3", cv::CALIB_FIX_K3, {4, -1}, {8, -1}},
-                                                  {"p1 p2", cv::CALIB_ZERO_TANGENT_DIST, {2, 3}, {6, 7}},
-                                                  {"k2", cv::CALIB_FIX_K2, {1, -1}, {5, -1}},
-                                                  {"k1", cv::CALIB_FIX_K1, {0, -1}, {4, -1}}}};
-  const cv::TermCriteria criteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-9);
-  LensFit fit;
-  int& flags = fit.flags;
-  *K = cv::Mat::eye(3, 3, CV_64F);
-  *D = cv::Mat::zeros(5, 1, CV_64F);
-  for (std::size_t step = 0; step <= kTerms.size(); ++step) {
-    cv::Mat deviations, extrinsic_deviations, per_view;
-    // The first fit starts from OpenCV's own initial guess; each later one from the fit
-    // before it with the zeroed coefficients at zero (warm start: the same minimum, found
-    // in a few iterations instead of from the start).
-    const int warm = step > 0 ? cv::CALIB_USE_INTRINSIC_GUESS : 0;
-    fit.rms_px = cv::calibrateCamera(object, image, size, *K, *D, *rvecs, *tvecs, deviations, extrinsic_deviations, per_view,
-                                     flags | warm | kCalibrationSolver, criteria);
-    if (step == kTerms.size()) break;
-    const Term& term = kTerms[step];
-    bool insignificant = true;
-    for (int i = 0; i < 2; ++i) {
-      if (term.coefficients[i] < 0) continue;
-      insignificant = insignificant && std::abs(D->at<double>(term.coefficients[i])) <= 2.0 * deviations.at<double>(term.deviations[i]);
-    }
-    if (!insignificant) break;  // the lower orders stay
-    flags |= term.flag;
-    for (int c : term.coefficients) {
-      if (c >= 0) D->at<double>(c) = 0.0;
-    }
-    fit.fixed += (fit.fixed.empty() ? "" : ", ") + std::string(term.name);
-  }
-  return fit;
 }
 
 // One image of one view, and what was found in it.
@@ -154,14 +92,6 @@ void FindCorners(cv::Size pattern, Image* image, std::vector<PerCamera<Found>>* 
   }
 }
 
-void SetIntrinsics(const cv::Mat& K, const cv::Mat& D, CameraIntrinsics* k) {
-  k->fx = K.at<double>(0, 0);
-  k->fy = K.at<double>(1, 1);
-  k->cx = K.at<double>(0, 2);
-  k->cy = K.at<double>(1, 2);
-  k->distortion.assign(D.begin<double>(), D.end<double>());
-}
-
 }  // namespace
 
 std::vector<std::string> Checkerboard::Problems() const {
@@ -186,40 +116,6 @@ void ParseBoardSize(const std::string& text, Checkerboard* board) {
   }
   board->inner_cols = cols;
   board->inner_rows = rows;
-}
-
-LensCalibration CalibrateLens(const Checkerboard& board, const std::vector<std::vector<Eigen::Vector2d>>& corners_px,
-                              int width, int height) {
-  ProblemList problems;
-  for (std::string& problem : board.Problems()) problems.Add(std::move(problem));
-  const std::size_t corners = static_cast<std::size_t>(board.inner_cols) * static_cast<std::size_t>(board.inner_rows);
-  if (corners_px.size() < static_cast<std::size_t>(kMinViews)) {
-    problems.Add("calibrate lens: " + std::to_string(corners_px.size()) + " views; calibration needs at least " +
-                 std::to_string(kMinViews));
-  }
-  for (std::size_t i = 0; i < corners_px.size(); ++i) {
-    if (corners_px[i].size() == corners) continue;
-    problems.Add("calibrate lens: view " + std::to_string(i) + " has " + std::to_string(corners_px[i].size()) +
-                 " corners; the " + std::to_string(board.inner_cols) + "x" + std::to_string(board.inner_rows) + " board has " +
-                 std::to_string(corners));
-  }
-  problems.ThrowIfAny();
-  const std::vector<std::vector<cv::Point3f>> object(corners_px.size(), BoardPoints(board));
-  std::vector<std::vector<cv::Point2f>> image;
-  for (const std::vector<Eigen::Vector2d>& view : corners_px) {
-    std::vector<cv::Point2f>& points = image.emplace_back();
-    for (const Eigen::Vector2d& p : view) points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
-  }
-  cv::Mat K, D;
-  std::vector<cv::Mat> rvecs, tvecs;
-  const LensFit fit = FitLens(object, image, cv::Size(width, height), &K, &D, &rvecs, &tvecs);
-  LensCalibration out;
-  out.intrinsics.width = width;
-  out.intrinsics.height = height;
-  SetIntrinsics(K, D, &out.intrinsics);
-  out.rms_px = fit.rms_px;
-  out.zeroed = fit.fixed;
-  return out;
 }
 
 std::vector<fs::path> FindCalibrationViews(const fs::path& dir) {
