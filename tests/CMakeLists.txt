@@ -137,6 +137,15 @@ target_link_libraries(sim_tests PRIVATE halfdr_sim halfdr_pipeline halfdr_warnin
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/sim/src)
 target_compile_definitions(sim_tests PRIVATE HALFDR_SOURCE_DIR="${HALFDR_SOURCE_DIR}"
                                              HALFDR_TEST_WITH_OSMESA=$<BOOL:${HALFDR_WITH_OSMESA}>)
+# The unit-test programs compile as unity builds too, as the libraries do: most of a test
+# file's compile time is GoogleTest's headers, parsed once per batch of 8. Some files are
+# compiled alone: test files whose file-local helpers share names with another's.
+set_target_properties(pipeline_tests testbench_tests sim_tests PROPERTIES ${HALFDR_UNITY})
+set_source_files_properties(
+  pipeline/method/inpaint_test.cpp pipeline/method/landing_scan_test.cpp pipeline/method/rectified_search_test.cpp pipeline/method/visibility_test.cpp
+  sim/calibration/board_views_test.cpp sim/render/simulator_test.cpp sim/truth/sweep_report_test.cpp
+  sim/truth/sweep_results_test.cpp testbench/eval/stereo_import_test.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 
 # The command line as a user runs it: exit codes and the messages on stderr.
