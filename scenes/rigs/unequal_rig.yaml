@@ -1,7 +1,7 @@
 # The paper's rig with its side sensors at unequal distances from the center (0.15 m to the
 # left, 0.26 m to the right) and every principal point off the image center by the same
 # (11.5, 6.5) px: still parallel-view, served as it is, and each side's disparities are its
-# own baseline's (tests/gates/calibrated_rigs.yaml, accuracy.unequal_rig).
+# own baseline's (tests/gates/rig_unequal.yaml, accuracy.unequal_rig).
 rig:
   left:
     width: 640

@@ -15,7 +15,12 @@
 # no method that uses only what the sensors saw gets below 0.099 (block_falls) and 0.235
 # (lights_dim): changed.unseen_since_change.
 gates:
-  - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 4.74, margin: 0.5}
+  # The lead over the past image alone, each run's measured lead less 0.5 dB: block_falls
+  # 12.35 dB (perfect) and 11.43 (xtion_stacked), lights_dim 5.55 and 5.24.
+  - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 11.84, margin: 0.5, scene: block_falls, sensor: perfect}
+  - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 10.93, margin: 0.5, scene: block_falls, sensor: xtion_stacked}
+  - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 5.04, margin: 0.5, scene: lights_dim, sensor: perfect}
+  - {figure: changed.psnr_db, mode: zero-crossing, beats: past_only, by: 4.74, margin: 0.5, scene: lights_dim, sensor: xtion_stacked}
   - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0429, margin: 0.002, scene: block_falls, sensor: perfect}
   - {figure: changed.psnr_db, mode: zero-crossing, min: 25.24, margin: 0.2, scene: block_falls, sensor: perfect}
   - {figure: changed.pipeline_from_stale, mode: zero-crossing, max: 0.0490, margin: 0.002, scene: block_falls, sensor: xtion_stacked}

@@ -17,7 +17,10 @@ gates:
   - {figure: recall, mode: paper, min: 0.9919, margin: 0.0016}
   - {figure: class_c_detection, mode: paper, min: 0.9932, margin: 0.0013}
   - {figure: psnr_db, mode: paper, min: 40.78, margin: 0.5}
-  # Both modes' covers beat the two baselines that use no depth, by what they measured
-  # (the paper mode's, the smaller) less 0.5 dB.
-  - {figure: psnr_db, beats: homography, by: 21.86, margin: 0.5}
-  - {figure: psnr_db, beats: inpaint, by: 21.72, margin: 0.5}
+  # Each mode's cover beats the two baselines that use no depth, by what it measured less
+  # 0.5 dB: the paper mode by 22.37 dB over homography and 22.23 over inpainting, the
+  # zero-crossing mode by 26.19 and 26.05.
+  - {figure: psnr_db, mode: paper, beats: homography, by: 21.86, margin: 0.5}
+  - {figure: psnr_db, mode: paper, beats: inpaint, by: 21.72, margin: 0.5}
+  - {figure: psnr_db, mode: zero-crossing, beats: homography, by: 25.68, margin: 0.5}
+  - {figure: psnr_db, mode: zero-crossing, beats: inpaint, by: 25.55, margin: 0.5}

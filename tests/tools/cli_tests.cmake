@@ -172,14 +172,15 @@ foreach(rig misaligned toed_in distorted unequal)
     add_test(NAME accuracy.${rig}_rig_runs
              COMMAND $<TARGET_FILE:halfdr> eval --scene ${paper_scene} --frames 130:133 --mode zero-crossing
                      --rig ${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml
-                     --json ${CMAKE_CURRENT_BINARY_DIR}/${rig}_rig_runs.json)
+                     --json ${CMAKE_CURRENT_BINARY_DIR}/${rig}_rig_runs.json
+                     --gate ${HALFDR_SOURCE_DIR}/tests/gates/rig_runs_frames_130_133.yaml)
     set_tests_properties(accuracy.${rig}_rig_runs PROPERTIES LABELS accuracy ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
     continue()
   endif()
   add_test(NAME accuracy.${rig}_rig
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
                    "-DARGS=--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/${rig}_rig.yaml|--mode|zero-crossing"
-                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/rig_${rig}.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_${rig}_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
   # Long (label long), as the calibration gates below: every frame of the paper scene, each.
@@ -229,12 +230,12 @@ else()
                          ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}" FIXTURES_SETUP calibrated_${name})
   endforeach()
   # The pipeline on the paper rig's calibration, on images of the true rig: the paper
-  # scene, every frame, zero-crossing mode, the gates of the rigs above. Measured 0.9946
-  # precision, 0.9915 recall, 0.9924 class-c detection, 37.0 dB.
+  # scene, every frame, zero-crossing mode (tests/gates/rig_calibrated.yaml has its
+  # measured figures).
   add_test(NAME accuracy.calibrated_rig
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=1
                    "-DARGS=--pipeline-rig|${CMAKE_CURRENT_BINARY_DIR}/cli_work/calibration_paper_rig/rig.yaml|--mode|zero-crossing"
-                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/calibrated_rigs.yaml
+                   -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/rig_calibrated.yaml
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/accuracy_calibrated_rig
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/accuracy_gate.cmake)
   set_tests_properties(accuracy.calibrated_rig PROPERTIES LABELS "accuracy;long" TIMEOUT 900 ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}"
@@ -280,7 +281,7 @@ set_tests_properties(accuracy.paper_scene_xtion_sensors PROPERTIES LABELS accura
 
 # Twice the xtion model's random parts: the side depths' smoothing, gaps and shadows
 # (side_depth.h) keep the recall (0.63 without them). Under the sanitizers every 30th
-# frame (0.9698 / 0.9314 / 33.1 dB there), to keep that leg's time.
+# frame, to keep that leg's time (the gate file has both samples' figures).
 set(level_2_every 10)
 if(HALFDR_SANITIZE)
   set(level_2_every 30)
