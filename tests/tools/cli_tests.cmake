@@ -308,6 +308,7 @@ set_tests_properties(accuracy.heldout_benchmark PROPERTIES LABELS accuracy TIMEO
 # alone, the true classes recomputed by reprojection, agrees with the simulator's own truth.
 add_test(NAME accuracy.external_truth_agrees_with_simulator
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> -DSCENE=${paper_scene} -DEVERY=10 -DTOLERANCE=0.002
+                 -DGATE_FILE=${HALFDR_SOURCE_DIR}/tests/gates/external_truth.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work/external_truth
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/external_truth_gate.cmake)
 set_tests_properties(accuracy.external_truth_agrees_with_simulator PROPERTIES LABELS accuracy TIMEOUT 600

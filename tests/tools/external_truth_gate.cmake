@@ -1,14 +1,16 @@
 # Scoring a simulated dataset through the external-dataset path (the dataset's arm masks
 # and arm-free images only, the true classes recomputed by reprojection) against the
 # simulator's own ray-cast classes: precision and recall must agree within TOLERANCE in
-# both modes.
-#   EXE, SCENE, WORK, EVERY, TOLERANCE
+# both modes, and the recomputed scoring must pass GATE_FILE's gates (agreeing, the two
+# could both score a broken pipeline).
+#   EXE, SCENE, WORK, EVERY, TOLERANCE, GATE_FILE
 include(${CMAKE_CURRENT_LIST_DIR}/decimal.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/run_halfdr.cmake)
 file(REMOVE_RECURSE "${WORK}")
 run_halfdr(render --scene "${SCENE}" --every ${EVERY} --out "${WORK}/ds")
 run_halfdr(eval --dataset "${WORK}/ds" --use-masks --json "${WORK}/given.json")
-run_halfdr(eval --dataset "${WORK}/ds" --use-masks --recompute-classes --json "${WORK}/recomputed.json")
+run_halfdr(eval --dataset "${WORK}/ds" --use-masks --recompute-classes --json "${WORK}/recomputed.json"
+           --gate "${GATE_FILE}")
 file(READ "${WORK}/given.json" given)
 file(READ "${WORK}/recomputed.json" recomputed)
 set(failed "")

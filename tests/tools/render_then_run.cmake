@@ -1,5 +1,6 @@
 # Renders a few frames of a scene, then runs the pipeline over the dataset as a user would:
-# both modes, the dataset's own masks, a video. Checks that every output is there.
+# both modes, the dataset's own masks, a video. Checks that every output is there, that
+# each summary adds up, and that the paper run took its mode, alpha and margin.
 #   EXE, SCENE, WORK
 #   OSMESA  OFF for a build without the arm rasterizer (HALFDR_WITH_OSMESA=OFF): both runs
 #           take the dataset's masks, a run from the robot model must say what is missing,
@@ -28,6 +29,25 @@ foreach(file zero/000134_half_dr.png zero/000136_cover.png zero/000135_class.png
              paper/000136_half_dr.png paper/summary.json)
   if(NOT EXISTS "${WORK}/${file}")
     message(FATAL_ERROR "${file} was not written")
+  endif()
+endforeach()
+# The paper run took the mode, alpha and margin it was given: its arm areas are the
+# dataset's masks grown by a pixel, larger than the zero-crossing run's in every frame.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
+read_run_summary("${WORK}/zero/summary.json" 3 zero)
+read_run_summary("${WORK}/paper/summary.json" 3 paper)
+if(NOT zero_mode STREQUAL "zero-crossing" OR NOT paper_mode STREQUAL "paper" OR NOT paper_alpha EQUAL 0.3
+   OR NOT paper_margin_px EQUAL 1 OR NOT zero_margin_px EQUAL 0)
+  message(FATAL_ERROR "the runs say mode ${zero_mode} and ${paper_mode}, alpha ${paper_alpha}, margins "
+                      "${zero_margin_px} and ${paper_margin_px}; expected zero-crossing and paper, 0.3, 0 and 1")
+endif()
+foreach(i RANGE 2)
+  list(GET zero_arm_pixels ${i} without)
+  list(GET paper_arm_pixels ${i} with)
+  math(EXPR most "${without} * 115 / 100")
+  if(NOT with GREATER without OR with GREATER most)
+    message(FATAL_ERROR "frame ${i}: ${with} arm pixels with --margin 1 and ${without} without; expected more, "
+                        "by less than 15 %")
   endif()
 endforeach()
 file(READ "${WORK}/zero/summary.json" summary)

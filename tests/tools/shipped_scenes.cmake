@@ -1,6 +1,7 @@
 # Every shipped scene loads and runs: scene check, two rendered frames run through the
-# pipeline; the generated hard scenes are what `halfdr scene generate` writes for their
-# kind and seed; every shipped sweep grid reads (with its scenes) and lists its runs.
+# pipeline, whose summary must add up (every arm pixel in one class); the generated hard
+# scenes are what `halfdr scene generate` writes for their kind and seed; every shipped
+# sweep grid reads (with its scenes) and lists its runs.
 #   EXE, SOURCE (the source tree), WORK, FRAMES (the orbit frames rendered and run, A:B)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_support.cmake)
 file(REMOVE_RECURSE "${WORK}")
@@ -20,6 +21,11 @@ foreach(scene ${scenes})
   expect_success()
   halfdr(run --input "${dir}/ds" --use-masks --out "${dir}/run")
   expect_success("wrote ${dir}/run/summary.json")
+  string(REPLACE ":" ";" range "${FRAMES}")
+  list(GET range 0 first_frame)
+  list(GET range 1 end_frame)
+  math(EXPR frame_count "${end_frame} - ${first_frame}")
+  read_run_summary("${WORK}/${dir}/run/summary.json" ${frame_count} scene)
   foreach(image 000130_half_dr.png 000130_class_codes.png)
     if(NOT EXISTS "${WORK}/${dir}/run/${image}")
       message(FATAL_ERROR "${name}: run wrote no ${image}")
