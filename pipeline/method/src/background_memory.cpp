@@ -237,7 +237,9 @@ void BackgroundMemory::Image(cv::Mat* color_bgr, cv::Mat* known, cv::Rect roi) c
   if (color_bgr->size() != size() || color_bgr->type() != CV_8UC3) *color_bgr = cv::Mat::zeros(size(), CV_8UC3);
   if (known->size() != size() || known->type() != CV_8UC1) *known = cv::Mat::zeros(size(), CV_8UC1);
   std::array<cv::Mat, 3> planes;
-  for (std::size_t k = 0; k < 3; ++k) mean16_[k](roi).convertTo(planes[k], CV_8UC1, 1.0 / 16);  // rounded
+  // Rounded half up, as Steady rounds ((m + 8) >> 4): m / 16 is a multiple of 1/16, and
+  // adding 1/64 lifts only the halves over OpenCV's round-half-to-even.
+  for (std::size_t k = 0; k < 3; ++k) mean16_[k](roi).convertTo(planes[k], CV_8UC1, 1.0 / 16, 1.0 / 64);
   cv::merge(planes.data(), 3, (*color_bgr)(roi));
   cv::compare(samples_(roi), 0, (*known)(roi), cv::CMP_GT);
 }

@@ -221,6 +221,29 @@ TEST(BackgroundMemoryTest, AnAgreeingMatchShowsTheMemorysColorAndADisagreeingOne
   EXPECT_EQ(kept.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(101, 101, 101));
 }
 
+// The mean is kept in sixteenths of a level; shown, it is rounded half up, the same in the
+// memory's image and in a steadied cover: 100 and 101 average to 100.5, shown as 101, and
+// 100, 100 and 101 (weights 1/2, then 1/3: 100 + 1/3) as 100.
+TEST(BackgroundMemoryTest, TheMeanIsShownRoundedHalfUpInTheImageAndInASteadiedCover) {
+  const struct {
+    std::vector<double> levels;
+    std::uint8_t shown;
+  } cases[] = {{{100, 101}, 101}, {{100, 100, 101}, 100}};
+  for (const auto& c : cases) {
+    BackgroundMemory memory;
+    memory.Reset(cv::Mat(), cv::Mat(), kSize);
+    double t = 0;
+    for (double level : c.levels) {
+      memory.ObserveCenter(Color({level, level, level}), Depth(1200), cv::Mat(), t);
+      t += 0.1;
+    }
+    EXPECT_EQ(MemoryColor(memory, 2, 7), cv::Vec3b(c.shown, c.shown, c.shown)) << c.levels.size() << " levels";
+    HiddenArea agreeing = Recovered(1200, {100, 100, 100});
+    EXPECT_EQ(memory.Steady(&agreeing), 4 * kSize.height);
+    EXPECT_EQ(agreeing.cover_bgr.at<cv::Vec3b>(2, 7), cv::Vec3b(c.shown, c.shown, c.shown)) << c.levels.size() << " levels";
+  }
+}
+
 TEST(BackgroundMemoryTest, ThreeFramesInARowWhenAskedFor) {
   BackgroundMemoryParams params = FromSides();
   params.confirm_frames = 3;
