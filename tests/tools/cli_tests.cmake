@@ -189,13 +189,16 @@ endforeach()
 
 # Calibration from simulated images (docs/method.md#calibration): 120 views of the board
 # on the paper rig, 60 with the xtion color noise and 60 on the distorted rig (seed 2),
-# calibrated and compared with the true rig. Gates, the calibrated-rigs issue's: focal
-# lengths within 0.3 %, principal points within 1 px, relative rotations within 0.05 deg
-# and translations within 1 mm; with the xtion color noise within twice that. Measured
-# (worst camera or pair): paper rig 0.049 %, 0.19 px, 0.014 deg, 0.23 mm; xtion color
-# 0.050 %, 0.31 px, 0.015 deg, 0.26 mm; distorted rig 0.091 %, 0.20 px, 0.018 deg,
-# 0.27 mm. Under the sanitizers one small set is calibrated without gates.
-set(calibration_gates "focal_percent:0.3|principal_point_px:1|rotation_deg:0.05|translation_mm:1")
+# calibrated and compared with the true rig. The calibrated-rigs issue's goals are the
+# ceilings: focal lengths within 0.3 %, principal points within 1 px, relative rotations
+# within 0.05 deg and translations within 1 mm; with the xtion color noise within twice
+# that. Measured (worst camera or pair): paper rig 0.0487 %, 0.193 px, 0.0140 deg,
+# 0.235 mm; xtion color 0.0499 %, 0.307 px, 0.0154 deg, 0.257 mm; distorted rig 0.0914 %,
+# 0.202 px, 0.0184 deg, 0.268 mm. Each gate is the measured error and a quarter more,
+# rounded up, so that it fails when an error grows by a quarter (the margin of the
+# proportions' gates, docs/gate_margins.md). Under the sanitizers one small set is
+# calibrated without gates.
+set(calibration_gates "focal_percent:0.061|principal_point_px:0.25|rotation_deg:0.018|translation_mm:0.3")
 if(HALFDR_SANITIZE)
   add_test(NAME accuracy.calibration_runs
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:halfdr> "-DRENDER=--views|12|--seed|2"
@@ -204,8 +207,8 @@ if(HALFDR_SANITIZE)
   set_tests_properties(accuracy.calibration_runs PROPERTIES LABELS accuracy ENVIRONMENT "${HALFDR_TEST_ENVIRONMENT}")
 else()
   foreach(case "paper_rig|--views|120|--seed|2|${calibration_gates}"
-               "xtion_color|--views|60|--seed|2|--sensor|xtion|focal_percent:0.6|principal_point_px:2|rotation_deg:0.1|translation_mm:2"
-               "distorted_rig|--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/distorted_rig.yaml|--views|60|--seed|2|${calibration_gates}")
+               "xtion_color|--views|60|--seed|2|--sensor|xtion|focal_percent:0.063|principal_point_px:0.39|rotation_deg:0.02|translation_mm:0.33"
+               "distorted_rig|--rig|${HALFDR_SOURCE_DIR}/scenes/rigs/distorted_rig.yaml|--views|60|--seed|2|focal_percent:0.12|principal_point_px:0.26|rotation_deg:0.023|translation_mm:0.34")
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 name)
     list(SUBLIST fields 1 -1 rest)
