@@ -199,15 +199,11 @@ TEST(HalfDrPipelineTest, JointAnglesThatDoNotFitTheRobotAreNamed) {
   EXPECT_INPUT_ERROR(pipeline.Process(frame, RgbdView{}, &result), "frame 7: 3 joint positions given; robot \"motoman_hp3j\" has 6");
 }
 
-// Sides 0.12 m and 0.3 m from the center, each image of the 2 m wall colored by where on
-// the wall each pixel looks (blue rising 100 levels a metre across it): the cover of an
-// arm pixel is the color of the wall point behind it only where each side is searched at
-// its own baseline. At 2 m one center pixel is 33 mm of wall, 3.3 levels; the right side's
-// disparity is 9 px, 5.4 px more than the left baseline would give it.
-TEST(HalfDrPipelineTest, EachSideIsSearchedAtItsOwnBaseline) {
-  PerCamera<CameraIntrinsics> k = PerCamera<CameraIntrinsics>::Filled({64, 48, 60, 60, 31.5, 23.5, {}});
-  const Rig rig(k, {PoseFromXyzRpy({0, 0.12, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
-                    PoseFromXyzRpy({0, -0.3, 1}, {0, 0, 0})});
+// Each image of the 2 m wall colored by where on the wall each pixel looks (blue rising 100
+// levels a metre across it); returns the arm pixels whose cover is not the color of the
+// wall point behind them, and checks that each half's arm pixels whose wall point its own
+// side camera sees were recovered by that camera.
+int CoversOffTheWall(const Rig& rig) {
   const auto wall_color = [](const Eigen::Vector3d& p_W) {
     return cv::Vec3b(static_cast<std::uint8_t>(std::lround(std::clamp(110.0 + 100.0 * p_W.y(), 0.0, 255.0))), 90, 120);
   };
@@ -223,17 +219,48 @@ TEST(HalfDrPipelineTest, EachSideIsSearchedAtItsOwnBaseline) {
   HalfDrPipeline pipeline(rig, nullptr, Eigen::Isometry3d::Identity(), params);
   HalfDrResult result;
   pipeline.Process(frame, {cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), cv::Mat(), cv::Mat()}, &result);
-  EXPECT_EQ(cv::countNonZero(result.class_map == static_cast<int>(CoverClass::kOwnSide)), 8 * 48);
+  // Each half's arm pixels whose wall point lies in its own side's image are found by it.
   int off = 0;
+  std::array<int, 2> seen{}, found{};
   for (int v = 0; v < 48; ++v) {
     for (int u = 28; u < 36; ++u) {
-      const cv::Vec3b want = wall_color(rig.center().Unproject({u, v}, 2.0));
-      off += std::abs(result.cover_bgr.at<cv::Vec3b>(v, u)[0] - want[0]) > 2;
+      const Eigen::Vector3d p_W = rig.center().Unproject({u, v}, 2.0);
+      const int half = u < 32 ? 0 : 1;
+      const PinholeCamera& side = rig.camera(half == 0 ? CameraRole::kLeft : CameraRole::kRight);
+      if (!side.Contains(side.Project(p_W))) continue;
+      ++seen[half];
+      found[half] += result.hidden.source.at<std::uint8_t>(v, u) == half + 1;
+      off += std::abs(result.cover_bgr.at<cv::Vec3b>(v, u)[0] - wall_color(p_W)[0]) > 2;
     }
   }
-  EXPECT_EQ(off, 0) << "arm pixels whose cover is not the wall point behind them";
-  EXPECT_EQ(cv::countNonZero(result.hidden.source(cv::Rect(28, 0, 4, 48)) == 1), 4 * 48);  // left half: left
-  EXPECT_EQ(cv::countNonZero(result.hidden.source(cv::Rect(32, 0, 4, 48)) == 2), 4 * 48);  // right half: right
+  EXPECT_EQ(found[0], seen[0]) << "left half";
+  EXPECT_EQ(found[1], seen[1]) << "right half";
+  EXPECT_GE(seen[0] + seen[1], 8 * 40);
+  return off;
+}
+
+// Sides 0.12 m and 0.3 m from the center. At 2 m one center pixel is 33 mm of wall, 3.3
+// levels; the right side's disparity is 9 px, 5.4 px more than the left baseline would
+// give it.
+TEST(HalfDrPipelineTest, EachSideIsSearchedAtItsOwnBaseline) {
+  const PerCamera<CameraIntrinsics> k = PerCamera<CameraIntrinsics>::Filled({64, 48, 60, 60, 31.5, 23.5, {}});
+  const Rig rig(k, {PoseFromXyzRpy({0, 0.12, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
+                    PoseFromXyzRpy({0, -0.3, 1}, {0, 0, 0})});
+  EXPECT_EQ(CoversOffTheWall(rig), 0) << "arm pixels whose cover is not the wall point behind them";
+}
+
+// Each camera with a focal length of its own (54, 60 and 66 px) and its own principal
+// point: the sides' rows no longer meet the center's, the rig is served rectified, and
+// each side is still searched in its own pixels.
+TEST(HalfDrPipelineTest, SidesWithFocalLengthsOfTheirOwnAreSearchedInTheirOwnPixels) {
+  PerCamera<CameraIntrinsics> k = PerCamera<CameraIntrinsics>::Filled({64, 48, 60, 60, 31.5, 23.5, {}});
+  k.left() = {64, 48, 54, 54, 30.0, 22.0, {}};
+  k.right() = {64, 48, 66, 66, 33.0, 25.0, {}};
+  const Rig rig(k, {PoseFromXyzRpy({0, 0.2, 1}, {0, 0, 0}), PoseFromXyzRpy({0, 0, 1}, {0, 0, 0}),
+                    PoseFromXyzRpy({0, -0.2, 1}, {0, 0, 0})});
+  EXPECT_EQ(HalfDrPipeline(rig, nullptr, Eigen::Isometry3d::Identity(), HalfDrParams{}).rectification().service,
+            RigService::kRectified);
+  EXPECT_EQ(CoversOffTheWall(rig), 0) << "arm pixels whose cover is not the wall point behind them";
 }
 
 TEST(HalfDrPipelineTest, ARigFarFromParallelIsServedRectifiedAndSaysWhy) {
