@@ -6,6 +6,7 @@
 #   toed in    0.99691 / 0.99006 / 0.99464, 42.36 dB, 25.36, 23.78
 #   distorted  0.99801 / 0.98639 / 0.99812, 32.84 dB, 14.11, 14.28
 #   unequal    0.99894 / 0.99452 / 0.99882, 47.97 dB, 25.69, 29.73
+#   unequal focal lengths 0.99698 / 0.99041 / 0.99696, 38.21 dB, 19.66, 19.97
 gates:
   - {figure: precision, mode: zero-crossing, min: 0.9931, margin: 0.0014}
   - {figure: recall, mode: zero-crossing, min: 0.9829, margin: 0.0034}

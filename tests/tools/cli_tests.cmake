@@ -167,7 +167,7 @@ add_test(NAME cli.gate_semantics
 # Under the sanitizers (the build that looks for memory errors, four times slower) the
 # rigs run through the same code on frames 130 to 132 without gates; the gates run in
 # the plain build.
-foreach(rig misaligned toed_in distorted unequal)
+foreach(rig misaligned toed_in distorted unequal unequal_focal)
   if(HALFDR_SANITIZE)
     add_test(NAME accuracy.${rig}_rig_runs
              COMMAND $<TARGET_FILE:halfdr> eval --scene ${paper_scene} --frames 130:133 --mode zero-crossing
