@@ -224,19 +224,26 @@ int Found(const HiddenArea& out) {
   return found;
 }
 
+// With `bound` at `takes_all` the wall behind the bar is found (all but the 2 pixels next to
+// the bar's edges may be left), at `takes_none` not a pixel of it.
+void ExpectTheBoundSplitsTheWall(const Layout& layout, HiddenAreaParams params, double HiddenAreaParams::*bound,
+                                 double takes_all, double takes_none) {
+  HiddenArea out;
+  params.*bound = takes_all;
+  EstimateHiddenArea(layout.Input(), params, &out);
+  EXPECT_GE(Found(out), 58) << "at " << takes_all;
+  params.*bound = takes_none;
+  EstimateHiddenArea(layout.Input(), params, &out);
+  EXPECT_EQ(Found(out), 0) << "at " << takes_none;
+}
+
 TEST(HiddenAreaTest, TheFarLimitLeavesSurfacesBeyondItUnsearched) {
   const Layout layout = WallBehindBar();  // the wall at 1.5 m
   for (const HiddenAreaMode mode : {HiddenAreaMode::kZeroCrossing, HiddenAreaMode::kPaper}) {
     SCOPED_TRACE(ToString(mode));
     HiddenAreaParams params;
     params.mode = mode;
-    HiddenArea out;
-    params.max_depth_m = 1.6;
-    EstimateHiddenArea(layout.Input(), params, &out);
-    EXPECT_GE(Found(out), 58);
-    params.max_depth_m = 1.4;
-    EstimateHiddenArea(layout.Input(), params, &out);
-    EXPECT_EQ(Found(out), 0);
+    ExpectTheBoundSplitsTheWall(layout, params, &HiddenAreaParams::max_depth_m, 1.6, 1.4);
   }
 }
 
@@ -256,12 +263,7 @@ TEST(HiddenAreaTest, PaperModeInMillimetresBoundsEInDepth) {
   const Expectation e = CheckAgainstLayout(layout, out, 0.012, 7, &misses);
   EXPECT_EQ(e.arm_pixels, 60);
   EXPECT_LE(misses, 2);
-  params.max_e_mm = 8;
-  EstimateHiddenArea(layout.Input(), params, &out);
-  EXPECT_GE(Found(out), 58);
-  params.max_e_mm = 7;
-  EstimateHiddenArea(layout.Input(), params, &out);
-  EXPECT_EQ(Found(out), 0);
+  ExpectTheBoundSplitsTheWall(layout, params, &HiddenAreaParams::max_e_mm, 8, 7);
 }
 
 TEST(HiddenAreaTest, AConcaveStepLeavesAKnownBandToThePastImage) {
