@@ -18,6 +18,7 @@ add_executable(pipeline_tests
   pipeline/common/csv_test.cpp
   pipeline/common/format_test.cpp
   pipeline/common/images_test.cpp
+  pipeline/common/png_encoder_test.cpp
   pipeline/common/random_test.cpp
   pipeline/common/worker_threads_test.cpp
   pipeline/common/yaml_fields_test.cpp
@@ -31,6 +32,7 @@ add_executable(pipeline_tests
   pipeline/input/frame_source_test.cpp
   pipeline/input/oni_file_test.cpp
   pipeline/input/playback_clock_test.cpp
+  pipeline/input/prefetch_test.cpp
   pipeline/input/triplet_assembler_test.cpp
   pipeline/method/background_memory_test.cpp
   pipeline/method/color_transfer_test.cpp
@@ -239,8 +241,9 @@ if(NOT HALFDR_WITH_OSMESA)
   set_tests_properties(cli.stop_on_signal PROPERTIES DISABLED TRUE)  # it runs the pipeline on the robot model
 endif()
 
-# The video writer (tests/tools/video_out_test.cpp), built from the command line's sources.
-add_executable(tools_tests tools/video_out_test.cpp ${HALFDR_SOURCE_DIR}/tools/video_out.cpp test_main.cpp test_support.cpp)
+# The video writer and the image writer (tests/tools/), built from the command line's sources.
+add_executable(tools_tests tools/video_out_test.cpp tools/image_writer_test.cpp ${HALFDR_SOURCE_DIR}/tools/video_out.cpp
+                           ${HALFDR_SOURCE_DIR}/tools/image_writer.cpp test_main.cpp test_support.cpp)
 target_link_libraries(tools_tests PRIVATE halfdr_testbench halfdr_warnings GTest::gtest GTest::gmock opencv_imgcodecs
                       opencv_imgproc opencv_videoio)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HALFDR_SOURCE_DIR}/tools)

@@ -1,9 +1,9 @@
 #pragma once
 
-// Writes images on a thread of its own, so that encoding them does not hold up the frames
-// (halfdr run writes seven PNGs per frame). Images are copied when queued and written in
-// the order given; the queue is bounded, so a slow disk slows the run instead of filling
-// the memory.
+// Writes images on threads of their own, so that encoding them does not hold up the frames
+// (halfdr run writes seven PNGs per frame), each thread taking the next image queued.
+// Images are copied when queued, into buffers kept for the next ones; the queue is
+// bounded, so a slow disk slows the run instead of filling the memory.
 
 #include <condition_variable>
 #include <cstddef>
@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -20,9 +21,11 @@ namespace halfdr::cli {
 
 class ImageWriter {
  public:
-  // Images are written as PNG (WritePng); at most max_queued wait.
-  explicit ImageWriter(std::size_t max_queued = 28);
-  // Writes what is still queued, then ends the thread (errors are dropped here: call
+  // Images are written as PNG (WritePng) by `threads` threads; at most max_queued wait. One
+  // by default: on two cores, with the frames read ahead (prefetch.h), a second encoding
+  // thread slowed halfdr run by 4 % (docs/speed.md).
+  explicit ImageWriter(std::size_t max_queued = 28, unsigned threads = 1);
+  // Writes what is still queued, then ends the threads (errors are dropped here: call
   // Finish to see them).
   ~ImageWriter();
   ImageWriter(const ImageWriter&) = delete;
@@ -42,10 +45,11 @@ class ImageWriter {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::pair<std::string, cv::Mat>> queue_;
-  bool busy_ = false;  // the thread holds an image it is writing
+  std::vector<cv::Mat> spare_;  // buffers of images written, for the next copies
+  std::size_t busy_ = 0;        // images the threads are writing
   bool closing_ = false;
   std::exception_ptr failure_;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace halfdr::cli

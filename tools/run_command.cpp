@@ -21,6 +21,7 @@
 #include "halfdr/eval/metrics.h"
 #include "halfdr/method/half_dr.h"
 #include "halfdr/method/params.h"
+#include "halfdr/input/prefetch.h"
 #include "image_writer.h"
 #include "live_view.h"
 #include "run_input.h"
@@ -168,7 +169,11 @@ void RunHalfDr(const RunOptions& opts) {
   CheckRunOptions(opts);
   const HalfDrParams params = ResolvePipelineParams(options->pipeline).params;
   RunInput in = OpenRunInput(opts);
-  FrameSource* source = in.source.get();
+  // Frames that are not live are read (a dataset) or simulated (a scene) one ahead, on a
+  // thread of their own beside the pipeline.
+  std::optional<PrefetchFrameSource> ahead;
+  if (in.live == nullptr) ahead.emplace(in.source.get());
+  FrameSource* source = ahead ? &*ahead : in.source.get();
   LiveFrameSource* live_source = in.live;
   const RgbdView& past = in.past;
   // A signal stops the run after the frame being written; the summary covers the frames done.

@@ -1,7 +1,7 @@
 # Where the frames come from: datasets, devices (OpenNI2), the triplet assembler, and the
 # record headers of .oni recordings (read without OpenNI2).
 halfdr_library(input
-  SOURCES src/dataset.cpp src/device_uri.cpp src/frame_source.cpp src/oni_file.cpp src/playback_clock.cpp src/triplet_assembler.cpp
+  SOURCES src/dataset.cpp src/device_uri.cpp src/frame_source.cpp src/oni_file.cpp src/playback_clock.cpp src/prefetch.cpp src/triplet_assembler.cpp
   PUBLIC halfdr_robot
   PRIVATE opencv_imgproc opencv_imgcodecs)
 # Live and recorded sensors through OpenNI2 (openni2_source.h, openni2_recorder.h); without

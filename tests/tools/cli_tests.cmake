@@ -56,7 +56,7 @@ halfdr_cli_test(render_frames FAIL ARGS "render|--scene|${paper_scene}|--out|ds|
 halfdr_cli_test(render_no_scene FAIL ARGS "render|--scene|absent.yaml|--out|ds" EXPECT "absent.yaml: cannot open the file")
 halfdr_cli_test(render_rig_as_scene FAIL ARGS "render|--scene|${paper_rig}|--out|ds" EXPECT "missing \"scene\"")
 halfdr_cli_test(texture ARGS "texture|brick|--out|wall.png|--width|200|--height|100" EXPECT "wall.png")
-halfdr_cli_test(texture_bad_out FAIL ARGS "texture|brick|--out|no/such/dir/wall.png" EXPECT "cannot write the image")
+halfdr_cli_test(texture_bad_out FAIL ARGS "texture|brick|--out|no/such/dir/wall.png" EXPECT "cannot open the image for writing")
 
 # Same scene and seed, same bytes: two renders of the same frames compared file by file.
 add_test(NAME cli.render_deterministic

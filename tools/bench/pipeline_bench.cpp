@@ -14,6 +14,8 @@
 //   a rectified rig's time to rig 0's is the cost of rectification.
 // BM_PipelineBeyondPaper/memory/colors/side_depth/xtion: the whole pipeline with the parts
 //   beyond the paper on and off.
+// BM_MemoryAndColors: the memory's update and the color transfer inside the whole pipeline,
+//   by the pipeline's own stage timers.
 // BM_MemoryObserveCenter/baseline: the background memory's pass over the center view
 //   (640x480, an arm in a quarter of it, the memory settled), in the processor's vector
 //   build (0) or the baseline's (1, HALFDR_SIMD=baseline).
@@ -229,6 +231,25 @@ void BM_PipelineBeyondPaper(benchmark::State& state) {
   state.counters["hidden_ms"] = k > 0 ? hidden_ms / static_cast<double>(k) : 0.0;
 }
 
+// The background memory's update and the color transfer of a frame, as `halfdr run` times
+// them (StageTimes::memory_ms + color_ms): the whole pipeline runs on the paper scene
+// (TwoFrames, the default parameters), and only those two stages' time is counted.
+void BM_MemoryAndColors(benchmark::State& state) {
+  TwoFrames frames(PaperScene());
+  const sim::Scene& scene = PaperScene();
+  HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, HalfDrParams{});
+  HalfDrResult result;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    Triplet& triplet = frames.triplets[static_cast<std::size_t>(k % 2)];
+    triplet.timestamp_us = k * 33333;
+    ++k;
+    pipeline.Process(triplet, frames.past, &result);
+    state.SetIterationTime(1e-3 * (result.times.memory_ms + result.times.color_ms));
+    benchmark::DoNotOptimize(result.half_dr_bgr.data);
+  }
+}
+
 // The whole frame on the paper scene (TwoFrames, perfect sensors, the
 // past view with its depth) with the visibility test off (0) and on (1); the counter
 // hidden_fill_ms is the hidden area (the test included) plus the fill and blend, per frame.
@@ -298,6 +319,7 @@ BENCHMARK(BM_PipelineBeyondPaper)
     ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Visibility)->ArgName("visibility")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryAndColors)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryObserveCenter)->ArgName("baseline")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PipelineOnRig)
     ->ArgNames({"rig", "frame"})

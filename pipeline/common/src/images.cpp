@@ -12,6 +12,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "halfdr/common/error.h"
+#include "halfdr/common/files.h"
+#include "halfdr/common/png_encoder.h"
 
 namespace halfdr {
 
@@ -83,16 +85,13 @@ cv::Mat ReadImage(const std::filesystem::path& path, int flags, const std::strin
 }
 
 void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  // No parameters: OpenCV then tunes libpng for speed (the "sub" filter, zlib level 1). An
-  // explicit compression level makes libpng try every filter on every row, which takes
-  // twice as long for a file no smaller. The bytes are the same every run.
-  bool ok = false;
+  thread_local std::string png;  // kept: its memory serves the thread's next image
   try {
-    ok = cv::imwrite(path.string(), image);
-  } catch (const cv::Exception& e) {
+    EncodePng(image, &png);
+  } catch (const InputError& e) {
     throw InputError(path.string() + ": cannot write the image: " + e.what());
   }
-  if (!ok) throw InputError(path.string() + ": cannot write the image");
+  WriteTextFile(path, png, "the image");
 }
 
 }  // namespace halfdr

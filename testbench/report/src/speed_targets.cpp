@@ -64,6 +64,8 @@ const std::vector<Target>& Targets() {
        [](const BenchmarkTimes& t) { return Time(t, "BM_ArmArea/frame:135"); }},
       {"hidden area + fill, zero-crossing (frame 135)", "ms", false, 1.5,
        [](const BenchmarkTimes& t) { return Time(t, "BM_HiddenAreaFillBlend/paper_mode:0/frame:135"); }},
+      {"memory + color transfer (the pipeline's stage timers, paper scene)", "ms", false, 1,
+       [](const BenchmarkTimes& t) { return Time(t, "BM_MemoryAndColors/manual_time"); }},
       {"paper mode: the literal search's time / its own (frame 135)", "x", true, 10,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto literal = Time(t, "BM_LiteralPaperJ/frame:135");
@@ -156,6 +158,9 @@ std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times) {
     r.target = t.name;
     r.goal = std::string(t.at_least ? ">= " : "<= ") + Format(t.goal, t.unit);
     const std::optional<double> figure = t.figure(times);
+    r.value = figure;
+    r.unit = t.unit;
+    r.higher_is_better = t.at_least;
     if (!figure) {
       r.measured = "not run";
       r.met = "-";
@@ -180,6 +185,51 @@ std::string FormatTargets(const std::vector<TargetResult>& results) {
                   r.measured.c_str(), r.goal.c_str(), r.met.c_str());
     out += line;
   }
+  return out;
+}
+
+std::vector<DispatchComparison> CompareDispatch(const std::vector<TargetResult>& free,
+                                                const std::vector<TargetResult>& avx2) {
+  HALFDR_CHECK(free.size() == avx2.size());
+  std::vector<DispatchComparison> rows;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    HALFDR_CHECK(free[i].target == avx2[i].target);
+    DispatchComparison row;
+    row.target = free[i].target;
+    row.free = free[i].measured;
+    row.avx2 = avx2[i].measured;
+    row.slower = "-";
+    const std::optional<double>& a = free[i].value;
+    const std::optional<double>& b = avx2[i].value;
+    if (a && b && *a > 0 && *b > 0) {
+      const double slower = free[i].higher_is_better ? *b / *a - 1 : *a / *b - 1;
+      char text[32];
+      std::snprintf(text, sizeof text, "%+.1f %%", 100 * slower);
+      row.slower = text;
+      row.within = slower <= kDispatchTolerance;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string FormatDispatchComparison(const std::vector<DispatchComparison>& rows) {
+  std::size_t width = 6;
+  for (const DispatchComparison& r : rows) width = std::max(width, r.target.size());
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s  %12s  %12s  %8s  %s\n", static_cast<int>(width), "target", "free", "avx2",
+                "slower", "within 5 %");
+  out += line;
+  int outside = 0;
+  for (const DispatchComparison& r : rows) {
+    if (!r.within) ++outside;
+    std::snprintf(line, sizeof line, "%-*s  %12s  %12s  %8s  %s\n", static_cast<int>(width), r.target.c_str(), r.free.c_str(),
+                  r.avx2.c_str(), r.slower.c_str(), r.slower == "-" ? "-" : r.within ? "yes" : "no");
+    out += line;
+  }
+  out += outside == 0 ? std::string("no target is slower under the free dispatch than under AVX2 by more than 5 %\n")
+                      : std::to_string(outside) + " target(s) slower under the free dispatch than under AVX2 by more than 5 %\n";
   return out;
 }
 

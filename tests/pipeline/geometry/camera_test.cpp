@@ -15,11 +15,11 @@
 namespace halfdr {
 namespace {
 
-CameraIntrinsics Xtion() { return {640, 480, 570.3, 570.3, 319.5, 239.5, {}}; }
+CameraIntrinsics XtionLens() { return {640, 480, 570.3, 570.3, 319.5, 239.5, {}}; }
 
 TEST(CameraTest, OpticalFrameFollowsTheConventions) {
   // A sensor at the world origin looking along world +x (the body frame is the world).
-  const PinholeCamera camera(Xtion(), OpticalPose(Eigen::Isometry3d::Identity()));
+  const PinholeCamera camera(XtionLens(), OpticalPose(Eigen::Isometry3d::Identity()));
   double depth_m = 0;
   const Eigen::Vector2d ahead = camera.Project({2.0, 0, 0}, &depth_m);
   EXPECT_DOUBLE_EQ(depth_m, 2.0);
@@ -41,7 +41,7 @@ TEST(CameraTest, ProjectUnprojectRoundTrip) {
     const double x = position(), y = position(), z_m = position();
     const double roll = angle(), pitch = angle() / 2, yaw = angle();
     const Eigen::Isometry3d X_WB = PoseFromXyzRpy({x, y, z_m}, {roll, pitch, yaw});
-    const PinholeCamera camera(Xtion(), OpticalPose(X_WB));
+    const PinholeCamera camera(XtionLens(), OpticalPose(X_WB));
     const double u = random.Uniform(-0.5, 639.5);
     const Eigen::Vector2d uv(u, random.Uniform(-0.5, 479.5));
     const double z = random.Uniform(0.3, 6.0);
@@ -60,7 +60,7 @@ TEST(CameraTest, ProjectUnprojectRoundTrip) {
 }
 
 TEST(CameraTest, ProjectionMatrixIsKTimesWorldToCamera) {
-  const PinholeCamera camera(Xtion(), OpticalPose(PoseFromXyzRpy({-0.55, 0.2, 1.05}, {0, DegToRad(40), 0})));
+  const PinholeCamera camera(XtionLens(), OpticalPose(PoseFromXyzRpy({-0.55, 0.2, 1.05}, {0, DegToRad(40), 0})));
   const Eigen::Matrix<double, 3, 4> P = camera.ProjectionMatrix();
   Random random(7);
   for (int trial = 0; trial < 100; ++trial) {
@@ -74,7 +74,7 @@ TEST(CameraTest, ProjectionMatrixIsKTimesWorldToCamera) {
 }
 
 TEST(CameraTest, ContainsUsesHalfPixelBorders) {
-  const PinholeCamera camera(Xtion(), Eigen::Isometry3d::Identity());
+  const PinholeCamera camera(XtionLens(), Eigen::Isometry3d::Identity());
   EXPECT_TRUE(camera.Contains({-0.5, -0.5}));
   EXPECT_TRUE(camera.Contains({639.49, 479.49}));
   EXPECT_FALSE(camera.Contains({639.5, 100}));
@@ -106,7 +106,7 @@ TEST(CameraTest, BadIntrinsicsListEveryProblem) {
 }
 
 TEST(CameraTest, UndistortImageMovesADotToItsIdealPixel) {
-  CameraIntrinsics k = Xtion();
+  CameraIntrinsics k = XtionLens();
   k.distortion = {0.12, -0.25, 0.001, -0.002, 0.05};
   const PinholeCamera camera(k, Eigen::Isometry3d::Identity());
   // Where lens distortion puts the ideal pixel (500, 400).
@@ -129,7 +129,7 @@ TEST(CameraTest, UndistortImageMovesADotToItsIdealPixel) {
 }
 
 TEST(CameraTest, UndistortImageRejectsTheWrongSize) {
-  const PinholeCamera camera(Xtion(), Eigen::Isometry3d::Identity());
+  const PinholeCamera camera(XtionLens(), Eigen::Isometry3d::Identity());
   cv::Mat small(240, 320, CV_8UC3), out;
   EXPECT_INPUT_ERROR(camera.UndistortImage(small, &out), "image of 320x240 pixels given to a camera of 640x480");
 }

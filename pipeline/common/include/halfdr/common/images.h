@@ -18,8 +18,9 @@ namespace halfdr {
 // prints a warning of its own: a bad image gives halfdr's one line.
 cv::Mat ReadImage(const std::filesystem::path& path, int flags, const std::string& expected);
 
-// Writes an image as PNG, fast (OpenCV's speed setting), or throws InputError naming the
-// file: the images of datasets, of halfdr run, view, texture and calibrate render.
+// Writes an image as PNG, fast (the bytes of OpenCV's speed setting, png_encoder.h), or
+// throws InputError naming the file: the images of datasets, of halfdr run, view, texture
+// and calibrate render. The file appears whole or not at all (written beside, then renamed).
 void WritePng(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace halfdr

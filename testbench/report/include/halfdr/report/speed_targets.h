@@ -6,6 +6,7 @@
 // from the same run), its goal, and whether it was met.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,23 @@ struct TargetResult {
   std::string measured;  // the figure, or "not run" when a benchmark it needs did not run
   std::string goal;
   std::string met;       // "yes", "no", or "-" when not run
+  std::optional<double> value;  // the figure itself (empty when not run)
+  std::string unit;             // how it is printed: "x", "/s", "%", "ms"
+  bool higher_is_better = true;
 };
+
+// One target measured with the vector code's dispatch free (the widest instruction set the
+// processor has) and forced to AVX2: how much slower the free one is (negative: faster).
+struct DispatchComparison {
+  std::string target;
+  std::string free;   // the figures, as printed
+  std::string avx2;
+  std::string slower;  // "+3.1 %", "-12.0 %", or "-" when either was not run
+  bool within = true;  // slower by no more than kDispatchTolerance
+};
+
+// How much slower than under AVX2 a target may be under the processor's widest build.
+inline constexpr double kDispatchTolerance = 0.05;
 
 // benchmark name -> real time in milliseconds, from Google Benchmark's JSON output.
 using BenchmarkTimes = std::map<std::string, double>;
@@ -29,5 +46,15 @@ std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times);
 
 // The targets as a table for the terminal.
 std::string FormatTargets(const std::vector<TargetResult>& results);
+
+// The targets of two runs, the dispatch free and forced to AVX2, side by side (the same
+// targets in the same order, as EvaluateTargets gives them). A figure that is better when
+// higher is slower by avx2 / free - 1, one that is better when lower by free / avx2 - 1.
+std::vector<DispatchComparison> CompareDispatch(const std::vector<TargetResult>& free,
+                                                const std::vector<TargetResult>& avx2);
+
+// The comparison as a table for the terminal, and the line that says whether every target
+// held.
+std::string FormatDispatchComparison(const std::vector<DispatchComparison>& rows);
 
 }  // namespace halfdr
