@@ -75,15 +75,21 @@ int RunProgram(const std::filesystem::path& program, const std::vector<std::stri
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// One pass over the programs in one dispatch: their times, read from their JSON output
-// (none when the caller sends the output elsewhere).
-BenchmarkTimes RunPrograms(const std::vector<std::string>& arguments, bool own_out, const char* dispatch,
-                           const std::vector<std::pair<const char*, const char*>>& environment) {
+// A way to run the programs: its name and the environment it adds.
+struct Dispatch {
+  std::string name;
+  std::vector<std::pair<const char*, const char*>> environment;
+  BenchmarkTimes times;  // what its runs measured
+};
+
+// Each program in each dispatch, the dispatches in turn program by program (so that the
+// machine's drift falls on both alike); the times read from their JSON output (none when
+// the caller sends the output elsewhere).
+void RunPrograms(const std::vector<std::string>& arguments, bool own_out, std::vector<Dispatch>* dispatches) {
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / ("halfdr_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch);
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe");
-  BenchmarkTimes times;
   for (const std::string& name : BenchmarkPrograms()) {
     const std::filesystem::path program = self.parent_path() / name;
     if (!std::filesystem::exists(program)) {
@@ -91,19 +97,21 @@ BenchmarkTimes RunPrograms(const std::vector<std::string>& arguments, bool own_o
                        "configured with -DHALFDR_BUILD_BENCHMARKS=ON and libbenchmark-dev installed "
                        "(they are not installed)");
     }
-    std::printf("== %s (dispatch: %s)\n", name.c_str(), dispatch);
-    std::vector<std::string> program_arguments = arguments;
-    const std::filesystem::path json = scratch / (name + ".json");
-    if (!own_out) program_arguments.push_back("--benchmark_out=" + json.string());
-    const int status = RunProgram(program, program_arguments, environment);
-    if (status != 0) throw InputError(program.string() + ": exited with status " + std::to_string(status));
-    // A program none of whose benchmarks matched the filter leaves its file empty.
-    if (!own_out && std::filesystem::exists(json) && std::filesystem::file_size(json) > 0) {
-      ReadBenchmarkTimes(json.string(), &times);
+    for (Dispatch& dispatch : *dispatches) {
+      std::printf("== %s (dispatch: %s)\n", name.c_str(), dispatch.name.c_str());
+      std::vector<std::string> program_arguments = arguments;
+      const std::filesystem::path json = scratch / (name + ".json");
+      std::filesystem::remove(json);
+      if (!own_out) program_arguments.push_back("--benchmark_out=" + json.string());
+      const int status = RunProgram(program, program_arguments, dispatch.environment);
+      if (status != 0) throw InputError(program.string() + ": exited with status " + std::to_string(status));
+      // A program none of whose benchmarks matched the filter leaves its file empty.
+      if (!own_out && std::filesystem::exists(json) && std::filesystem::file_size(json) > 0) {
+        ReadBenchmarkTimes(json.string(), &dispatch.times);
+      }
     }
   }
   std::filesystem::remove_all(scratch);
-  return times;
 }
 
 }  // namespace
@@ -131,22 +139,22 @@ void AddBenchCommand(CLI::App& app) {
     const SimdLevel widest = ChosenSimdLevel();
     const bool wider_than_avx2 = widest > SimdLevel::kAvx2;
     const bool run_free = *simd != "avx2";
-    const bool run_avx2 = *simd == "avx2" || (*simd == "both" && wider_than_avx2);
+    // Results sent to the caller's own file come from one dispatch (a second would overwrite them).
+    const bool run_avx2 = *simd == "avx2" || (*simd == "both" && wider_than_avx2 && !own_out);
     if (*simd == "both" && !wider_than_avx2) {
       std::printf("the processor's widest vector build is %s: one run, the dispatch free\n", ToString(widest));
     }
-    const std::string free_name = std::string("free, ") + ToString(widest);
-    BenchmarkTimes free_times, avx2_times;
-    if (run_free) free_times = RunPrograms(*arguments, own_out, free_name.c_str(), {});
-    if (run_avx2) avx2_times = RunPrograms(*arguments, own_out, "avx2", Avx2Environment());
+    std::vector<Dispatch> dispatches;
+    if (run_free) dispatches.push_back({std::string("free, ") + ToString(widest), {}, {}});
+    if (run_avx2) dispatches.push_back({"avx2", Avx2Environment(), {}});
+    RunPrograms(*arguments, own_out, &dispatches);
     if (own_out) return;
-    const std::vector<TargetResult> free_targets = EvaluateTargets(free_times);
-    const std::vector<TargetResult> avx2_targets = EvaluateTargets(avx2_times);
-    if (run_free) std::printf("\n== targets (dispatch: %s)\n%s", free_name.c_str(), FormatTargets(free_targets).c_str());
-    if (run_avx2) std::printf("\n== targets (dispatch: avx2)\n%s", FormatTargets(avx2_targets).c_str());
-    if (run_free && run_avx2) {
-      std::printf("\n== %s against avx2\n%s", ToString(widest),
-                  FormatDispatchComparison(CompareDispatch(free_targets, avx2_targets)).c_str());
+    for (const Dispatch& d : dispatches) {
+      std::printf("\n== targets (dispatch: %s)\n%s", d.name.c_str(), FormatTargets(EvaluateTargets(d.times)).c_str());
+    }
+    if (dispatches.size() == 2) {
+      std::printf("\n== %s against avx2: each target's own time\n%s", ToString(widest),
+                  FormatDispatchComparison(CompareDispatch(dispatches[0].times, dispatches[1].times)).c_str());
     }
   });
 }

@@ -21,6 +21,9 @@ struct Target {
   double goal;
   // The figure from the times, or nothing when a benchmark it needs is missing.
   std::function<std::optional<double>(const BenchmarkTimes&)> figure;
+  // The time of halfdr's own work the figure is made of (ms, the one benchmark of a ratio
+  // that is halfdr's): what a dispatch comparison compares.
+  std::function<std::optional<double>(const BenchmarkTimes&)> own_time;
 };
 
 std::optional<double> Time(const BenchmarkTimes& times, const std::string& name) {
@@ -32,6 +35,11 @@ std::optional<double> Time(const BenchmarkTimes& times, const std::string& name)
 constexpr char kScratch[] = "BM_RenderSet/reuse_static_views:0/xtion_noise:0/real_time";
 constexpr char kScratchNoisy[] = "BM_RenderSet/reuse_static_views:0/xtion_noise:1/real_time";
 
+// The own time of a target that is one benchmark's time.
+std::function<std::optional<double>(const BenchmarkTimes&)> TimeOf(std::string name) {
+  return [name](const BenchmarkTimes& t) { return Time(t, name); };
+}
+
 const std::vector<Target>& Targets() {
   static const std::vector<Target> targets = {
       {"render from scratch: raw Embree's time / the renderer's", "x", true, 0.6,
@@ -40,55 +48,72 @@ const std::vector<Target>& Targets() {
          const auto render = Time(t, kScratch);
          if (!raw || !render) return std::nullopt;
          return *raw / *render;
-       }},
+       },
+       TimeOf(kScratch)},
       {"render from scratch: sets per second", "/s", true, 60,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto render = Time(t, kScratch);
          if (!render) return std::nullopt;
          return 1e3 / *render;
-       }},
+       },
+       TimeOf(kScratch)},
       {"render from scratch with the xtion noise: sets per second", "/s", true, 45,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto render = Time(t, kScratchNoisy);
          if (!render) return std::nullopt;
          return 1e3 / *render;
-       }},
+       },
+       TimeOf(kScratchNoisy)},
       {"the noise model, share of a full render", "%", false, 20,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto clean = Time(t, kScratch);
          const auto noisy = Time(t, kScratchNoisy);
          if (!clean || !noisy) return std::nullopt;
          return 100 * (*noisy - *clean) / *clean;
+       },
+       [](const BenchmarkTimes& t) -> std::optional<double> {
+         const auto clean = Time(t, kScratch);
+         const auto noisy = Time(t, kScratchNoisy);
+         if (!clean || !noisy) return std::nullopt;
+         return *noisy - *clean;
        }},
       {"arm area, three views (frame 135)", "ms", false, 5,
-       [](const BenchmarkTimes& t) { return Time(t, "BM_ArmArea/frame:135"); }},
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ArmArea/frame:135"); },
+       TimeOf("BM_ArmArea/frame:135")},
       {"hidden area + fill, zero-crossing (frame 135)", "ms", false, 1.5,
-       [](const BenchmarkTimes& t) { return Time(t, "BM_HiddenAreaFillBlend/paper_mode:0/frame:135"); }},
+       [](const BenchmarkTimes& t) { return Time(t, "BM_HiddenAreaFillBlend/paper_mode:0/frame:135"); },
+       TimeOf("BM_HiddenAreaFillBlend/paper_mode:0/frame:135")},
       {"memory + color transfer (the pipeline's stage timers, paper scene)", "ms", false, 1,
-       [](const BenchmarkTimes& t) { return Time(t, "BM_MemoryAndColors/manual_time"); }},
+       [](const BenchmarkTimes& t) { return Time(t, "BM_MemoryAndColors/manual_time"); },
+       TimeOf("BM_MemoryAndColors/manual_time")},
       {"paper mode: the literal search's time / its own (frame 135)", "x", true, 10,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto literal = Time(t, "BM_LiteralPaperJ/frame:135");
          const auto paper = Time(t, "BM_HiddenAreaFillBlend/paper_mode:1/frame:135");
          if (!literal || !paper) return std::nullopt;
          return *literal / *paper;
-       }},
+       },
+       TimeOf("BM_HiddenAreaFillBlend/paper_mode:1/frame:135")},
       {"halfdr run --scene (paper scene): frames per second", "/s", true, 60,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto frame = Time(t, "BM_RunFrames/iterations:3/manual_time");
          if (!frame) return std::nullopt;
          return 1e3 / *frame;
-       }},
+       },
+       TimeOf("BM_RunFrames/iterations:3/manual_time")},
       {"halfdr eval (paper scene, both modes, every baseline): frames per second", "/s", true, 20,
        [](const BenchmarkTimes& t) -> std::optional<double> {
          const auto frame = Time(t, "BM_EvaluateFrames/iterations:3/manual_time");
          if (!frame) return std::nullopt;
          return 1e3 / *frame;
-       }},
+       },
+       TimeOf("BM_EvaluateFrames/iterations:3/manual_time")},
       {"halfdr serve: a frame's arrival to its delivery, 1 client", "ms", false, 1e3 / 30,
-       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:1/pipeline:1/real_time"); }},
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:1/pipeline:1/real_time"); },
+       TimeOf("BM_ServeDelivery/clients:1/pipeline:1/real_time")},
       {"halfdr serve: a frame's arrival to its delivery, 4 clients", "ms", false, 1e3 / 30,
-       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:4/pipeline:1/real_time"); }},
+       [](const BenchmarkTimes& t) { return Time(t, "BM_ServeDelivery/clients:4/pipeline:1/real_time"); },
+       TimeOf("BM_ServeDelivery/clients:4/pipeline:1/real_time")},
   };
   return targets;
 }
@@ -158,9 +183,6 @@ std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times) {
     r.target = t.name;
     r.goal = std::string(t.at_least ? ">= " : "<= ") + Format(t.goal, t.unit);
     const std::optional<double> figure = t.figure(times);
-    r.value = figure;
-    r.unit = t.unit;
-    r.higher_is_better = t.at_least;
     if (!figure) {
       r.measured = "not run";
       r.met = "-";
@@ -188,21 +210,19 @@ std::string FormatTargets(const std::vector<TargetResult>& results) {
   return out;
 }
 
-std::vector<DispatchComparison> CompareDispatch(const std::vector<TargetResult>& free,
-                                                const std::vector<TargetResult>& avx2) {
-  HALFDR_CHECK(free.size() == avx2.size());
+std::vector<DispatchComparison> CompareDispatch(const BenchmarkTimes& free, const BenchmarkTimes& avx2) {
+  const std::vector<TargetResult> free_rows = EvaluateTargets(free);
+  const std::vector<TargetResult> avx2_rows = EvaluateTargets(avx2);
   std::vector<DispatchComparison> rows;
-  for (std::size_t i = 0; i < free.size(); ++i) {
-    HALFDR_CHECK(free[i].target == avx2[i].target);
+  for (std::size_t i = 0; i < Targets().size(); ++i) {
     DispatchComparison row;
-    row.target = free[i].target;
-    row.free = free[i].measured;
-    row.avx2 = avx2[i].measured;
-    row.slower = "-";
-    const std::optional<double>& a = free[i].value;
-    const std::optional<double>& b = avx2[i].value;
+    row.target = free_rows[i].target;
+    row.free = free_rows[i].measured;
+    row.avx2 = avx2_rows[i].measured;
+    const std::optional<double> a = Targets()[i].own_time(free);
+    const std::optional<double> b = Targets()[i].own_time(avx2);
     if (a && b && *a > 0 && *b > 0) {
-      const double slower = free[i].higher_is_better ? *b / *a - 1 : *a / *b - 1;
+      const double slower = *a / *b - 1;
       char text[32];
       std::snprintf(text, sizeof text, "%+.1f %%", 100 * slower);
       row.slower = text;

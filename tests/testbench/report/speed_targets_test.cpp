@@ -65,23 +65,24 @@ TEST(SpeedTargetsTest, TheFreeDispatchIsComparedWithAvx2InEachTargetsOwnSense) {
   // A rate, from a time: 20 ms a set against 18 is 50 sets/s against 55.6, 11.1 % slower.
   free_times["BM_RenderSet/reuse_static_views:0/xtion_noise:0/real_time"] = 20.0;
   avx2_times["BM_RenderSet/reuse_static_views:0/xtion_noise:0/real_time"] = 18.0;
-  // A ratio better when higher: raw Embree's time over the renderer's, 0.5 against 0.4 is faster.
+  // A ratio: raw Embree's time over the renderer's, 0.5 against 0.4, is compared by the
+  // renderer's own time (11.1 % slower), not by the ratio that raw Embree's gain moves.
   free_times["BM_RawPacketTracing/real_time"] = 10.0;
   avx2_times["BM_RawPacketTracing/real_time"] = 7.2;
   // Measured in one run only: not compared.
   free_times["BM_HiddenAreaFillBlend/paper_mode:0/frame:135"] = 1.0;
-  const std::vector<DispatchComparison> rows = CompareDispatch(EvaluateTargets(free_times), EvaluateTargets(avx2_times));
+  const std::vector<DispatchComparison> rows = CompareDispatch(free_times, avx2_times);
   EXPECT_EQ(Row(rows, "arm area").slower, "+2.5 %");
   EXPECT_TRUE(Row(rows, "arm area").within);
   EXPECT_EQ(Row(rows, "render from scratch: sets per second").slower, "+11.1 %");
   EXPECT_FALSE(Row(rows, "render from scratch: sets per second").within);
   EXPECT_EQ(Row(rows, "render from scratch: raw Embree's").free, "0.50x");
   EXPECT_EQ(Row(rows, "render from scratch: raw Embree's").avx2, "0.40x");
-  EXPECT_EQ(Row(rows, "render from scratch: raw Embree's").slower, "-20.0 %");
+  EXPECT_EQ(Row(rows, "render from scratch: raw Embree's").slower, "+11.1 %");
   EXPECT_EQ(Row(rows, "hidden area + fill").slower, "-");
   EXPECT_TRUE(Row(rows, "hidden area + fill").within);
   const std::string table = FormatDispatchComparison(rows);
-  EXPECT_NE(table.find("1 target(s) slower under the free dispatch than under AVX2 by more than 5 %"), std::string::npos)
+  EXPECT_NE(table.find("2 target(s) slower under the free dispatch than under AVX2 by more than 5 %"), std::string::npos)
       << table;
 }
 

@@ -6,7 +6,6 @@
 // from the same run), its goal, and whether it was met.
 
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,18 +16,16 @@ struct TargetResult {
   std::string measured;  // the figure, or "not run" when a benchmark it needs did not run
   std::string goal;
   std::string met;       // "yes", "no", or "-" when not run
-  std::optional<double> value;  // the figure itself (empty when not run)
-  std::string unit;             // how it is printed: "x", "/s", "%", "ms"
-  bool higher_is_better = true;
 };
 
 // One target measured with the vector code's dispatch free (the widest instruction set the
-// processor has) and forced to AVX2: how much slower the free one is (negative: faster).
+// processor has) and forced to AVX2: how much slower its own time is under the free one
+// (negative: faster).
 struct DispatchComparison {
   std::string target;
   std::string free;   // the figures, as printed
   std::string avx2;
-  std::string slower;  // "+3.1 %", "-12.0 %", or "-" when either was not run
+  std::string slower = "-";  // "+3.1 %", "-12.0 %", or "-" when either was not run
   bool within = true;  // slower by no more than kDispatchTolerance
 };
 
@@ -47,11 +44,10 @@ std::vector<TargetResult> EvaluateTargets(const BenchmarkTimes& times);
 // The targets as a table for the terminal.
 std::string FormatTargets(const std::vector<TargetResult>& results);
 
-// The targets of two runs, the dispatch free and forced to AVX2, side by side (the same
-// targets in the same order, as EvaluateTargets gives them). A figure that is better when
-// higher is slower by avx2 / free - 1, one that is better when lower by free / avx2 - 1.
-std::vector<DispatchComparison> CompareDispatch(const std::vector<TargetResult>& free,
-                                                const std::vector<TargetResult>& avx2);
+// The targets of two runs, the dispatch free and forced to AVX2, side by side: each compared
+// by its own time, halfdr's work the figure is made of (a ratio's halfdr benchmark, not its
+// reference; the noise model's time, not its share), slower by free / avx2 - 1.
+std::vector<DispatchComparison> CompareDispatch(const BenchmarkTimes& free, const BenchmarkTimes& avx2);
 
 // The comparison as a table for the terminal, and the line that says whether every target
 // held.
