@@ -126,14 +126,23 @@ void BackgroundMemory::ObserveCenter(const cv::Mat& color_bgr, const cv::Mat& de
 }
 
 void BackgroundMemory::AddChanges() {
-  if (cv::countNonZero(frame_marks_) == 0) return;
-  cv::bitwise_or(changed_, frame_marks_, changed_);
+  // Only the box of this frame's marks, and the opening's reach around it, is touched:
+  // outside it the marks are 0, and so is their opening.
+  const cv::Rect marked = cv::boundingRect(frame_marks_);
+  if (marked.empty()) return;
+  const int reach = kChangeRegionPx;
+  const cv::Rect box = cv::Rect(marked.x - reach, marked.y - reach, marked.width + 2 * reach, marked.height + 2 * reach) &
+                       cv::Rect(cv::Point(), size());
+  cv::Mat marks = frame_marks_(box);
+  cv::Mat changed = changed_(box);
+  cv::bitwise_or(changed, marks, changed);
   // A change of the scene is a region: at least kChangeRegionPx pixels across in one frame.
   // The sensors' noise replaces single pixels and thin lines along depth edges, never a
   // region (docs/method.md#visibility); the opening keeps only the regions.
   const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kChangeRegionPx, kChangeRegionPx));
-  cv::morphologyEx(frame_marks_, frame_marks_, cv::MORPH_OPEN, square);
-  cv::bitwise_or(changed_regions_, frame_marks_, changed_regions_);
+  cv::morphologyEx(marks, marks, cv::MORPH_OPEN, square);
+  cv::Mat regions = changed_regions_(box);
+  cv::bitwise_or(regions, marks, regions);
 }
 
 void BackgroundMemory::ObserveRecovered(const HiddenArea& hidden, double t_s, cv::Rect roi) {
@@ -266,8 +275,13 @@ void BackgroundMemory::NearChange(cv::Rect roi, cv::Mat* near, ChangeKind kind) 
   // image of the marks, over roi grown by the radius, is not 0.
   const cv::Rect grown =
       cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
-  cv::Mat sums;
   const cv::Mat& marks = kind == ChangeKind::kRegions ? changed_regions_ : changed_;
+  // No mark within reach (a static scene): near nothing, and no sums to take.
+  if (cv::countNonZero(marks(grown)) == 0) {
+    (*near)(roi).setTo(0);
+    return;
+  }
+  cv::Mat sums;
   cv::integral(marks(grown), sums, CV_32S);
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
     const int top = std::max(v - radius, grown.y) - grown.y;
