@@ -8,10 +8,40 @@
 
 #include "halfdr/common/error.h"
 #include "halfdr/common/version.h"
+#include "halfdr/common/read_ahead.h"
 #include "halfdr/input/frame_source.h"
+#include "halfdr/input/prefetch.h"
 #include "halfdr/method/params.h"
 
 namespace halfdr {
+
+namespace {
+
+// A frame as the truth source gives it, with its truth.
+struct FrameAndTruth {
+  Triplet triplet;
+  TruthFrame truth;
+};
+
+// `from` into `to`, every image in to's own memory (ReadAhead's keep).
+void CopyFrameAndTruth(const FrameAndTruth& from, FrameAndTruth* to) {
+  CopyTriplet(from.triplet, &to->triplet);
+  const TruthFrame& f = from.truth;
+  TruthFrame& t = to->truth;
+  t.index = f.index;
+  t.t_s = f.t_s;
+  for (CameraRole role : kCameraRoles) KeepImage(f.arm_mask[role], &t.arm_mask[role]);
+  KeepImage(f.arm_free_bgr, &t.arm_free_bgr);
+  KeepImage(f.arm_free_depth_mm, &t.arm_free_depth_mm);
+  KeepImage(f.truth_class, &t.truth_class);
+  t.classes_absent = f.classes_absent;
+  KeepImage(f.changed, &t.changed);
+  // Set by the evaluation's ChangeClock, which holds them (not copied into: dropped).
+  t.last_change_s.release();
+  t.last_seen_s.release();
+}
+
+}  // namespace
 
 std::array<double, 2> SideFocalBaselines(const Rig& rig) {
   const ParallelViewReport alignment = rig.ParallelView();
@@ -53,13 +83,17 @@ EvaluationResult Evaluate(TruthSource& source, const RobotModel* robot, const Ev
   }
   out.warnings = pipelines[0]->warnings();
   const std::array<double, 2> fb = SideFocalBaselines(source.rig());
-  Triplet triplet;
-  TruthFrame truth;
+  // The frames are read (simulated, or decoded) one ahead, beside the pipelines.
+  ReadAhead<FrameAndTruth> ahead([&source](FrameAndTruth* f) { return source.Next(&f->triplet, &f->truth); },
+                                 CopyFrameAndTruth);
+  FrameAndTruth read;
+  Triplet& triplet = read.triplet;
+  TruthFrame& truth = read.truth;
   std::vector<HalfDrResult> results(options.modes.size());
   int done = 0;
   ChangeClock clock;
   std::vector<FlickerMeter> flicker(options.modes.size());
-  while (source.Next(&triplet, &truth)) {
+  while (ahead.Next(&read)) {
     clock.Update(&truth);
     // The baselines and every mode's pipeline are independent of each other: they run side
     // by side, each on its own state, and are scored in order after.
