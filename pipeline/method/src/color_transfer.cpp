@@ -45,13 +45,14 @@ ChannelMap FitChannel(const std::vector<float>& side, const std::vector<float>& 
   ChannelMap map = RatioOfSums(side, center, use);
   std::vector<double> residual(side.size());
   for (int round = 0; round < 2; ++round) {
+    if (side.empty()) break;
     for (std::size_t i = 0; i < side.size(); ++i) residual[i] = std::abs(center[i] - map.gain * side[i]);
-    std::vector<double> sorted = residual;
-    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-    if (sorted.empty()) break;
-    std::nth_element(sorted.begin(), middle, sorted.end());
+    // The median residual (any selection gives the same value); the pairs are then judged
+    // by the same residuals computed again, in the same arithmetic.
+    const auto middle = residual.begin() + static_cast<std::ptrdiff_t>(residual.size() / 2);
+    std::nth_element(residual.begin(), middle, residual.end());
     const double limit = 2.5 * std::max(1.4826 * *middle, 0.5);  // at least 1.25 levels: 8-bit rounding
-    for (std::size_t i = 0; i < side.size(); ++i) use[i] = residual[i] <= limit;
+    for (std::size_t i = 0; i < side.size(); ++i) use[i] = std::abs(center[i] - map.gain * side[i]) <= limit;
     map = RatioOfSums(side, center, use);
   }
   return map;

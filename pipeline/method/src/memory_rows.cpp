@@ -123,6 +123,12 @@ template <int N>
   return all == ~std::uint64_t{0};
 }
 
+// `value` into `to` unless it equals `before`, what `to` holds.
+template <int N>
+[[gnu::always_inline]] inline void StoreIfChanged(const U16v<N>& value, const U16v<N>& before, std::uint16_t* to) {
+  if (!AllSet<N>(value == before)) Store(value, to);
+}
+
 // Rule::Take on the pixels [0, N k) of a row, N at a time. Returns the first pixel not
 // done; the caller does the rest one by one.
 template <int N, bool kByteShuffle>
@@ -168,21 +174,28 @@ template <int N, bool kByteShuffle>
     if (!AllSet<N>(index == most)) {
       for (int i = 0; i < N; ++i) w[i] = static_cast<std::uint32_t>(rule.weight_q16[index[i]]);
     }
+    // What is stored only where it changes: a settled memory of a still scene rewrites
+    // nothing but the time, and the stores are most of the pass's memory traffic.
     for (std::size_t k = 0; k < 3; ++k) {
-      Store(Select(excluded, m[k], Select(agrees, MeanStep<N>(m[k], c[k], w), c[k])), row.mean[k] + u);
+      StoreIfChanged<N>(Select(excluded, m[k], Select(agrees, MeanStep<N>(m[k], c[k], w), c[k])), m[k], row.mean[k] + u);
     }
     const U16 z_agreed = Select(z == 0, zm, Select(zm == 0, z, MeanStep<N>(zm, z, w)));
-    Store(Select(excluded, zm, Select(agrees, z_agreed, z)), row.depth_memory + u);
-    Store(__builtin_convertvector(Select(excluded, n, taken), U8v<N>), row.samples + u);
-    U8v<N> changed8;
-    Load(row.changed + u, &changed8);
+    StoreIfChanged<N>(Select(excluded, zm, Select(agrees, z_agreed, z)), zm, row.depth_memory + u);
+    const U16 samples = Select(excluded, n, taken);
+    if (!AllSet<N>(samples == n)) Store(__builtin_convertvector(samples, U8v<N>), row.samples + u);
+    // This frame's marks start cleared (ObserveCenter): only a replacement sets one.
     const I16 replaced = ~excluded & ~agrees & (n != 0);
-    const U16 changed = Select(replaced, U16{} + 255, __builtin_convertvector(changed8, U16));
-    Store(__builtin_convertvector(changed, U8v<N>), row.changed + u);
+    if (!AllSet<N>(replaced == 0)) {
+      U8v<N> changed8;
+      Load(row.changed + u, &changed8);
+      const U16 changed = Select(replaced, U16{} + 255, __builtin_convertvector(changed8, U16));
+      Store(__builtin_convertvector(changed, U8v<N>), row.changed + u);
+    }
     U8v<N> source;
     Load(row.source + u, &source);
-    const U16 source16 = Select(excluded, __builtin_convertvector(source, U16), U16{} + center_source);
-    Store(__builtin_convertvector(source16, U8v<N>), row.source + u);
+    const U16 source_before = __builtin_convertvector(source, U16);
+    const U16 source16 = Select(excluded, source_before, U16{} + center_source);
+    if (!AllSet<N>(source16 == source_before)) Store(__builtin_convertvector(source16, U8v<N>), row.source + u);
     U32 time;
     Load(row.time + u, &time);
     Store(Select(__builtin_convertvector(excluded, I32v<N>), time, U32{} + now), row.time + u);
