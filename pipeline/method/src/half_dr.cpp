@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <opencv2/imgproc.hpp>
+
 #include "halfdr/common/error.h"
 #include "halfdr/method/cover_colors.h"
 #include "halfdr/method/params.h"
@@ -241,13 +243,22 @@ void HalfDrPipeline::FillAndBlendCover(const RgbdView& center, const cv::Mat& pa
 }
 
 void HalfDrPipeline::DrawClassImage(const cv::Mat& center_bgr, HalfDrResult* result) const {
-  result->class_bgr.create(center_bgr.size(), CV_8UC3);
-  for (int v = 0; v < result->class_map.rows; ++v) {
+  // The view at a third of its brightness (cv::Vec3b / 3, as a table: the same rounding),
+  // then each classified pixel in its class's color, inside the box that holds them.
+  static const cv::Mat third = [] {
+    cv::Mat table(1, 256, CV_8UC1);
+    for (int level = 0; level < 256; ++level) {
+      table.at<std::uint8_t>(0, level) = (cv::Vec3b(static_cast<std::uint8_t>(level), 0, 0) / 3)[0];
+    }
+    return table;
+  }();
+  cv::LUT(center_bgr, third, result->class_bgr);
+  const cv::Rect box = cv::boundingRect(result->class_map);
+  for (int v = box.y; v < box.y + box.height; ++v) {
     const auto* cls = result->class_map.ptr<std::uint8_t>(v);
-    const auto* image = center_bgr.ptr<cv::Vec3b>(v);
     auto* out = result->class_bgr.ptr<cv::Vec3b>(v);
-    for (int u = 0; u < result->class_map.cols; ++u) {
-      out[u] = cls[u] != 0 ? DisplayColor(static_cast<CoverClass>(cls[u])) : image[u] / 3;
+    for (int u = box.x; u < box.x + box.width; ++u) {
+      if (cls[u] != 0) out[u] = DisplayColor(static_cast<CoverClass>(cls[u]));
     }
   }
 }
