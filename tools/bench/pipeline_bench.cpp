@@ -240,7 +240,7 @@ void BM_MemoryAndColors(benchmark::State& state) {
   HalfDrPipeline pipeline(scene.rig, &scene.robot, scene.X_WBase, HalfDrParams{});
   HalfDrResult result;
   std::int64_t k = 0;
-  double memory_ms = 0, color_ms = 0;
+  double memory_ms = 0, color_ms = 0, arm_area_ms = 0;
   for (auto _ : state) {
     Triplet& triplet = frames.triplets[static_cast<std::size_t>(k % 2)];
     triplet.timestamp_us = k * 33333;
@@ -249,11 +249,15 @@ void BM_MemoryAndColors(benchmark::State& state) {
     state.SetIterationTime(1e-3 * (result.times.memory_ms + result.times.color_ms));
     memory_ms += result.times.memory_ms;
     color_ms += result.times.color_ms;
+    arm_area_ms += result.times.arm_area_ms;
     benchmark::DoNotOptimize(result.half_dr_bgr.data);
   }
   // Each stage's share, per frame.
   state.counters["memory_ms"] = k > 0 ? memory_ms / static_cast<double>(k) : 0.0;
   state.counters["color_ms"] = k > 0 ? color_ms / static_cast<double>(k) : 0.0;
+  // The arm area stage as the pipeline times it (posing the mesh, the three views, their
+  // margins and the foreground test), beside BM_ArmArea's rasterizing alone.
+  state.counters["arm_area_ms"] = k > 0 ? arm_area_ms / static_cast<double>(k) : 0.0;
 }
 
 // The whole frame on the paper scene (TwoFrames, perfect sensors, the
