@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -88,22 +87,18 @@ void FilterRow(const cv::Mat& image, int v, std::vector<unsigned char>* sub, std
   unsigned char* out = filtered->data();
   // libpng drops "sub" for an image one pixel wide, where it changes nothing: "none".
   out[0] = image.cols == 1 ? 0 : 1;
-  // Gray 8-bit needs no reordering: filtered straight into place.
-  unsigned char* d = channels == 1 && image.elemSize1() == 1 ? out + 1 : sub->data();
+  // Gray needs no reordering of channels: filtered straight into place.
+  unsigned char* d = channels == 1 ? out + 1 : sub->data();
   const std::size_t reach = std::min(pixel, bytes);
   for (std::size_t i = 0; i < reach; ++i) d[i] = in[i];
   if (image.cols > 1) {
     for (std::size_t i = reach; i < bytes; ++i) d[i] = static_cast<unsigned char>(in[i] - in[i - pixel]);
   }
-  if (d == out + 1) return;
-  const int cols = image.cols;
   if (channels >= 3) {
     // OpenCV's channels are BGR(A); PNG's are RGB(A).
-    const cv::Mat from(1, cols, image.type(), d);
-    cv::Mat to(1, cols, image.type(), out + 1);
+    const cv::Mat from(1, image.cols, image.type(), d);
+    cv::Mat to(1, image.cols, image.type(), out + 1);
     cv::cvtColor(from, to, channels == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_BGRA2RGBA);
-  } else {
-    std::memcpy(out + 1, d, bytes);
   }
   if (image.elemSize1() == 2) {
     // Big-endian samples.
